@@ -1,0 +1,284 @@
+"""The `pipetool` command: parse, call the library, print. No algorithms live here."""
+
+from __future__ import annotations
+
+import csv
+import functools
+import io
+import json
+import os
+import statistics
+import sys
+from concurrent.futures import ProcessPoolExecutor, as_completed
+from multiprocessing import get_context
+from pathlib import Path
+from typing import Callable, List, Optional
+
+import typer
+
+from . import __version__
+from .cost import DEFAULT_PRESET, PRESETS, parse_weights
+from .errors import OutputError, PipetoolError, UsageError
+from .generate import GenConfig
+
+app = typer.Typer(add_completion=False, no_args_is_help=True, pretty_exceptions_enable=False,
+                  help="Automatic 3D layout of building pipes: generate rooms, route pipes, score layouts.")
+
+_state = {"debug": False}
+EXIT_UNROUTED = 3
+
+
+def _err(line: str) -> None:
+    sys.stderr.write(line + "\n")
+
+
+def _guard(fn: Callable) -> Callable:
+    """Turn library errors into `Error: ...` lines and the right exit code; a traceback only with --debug."""
+
+    @functools.wraps(fn)
+    def wrapper(*args, **kwargs):
+        try:
+            return fn(*args, **kwargs)
+        except PipetoolError as e:
+            if _state["debug"]:
+                raise
+            for line in str(e).splitlines():
+                _err(f"Error: {line}")
+            raise typer.Exit(e.exit_code) from None
+
+    return wrapper
+
+
+def _version(value: bool) -> None:
+    if value:
+        typer.echo(f"pipetool {__version__}")
+        raise typer.Exit()
+
+
+@app.callback()
+def main_options(
+    debug: bool = typer.Option(False, "--debug", help="Show a traceback on errors."),
+    version: bool = typer.Option(False, "--version", callback=_version, is_eager=True, help="Print the version."),
+) -> None:
+    _state["debug"] = debug
+
+
+def _progress(total: int, label: str):
+    from rich.console import Console
+    from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeRemainingColumn
+
+    console = Console(stderr=True)
+    return Progress(TextColumn(label), BarColumn(), MofNCompleteColumn(), TimeRemainingColumn(),
+                    console=console, transient=True, disable=not console.is_terminal or total < 2)
+
+
+@app.command()
+@_guard
+def gen(
+    n: int = typer.Option(100, "--n", min=1, help="Number of rooms."),
+    seed: int = typer.Option(0, "--seed", help="Series seed: room i of seed S is always the same room."),
+    out: Path = typer.Option(Path("scenes"), "--out", help="Folder for the scene files."),
+    pipes: int = typer.Option(GenConfig.pipes, "--pipes", min=1, help="Pipes per room."),
+    ducts: int = typer.Option(GenConfig.ducts, "--ducts", min=0, help="Ducts per room, under the beams."),
+    equipment: int = typer.Option(GenConfig.equipment, "--equipment", min=0, help="Floor-standing boxes per room."),
+    partitions: int = typer.Option(GenConfig.partitions, "--partitions", min=0,
+                                   help="Partition walls with a door opening, per room."),
+    prefix: str = typer.Option("room", "--prefix", help="File names are PREFIX_0000.yaml, ..."),
+) -> None:
+    """Generate random rooms after the paper's rules (5-10 m by 5-10 m, 2.8-4 m high, beams and columns)."""
+    from .generate import generate_room
+    from .scene import save_scene
+
+    cfg = GenConfig(pipes=pipes, ducts=ducts, equipment=equipment, partitions=partitions)
+    if out.exists() and not out.is_dir():
+        raise OutputError(f"{out}: exists and is not a folder")
+    with _progress(n, "gen") as bar:
+        task = bar.add_task("gen", total=n)
+        for i in range(n):
+            name = f"{prefix}_{i:04d}"
+            save_scene(generate_room(seed, i, cfg, name=name), out / f"{name}.yaml")
+            bar.advance(task)
+    _err(f"wrote {n} scene(s) to {out}/")
+
+
+def _layout_name(scene: Path) -> str:
+    stem = scene.name[:-5] if scene.name.endswith(".yaml") else scene.name[:-4] if scene.name.endswith(".yml") else scene.name
+    return f"{stem}.layout.yaml"
+
+
+def _route_one(scene_path: str, method: str, weights, out: Optional[str]) -> dict:
+    """Route one scene file and write its layout (atomically). Runs in worker processes too."""
+    from .layout import layout_to_dict, save_layout
+    from .router import route_scene
+    from .scene import load_scene
+    from .fileio import dump_yaml
+
+    try:
+        scene = load_scene(scene_path)
+        layout = route_scene(scene, method, weights, scene_path)
+        text = None
+        if out is None:
+            text = dump_yaml(layout_to_dict(layout))
+        else:
+            save_layout(layout, out)
+    except PipetoolError as e:
+        if _state["debug"]:
+            raise
+        return {"scene": scene_path, "error": str(e), "code": e.exit_code}
+    return {"scene": scene_path, "out": out, "text": text, "name": scene.name,
+            "routes": [(r.pipe, r.status, r.reason, r.metrics.as_dict() if r.metrics else None) for r in layout.routes]}
+
+
+def _pool_init() -> None:
+    # Each worker routes on one core; numba and BLAS must not oversubscribe.
+    os.environ.setdefault("NUMBA_NUM_THREADS", "1")
+
+
+@app.command()
+@_guard
+def route(
+    scenes: List[Path] = typer.Argument(..., help="Scene files (pipetool/scene-1 YAML)."),
+    method: str = typer.Option("astar", "--method", help="astar or dijkstra (both exact)."),
+    weights: str = typer.Option(DEFAULT_PRESET, "--weights",
+                                help=f"A preset ({', '.join(PRESETS)}) or length=A,elbow=B,install=C."),
+    out: Optional[Path] = typer.Option(None, "--out", help="Layout file for one scene (default: standard "
+                                       "output), or a folder where x.yaml gives x.layout.yaml."),
+    jobs: int = typer.Option(1, "--jobs", min=1, help="Worker processes for many scenes."),
+) -> None:
+    """Route every pipe of each scene with the exact minimum-cost search. Exit 3 if some pipe failed."""
+    from .solvers.exact import METHODS
+
+    if method not in METHODS:
+        raise UsageError(f"--method: {method!r} is not one of {', '.join(METHODS)}")
+    w = parse_weights(weights)
+    targets: list[Optional[str]]
+    if out is None:
+        if len(scenes) > 1:
+            raise UsageError("--out: give a folder when routing more than one scene")
+        targets = [None]
+    elif len(scenes) == 1 and not out.is_dir() and out.suffix in (".yaml", ".yml"):
+        targets = [str(out)]
+    else:
+        if out.exists() and not out.is_dir():
+            raise UsageError(f"--out: {out} is a file; give a folder when routing more than one scene")
+        targets = [str(out / _layout_name(s)) for s in scenes]
+    jobs = min(jobs, len(scenes))
+    results = []
+    with _progress(len(scenes), f"route {method}") as bar:
+        task = bar.add_task("route", total=len(scenes))
+        if jobs == 1:
+            for s, t in zip(scenes, targets):
+                results.append(_route_one(str(s), method, w, t))
+                bar.advance(task)
+        else:
+            with ProcessPoolExecutor(jobs, mp_context=get_context("fork"), initializer=_pool_init) as pool:
+                futures = [pool.submit(_route_one, str(s), method, w, t) for s, t in zip(scenes, targets)]
+                for f in as_completed(futures):
+                    results.append(f.result())
+                    bar.advance(task)
+    results.sort(key=lambda r: [str(s) for s in scenes].index(r["scene"]))
+    bad_input = False
+    times, failed, total = [], 0, 0
+    for r in results:
+        if "error" in r:
+            for line in r["error"].splitlines():
+                _err(f"Error: {line}")
+            bad_input = True
+            continue
+        if r["text"] is not None:
+            sys.stdout.write(r["text"])
+        for pipe, status, reason, m in r["routes"]:
+            total += 1
+            if status != "routed":
+                failed += 1
+                _err(f"{r['scene']}: pipe {pipe}: failed: {reason}")
+            else:
+                times.append(m["time_s"])
+                if len(scenes) == 1:
+                    _err(f"{r['name']}: pipe {pipe}: {m['length_cells']} cells, {m['elbows']} elbows, "
+                         f"install {m['install_cells']:.2f}, cost {m['cost']:g} ({m['time_s'] * 1000:.1f} ms)")
+    ok_scenes = [r for r in results if "error" not in r]
+    if ok_scenes and (len(scenes) > 1 or out is not None):
+        where = targets[0] if len(scenes) == 1 else f"{out}/"
+        med = f", median {statistics.median(times) * 1000:.1f} ms per route" if times else ""
+        _err(f"routed {total - failed}/{total} pipe(s) in {len(ok_scenes)} scene(s){med} -> {where}")
+    if bad_input or failed:
+        raise typer.Exit(1 if bad_input else EXIT_UNROUTED)
+
+
+def _fmt(v, digits: int = 2) -> str:
+    return "-" if v is None else f"{v:.{digits}f}"
+
+
+@app.command()
+@_guard
+def score(
+    layouts: List[Path] = typer.Argument(..., help="Layout files (pipetool/layout-1 YAML)."),
+    as_json: bool = typer.Option(False, "--json", help="Print JSON instead of tables."),
+    as_csv: bool = typer.Option(False, "--csv", help="Print the per-route rows as CSV."),
+    scene: Optional[Path] = typer.Option(None, "--scene", help="Score against this scene file instead of the "
+                                         "one the layout names (one layout only)."),
+    per_route: bool = typer.Option(True, "--routes/--no-routes", help="Show the per-route table."),
+) -> None:
+    """Re-validate layouts against their scenes, recompute the metrics, print per-route rows and Table 2."""
+    from .scoring import aggregate, score_layout
+
+    if as_json and as_csv:
+        raise UsageError("--json and --csv: choose one")
+    if scene is not None and len(layouts) > 1:
+        raise UsageError("--scene: only with a single layout")
+    scores = []
+    for p in layouts:
+        scores.extend(score_layout(str(p), str(scene) if scene else None))
+    rows = aggregate(scores)
+    keys = ("length_cells", "length_m", "elbows", "install_cells", "install_m", "cost", "time_s")
+    if as_json:
+        doc = {"routes": [{"layout": s.layout, "scene": s.scene, "method": s.method, "constraint": s.constraint,
+                           "pipe": s.pipe, "status": s.status, "problems": list(s.problems),
+                           **(s.metrics.as_dict() if s.metrics else {k: None for k in keys})} for s in scores],
+               "aggregate": [r.as_dict() for r in rows]}
+        typer.echo(json.dumps(doc, indent=2))
+    elif as_csv:
+        buf = io.StringIO()
+        wr = csv.writer(buf, lineterminator="\n")
+        wr.writerow(["layout", "scene", "method", "constraint", "pipe", "status", *keys])
+        for s in scores:
+            m = s.metrics.as_dict() if s.metrics else {}
+            wr.writerow([s.layout, s.scene, s.method, s.constraint, s.pipe, s.status, *(m.get(k, "") for k in keys)])
+        sys.stdout.write(buf.getvalue())
+    else:
+        from rich.console import Console
+        from rich.table import Table
+
+        console = Console(width=max(Console().width, 110))
+        if per_route:
+            t = Table(title="Routes")
+            for c in ("scene", "pipe", "method", "constraint", "status", "length", "elbows", "install", "cost",
+                      "time (ms)"):
+                t.add_column(c, justify="right" if c in ("length", "elbows", "install", "cost", "time (ms)") else "left")
+            for s in scores:
+                m = s.metrics
+                t.add_row(s.scene, s.pipe, s.method, s.constraint, s.status,
+                          str(m.length_cells) if m else "-", str(m.elbows) if m else "-",
+                          _fmt(m.install_cells if m else None), _fmt(m.cost if m else None),
+                          _fmt(m.time_s * 1000 if m else None, 1))
+            console.print(t)
+        t = Table(title="Table 2: means over routed pipes")
+        for c in ("Algorithm", "Constraint", "Length", "Elbow", "Installation distance", "Cost", "Time (s)",
+                  "Success"):
+            t.add_column(c, justify="left" if c in ("Algorithm", "Constraint") else "right")
+        for r in rows:
+            t.add_row(r.method, r.constraint, _fmt(r.length), _fmt(r.elbows), _fmt(r.install), _fmt(r.cost),
+                      _fmt(r.time_s, 4), f"{r.success_rate:.0%} of {r.routes}")
+        console.print(t)
+    bad = [s for s in scores if s.status == "invalid"]
+    for s in bad:
+        for p in s.problems:
+            _err(f"Error: {s.layout}: {p}")
+    if bad:
+        raise typer.Exit(1)
+
+
+def run() -> None:
+    """Console-script entry point."""
+    app(prog_name="pipetool")

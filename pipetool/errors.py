@@ -1,0 +1,31 @@
+"""The few exceptions the library raises; the CLI turns each into one clean line and an exit code."""
+
+from __future__ import annotations
+
+
+class PipetoolError(Exception):
+    """Base class. `exit_code` is what the CLI exits with."""
+
+    exit_code = 1
+
+
+class InputError(PipetoolError):
+    """A file the user gave is malformed or inconsistent.
+
+    `problems` holds one `field: message` line per problem, so every problem in the file is shown at once.
+    """
+
+    def __init__(self, path: str, problems: list[str] | str):
+        self.path = str(path)
+        self.problems = [problems] if isinstance(problems, str) else list(problems)
+        super().__init__("\n".join(f"{self.path}: {p}" for p in self.problems))
+
+
+class OutputError(PipetoolError):
+    """An output could not be written (nothing was left half-written)."""
+
+
+class UsageError(PipetoolError):
+    """Options that do not fit together."""
+
+    exit_code = 2

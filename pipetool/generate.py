@@ -1,0 +1,156 @@
+"""Random rooms after the paper's rules (pure: a seed in, a Scene out)."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from .scene import Obstacle, Pipe, Scene, point_cell
+
+CELL = 0.1
+
+
+@dataclass(frozen=True)
+class GenConfig:
+    pipes: int = 1
+    """Pipes per room, each 0.1 m, with ports on the walls."""
+    ducts: int = 0
+    """Ducts hung under the beams, running along x or y."""
+    equipment: int = 0
+    """Boxes standing on the floor."""
+    partitions: int = 0
+    """Full-height partition walls across the room, each with a door opening."""
+
+
+def _box(kind: str, lo, hi, **extra) -> Obstacle:
+    # lo, hi in cells; metres rounded so that the files are byte-identical across platforms.
+    return Obstacle(kind, tuple(round(v * CELL, 4) + 0.0 for v in lo), tuple(round(v * CELL, 4) + 0.0 for v in hi),
+                    dict(extra))
+
+
+def _structure(rng: np.random.Generator, n: tuple[int, int, int]) -> list[Obstacle]:
+    nx, ny, nz = n
+    obs: list[Obstacle] = []
+    cw = int(rng.integers(4, 8))                      # column side, 0.4-0.7 m
+    md, mw = int(rng.integers(6, 9)), int(rng.integers(3, 5))   # main beam depth 0.6-0.8 m, width 0.3-0.4 m
+    sd, sw = int(rng.integers(3, md - 1)), int(rng.integers(2, mw))  # secondary: shallower and narrower
+    # Column lines: the walls, plus a middle line on a side longer than 7 m.
+    lines = []
+    for axis, size in ((0, nx), (1, ny)):
+        mids = [int(rng.integers(size // 2 - 5, size // 2 + 6))] if size > 70 else []
+        lines.append(mids)
+    xs = [0, nx - cw] + [m - cw // 2 for m in lines[0]]
+    ys = [0, ny - cw] + [m - cw // 2 for m in lines[1]]
+    for x in xs:
+        for y in ys:
+            interior = 0 < x < nx - cw and 0 < y < ny - cw
+            if interior and rng.random() < 0.5:
+                continue
+            obs.append(_box("column", (x, y, 0), (x + cw, y + cw, nz)))
+    # Main beams along the walls and the middle column lines, under the ceiling.
+    obs.append(_box("beam", (0, 0, nz - md), (nx, mw, nz), role="main"))
+    obs.append(_box("beam", (0, ny - mw, nz - md), (nx, ny, nz), role="main"))
+    obs.append(_box("beam", (0, 0, nz - md), (mw, ny, nz), role="main"))
+    obs.append(_box("beam", (nx - mw, 0, nz - md), (nx, ny, nz), role="main"))
+    for m in lines[0]:
+        obs.append(_box("beam", (m - mw // 2, 0, nz - md), (m - mw // 2 + mw, ny, nz), role="main"))
+    for m in lines[1]:
+        obs.append(_box("beam", (0, m - mw // 2, nz - md), (nx, m - mw // 2 + mw, nz), role="main"))
+    # Secondary beams, parallel to one axis, every 2-3.5 m.
+    axis = int(rng.integers(0, 2))
+    span = (nx, ny)[axis]
+    other = (ny, nx)[axis]
+    pos = int(rng.integers(20, 36))
+    while pos < span - 10:
+        lo, hi = [0, 0, nz - sd], [0, 0, nz]
+        lo[axis], hi[axis] = pos, pos + sw
+        lo[1 - axis], hi[1 - axis] = 0, other
+        obs.append(_box("beam", lo, hi, role="secondary"))
+        pos += int(rng.integers(20, 36))
+    return obs
+
+
+def _clutter(rng: np.random.Generator, n: tuple[int, int, int], cfg: GenConfig, under: int) -> list[Obstacle]:
+    nx, ny, nz = n
+    obs: list[Obstacle] = []
+    for _ in range(cfg.ducts):
+        axis = int(rng.integers(0, 2))
+        w, h = int(rng.integers(4, 11)), int(rng.integers(3, 7))
+        length = (nx, ny)[axis]
+        a0 = int(rng.integers(0, length // 2))
+        a1 = int(rng.integers(a0 + length // 2, length + 1))
+        c0 = int(rng.integers(0, (ny, nx)[axis] - w))
+        top = nz - under - int(rng.integers(0, 3))
+        lo, hi = [0, 0, top - h], [0, 0, top]
+        lo[axis], hi[axis] = a0, a1
+        lo[1 - axis], hi[1 - axis] = c0, c0 + w
+        obs.append(_box("duct", lo, hi))
+    for _ in range(cfg.equipment):
+        sx, sy, sz = (int(v) for v in rng.integers(5, 16, size=3))
+        x, y = int(rng.integers(0, nx - sx)), int(rng.integers(0, ny - sy))
+        obs.append(_box("equipment", (x, y, 0), (x + sx, y + sy, sz)))
+    for _ in range(cfg.partitions):
+        axis = int(rng.integers(0, 2))  # the partition is normal to this axis
+        size = (nx, ny)[axis]
+        other = (ny, nx)[axis]
+        t = int(rng.integers(1, 3))
+        p = int(rng.integers(size // 4, 3 * size // 4))
+        door_w = int(rng.integers(8, 16))
+        door_at = int(rng.integers(5, other - door_w - 5))
+        door_h = min(21, nz - 1)
+        for lo_o, hi_o, z0 in ((0, door_at, 0), (door_at + door_w, other, 0), (door_at, door_at + door_w, door_h)):
+            if hi_o <= lo_o:
+                continue
+            lo, hi = [0, 0, z0], [0, 0, nz]
+            lo[axis], hi[axis] = p, p + t
+            lo[1 - axis], hi[1 - axis] = lo_o, hi_o
+            obs.append(_box("wall", lo, hi, role="partition"))
+    return obs
+
+
+def _wall_port(rng: np.random.Generator, n: tuple[int, int, int], wall: int) -> tuple[float, float, float]:
+    """A point on one of the four walls (0: x=0, 1: x=X, 2: y=0, 3: y=Y), at a cell centre of that face."""
+    axis, side = wall // 2, wall % 2
+    other = 1 - axis
+    p = [0.0, 0.0, 0.0]
+    p[axis] = 0.0 if side == 0 else n[axis] * CELL
+    p[other] = (int(rng.integers(1, n[other] - 1)) + 0.5) * CELL
+    p[2] = (int(rng.integers(2, n[2] - 2)) + 0.5) * CELL
+    return tuple(round(v, 4) + 0.0 for v in p)  # type: ignore[return-value]
+
+
+def generate_room(seed: int, index: int, cfg: GenConfig = GenConfig(), name: str | None = None) -> Scene:
+    """Room `index` of the series `seed`: the same pair always gives the same room, whatever n is."""
+    from scipy import ndimage
+
+    from .grid import blocked_grid  # numba; imported here so that `pipetool --help` starts fast
+
+    rng = np.random.default_rng([seed, index])
+    name = name or f"room_{index:04d}"
+    while True:
+        n = (int(rng.integers(50, 101)), int(rng.integers(50, 101)), int(rng.integers(28, 41)))
+        room = tuple(round(v * CELL, 4) for v in n)
+        structure = _structure(rng, n)
+        deepest = max(int(round((o.max[2] - o.min[2]) / CELL)) for o in structure
+                      if o.kind == "beam" and o.extra.get("role") == "main")
+        obstacles = structure + _clutter(rng, n, cfg, deepest)
+        scene = Scene(name=name, room=room, obstacles=tuple(obstacles), cell=CELL)  # type: ignore[arg-type]
+        blocked = blocked_grid(scene)
+        labels, _ = ndimage.label(~blocked)
+        pipes: list[Pipe] = []
+        used: set = set()
+        for k in range(cfg.pipes):
+            for _ in range(200):
+                w0, w1 = rng.choice(4, size=2, replace=False)
+                a, b = _wall_port(rng, n, int(w0)), _wall_port(rng, n, int(w1))
+                ca, cb = point_cell(a, CELL, n), point_cell(b, CELL, n)
+                if blocked[ca] or blocked[cb] or ca in used or cb in used or labels[ca] != labels[cb]:
+                    continue
+                used.update((ca, cb))
+                pipes.append(Pipe(id=f"p{k + 1}", start=a, end=b, diameter=0.1))
+                break
+            else:
+                break
+        if len(pipes) == cfg.pipes:
+            return Scene(name=name, room=room, obstacles=tuple(obstacles), pipes=tuple(pipes), cell=CELL)  # type: ignore

@@ -1,0 +1,129 @@
+"""The layout file (`pipetool/layout-1`): one route per pipe, with its cells, bend points and metrics."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Any, Literal, Optional
+
+import numpy as np
+from pydantic import BaseModel, ConfigDict, ValidationError
+
+from . import __version__
+from .cost import Weights
+from .errors import InputError
+from .fileio import dump_yaml, flow, parse_yaml, read_bytes, write_atomic
+from .metrics import Metrics
+from .scene import pydantic_problems
+
+LAYOUT_FORMAT = "pipetool/layout-1"
+
+
+@dataclass(frozen=True)
+class Route:
+    """cells: (n, 3) int ijk from start to end (empty when failed); points: bend points in metres."""
+
+    pipe: str
+    status: str
+    cells: np.ndarray = field(default_factory=lambda: np.empty((0, 3), dtype=np.int64), compare=False)
+    points: tuple = ()
+    metrics: Optional[Metrics] = None
+    reason: Optional[str] = None
+
+    @property
+    def routed(self) -> bool:
+        return self.status == "routed"
+
+
+@dataclass(frozen=True)
+class Layout:
+    scene: str
+    scene_sha256: str
+    method: str
+    weights: Weights
+    routes: tuple[Route, ...]
+    pipetool_version: str = __version__
+
+    @property
+    def failed(self) -> list[Route]:
+        return [r for r in self.routes if not r.routed]
+
+
+class _MetricsIn(BaseModel):
+    model_config = ConfigDict(extra="forbid")
+    length_cells: int
+    length_m: float
+    elbows: int
+    install_cells: float
+    install_m: float
+    cost: float
+    time_s: float
+
+
+class _RouteIn(BaseModel):
+    model_config = ConfigDict(extra="forbid")
+    pipe: str
+    status: Literal["routed", "failed"]
+    reason: Optional[str] = None
+    cells: list[tuple[int, int, int]] = []
+    points: list[tuple[float, float, float]] = []
+    metrics: Optional[_MetricsIn] = None
+
+
+class _WeightsIn(BaseModel):
+    model_config = ConfigDict(extra="forbid")
+    length: float
+    elbow: float
+    install: float
+
+
+class _LayoutIn(BaseModel):
+    model_config = ConfigDict(extra="forbid")
+    format: str
+    scene: str
+    scene_sha256: str
+    method: str
+    weights: _WeightsIn
+    pipetool_version: str
+    routes: list[_RouteIn]
+
+
+def layout_to_dict(layout: Layout) -> dict:
+    routes = []
+    for r in layout.routes:
+        d: dict[str, Any] = {"pipe": r.pipe, "status": r.status}
+        if r.reason:
+            d["reason"] = r.reason
+        d["cells"] = [flow(c) for c in np.asarray(r.cells).tolist()]
+        d["points"] = [flow(round(float(v), 6) + 0.0 for v in p) for p in r.points]
+        if r.metrics is not None:
+            d["metrics"] = r.metrics.as_dict()
+        routes.append(d)
+    return {"format": LAYOUT_FORMAT, "scene": layout.scene, "scene_sha256": layout.scene_sha256,
+            "method": layout.method, "weights": layout.weights.as_dict(),
+            "pipetool_version": layout.pipetool_version, "routes": routes}
+
+
+def save_layout(layout: Layout, path) -> None:
+    write_atomic(path, dump_yaml(layout_to_dict(layout)))
+
+
+def load_layout(path) -> Layout:
+    path = str(path)
+    doc = parse_yaml(read_bytes(path), path)
+    if not isinstance(doc, dict):
+        raise InputError(path, f"expected a mapping with format: {LAYOUT_FORMAT}")
+    if doc.get("format") != LAYOUT_FORMAT:
+        got = doc.get("format")
+        raise InputError(path, f"format: {got!r} is not supported (expected {LAYOUT_FORMAT!r})"
+                         if got is not None else f"format: missing (expected {LAYOUT_FORMAT!r})")
+    try:
+        m = _LayoutIn.model_validate(doc)
+    except ValidationError as e:
+        raise InputError(path, pydantic_problems(e, _LayoutIn)) from None
+    routes = tuple(
+        Route(pipe=r.pipe, status=r.status, reason=r.reason,
+              cells=np.array(r.cells, dtype=np.int64).reshape(-1, 3), points=tuple(r.points),
+              metrics=Metrics(**r.metrics.model_dump()) if r.metrics else None)
+        for r in m.routes)
+    return Layout(scene=m.scene, scene_sha256=m.scene_sha256, method=m.method,
+                  weights=Weights(**m.weights.model_dump()), routes=routes, pipetool_version=m.pipetool_version)

@@ -1,0 +1,320 @@
+"""The scene file (`pipetool/scene-1`): a room, its obstacles and the pipes to lay, validated on load."""
+
+from __future__ import annotations
+
+import hashlib
+import math
+from dataclasses import dataclass, field
+from typing import Any, Literal, Optional, Union
+
+from pydantic import BaseModel, ConfigDict, ValidationError, field_validator
+
+from .errors import InputError
+from .fileio import dump_yaml, flow, parse_yaml, read_bytes, write_atomic
+
+SCENE_FORMAT = "pipetool/scene-1"
+OBSTACLE_KINDS = ("column", "beam", "wall", "slab", "duct", "pipe", "equipment", "other")
+SYSTEMS = ("drainage", "water", "heating", "gas", "sprinkler", "cable", "other")
+
+#: Heading names; index h is axis h // 2, positive when h is even. `FREE` means "any heading".
+HEADINGS = ("+x", "-x", "+y", "-y", "+z", "-z")
+FREE = 6
+MAX_CELLS = 400_000_000  # a 4 GiB bitmap; beyond that the search arrays cannot fit in memory
+_EPS = 1e-9
+
+XYZ = tuple[float, float, float]
+
+
+@dataclass(frozen=True)
+class Obstacle:
+    """An axis-aligned box, `min`/`max` in metres. `extra` keeps keys such as `role: main`."""
+
+    kind: str
+    min: XYZ
+    max: XYZ
+    extra: dict[str, Any] = field(default_factory=dict, compare=False)
+
+
+@dataclass(frozen=True)
+class Pipe:
+    """One pipe from `start` to `end` (metres). Optional keys are used by multi-pipe routing."""
+
+    id: str
+    start: XYZ
+    end: XYZ
+    diameter: float = 0.1
+    start_dir: Optional[str] = None
+    end_dir: Optional[str] = None
+    clearance: float = 0.0
+    system: str = "other"
+    priority: int = 0
+    min_slope: Optional[float] = None
+
+
+@dataclass(frozen=True)
+class Scene:
+    """A room [0,X]x[0,Y]x[0,Z] (z up) on a grid of pitch `cell` metres."""
+
+    name: str
+    room: XYZ
+    obstacles: tuple[Obstacle, ...] = ()
+    pipes: tuple[Pipe, ...] = ()
+    cell: float = 0.1
+    sha256: Optional[str] = field(default=None, compare=False)
+
+    @property
+    def shape(self) -> tuple[int, int, int]:
+        """(nx, ny, nz) cells."""
+        return tuple(int(round(v / self.cell)) for v in self.room)  # type: ignore[return-value]
+
+
+# --- the file schema -------------------------------------------------------------------------------
+
+class _Strict(BaseModel):
+    model_config = ConfigDict(extra="forbid")
+
+
+class _ObstacleIn(BaseModel):
+    model_config = ConfigDict(extra="allow")
+    kind: Literal[OBSTACLE_KINDS]  # type: ignore[valid-type]
+    min: tuple[float, float, float]
+    max: tuple[float, float, float]
+
+
+class _PipeIn(_Strict):
+    id: str
+    start: tuple[float, float, float]
+    end: tuple[float, float, float]
+    diameter: float = 0.1
+    start_dir: Optional[Literal[HEADINGS]] = None  # type: ignore[valid-type]
+    end_dir: Optional[Literal[HEADINGS]] = None  # type: ignore[valid-type]
+    clearance: float = 0.0
+    system: Literal[SYSTEMS] = "other"  # type: ignore[valid-type]
+    priority: int = 0
+    min_slope: Optional[float] = None
+
+    @field_validator("id", mode="before")
+    @classmethod
+    def _id_as_text(cls, v: Any) -> Any:
+        return str(v) if isinstance(v, (int, float)) and not isinstance(v, bool) else v
+
+
+class _SceneIn(_Strict):
+    format: str
+    name: str
+    cell: float = 0.1
+    room: tuple[float, float, float]
+    obstacles: list[_ObstacleIn] = []
+    pipes: list[_PipeIn] = []
+
+    @field_validator("name", mode="before")
+    @classmethod
+    def _name_as_text(cls, v: Any) -> Any:
+        return str(v) if isinstance(v, (int, float)) and not isinstance(v, bool) else v
+
+
+def _loc(loc: tuple[Union[str, int], ...]) -> str:
+    out = ""
+    for part in loc:
+        out += f"[{part}]" if isinstance(part, int) else (f".{part}" if out else str(part))
+    return out or "(top level)"
+
+
+def pydantic_problems(err: ValidationError, model: type[BaseModel]) -> list[str]:
+    """One `field: message` line per pydantic error, worded for people editing YAML by hand."""
+    problems = []
+    for e in err.errors():
+        where = _loc(tuple(p for p in e["loc"] if not (isinstance(p, str) and p.startswith("literal["))))
+        if e["type"] == "missing":
+            problems.append(f"{where}: missing required key")
+        elif e["type"] == "extra_forbidden":
+            problems.append(f"{where}: unknown key")
+        elif e["type"] == "literal_error":
+            problems.append(f"{where}: {e['input']!r} is not one of {e['ctx']['expected']}")
+        elif e["type"] in ("tuple_type", "too_short", "too_long") and "tuple" in e["msg"].lower() or e["type"] in ("too_short", "too_long"):
+            problems.append(f"{where}: expected [x, y, z], got {e['input']!r}")
+        elif e["type"] == "model_type":
+            problems.append(f"{where}: expected a mapping of keys, got {e['input']!r}")
+        else:
+            problems.append(f"{where}: {e['msg'][0].lower() + e['msg'][1:]}, got {e['input']!r}")
+    return problems
+
+
+# --- semantic checks -------------------------------------------------------------------------------
+
+def _fmt(v: float) -> str:
+    return f"{v:g}" if abs(v - round(v, 6)) < _EPS else repr(v)
+
+
+def fmt_xyz(p) -> str:
+    return "(" + ", ".join(f"{float(v):.1f}" if abs(v * 10 - round(v * 10)) < 1e-9 else _fmt(v) for v in p) + ")"
+
+
+def _room_text(room: XYZ) -> str:
+    return " x ".join(f"{v:.1f}" if abs(v * 10 - round(v * 10)) < 1e-9 else _fmt(v) for v in room) + " m"
+
+
+def port_faces(p: XYZ, room: XYZ) -> list[tuple[int, int]]:
+    """Faces a point lies on, as (axis, side) with side 0 for the face at 0 and 1 for the far face."""
+    faces = []
+    for a in range(3):
+        if abs(p[a]) <= _EPS:
+            faces.append((a, 0))
+        elif abs(p[a] - room[a]) <= _EPS:
+            faces.append((a, 1))
+    return faces
+
+
+def point_cell(p: XYZ, cell: float, shape: tuple[int, int, int]) -> tuple[int, int, int]:
+    """The cell (ijk) containing point p (xyz); a point on a far face maps to the last cell."""
+    return tuple(min(max(int(math.floor(p[a] / cell + _EPS)), 0), shape[a] - 1) for a in range(3))  # type: ignore
+
+
+def cell_in_box(ijk, cell: float, lo: XYZ, hi: XYZ) -> bool:
+    """True iff the centre of cell ijk lies inside the closed box [lo, hi]."""
+    return all(lo[a] - _EPS <= (ijk[a] + 0.5) * cell <= hi[a] + _EPS for a in range(3))
+
+
+_AXIS = "xyz"
+
+
+def _check(s: _SceneIn) -> list[str]:
+    problems: list[str] = []
+    if s.format != SCENE_FORMAT:
+        problems.append(f"format: {s.format!r} is not supported (expected {SCENE_FORMAT!r})")
+    if not (s.cell > 0 and math.isfinite(s.cell)):
+        return problems + [f"cell: {s.cell!r} must be a positive number of metres"]
+    room_ok = True
+    for a, v in enumerate(s.room):
+        n = v / s.cell
+        if not (v > 0 and math.isfinite(v)):
+            problems.append(f"room[{a}]: {_fmt(v)} must be positive")
+            room_ok = False
+        elif abs(n - round(n)) > 1e-6:
+            problems.append(f"room[{a}]: {_fmt(v)} is not a multiple of cell {_fmt(s.cell)}")
+            room_ok = False
+    if not room_ok:
+        return problems
+    room = s.room
+    shape = tuple(int(round(v / s.cell)) for v in room)
+    if shape[0] * shape[1] * shape[2] > MAX_CELLS:
+        return problems + [f"room: {_room_text(room)} at cell {_fmt(s.cell)} is {shape[0] * shape[1] * shape[2]:,} cells, "
+                           f"more than the {MAX_CELLS:,} this machine can route"]
+    for n, o in enumerate(s.obstacles):
+        if any(o.min[a] > o.max[a] for a in range(3)):
+            problems.append(f"obstacles[{n}]: min {fmt_xyz(o.min)} exceeds max {fmt_xyz(o.max)} on some axis")
+        elif any(o.min[a] < -_EPS or o.max[a] > room[a] + _EPS for a in range(3)):
+            problems.append(f"obstacles[{n}]: box {fmt_xyz(o.min)}-{fmt_xyz(o.max)} extends outside the room "
+                            f"({_room_text(room)})")
+    seen_ids: dict[str, int] = {}
+    seen_cells: dict[tuple[int, int, int], str] = {}
+    for n, p in enumerate(s.pipes):
+        if p.id in seen_ids:
+            problems.append(f"pipes[{n}].id: {p.id!r} is used by pipes[{seen_ids[p.id]}] too")
+        seen_ids.setdefault(p.id, n)
+        if not p.diameter > 0:
+            problems.append(f"pipes[{n}].diameter: {_fmt(p.diameter)} must be positive")
+        if p.clearance < 0:
+            problems.append(f"pipes[{n}].clearance: {_fmt(p.clearance)} must not be negative")
+        if p.min_slope is not None and not 0 < p.min_slope <= 1:
+            problems.append(f"pipes[{n}].min_slope: {_fmt(p.min_slope)} must be in (0, 1]")
+        cells = []
+        for key, dkey in (("start", "start_dir"), ("end", "end_dir")):
+            pt = getattr(p, key)
+            where = f"pipes[{n}].{key}"
+            if any(pt[a] < -_EPS or pt[a] > room[a] + _EPS for a in range(3)):
+                problems.append(f"{where}: {fmt_xyz(pt)} is outside the room ({_room_text(room)})")
+                continue
+            faces = port_faces(pt, room)
+            if len(faces) > 1:
+                names = " and ".join(f"{_AXIS[a]}={_fmt(0.0 if side == 0 else room[a])}" for a, side in faces)
+                problems.append(f"{where}: {fmt_xyz(pt)} lies on an edge of the room ({names}); "
+                                f"put a port on exactly one face")
+                continue
+            given = getattr(p, dkey)
+            if faces and given is not None:
+                need = face_heading(faces[0], key == "start")
+                if given != HEADINGS[need]:
+                    problems.append(f"pipes[{n}].{dkey}: {given!r} contradicts the face the port is on "
+                                    f"(a {key} there heads {HEADINGS[need]!r})")
+            ijk = point_cell(pt, s.cell, shape)  # type: ignore[arg-type]
+            for m, o in enumerate(s.obstacles):
+                if cell_in_box(ijk, s.cell, o.min, o.max):
+                    problems.append(f"{where}: {fmt_xyz(pt)} is inside obstacles[{m}] ({o.kind})")
+                    break
+            else:
+                other = seen_cells.get(ijk)
+                if other is not None:
+                    problems.append(f"{where}: {fmt_xyz(pt)} is in cell {list(ijk)}, which {other} uses already")
+                seen_cells.setdefault(ijk, where)
+            cells.append(ijk)
+    return problems
+
+
+def face_heading(face: tuple[int, int], is_start: bool) -> int:
+    """A port on `face` (axis, side) starts along the inward normal and ends along the outward one."""
+    axis, side = face
+    inward = 2 * axis + (0 if side == 0 else 1)
+    return inward if is_start else inward ^ 1
+
+
+def _to_scene(s: _SceneIn, sha: Optional[str]) -> Scene:
+    obstacles = tuple(
+        Obstacle(o.kind, tuple(o.min), tuple(o.max), dict(o.model_extra or {}))  # type: ignore[arg-type]
+        for o in s.obstacles)
+    pipes = tuple(Pipe(id=p.id, start=tuple(p.start), end=tuple(p.end), diameter=p.diameter,  # type: ignore
+                       start_dir=p.start_dir, end_dir=p.end_dir, clearance=p.clearance, system=p.system,
+                       priority=p.priority, min_slope=p.min_slope) for p in s.pipes)
+    return Scene(name=s.name, room=tuple(s.room), obstacles=obstacles, pipes=pipes, cell=s.cell,  # type: ignore
+                 sha256=sha)
+
+
+def scene_from_dict(doc: Any, path: str = "<scene>", sha: Optional[str] = None) -> Scene:
+    """Validate a parsed scene document; every problem is reported at once, with its field path."""
+    if not isinstance(doc, dict):
+        raise InputError(path, f"expected a mapping with format: {SCENE_FORMAT}, got {type(doc).__name__}")
+    if "format" in doc and doc["format"] != SCENE_FORMAT:
+        raise InputError(path, f"format: {doc['format']!r} is not supported (expected {SCENE_FORMAT!r})")
+    try:
+        model = _SceneIn.model_validate(doc)
+    except ValidationError as e:
+        raise InputError(path, pydantic_problems(e, _SceneIn)) from None
+    problems = _check(model)
+    if problems:
+        raise InputError(path, problems)
+    return _to_scene(model, sha)
+
+
+def load_scene(path) -> Scene:
+    """Read and validate a scene file; `Scene.sha256` is the hash of its bytes."""
+    data = read_bytes(path)
+    return scene_from_dict(parse_yaml(data, str(path)), str(path), hashlib.sha256(data).hexdigest())
+
+
+def _num(v: float) -> float:
+    return round(float(v), 6) + 0.0
+
+
+def scene_to_dict(scene: Scene) -> dict:
+    doc: dict[str, Any] = {"format": SCENE_FORMAT, "name": scene.name, "cell": _num(scene.cell),
+                           "room": flow(_num(v) for v in scene.room), "obstacles": [], "pipes": []}
+    for o in scene.obstacles:
+        doc["obstacles"].append({"kind": o.kind, "min": flow(_num(v) for v in o.min),
+                                 "max": flow(_num(v) for v in o.max), **o.extra})
+    defaults = Pipe("", (0, 0, 0), (0, 0, 0))
+    for p in scene.pipes:
+        d: dict[str, Any] = {"id": p.id, "start": flow(_num(v) for v in p.start),
+                             "end": flow(_num(v) for v in p.end), "diameter": _num(p.diameter)}
+        for key in ("start_dir", "end_dir", "clearance", "system", "priority", "min_slope"):
+            if getattr(p, key) != getattr(defaults, key):
+                d[key] = getattr(p, key)
+        doc["pipes"].append(d)
+    return doc
+
+
+def dump_scene(scene: Scene) -> str:
+    return dump_yaml(scene_to_dict(scene))
+
+
+def save_scene(scene: Scene, path) -> None:
+    write_atomic(path, dump_scene(scene))

@@ -1,0 +1,129 @@
+"""Re-validate layouts against their scenes, recompute every metric, and aggregate in the shape of Table 2."""
+
+from __future__ import annotations
+
+import statistics
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Optional
+
+from .errors import InputError
+from .grid import install_field, pipe_ports
+from .layout import Layout, load_layout
+from .metrics import Metrics, route_metrics, route_problems
+from .router import occupancy_before, usable_cells
+from .scene import Scene, load_scene
+
+_METRIC_TOL = 1e-6
+
+
+@dataclass(frozen=True)
+class RouteScore:
+    layout: str
+    scene: str
+    method: str
+    constraint: str
+    pipe: str
+    status: str
+    """routed, failed (the router gave up), or invalid (the file claims a route that is not valid)."""
+    metrics: Optional[Metrics]
+    problems: tuple[str, ...] = ()
+
+
+def resolve_scene_path(layout: Layout, layout_path: str) -> Path:
+    """The layout's `scene` as given, relative to the working directory, else to the layout's folder."""
+    p = Path(layout.scene)
+    if p.is_absolute() or p.exists():
+        return p
+    beside = Path(layout_path).parent / p
+    return beside if beside.exists() else p
+
+
+def score_layout(layout_path: str, scene_path: Optional[str] = None) -> list[RouteScore]:
+    layout = load_layout(layout_path)
+    spath = Path(scene_path) if scene_path else resolve_scene_path(layout, layout_path)
+    if not spath.exists():
+        raise InputError(layout_path, f"scene: {layout.scene} not found (looked in the working directory and "
+                                      f"beside the layout)")
+    scene = load_scene(spath)
+    if scene.sha256 != layout.scene_sha256:
+        raise InputError(layout_path, f"scene_sha256: {spath} has changed since it was routed "
+                                      f"(file {scene.sha256[:12]}, layout {layout.scene_sha256[:12]}); route it again")
+    return score_routes(scene, layout, layout_path)
+
+
+def score_routes(scene: Scene, layout: Layout, layout_path: str = "<layout>") -> list[RouteScore]:
+    ids = [p.id for p in scene.pipes]
+    ports_by_id = {p.id: pipe_ports(scene, p) for p in scene.pipes}
+    # Ports in layout order, so that usable_cells reserves every other pipe's ports as the router did.
+    order = [r.pipe for r in layout.routes if r.pipe in ports_by_id]
+    ports = [ports_by_id[i] for i in order] + [ports_by_id[i] for i in ids if i not in order]
+    constraint = layout.weights.preset or ",".join(f"{k}={v:g}" for k, v in layout.weights.as_dict().items())
+    out = []
+    for n, r in enumerate(layout.routes):
+        base = dict(layout=layout_path, scene=scene.name, method=layout.method, constraint=constraint, pipe=r.pipe)
+        if r.pipe not in ports_by_id:
+            out.append(RouteScore(**base, status="invalid", metrics=None,
+                                  problems=(f"routes[{n}].pipe: {r.pipe!r} is not a pipe of the scene",)))
+            continue
+        if not r.routed:
+            out.append(RouteScore(**base, status="failed", metrics=None, problems=(r.reason or "failed",)))
+            continue
+        blocked = occupancy_before(scene, layout, n)
+        start, end = ports_by_id[r.pipe]
+        problems = [f"routes[{n}].{p}" for p in route_problems(r.cells, start, end,
+                                                                   usable_cells(blocked, ports, order.index(r.pipe)))]
+        if problems:
+            out.append(RouteScore(**base, status="invalid", metrics=None, problems=tuple(problems)))
+            continue
+        m = route_metrics(r.cells, start, end, install_field(blocked), layout.weights, scene.cell,
+                          r.metrics.time_s if r.metrics else 0.0)
+        if r.metrics is not None:
+            for key, v in m.as_dict().items():
+                if abs(getattr(r.metrics, key) - v) > _METRIC_TOL * max(1.0, abs(v)):
+                    problems.append(f"routes[{n}].metrics.{key}: the file says {getattr(r.metrics, key)}, "
+                                    f"recomputed {v}")
+        out.append(RouteScore(**base, status="invalid" if problems else "routed", metrics=m,
+                              problems=tuple(problems)))
+    for i in ids:
+        if i not in order:
+            out.append(RouteScore(layout=layout_path, scene=scene.name, method=layout.method, constraint=constraint,
+                                  pipe=i, status="invalid", metrics=None, problems=(f"routes: no route for pipe {i!r}",)))
+    return out
+
+
+@dataclass(frozen=True)
+class Aggregate:
+    method: str
+    constraint: str
+    routes: int
+    success_rate: float
+    length: Optional[float]
+    elbows: Optional[float]
+    install: Optional[float]
+    cost: Optional[float]
+    time_s: Optional[float]
+    time_median_s: Optional[float]
+
+    def as_dict(self) -> dict:
+        return {k: getattr(self, k) for k in self.__dataclass_fields__}
+
+
+def aggregate(scores: list[RouteScore]) -> list[Aggregate]:
+    """One row per (method, constraint): success rate over all routes, means over the routed ones."""
+    groups: dict[tuple[str, str], list[RouteScore]] = {}
+    for s in scores:
+        groups.setdefault((s.method, s.constraint), []).append(s)
+    rows = []
+    for (method, constraint), group in groups.items():
+        ok = [s.metrics for s in group if s.status == "routed" and s.metrics is not None]
+
+        def mean(key: str) -> Optional[float]:
+            return statistics.fmean(getattr(m, key) for m in ok) if ok else None
+
+        rows.append(Aggregate(method=method, constraint=constraint, routes=len(group),
+                              success_rate=len(ok) / len(group), length=mean("length_cells"),
+                              elbows=mean("elbows"), install=mean("install_cells"), cost=mean("cost"),
+                              time_s=mean("time_s"),
+                              time_median_s=statistics.median(m.time_s for m in ok) if ok else None))
+    return rows

@@ -1,0 +1,140 @@
+"""Dijkstra and A* over the (cell, heading) state space, returning the proven minimum-cost route."""
+
+from __future__ import annotations
+
+import functools
+import itertools
+import time
+from dataclasses import dataclass
+from typing import Optional
+
+import numpy as np
+
+from ..cost import Weights, integer_weights
+from ..grid import Port
+from ..scene import FREE
+from .search import MAX_BUCKET_BITS, search
+
+METHODS = ("astar", "dijkstra")
+
+
+@functools.lru_cache(maxsize=1)
+def elbow_table() -> np.ndarray:
+    """(27, 7, 7) int64: the fewest elbows from a cell with heading h to the end with required heading r, in
+    empty unbounded space. Index 0 is (sx+1)*9 + (sy+1)*3 + (sz+1), the signs of end - cell.
+
+    Only the signs matter: a route is a sequence of straight segments of any positive length, so it can reach
+    the end iff, on each axis, it uses the direction towards the end (or, when already level, both directions
+    or neither). Obstacles and walls only add elbows, so the table is admissible, and as the exact cost-to-go
+    of a relaxed problem it is consistent.
+    """
+    big = 99
+    # Fewest segments for each (directions used, first, last), by breadth-first extension of segment lists.
+    best: dict[tuple[int, int, int], int] = {(1 << m, m, m): 1 for m in range(6)}
+    frontier = list(best)
+    for n in range(2, 9):
+        nxt = []
+        for mask, first, last in frontier:
+            for m in range(6):
+                key = (mask | 1 << m, first, m)
+                if m != last and m != (last ^ 1) and key not in best:
+                    best[key] = n
+                    nxt.append(key)
+        frontier = nxt
+    keys = np.array(list(best), dtype=np.int64)
+    mask, first, last = keys[:, 0], keys[:, 1], keys[:, 2]
+    nseg = np.array(list(best.values()), dtype=np.int64)
+    table = np.full((27, 7, 7), big, dtype=np.int64)
+    for code, need in enumerate(itertools.product((-1, 0, 1), repeat=3)):
+        ok = np.ones(len(keys), dtype=bool)
+        for a in range(3):
+            pos, neg = (mask >> (2 * a)) & 1 == 1, (mask >> (2 * a + 1)) & 1 == 1
+            ok &= pos if need[a] > 0 else neg if need[a] < 0 else pos == neg
+        for h in range(7):
+            for r in range(7):
+                sel = ok.copy()
+                e = nseg - 1
+                if h != FREE:
+                    sel &= first != (h ^ 1)
+                    e = e + (first != h)
+                if r != FREE:
+                    sel &= last != (r ^ 1)
+                    e = e + (last != r)
+                if sel.any():
+                    table[code, h, r] = e[sel].min()
+                if need == (0, 0, 0) and not (h != FREE and r != FREE and h == (r ^ 1)):
+                    table[code, h, r] = int(h != FREE and r != FREE and h != r)
+    return table
+
+
+@dataclass(frozen=True)
+class SearchResult:
+    """cells: (n, 3) int ijk from start to end, or None when the end cannot be reached."""
+
+    cells: Optional[np.ndarray]
+    cost: Optional[int]
+    """Exact cost in the integer unit of cost.integer_weights (None when unreachable)."""
+    expanded: int
+    time_s: float
+
+
+def _bucket_bits(wl: int, we: int, wi: int, dmax: int, table: np.ndarray) -> int:
+    # Largest possible rise of f over one push: an edge's cost plus the heuristic's rise over one move.
+    emax = int(table[table < 99].max())
+    spread = (wl + we + wi * dmax) + (wl + we * emax) + 1
+    bits = max(int(spread).bit_length(), 1)
+    return bits if bits <= MAX_BUCKET_BITS else 0
+
+
+@functools.lru_cache(maxsize=1)
+def _warm() -> None:
+    """Load the compiled kernel (from numba's cache, or compile it) outside any timed route."""
+    free = np.ones((3, 1, 1), dtype=bool)
+    d = np.zeros(free.shape, dtype=np.int32)
+    for method in METHODS:
+        for dtype in (np.int32, np.int64):
+            enter = np.full((5, 3, 3), -1, dtype=np.int32)
+            enter[1:4, 1, 1] = 1
+            n = enter.size * 6
+            search(enter.ravel(), enter.shape, 1 * 9 + 4, 0, 3 * 9 + 4, 0, 1, 1, method == "astar",
+                   elbow_table(), 3, np.full(n, np.iinfo(dtype).max, dtype=dtype), np.empty(n, dtype=np.int8),
+                   np.zeros(n, dtype=np.int32), True)
+
+
+def find_route(free: np.ndarray, d: np.ndarray, start: Port, end: Port, weights: Weights,
+               method: str = "astar") -> SearchResult:
+    """Minimum-cost route between two ports.
+
+    free: (nx, ny, nz) bool, cells the route may use (both ports included). d: (nx, ny, nz) int installation
+    distances. The route never re-enters its start cell, makes no U-turn and ends when it reaches the end cell.
+    """
+    if method not in METHODS:
+        raise ValueError(f"unknown method {method!r}")
+    wl, we, wi, _ = integer_weights(weights)
+    table = elbow_table()
+    _warm()
+    t0 = time.perf_counter()
+    shape = tuple(n + 2 for n in free.shape)
+    enter = np.full(shape, -1, dtype=np.int32)
+    enter[1:-1, 1:-1, 1:-1] = np.where(free, wl + wi * d.astype(np.int64), -1)
+    _, ny2, nz2 = shape
+    s = ((start.ijk[0] + 1) * ny2 + start.ijk[1] + 1) * nz2 + start.ijk[2] + 1
+    e = ((end.ijk[0] + 1) * ny2 + end.ijk[1] + 1) * nz2 + end.ijk[2] + 1
+    dmax = int(d[free].max()) if free.any() else 0
+    nstate = 6 * enter.size
+    edge = wl + we + wi * dmax
+    # int32 work arrays when no cost can overflow them: half the memory traffic of int64.
+    dtype = np.int32 if nstate * (edge + 1) < np.iinfo(np.int32).max else np.int64
+    dist = np.full(nstate, np.iinfo(dtype).max, dtype=dtype)
+    par = np.empty(nstate, dtype=np.int8)
+    el = np.zeros(nstate, dtype=np.int32)  # calloc: pages untouched unless tie-breaking writes them
+    cost, path, expanded = search(enter.ravel(), shape, s, start.heading, e, end.heading, wl, we,
+                                  method == "astar", table, _bucket_bits(wl, we, wi, dmax, table),
+                                  dist, par, el, True)
+    elapsed = time.perf_counter() - t0
+    if cost < 0:
+        return SearchResult(None, None, int(expanded), elapsed)
+    i, rem = np.divmod(path, ny2 * nz2)
+    j, k = np.divmod(rem, nz2)
+    cells = np.stack([i - 1, j - 1, k - 1], axis=1)
+    return SearchResult(cells, int(cost), int(expanded), elapsed)

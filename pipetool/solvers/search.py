@@ -1,0 +1,276 @@
+"""Exact minimum-cost search on the (cell, heading) state space: Dijkstra is A* with a zero heuristic.
+
+Costs are exact integers (see cost.integer_weights). The queue is a bucket queue (Dial) over f-values when
+the spread of f between pushes is small, which it is for every preset, else a binary heap. Within one
+f-value the most recent state comes first, which breaks A*'s ties towards the goal. Among routes of equal
+cost the search keeps the predecessor with fewer elbows (exact for Dijkstra, best effort for A*).
+"""
+
+from __future__ import annotations
+
+import numba
+import numpy as np
+
+FREE = 6
+FROM_START = 6
+MAX_BUCKET_BITS = 22
+
+
+@numba.njit(cache=True)
+def _h(cell, hd, ny2, nz2, ei, ej, ek, hr, wl, we, table, use_h):
+    if not use_h:
+        return 0
+    i = cell // (ny2 * nz2)
+    r = cell - i * ny2 * nz2
+    j = r // nz2
+    k = r - j * nz2
+    dx = ei - i
+    dy = ej - j
+    dz = ek - k
+    sx = (dx > 0) - (dx < 0)
+    sy = (dy > 0) - (dy < 0)
+    sz = (dz > 0) - (dz < 0)
+    return wl * (abs(dx) + abs(dy) + abs(dz)) + we * table[(sx + 1) * 9 + (sy + 1) * 3 + (sz + 1), hd, hr]
+
+
+@numba.njit(cache=True)
+def _heap_push(hf, hg, hs, n, f, g, s):
+    # Order by f, then by larger g (deeper first).
+    i = n
+    while i > 0:
+        p = (i - 1) >> 1
+        if hf[p] < f or (hf[p] == f and hg[p] >= g):
+            break
+        hf[i] = hf[p]
+        hg[i] = hg[p]
+        hs[i] = hs[p]
+        i = p
+    hf[i] = f
+    hg[i] = g
+    hs[i] = s
+
+
+@numba.njit(cache=True)
+def _heap_pop(hf, hg, hs, n):
+    """Remove the top of a heap of n items; returns (f, s). The caller then has n - 1 items."""
+    f0 = hf[0]
+    s0 = hs[0]
+    n -= 1
+    lf = hf[n]
+    lg = hg[n]
+    ls = hs[n]
+    i = 0
+    while True:
+        c = 2 * i + 1
+        if c >= n:
+            break
+        if c + 1 < n and (hf[c + 1] < hf[c] or (hf[c + 1] == hf[c] and hg[c + 1] > hg[c])):
+            c += 1
+        if lf < hf[c] or (lf == hf[c] and lg >= hg[c]):
+            break
+        hf[i] = hf[c]
+        hg[i] = hg[c]
+        hs[i] = hs[c]
+        i = c
+    hf[i] = lf
+    hg[i] = lg
+    hs[i] = ls
+    return f0, s0
+
+
+@numba.njit(cache=True)
+def search(enter, shape, start, h0, end, hr, wl, we, use_h, table, bucket_bits, dist, par, el, tiebreak):
+    """enter: flat (nx+2)(ny+2)(nz+2) int32, the cost of moving into a cell (w_length + w_install * d), -1 where
+    blocked, with a blocked one-cell border. start/end: flat indices; h0: start heading or FREE; hr: required
+    end heading or FREE. dist (6 * cells, any int dtype, filled with its max), par (int8) and el (int32, zeros)
+    are work arrays. Returns (cost, path of flat indices from start to end, states expanded); cost -1 when the
+    end is unreachable. bucket_bits 0 selects the binary heap. A closed state's dist is stored negated - 1."""
+    nx2, ny2, nz2 = shape
+    nstate = nx2 * ny2 * nz2 * 6
+    goal = nstate
+    off = np.array([ny2 * nz2, -ny2 * nz2, nz2, -nz2, 1, -1], dtype=np.int64)
+    ei = end // (ny2 * nz2)
+    ej = (end - ei * ny2 * nz2) // nz2
+    ek = end - ei * ny2 * nz2 - ej * nz2
+
+    use_buckets = bucket_bits > 0
+    nbuck = 1 << bucket_bits if use_buckets else 1
+    mask = nbuck - 1
+    head = np.full(nbuck, -1, dtype=np.int64)
+    cap = 1024
+    pool_s = np.empty(cap, dtype=np.int64)
+    pool_n = np.empty(cap, dtype=np.int64)
+    pcount = 0
+    free_node = -1
+    hf = np.empty(cap, dtype=np.int64)
+    hg = np.empty(cap, dtype=np.int64)
+    hs = np.empty(cap, dtype=np.int64)
+    live = 0
+    big = np.int64(1) << np.int64(62)
+    cur_f = big
+    goal_cost = big
+    goal_h = -1
+    goal_e = 0
+    expanded = 0
+
+    # Seeds: the first move out of the start cell. The start cell is never re-entered.
+    for m in range(6):
+        if h0 != FREE and m == (h0 ^ 1):
+            continue
+        nb = start + off[m]
+        c = enter[nb]
+        if c < 0:
+            continue
+        turn = h0 != FREE and m != h0
+        g = c + (we if turn else 0)
+        s = nb * 6 + m
+        dist[s] = g
+        par[s] = FROM_START
+        el[s] = 1 if turn else 0
+        f = g + _h(nb, m, ny2, nz2, ei, ej, ek, hr, wl, we, table, use_h)
+        if f < cur_f:
+            cur_f = f
+        if use_buckets:
+            node = pcount
+            pcount += 1
+            pool_s[node] = s
+            pool_n[node] = head[f & mask]
+            head[f & mask] = node
+        else:
+            _heap_push(hf, hg, hs, live, f, g, s)
+        live += 1
+
+    while live > 0:
+        if use_buckets:
+            node = head[cur_f & mask]
+            if node == -1:
+                cur_f += 1
+                continue
+            head[cur_f & mask] = pool_n[node]
+            s = pool_s[node]
+            pool_n[node] = free_node
+            free_node = node
+            live -= 1
+        else:
+            cur_f, s = _heap_pop(hf, hg, hs, live)
+            live -= 1
+        if s == goal:
+            break
+        gs = np.int64(dist[s])
+        if gs < 0:
+            continue  # closed already; this was a stale queue entry
+        dist[s] = -1 - gs
+        expanded += 1
+        cell = s // 6
+        hd = s - cell * 6
+        if cell == end:
+            if hr == FREE or hd == hr:
+                t = 0
+            elif hd == (hr ^ 1):
+                continue  # entering the end against its heading would need a U-turn
+            else:
+                t = we
+            e2 = el[s] + (1 if hr != FREE and hd != hr else 0)
+            if gs + t < goal_cost or (tiebreak and gs + t == goal_cost and e2 < goal_e):
+                better = gs + t < goal_cost
+                goal_cost = gs + t
+                goal_h = hd
+                goal_e = e2
+                if not better:
+                    continue
+                f = goal_cost
+                s2 = goal
+                g2 = goal_cost
+            else:
+                continue
+            pushes = 1
+        else:
+            pushes = 6
+        for m in range(pushes):
+            if pushes == 6:
+                if m == (hd ^ 1):
+                    continue
+                nb = cell + off[m]
+                c = enter[nb]
+                if c < 0 or nb == start:
+                    continue
+                s2 = nb * 6 + m
+                old = np.int64(dist[s2])
+                if old < 0:
+                    continue
+                g2 = gs + c
+                if m != hd:
+                    g2 += we
+                if g2 > old:
+                    continue
+                if g2 == old:
+                    # A tie: keep the predecessor with fewer elbows; s2 is queued already at this f.
+                    if tiebreak and el[s] + (m != hd) < el[s2]:
+                        par[s2] = hd
+                        el[s2] = el[s] + (m != hd)
+                    continue
+                dist[s2] = g2
+                par[s2] = hd
+                if tiebreak:
+                    el[s2] = el[s] + (m != hd)
+                f = g2 + _h(nb, m, ny2, nz2, ei, ej, ek, hr, wl, we, table, use_h)
+            if use_buckets:
+                if free_node != -1:
+                    node = free_node
+                    free_node = pool_n[node]
+                else:
+                    if pcount == cap:
+                        cap *= 2
+                        ps = np.empty(cap, dtype=np.int64)
+                        pn = np.empty(cap, dtype=np.int64)
+                        ps[:pcount] = pool_s[:pcount]
+                        pn[:pcount] = pool_n[:pcount]
+                        pool_s = ps
+                        pool_n = pn
+                    node = pcount
+                    pcount += 1
+                pool_s[node] = s2
+                pool_n[node] = head[f & mask]
+                head[f & mask] = node
+            else:
+                if live == cap:
+                    cap *= 2
+                    a = np.empty(cap, dtype=np.int64)
+                    b = np.empty(cap, dtype=np.int64)
+                    c3 = np.empty(cap, dtype=np.int64)
+                    a[:live] = hf[:live]
+                    b[:live] = hg[:live]
+                    c3[:live] = hs[:live]
+                    hf = a
+                    hg = b
+                    hs = c3
+                _heap_push(hf, hg, hs, live, f, g2, s2)
+            live += 1
+
+    if goal_h < 0:
+        return -1, np.empty(0, dtype=np.int64), expanded
+    # Walk back: the predecessor of (cell, h) is cell - step(h), with the heading stored in par.
+    n = 1
+    cell = end
+    hd = goal_h
+    while True:
+        p = par[cell * 6 + hd]
+        n += 1
+        if p == FROM_START:
+            break
+        cell -= off[hd]
+        hd = p
+    path = np.empty(n, dtype=np.int64)
+    cell = end
+    hd = goal_h
+    i = n - 1
+    while True:
+        path[i] = cell
+        i -= 1
+        p = par[cell * 6 + hd]
+        if p == FROM_START:
+            break
+        cell -= off[hd]
+        hd = p
+    path[0] = start
+    return goal_cost, path, expanded
