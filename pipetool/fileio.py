@@ -65,6 +65,11 @@ def write_atomic(path: str | os.PathLike, text: str) -> None:
     """Write `text` to `path` through a temp file in the same folder, then rename over it."""
     path = Path(path)
     folder = path.parent if str(path.parent) else Path(".")
+    for parent in (folder, *folder.parents):
+        if parent.exists():
+            if not parent.is_dir():
+                raise OutputError(f"{path}: cannot write: {parent} is not a folder")
+            break
     try:
         folder.mkdir(parents=True, exist_ok=True)
         fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=folder)

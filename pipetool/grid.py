@@ -136,12 +136,12 @@ def cell_centre(ijk, cell: float) -> tuple[float, float, float]:
 def route_polyline(cells: np.ndarray, start: Port, end: Port, cell: float, room) -> list[tuple[float, float, float]]:
     """Bend points (xyz) of a route: cell centres, with a face port's end moved onto its face."""
     pts = [cell_centre(c, cell) for c in np.asarray(cells).tolist()]
-    for port, at in ((start, 0), (end, len(pts))):
+    for port, first in ((start, True), (end, False)):
         if port.face is not None:
             axis, side = port.face
             p = list(cell_centre(port.ijk, cell))
             p[axis] = 0.0 if side == 0 else float(room[axis])
-            pts.insert(at, tuple(p))
+            pts.insert(0, tuple(p)) if first else pts.append(tuple(p))
     keep = [pts[0]]
     for prev, cur, nxt in zip(pts, pts[1:], pts[2:]):
         a = np.subtract(cur, prev)

@@ -122,21 +122,24 @@ def _loc(loc: tuple[Union[str, int], ...]) -> str:
 
 def pydantic_problems(err: ValidationError, model: type[BaseModel]) -> list[str]:
     """One `field: message` line per pydantic error, worded for people editing YAML by hand."""
-    problems = []
+    problems: list[str] = []
     for e in err.errors():
-        where = _loc(tuple(p for p in e["loc"] if not (isinstance(p, str) and p.startswith("literal["))))
-        if e["type"] == "missing":
-            problems.append(f"{where}: missing required key")
+        loc = tuple(p for p in e["loc"] if not (isinstance(p, str) and p.startswith("literal[")))
+        where = _loc(loc)
+        if e["type"] in ("missing", "too_long") and loc and isinstance(loc[-1], int):
+            line = f"{_loc(loc[:-1])}: expected three numbers [x, y, z]"  # a short or long coordinate
+        elif e["type"] == "missing":
+            line = f"{where}: missing required key"
         elif e["type"] == "extra_forbidden":
-            problems.append(f"{where}: unknown key")
+            line = f"{where}: unknown key"
         elif e["type"] == "literal_error":
-            problems.append(f"{where}: {e['input']!r} is not one of {e['ctx']['expected']}")
-        elif e["type"] in ("tuple_type", "too_short", "too_long") and "tuple" in e["msg"].lower() or e["type"] in ("too_short", "too_long"):
-            problems.append(f"{where}: expected [x, y, z], got {e['input']!r}")
+            line = f"{where}: {e['input']!r} is not one of {e['ctx']['expected']}"
         elif e["type"] == "model_type":
-            problems.append(f"{where}: expected a mapping of keys, got {e['input']!r}")
+            line = f"{where}: expected a mapping of keys, got {e['input']!r}"
         else:
-            problems.append(f"{where}: {e['msg'][0].lower() + e['msg'][1:]}, got {e['input']!r}")
+            line = f"{where}: {e['msg'][0].lower() + e['msg'][1:]}, got {e['input']!r}"
+        if line not in problems:
+            problems.append(line)
     return problems
 
 
@@ -228,7 +231,7 @@ def _check(s: _SceneIn) -> list[str]:
             faces = port_faces(pt, room)
             if len(faces) > 1:
                 names = " and ".join(f"{_AXIS[a]}={_fmt(0.0 if side == 0 else room[a])}" for a, side in faces)
-                problems.append(f"{where}: {fmt_xyz(pt)} lies on an edge of the room ({names}); "
+                problems.append(f"{where}: {fmt_xyz(pt)} lies on an edge of the room (faces {names}); "
                                 f"put a port on exactly one face")
                 continue
             given = getattr(p, dkey)

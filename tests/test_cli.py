@@ -1,0 +1,175 @@
+"""The command line: each command end to end, exit codes, and exact one-line errors."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+import yaml
+
+from pipetool.layout import load_layout
+
+from conftest import tiny_scene
+
+
+def test_gen_is_byte_identical_for_a_seed(cli, tmp_path):
+    a, b = tmp_path / "a", tmp_path / "b"
+    assert cli("gen", "--n", 3, "--seed", 5, "--out", a, "--pipes", 2, "--ducts", 1).exit_code == 0
+    assert cli("gen", "--n", 2, "--seed", 5, "--out", b, "--pipes", 2, "--ducts", 1).exit_code == 0
+    assert sorted(p.name for p in a.iterdir()) == ["room_0000.yaml", "room_0001.yaml", "room_0002.yaml"]
+    for p in b.iterdir():
+        assert p.read_bytes() == (a / p.name).read_bytes()
+    c = tmp_path / "c"
+    cli("gen", "--n", 1, "--seed", 6, "--out", c)
+    assert (c / "room_0000.yaml").read_bytes() != (a / "room_0000.yaml").read_bytes()
+
+
+def test_route_then_score(cli, tmp_path):
+    cli("gen", "--n", 3, "--seed", 1, "--out", tmp_path / "s")
+    scenes = sorted((tmp_path / "s").glob("*.yaml"))
+    r = cli("route", *scenes, "--method", "astar", "--out", tmp_path / "l", "--jobs", 2)
+    assert r.exit_code == 0, r.output
+    assert "routed 3/3 pipe(s) in 3 scene(s)" in r.stderr
+    layouts = sorted((tmp_path / "l").glob("*.layout.yaml"))
+    assert [p.name for p in layouts] == ["room_0000.layout.yaml", "room_0001.layout.yaml", "room_0002.layout.yaml"]
+    lay = load_layout(layouts[0])
+    assert lay.method == "astar" and lay.weights.preset == "length+elbow+install"
+    assert lay.routes[0].status == "routed" and len(lay.routes[0].cells) == lay.routes[0].metrics.length_cells + 1
+    r = cli("score", *layouts, "--json")
+    assert r.exit_code == 0, r.output
+    doc = json.loads(r.stdout)
+    assert [x["status"] for x in doc["routes"]] == ["routed"] * 3
+    assert doc["aggregate"][0]["success_rate"] == 1.0
+    assert doc["routes"][0]["cost"] == lay.routes[0].metrics.cost
+    r = cli("score", *layouts, "--csv")
+    assert r.stdout.splitlines()[0] == "layout,scene,method,constraint,pipe,status,length_cells,length_m,elbows," \
+                                       "install_cells,install_m,cost,time_s"
+    assert len(r.stdout.splitlines()) == 4
+    r = cli("score", *layouts)
+    assert "Table 2" in r.stdout and "100% of 3" in r.stdout
+
+
+def test_single_scene_to_stdout_and_file(cli, write_yaml, tmp_path):
+    p = write_yaml(tiny_scene())
+    r = cli("route", p, "--method", "dijkstra", "--weights", "length")
+    assert r.exit_code == 0
+    doc = yaml.safe_load(r.stdout)
+    assert doc["format"] == "pipetool/layout-1" and doc["routes"][0]["metrics"]["length_cells"] == 13
+    assert doc["weights"] == {"length": 1.0, "elbow": 0.0, "install": 0.0}
+    r = cli("route", p, "--weights", "length=1,elbow=2", "--out", tmp_path / "x.yaml")
+    assert r.exit_code == 0 and load_layout(tmp_path / "x.yaml").weights.elbow == 2.0
+
+
+def test_unreachable_end_exits_3_and_still_writes_the_layout(cli, write_yaml, tmp_path):
+    doc = tiny_scene(obstacles=[{"kind": "wall", "min": [0.4, 0.0, 0.0], "max": [0.5, 0.6, 0.5]}])
+    p = write_yaml(doc)
+    out = tmp_path / "out.layout.yaml"
+    r = cli("route", p, "--out", out)
+    assert r.exit_code == 3
+    assert f"{p}: pipe p1: failed: no route from start cell [0, 1, 2] to end cell [9, 1, 2] through free cells" in r.stderr
+    lay = load_layout(out)
+    assert lay.routes[0].status == "failed" and lay.routes[0].reason.startswith("no route")
+    r = cli("score", out, "--json")
+    assert r.exit_code == 0 and json.loads(r.stdout)["aggregate"][0]["success_rate"] == 0.0
+
+
+def test_two_pipes_route_one_after_another(cli, write_yaml, tmp_path):
+    doc = tiny_scene()
+    doc["pipes"].append({"id": "p2", "start": [0.0, 0.45, 0.25], "end": [1.0, 0.45, 0.25]})
+    out = tmp_path / "two.layout.yaml"
+    assert cli("route", write_yaml(doc), "--out", out).exit_code == 0
+    lay = load_layout(out)
+    a, b = (set(map(tuple, r.cells.tolist())) for r in lay.routes)
+    assert not a & b
+    assert cli("score", out).exit_code == 0
+
+
+def test_bad_scene_is_one_line_no_traceback(cli, write_yaml):
+    doc = tiny_scene()
+    doc["pipes"][0]["end"] = [12.0, 4.0, 3.0]
+    p = write_yaml(doc)
+    r = cli("route", p)
+    assert r.exit_code == 1
+    assert r.stderr == f"Error: {p}: pipes[0].end: (12.0, 4.0, 3.0) is outside the room (1.0 x 0.6 x 0.5 m)\n"
+    r = cli("route", write_yaml("room: [1, 2\n", "bad.yaml"))
+    assert r.exit_code == 1 and "line 2, column 1: malformed YAML" in r.stderr and "Traceback" not in r.output
+
+
+def test_changed_scene_is_refused(cli, write_yaml, tmp_path):
+    p = write_yaml(tiny_scene())
+    out = tmp_path / "l.layout.yaml"
+    cli("route", p, "--out", out)
+    p.write_text(p.read_text().replace("name: tiny", "name: tiny2"))
+    r = cli("score", out)
+    assert r.exit_code == 1
+    assert r.stderr.startswith(f"Error: {out}: scene_sha256: {p} has changed since it was routed (file ")
+    assert r.stderr.endswith("); route it again\n")
+
+
+def test_tampered_route_is_invalid(cli, write_yaml, tmp_path):
+    p = write_yaml(tiny_scene())
+    out = tmp_path / "l.layout.yaml"
+    cli("route", p, "--out", out, "--weights", "length")
+    doc = yaml.safe_load(out.read_text())
+    cells = doc["routes"][0]["cells"]
+    del cells[2]  # skip a cell: no longer 6-connected
+    out.write_text(yaml.safe_dump(doc))
+    r = cli("score", out)
+    assert r.exit_code == 1
+    assert r.stderr == f"Error: {out}: routes[0].cells[2]: {cells[2]} is not a 6-neighbour of {cells[1]}\n"
+
+
+def test_output_not_writable_leaves_nothing(cli, write_yaml, tmp_path):
+    p = write_yaml(tiny_scene())
+    blocker = tmp_path / "afile"
+    blocker.write_text("not a folder")
+    r = cli("route", p, "--out", blocker / "x.layout.yaml")
+    assert r.exit_code == 1
+    assert r.stderr == f"Error: {blocker / 'x.layout.yaml'}: cannot write: {blocker} is not a folder\n"
+
+
+def test_existing_output_is_replaced_whole(cli, write_yaml, tmp_path):
+    p = write_yaml(tiny_scene())
+    out = tmp_path / "l.layout.yaml"
+    out.write_text("old")
+    assert cli("route", p, "--out", out).exit_code == 0
+    assert load_layout(out).routes[0].status == "routed"
+    assert [x.name for x in tmp_path.iterdir() if x.name.endswith(".tmp")] == []
+
+
+def test_usage_errors_exit_2(cli, write_yaml, tmp_path):
+    p = write_yaml(tiny_scene())
+    r = cli("route", p, "--method", "bfs")
+    assert r.exit_code == 2 and r.stderr == "Error: --method: 'bfs' is not one of astar, dijkstra\n"
+    r = cli("route", p, "--weights", "heavy")
+    assert r.exit_code == 2
+    assert r.stderr == ("Error: --weights: 'heavy' is not a preset (length, length+elbow, length+elbow+install) "
+                        "or length=A,elbow=B,install=C\n")
+    r = cli("route", p, p)
+    assert r.exit_code == 2 and r.stderr == "Error: --out: give a folder when routing more than one scene\n"
+    assert cli("route").exit_code == 2
+
+
+def test_debug_shows_the_traceback(write_yaml):
+    p = write_yaml(tiny_scene(room=[1.05, 0.6, 0.5]))
+    r = subprocess.run([sys.executable, "-m", "pipetool", "--debug", "route", str(p)], capture_output=True, text=True)
+    assert r.returncode == 1 and "Traceback" in r.stderr and "InputError" in r.stderr
+    r = subprocess.run([sys.executable, "-m", "pipetool", "route", str(p)], capture_output=True, text=True)
+    assert r.returncode == 1 and r.stderr == f"Error: {p}: room[0]: 1.05 is not a multiple of cell 0.1\n"
+
+
+def test_help_does_not_import_heavy_modules():
+    code = ("import sys; from pipetool.cli import app; "
+            "print(','.join(m for m in ('torch', 'numba', 'scipy', 'pyrender') if m in sys.modules))")
+    r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    assert r.stdout.strip() == ""
+    r = subprocess.run([sys.executable, "-m", "pipetool", "--help"], capture_output=True, text=True)
+    assert r.returncode == 0 and "route" in r.stdout
+
+
+def test_readme_commands_are_documented():
+    readme = (Path(__file__).parents[1] / "README.md").read_text()
+    for cmd in ("pipetool gen", "pipetool route", "pipetool score", "make test", "make reproduce", "make bench"):
+        assert cmd in readme, cmd

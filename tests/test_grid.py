@@ -1,0 +1,90 @@
+"""Voxelization, the installation-distance field, ports and the metrics on hand-made routes."""
+
+from __future__ import annotations
+
+import numpy as np
+from hypothesis import given, settings
+from hypothesis import strategies as st
+from hypothesis.extra.numpy import arrays
+
+from pipetool.grid import STEP, blocked_grid, install_field, pipe_ports, route_polyline
+from pipetool.metrics import elbows, move_headings, route_problems
+from pipetool.scene import FREE, Obstacle, Pipe, Scene, scene_from_dict
+
+from conftest import tiny_scene
+
+
+def test_cell_blocked_iff_centre_inside_inclusive():
+    # Box [0.15, 0.35] on x covers the centres 0.15, 0.25, 0.35 (cells 1, 2, 3) inclusive.
+    s = Scene("t", (1.0, 0.3, 0.3), (Obstacle("column", (0.15, 0.0, 0.0), (0.35, 0.3, 0.3)),))
+    b = blocked_grid(s)
+    assert b[:, 0, 0].tolist() == [False, True, True, True, False, False, False, False, False, False]
+    # A thin box between two centres blocks nothing.
+    s = Scene("t", (1.0, 0.3, 0.3), (Obstacle("wall", (0.16, 0.0, 0.0), (0.24, 0.3, 0.3)),))
+    assert not blocked_grid(s).any()
+
+
+def brute_install(blocked):
+    d = np.zeros(blocked.shape, dtype=int)
+    for idx in np.ndindex(blocked.shape):
+        if blocked[idx]:
+            continue
+        best = None
+        for step in STEP:
+            n, c = 0, np.array(idx) + step
+            while all(0 <= c[a] < blocked.shape[a] for a in range(3)) and not blocked[tuple(c)]:
+                n += 1
+                c = c + step
+            best = n if best is None else min(best, n)
+        d[idx] = best
+    return d
+
+
+@settings(max_examples=40, deadline=None)
+@given(arrays(np.bool_, st.tuples(st.integers(1, 6), st.integers(1, 6), st.integers(1, 6))))
+def test_install_field_matches_brute_force(blocked):
+    assert (install_field(blocked) == brute_install(blocked)).all()
+
+
+def test_ports_map_to_cells_and_headings():
+    s = scene_from_dict(tiny_scene())
+    start, end = pipe_ports(s, s.pipes[0])
+    assert start.ijk == (0, 1, 2) and start.heading == 0       # on x=0, heads +x
+    assert end.ijk == (9, 1, 2) and end.heading == 0           # on x=X (maps to nx-1), entered along +x
+    doc = tiny_scene()
+    doc["pipes"][0]["start"] = [0.55, 0.45, 0.25]
+    doc["pipes"][0]["start_dir"] = "-z"
+    doc["pipes"][0]["end"] = [0.55, 0.45, 0.0]  # on the floor: must be entered going down
+    s = scene_from_dict(doc)
+    start, end = pipe_ports(s, s.pipes[0])
+    assert (start.ijk, start.heading) == ((5, 4, 2), 5)
+    assert (end.ijk, end.heading) == ((5, 4, 0), 5)
+
+
+def test_elbows_count_port_turns():
+    cells = np.array([[0, 0, 0], [1, 0, 0], [1, 1, 0], [1, 2, 0]])
+    assert move_headings(cells).tolist() == [0, 2, 2]
+    assert elbows(cells, 0, 2) == 1        # +x, turn to +y, arrive along +y
+    assert elbows(cells, 2, 0) == 3        # leaves turning, turns, arrives turning
+    assert elbows(cells, FREE, FREE) == 1
+
+
+def test_route_problems_name_the_cell():
+    usable = np.ones((3, 3, 1), dtype=bool)
+    usable[1, 1, 0] = False
+    start = pipe_ports(scene_from_dict(tiny_scene()), scene_from_dict(tiny_scene()).pipes[0])[0]
+    from pipetool.grid import Port
+    s, e = Port((0, 0, 0), 0), Port((2, 0, 0), 0)
+    assert route_problems(np.array([[0, 0, 0], [1, 0, 0], [2, 0, 0]]), s, e, usable) == []
+    assert route_problems(np.array([[0, 0, 0], [2, 0, 0]]), s, e, usable) == [
+        "cells[1]: [2, 0, 0] is not a 6-neighbour of [0, 0, 0]"]
+    assert route_problems(np.array([[0, 0, 0], [0, 1, 0], [1, 1, 0], [2, 1, 0], [2, 0, 0]]), s, e, usable) == [
+        "cells[2]: [1, 1, 0] is blocked"]
+    assert start.heading == 0
+
+
+def test_polyline_puts_face_ports_on_the_face():
+    s = scene_from_dict(tiny_scene())
+    start, end = pipe_ports(s, s.pipes[0])
+    cells = np.array([[i, 1, 2] for i in range(10)])
+    assert route_polyline(cells, start, end, s.cell, s.room) == [(0.0, 0.15, 0.25), (1.0, 0.15, 0.25)]

@@ -1,0 +1,138 @@
+"""The exact routers: brute force on tiny grids, A* against Dijkstra, the heuristic's properties."""
+
+from __future__ import annotations
+
+import itertools
+
+import numpy as np
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from pipetool.cost import PRESETS, Weights, integer_weights
+from pipetool.generate import GenConfig, generate_room
+from pipetool.grid import STEP, Port, blocked_grid, install_field, pipe_ports
+from pipetool.metrics import elbows, install_sum, moves, route_problems
+from pipetool.scene import FREE
+from pipetool.solvers.exact import elbow_table, find_route
+
+
+def brute_force(usable, d, start: Port, end: Port, w: Weights):
+    """Minimum integer cost over every simple path, by depth-first enumeration."""
+    wl, we, wi, _ = integer_weights(w)
+    shape = usable.shape
+    best = [None]
+    seen = {start.ijk}
+
+    def dfs(cell, heading, cost):
+        if cell == end.ijk:
+            if end.heading == FREE or heading != (end.heading ^ 1):
+                c = cost + (we if end.heading != FREE and heading != end.heading else 0)
+                if best[0] is None or c < best[0]:
+                    best[0] = c
+            return
+        for h in range(6):
+            if heading != FREE and h == (heading ^ 1):
+                continue
+            nb = (cell[0] + int(STEP[h][0]), cell[1] + int(STEP[h][1]), cell[2] + int(STEP[h][2]))
+            if not all(0 <= nb[a] < shape[a] for a in range(3)) or not usable[nb] or nb in seen:
+                continue
+            seen.add(nb)
+            dfs(nb, h, cost + wl + wi * int(d[nb]) + (we if heading != FREE and h != heading else 0))
+            seen.discard(nb)
+
+    dfs(start.ijk, start.heading, wi * int(d[start.ijk]))
+    return best[0]
+
+
+def random_case(rng, shape):
+    blocked = rng.random(shape) < 0.2
+    # Ports on the faces x=0 (start, heading +x) and x=max (end, entered along +x), or free inside.
+    j0, k0 = rng.integers(0, shape[1]), rng.integers(0, shape[2])
+    j1, k1 = rng.integers(0, shape[1]), rng.integers(0, shape[2])
+    if rng.random() < 0.7:
+        start, end = Port((0, int(j0), int(k0)), 0), Port((shape[0] - 1, int(j1), int(k1)), 0)
+    else:
+        start, end = Port((0, int(j0), int(k0)), FREE), Port((shape[0] - 1, int(j1), int(k1)), FREE)
+    blocked[start.ijk] = blocked[end.ijk] = False
+    return blocked, start, end
+
+
+@pytest.mark.parametrize("shape", [(4, 3, 1), (3, 3, 2), (4, 2, 2), (5, 3, 1)])
+def test_matches_brute_force_on_tiny_grids(shape):
+    rng = np.random.default_rng(sum(shape))
+    weights = list(PRESETS.values()) + [Weights(0.3, 2.0, 0.7), Weights(1.0, 0.25, 1.5)]
+    checked = 0
+    for _ in range(40):
+        blocked, start, end = random_case(rng, shape)
+        d = install_field(blocked)
+        for w in weights:
+            want = brute_force(~blocked, d, start, end, w)
+            for method in ("astar", "dijkstra"):
+                got = find_route(~blocked, d, start, end, w, method)
+                assert got.cost == want, (shape, w, method)
+                if want is not None:
+                    checked += 1
+                    c = got.cells
+                    assert route_problems(c, start, end, ~blocked) == []
+                    wl, we, wi, _ = integer_weights(w)
+                    assert wl * moves(c) + we * elbows(c, start.heading, end.heading) + wi * install_sum(c, d) == want
+    assert checked > 100
+
+
+@settings(max_examples=12, deadline=None)
+@given(seed=st.integers(0, 10**6), preset=st.sampled_from(list(PRESETS)), clutter=st.integers(0, 2))
+def test_astar_equals_dijkstra_on_generated_rooms(seed, preset, clutter):
+    scene = generate_room(seed, 0, GenConfig(ducts=clutter, equipment=clutter, partitions=clutter))
+    blocked = blocked_grid(scene)
+    d = install_field(blocked)
+    start, end = pipe_ports(scene, scene.pipes[0])
+    a = find_route(~blocked, d, start, end, PRESETS[preset], "astar")
+    b = find_route(~blocked, d, start, end, PRESETS[preset], "dijkstra")
+    assert a.cost == b.cost and a.cost is not None
+    assert a.expanded <= b.expanded
+    for r in (a, b):
+        assert route_problems(r.cells, start, end, ~blocked) == []
+
+
+def test_unreachable_end():
+    blocked = np.zeros((5, 3, 3), dtype=bool)
+    blocked[2] = True
+    d = install_field(blocked)
+    for method in ("astar", "dijkstra"):
+        r = find_route(~blocked, d, Port((0, 1, 1), 0), Port((4, 1, 1), 0), PRESETS["length"], method)
+        assert r.cells is None and r.cost is None
+
+
+def test_heap_and_bucket_queues_agree():
+    # Weights with six decimals make the f-spread too wide for buckets, which selects the binary heap.
+    scene = generate_room(7, 3, GenConfig(ducts=1))
+    blocked = blocked_grid(scene)
+    d = install_field(blocked)
+    start, end = pipe_ports(scene, scene.pipes[0])
+    w = Weights(0.500001, 5.000003, 0.150007)
+    a = find_route(~blocked, d, start, end, w, "astar")
+    b = find_route(~blocked, d, start, end, w, "dijkstra")
+    assert a.cost == b.cost
+
+
+def test_elbow_heuristic_is_consistent():
+    """h(s) <= w_elbow * [turn] + h(s') for every move, and h is 0 at the end with the right heading."""
+    t = elbow_table()
+    for code, need in enumerate(itertools.product((-1, 0, 1), repeat=3)):
+        for h in range(6):
+            for r in range(7):
+                assert t[code, h, r] < 99
+                for m in range(6):
+                    if m == (h ^ 1):
+                        continue
+                    # Moving one cell along m changes need on m's axis: from +1 it may stay or become 0, etc.
+                    a, sign = m // 2, (1 if m % 2 == 0 else -1)
+                    for after in {need[a] - sign, need[a]} if need[a] == sign else {need[a] if need[a] else -sign}:
+                        if after not in (-1, 0, 1):
+                            continue
+                        n2 = list(need)
+                        n2[a] = after
+                        code2 = (n2[0] + 1) * 9 + (n2[1] + 1) * 3 + (n2[2] + 1)
+                        assert t[code, h, r] <= int(m != h) + t[code2, m, r]
+    assert t[13, 0, 0] == 0 and t[13, 0, 2] == 1 and t[13, 0, FREE] == 0
