@@ -43,12 +43,15 @@ layouts/%/.done: $(SCENE_STAMP)
 	  --weights $(lastword $(subst __, ,$*)) --jobs $(JOBS) --out layouts/$*
 	@touch $@
 
+LAYOUT_FILES = $(foreach r,$(RUNS),layouts/$(r)/*.layout.yaml)
+
 renders/table2.csv: $(foreach r,$(RUNS),layouts/$(r)/.done)
 	@mkdir -p renders
-	$(PIPETOOL) score --no-routes $(foreach r,$(RUNS),layouts/$(r)/*.layout.yaml)
-	$(PIPETOOL) score --csv $(foreach r,$(RUNS),layouts/$(r)/*.layout.yaml) > $@.tmp && mv $@.tmp $@
+	$(PIPETOOL) score --csv $(LAYOUT_FILES) > renders/routes.csv.tmp && mv renders/routes.csv.tmp renders/routes.csv
+	$(PIPETOOL) score --csv --no-routes $(LAYOUT_FILES) > $@.tmp && mv $@.tmp $@
+	$(PIPETOOL) score --no-routes $(LAYOUT_FILES)
 
 reproduce: renders/table2.csv  ## the paper's experiment end to end: gen, route (both exact methods), score
 
 clean:  ## remove generated scenes, layouts and renders (keeps .venv)
-	rm -rf scenes/paper layouts renders/table2.*
+	rm -rf scenes/paper layouts renders/table2.* renders/routes.csv

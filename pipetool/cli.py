@@ -215,10 +215,11 @@ def _fmt(v, digits: int = 2) -> str:
 def score(
     layouts: List[Path] = typer.Argument(..., help="Layout files (pipetool/layout-1 YAML)."),
     as_json: bool = typer.Option(False, "--json", help="Print JSON instead of tables."),
-    as_csv: bool = typer.Option(False, "--csv", help="Print the per-route rows as CSV."),
+    as_csv: bool = typer.Option(False, "--csv", help="Print CSV: the per-route rows, or with --no-routes the "
+                                "aggregate rows."),
     scene: Optional[Path] = typer.Option(None, "--scene", help="Score against this scene file instead of the "
                                          "one the layout names (one layout only)."),
-    per_route: bool = typer.Option(True, "--routes/--no-routes", help="Show the per-route table."),
+    per_route: bool = typer.Option(True, "--routes/--no-routes", help="Include the per-route rows (tables, CSV)."),
 ) -> None:
     """Re-validate layouts against their scenes, recompute the metrics, print per-route rows and Table 2."""
     from .scoring import aggregate, score_layout
@@ -241,16 +242,24 @@ def score(
     elif as_csv:
         buf = io.StringIO()
         wr = csv.writer(buf, lineterminator="\n")
-        wr.writerow(["layout", "scene", "method", "constraint", "pipe", "status", *keys])
-        for s in scores:
-            m = s.metrics.as_dict() if s.metrics else {}
-            wr.writerow([s.layout, s.scene, s.method, s.constraint, s.pipe, s.status, *(m.get(k, "") for k in keys)])
+        if per_route:
+            wr.writerow(["layout", "scene", "method", "constraint", "pipe", "status", *keys])
+            for s in scores:
+                m = s.metrics.as_dict() if s.metrics else {}
+                wr.writerow([s.layout, s.scene, s.method, s.constraint, s.pipe, s.status,
+                             *(m.get(k, "") for k in keys)])
+        else:
+            fields = list(rows[0].as_dict()) if rows else ["method", "constraint"]
+            wr.writerow(fields)
+            for r in rows:
+                wr.writerow(["" if v is None else (round(v, 6) if isinstance(v, float) else v)
+                             for v in r.as_dict().values()])
         sys.stdout.write(buf.getvalue())
     else:
         from rich.console import Console
         from rich.table import Table
 
-        console = Console(width=max(Console().width, 110))
+        console = Console(width=max(Console().width, 120))
         if per_route:
             t = Table(title="Routes")
             for c in ("scene", "pipe", "method", "constraint", "status", "length", "elbows", "install", "cost",

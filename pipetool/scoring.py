@@ -7,6 +7,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Optional
 
+from .cost import PRESETS
 from .errors import InputError
 from .grid import install_field, pipe_ports
 from .layout import Layout, load_layout
@@ -114,8 +115,16 @@ def aggregate(scores: list[RouteScore]) -> list[Aggregate]:
     groups: dict[tuple[str, str], list[RouteScore]] = {}
     for s in scores:
         groups.setdefault((s.method, s.constraint), []).append(s)
+    methods = ("dijkstra", "astar", "drl")
+    presets = list(PRESETS)
+
+    def order(key: tuple[str, str]):
+        m, c = key
+        return (methods.index(m) if m in methods else len(methods), m,
+                presets.index(c) if c in presets else len(presets), c)
+
     rows = []
-    for (method, constraint), group in groups.items():
+    for (method, constraint), group in sorted(groups.items(), key=lambda kv: order(kv[0])):
         ok = [s.metrics for s in group if s.status == "routed" and s.metrics is not None]
 
         def mean(key: str) -> Optional[float]:

@@ -86,19 +86,15 @@ def _bucket_bits(wl: int, we: int, wi: int, dmax: int, table: np.ndarray) -> int
     return bits if bits <= MAX_BUCKET_BITS else 0
 
 
-@functools.lru_cache(maxsize=1)
-def _warm() -> None:
-    """Load the compiled kernel (from numba's cache, or compile it) outside any timed route."""
-    free = np.ones((3, 1, 1), dtype=bool)
-    d = np.zeros(free.shape, dtype=np.int32)
-    for method in METHODS:
-        for dtype in (np.int32, np.int64):
-            enter = np.full((5, 3, 3), -1, dtype=np.int32)
-            enter[1:4, 1, 1] = 1
-            n = enter.size * 6
-            search(enter.ravel(), enter.shape, 1 * 9 + 4, 0, 3 * 9 + 4, 0, 1, 1, method == "astar",
-                   elbow_table(), 3, np.full(n, np.iinfo(dtype).max, dtype=dtype), np.empty(n, dtype=np.int8),
-                   np.zeros(n, dtype=np.int32), True)
+@functools.lru_cache(maxsize=None)
+def _warm(dtype: type = np.int32) -> None:
+    """Load the compiled kernel for one work-array dtype (from numba's cache, or compile it) outside any timed
+    route; each dtype is a separate specialization."""
+    enter = np.full((5, 3, 3), -1, dtype=np.int32)
+    enter[1:4, 1, 1] = 1
+    n = enter.size * 6
+    search(enter.ravel(), enter.shape, 1 * 9 + 4, 0, 3 * 9 + 4, 0, 1, 1, True, elbow_table(), 3,
+           np.full(n, np.iinfo(dtype).max, dtype=dtype), np.empty(n, dtype=np.int8), np.zeros(n, dtype=np.int32), True)
 
 
 def find_route(free: np.ndarray, d: np.ndarray, start: Port, end: Port, weights: Weights,
@@ -112,7 +108,12 @@ def find_route(free: np.ndarray, d: np.ndarray, start: Port, end: Port, weights:
         raise ValueError(f"unknown method {method!r}")
     wl, we, wi, _ = integer_weights(weights)
     table = elbow_table()
-    _warm()
+    dmax = int(d[free].max()) if free.any() else 0
+    nstate = 6 * int(np.prod([n + 2 for n in free.shape]))
+    edge = wl + we + wi * dmax
+    # int32 work arrays when no cost can overflow them: half the memory traffic of int64.
+    dtype = np.int32 if nstate * (edge + 1) < np.iinfo(np.int32).max else np.int64
+    _warm(dtype)
     t0 = time.perf_counter()
     shape = tuple(n + 2 for n in free.shape)
     enter = np.full(shape, -1, dtype=np.int32)
@@ -120,11 +121,6 @@ def find_route(free: np.ndarray, d: np.ndarray, start: Port, end: Port, weights:
     _, ny2, nz2 = shape
     s = ((start.ijk[0] + 1) * ny2 + start.ijk[1] + 1) * nz2 + start.ijk[2] + 1
     e = ((end.ijk[0] + 1) * ny2 + end.ijk[1] + 1) * nz2 + end.ijk[2] + 1
-    dmax = int(d[free].max()) if free.any() else 0
-    nstate = 6 * enter.size
-    edge = wl + we + wi * dmax
-    # int32 work arrays when no cost can overflow them: half the memory traffic of int64.
-    dtype = np.int32 if nstate * (edge + 1) < np.iinfo(np.int32).max else np.int64
     dist = np.full(nstate, np.iinfo(dtype).max, dtype=dtype)
     par = np.empty(nstate, dtype=np.int8)
     el = np.zeros(nstate, dtype=np.int32)  # calloc: pages untouched unless tie-breaking writes them
