@@ -95,7 +95,8 @@ def baseline(usable, d, start, end, w):
     t1 = time.perf_counter()
     dist = dijkstra(g, indices=source)
     t2 = time.perf_counter()
-    best = dist[goal] - 1.0
+    _, _, wi, _ = integer_weights(w)
+    best = dist[goal] - 1.0 + wi * int(d[start.ijk])  # the objective counts the start cell's d too
     return (None if not np.isfinite(best) else int(round(best))), t1 - t0, t2 - t1
 
 

@@ -162,6 +162,9 @@ def route(
         if out.exists() and not out.is_dir():
             raise UsageError(f"--out: {out} is a file; give a folder when routing more than one scene")
         targets = [str(out / _layout_name(s)) for s in scenes]
+        clash = sorted({t for t in targets if targets.count(t) > 1})
+        if clash:
+            raise UsageError(f"--out: several scenes would write {clash[0]}; give scenes distinct file names")
     jobs = min(jobs, len(scenes))
     results = []
     with _progress(len(scenes), f"route {method}") as bar:

@@ -42,6 +42,7 @@ PRESETS: dict[str, Weights] = {
 }
 DEFAULT_PRESET = "length+elbow+install"
 MAX_DECIMALS = 6
+MAX_WEIGHT = 1e6
 
 
 def parse_weights(text: str) -> Weights:
@@ -67,8 +68,8 @@ def parse_weights(text: str) -> Weights:
 
 def check_weights(w: Weights, where: str) -> None:
     for key, v in w.as_dict().items():
-        if not math.isfinite(v) or v < 0:
-            raise UsageError(f"{where}: {key}={v!r} must be a non-negative number")
+        if not math.isfinite(v) or v < 0 or v > MAX_WEIGHT:
+            raise UsageError(f"{where}: {key}={v!r} must be a number from 0 to {MAX_WEIGHT:g}")
         if Decimal(repr(v)).as_tuple().exponent < -MAX_DECIMALS:  # type: ignore[operator]
             raise UsageError(f"{where}: {key}={v!r} has more than {MAX_DECIMALS} decimals")
     if w.length <= 0:

@@ -61,6 +61,12 @@ def dump_yaml(doc: Any) -> str:
     return yaml.dump(doc, Dumper=_Dumper, sort_keys=False, default_flow_style=False, width=120)
 
 
+def _umask() -> int:
+    mask = os.umask(0)
+    os.umask(mask)
+    return mask
+
+
 def write_atomic(path: str | os.PathLike, text: str) -> None:
     """Write `text` to `path` through a temp file in the same folder, then rename over it."""
     path = Path(path)
@@ -76,6 +82,7 @@ def write_atomic(path: str | os.PathLike, text: str) -> None:
     except OSError as e:
         raise OutputError(f"{path}: cannot write: {e.strerror}") from None
     try:
+        os.fchmod(fd, 0o666 & ~_umask())  # mkstemp makes 0600; give the file the mode open() would
         with os.fdopen(fd, "w", encoding="utf-8") as f:
             f.write(text)
         os.replace(tmp, path)

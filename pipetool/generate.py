@@ -6,9 +6,11 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from .errors import UsageError
 from .scene import Obstacle, Pipe, Scene, point_cell
 
 CELL = 0.1
+MAX_ATTEMPTS = 50
 
 
 @dataclass(frozen=True)
@@ -128,7 +130,7 @@ def generate_room(seed: int, index: int, cfg: GenConfig = GenConfig(), name: str
 
     rng = np.random.default_rng([seed, index])
     name = name or f"room_{index:04d}"
-    while True:
+    for _ in range(MAX_ATTEMPTS):
         n = (int(rng.integers(50, 101)), int(rng.integers(50, 101)), int(rng.integers(28, 41)))
         room = tuple(round(v * CELL, 4) for v in n)
         structure = _structure(rng, n)
@@ -154,3 +156,5 @@ def generate_room(seed: int, index: int, cfg: GenConfig = GenConfig(), name: str
                 break
         if len(pipes) == cfg.pipes:
             return Scene(name=name, room=room, obstacles=tuple(obstacles), pipes=tuple(pipes), cell=CELL)  # type: ignore
+    raise UsageError(f"gen: could not place {cfg.pipes} pipe(s) with distinct, connected wall ports in "
+                     f"{MAX_ATTEMPTS} rooms; ask for fewer pipes or less clutter")

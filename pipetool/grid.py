@@ -31,77 +31,49 @@ def blocked_grid(scene: Scene) -> np.ndarray:
 
 
 @numba.njit(cache=True)
-def _install_field(blocked: np.ndarray) -> np.ndarray:
-    nx, ny, nz = blocked.shape
-    big = nx + ny + nz
-    d = np.full((nx, ny, nz), big, dtype=np.int32)
-    # Along each axis, one forward and one backward sweep counting free cells since the last blocked cell or face.
-    for j in range(ny):
-        for k in range(nz):
+def _sweep(blocked, out, reverse):
+    # Along the last axis of these (possibly strided) views: free cells between each cell and the next blocked
+    # cell or face, looking backwards along the sweep; 0 on blocked cells.
+    a, b, n = blocked.shape
+    for i in range(a):
+        for j in range(b):
             run = 0
-            for i in range(nx):
+            for t in range(n):
+                k = n - 1 - t if reverse else t
                 if blocked[i, j, k]:
                     run = 0
+                    out[i, j, k] = 0
                 else:
-                    if run < d[i, j, k]:
-                        d[i, j, k] = run
+                    out[i, j, k] = run
                     run += 1
-            run = 0
-            for i in range(nx - 1, -1, -1):
-                if blocked[i, j, k]:
-                    run = 0
-                else:
-                    if run < d[i, j, k]:
-                        d[i, j, k] = run
-                    run += 1
-    for i in range(nx):
-        for k in range(nz):
-            run = 0
-            for j in range(ny):
-                if blocked[i, j, k]:
-                    run = 0
-                else:
-                    if run < d[i, j, k]:
-                        d[i, j, k] = run
-                    run += 1
-            run = 0
-            for j in range(ny - 1, -1, -1):
-                if blocked[i, j, k]:
-                    run = 0
-                else:
-                    if run < d[i, j, k]:
-                        d[i, j, k] = run
-                    run += 1
-    for i in range(nx):
-        for j in range(ny):
-            run = 0
-            for k in range(nz):
-                if blocked[i, j, k]:
-                    run = 0
-                else:
-                    if run < d[i, j, k]:
-                        d[i, j, k] = run
-                    run += 1
-            run = 0
-            for k in range(nz - 1, -1, -1):
-                if blocked[i, j, k]:
-                    run = 0
-                else:
-                    if run < d[i, j, k]:
-                        d[i, j, k] = run
-                    run += 1
-    for i in range(nx):
-        for j in range(ny):
-            for k in range(nz):
-                if blocked[i, j, k]:
-                    d[i, j, k] = 0
-    return d
+
+
+def free_run(blocked: np.ndarray, heading: int, out: np.ndarray | None = None) -> np.ndarray:
+    """(nx, ny, nz) int32: free cells from each cell to the nearest blocked cell or room face along `heading`
+    (index into HEADINGS); 0 when touching, and on blocked cells."""
+    blocked = np.ascontiguousarray(blocked, dtype=np.bool_)
+    out = np.empty(blocked.shape, dtype=np.int32) if out is None else out
+    axis = heading // 2
+    _sweep(np.moveaxis(blocked, axis, -1), np.moveaxis(out, axis, -1), heading % 2 == 0)
+    return out
+
+
+def free_runs(blocked: np.ndarray) -> np.ndarray:
+    """(6, nx, ny, nz) int32: free_run for each of the six headings."""
+    out = np.empty((6, *blocked.shape), dtype=np.int32)
+    for h in range(6):
+        free_run(blocked, h, out[h])
+    return out
 
 
 def install_field(blocked: np.ndarray) -> np.ndarray:
     """(nx, ny, nz) int32 d(c): free cells between c and the nearest blocked cell or room face along the six
     axis directions, 0 when touching. 0 on blocked cells, where it is never used."""
-    return _install_field(np.ascontiguousarray(blocked, dtype=np.bool_))
+    d = free_run(blocked, 0)
+    buf = np.empty_like(d)
+    for h in range(1, 6):
+        np.minimum(d, free_run(blocked, h, buf), out=d)
+    return d
 
 
 @dataclass(frozen=True)

@@ -3,19 +3,20 @@
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import Any, Literal, Optional
+from typing import Annotated, Any, Literal, Optional
 
 import numpy as np
-from pydantic import BaseModel, ConfigDict, ValidationError
+from pydantic import BaseModel, ConfigDict, Field, ValidationError
 
 from . import __version__
-from .cost import Weights
-from .errors import InputError
+from .cost import Weights, check_weights
+from .errors import InputError, PipetoolError
 from .fileio import dump_yaml, flow, parse_yaml, read_bytes, write_atomic
 from .metrics import Metrics
 from .scene import pydantic_problems
 
 LAYOUT_FORMAT = "pipetool/layout-1"
+LAYOUT_METHODS = ("dijkstra", "astar", "drl")
 
 
 @dataclass(frozen=True)
@@ -48,8 +49,12 @@ class Layout:
         return [r for r in self.routes if not r.routed]
 
 
+_CFG = ConfigDict(extra="forbid", allow_inf_nan=False)
+_Index = Annotated[int, Field(ge=-(2**31), lt=2**31)]
+
+
 class _MetricsIn(BaseModel):
-    model_config = ConfigDict(extra="forbid")
+    model_config = _CFG
     length_cells: int
     length_m: float
     elbows: int
@@ -60,28 +65,28 @@ class _MetricsIn(BaseModel):
 
 
 class _RouteIn(BaseModel):
-    model_config = ConfigDict(extra="forbid")
+    model_config = _CFG
     pipe: str
     status: Literal["routed", "failed"]
     reason: Optional[str] = None
-    cells: list[tuple[int, int, int]] = []
+    cells: list[tuple[_Index, _Index, _Index]] = []
     points: list[tuple[float, float, float]] = []
     metrics: Optional[_MetricsIn] = None
 
 
 class _WeightsIn(BaseModel):
-    model_config = ConfigDict(extra="forbid")
+    model_config = _CFG
     length: float
     elbow: float
     install: float
 
 
 class _LayoutIn(BaseModel):
-    model_config = ConfigDict(extra="forbid")
+    model_config = _CFG
     format: str
     scene: str
     scene_sha256: str
-    method: str
+    method: Literal[LAYOUT_METHODS]  # type: ignore[valid-type]
     weights: _WeightsIn
     pipetool_version: str
     routes: list[_RouteIn]
@@ -120,6 +125,22 @@ def load_layout(path) -> Layout:
         m = _LayoutIn.model_validate(doc)
     except ValidationError as e:
         raise InputError(path, pydantic_problems(e, _LayoutIn)) from None
+    problems = []
+    try:
+        check_weights(Weights(**m.weights.model_dump()), "weights")
+    except PipetoolError as e:
+        problems.append(str(e))
+    seen: dict[str, int] = {}
+    for n, r in enumerate(m.routes):
+        if r.pipe in seen:
+            problems.append(f"routes[{n}].pipe: {r.pipe!r} has a route already at routes[{seen[r.pipe]}]")
+        seen.setdefault(r.pipe, n)
+        if r.status == "routed" and r.metrics is None:
+            problems.append(f"routes[{n}].metrics: missing for a routed pipe")
+        if r.status == "failed" and not r.reason:
+            problems.append(f"routes[{n}].reason: missing for a failed pipe")
+    if problems:
+        raise InputError(path, problems)
     routes = tuple(
         Route(pipe=r.pipe, status=r.status, reason=r.reason,
               cells=np.array(r.cells, dtype=np.int64).reshape(-1, 3), points=tuple(r.points),

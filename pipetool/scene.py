@@ -71,11 +71,11 @@ class Scene:
 # --- the file schema -------------------------------------------------------------------------------
 
 class _Strict(BaseModel):
-    model_config = ConfigDict(extra="forbid")
+    model_config = ConfigDict(extra="forbid", allow_inf_nan=False)
 
 
 class _ObstacleIn(BaseModel):
-    model_config = ConfigDict(extra="allow")
+    model_config = ConfigDict(extra="allow", allow_inf_nan=False)
     kind: Literal[OBSTACLE_KINDS]  # type: ignore[valid-type]
     min: tuple[float, float, float]
     max: tuple[float, float, float]
@@ -126,8 +126,11 @@ def pydantic_problems(err: ValidationError, model: type[BaseModel]) -> list[str]
     for e in err.errors():
         loc = tuple(p for p in e["loc"] if not (isinstance(p, str) and p.startswith("literal[")))
         where = _loc(loc)
-        if e["type"] in ("missing", "too_long") and loc and isinstance(loc[-1], int):
-            line = f"{_loc(loc[:-1])}: expected three numbers [x, y, z]"  # a short or long coordinate
+        if (e["type"] == "missing" and loc and isinstance(loc[-1], int)) or e["type"] == "too_long":
+            # a short or long coordinate
+            line = f"{_loc(loc[:-1] if e['type'] == 'missing' else loc)}: expected three numbers [x, y, z]"
+        elif e["type"] == "finite_number":
+            line = f"{where}: expected a finite number, got {e['input']!r}"
         elif e["type"] == "missing":
             line = f"{where}: missing required key"
         elif e["type"] == "extra_forbidden":
@@ -190,8 +193,11 @@ def _check(s: _SceneIn) -> list[str]:
     room_ok = True
     for a, v in enumerate(s.room):
         n = v / s.cell
-        if not (v > 0 and math.isfinite(v)):
+        if not v > 0:
             problems.append(f"room[{a}]: {_fmt(v)} must be positive")
+            room_ok = False
+        elif not (math.isfinite(n) and n <= MAX_CELLS):
+            problems.append(f"room[{a}]: {_fmt(v)} is more than {MAX_CELLS:,} cells of {_fmt(s.cell)} m")
             room_ok = False
         elif abs(n - round(n)) > 1e-6:
             problems.append(f"room[{a}]: {_fmt(v)} is not a multiple of cell {_fmt(s.cell)}")

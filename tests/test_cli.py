@@ -128,6 +128,52 @@ def test_output_not_writable_leaves_nothing(cli, write_yaml, tmp_path):
     r = cli("route", p, "--out", blocker / "x.layout.yaml")
     assert r.exit_code == 1
     assert r.stderr == f"Error: {blocker / 'x.layout.yaml'}: cannot write: {blocker} is not a folder\n"
+    assert sorted(x.name for x in tmp_path.iterdir()) == ["afile", "scene.yaml"]
+    assert blocker.read_text() == "not a folder"
+
+
+def test_write_failure_removes_the_temp_file(write_yaml, tmp_path, monkeypatch):
+    import os
+
+    from pipetool.errors import OutputError
+    from pipetool.fileio import write_atomic
+
+    out = tmp_path / "x.yaml"
+    out.write_text("old")
+
+    def broken_replace(src, dst):
+        raise OSError(28, "No space left on device")
+
+    monkeypatch.setattr(os, "replace", broken_replace)
+    try:
+        write_atomic(out, "new")
+    except OutputError as e:
+        assert str(e) == f"{out}: cannot write: No space left on device"
+    else:
+        raise AssertionError("expected OutputError")
+    assert out.read_text() == "old" and sorted(x.name for x in tmp_path.iterdir()) == ["x.yaml"]
+
+
+def test_outputs_get_the_usual_file_mode(cli, write_yaml, tmp_path):
+    import os
+
+    p = write_yaml(tiny_scene())
+    out = tmp_path / "l.layout.yaml"
+    assert cli("route", p, "--out", out).exit_code == 0
+    mask = os.umask(0)
+    os.umask(mask)
+    assert out.stat().st_mode & 0o777 == 0o666 & ~mask
+
+
+def test_two_scenes_with_one_name_are_refused(cli, write_yaml, tmp_path):
+    (tmp_path / "a").mkdir()
+    (tmp_path / "b").mkdir()
+    a = write_yaml(tiny_scene(), "a/x.yaml")
+    b = write_yaml(tiny_scene(), "b/x.yaml")
+    r = cli("route", a, b, "--out", tmp_path / "out")
+    assert r.exit_code == 2
+    assert r.stderr == (f"Error: --out: several scenes would write {tmp_path / 'out' / 'x.layout.yaml'}; "
+                        "give scenes distinct file names\n")
 
 
 def test_existing_output_is_replaced_whole(cli, write_yaml, tmp_path):
@@ -173,3 +219,34 @@ def test_readme_commands_are_documented():
     readme = (Path(__file__).parents[1] / "README.md").read_text()
     for cmd in ("pipetool gen", "pipetool route", "pipetool score", "make test", "make reproduce", "make bench"):
         assert cmd in readme, cmd
+
+
+def test_bad_layout_files_are_one_line_errors(cli, write_yaml, tmp_path):
+    p = write_yaml(tiny_scene())
+    out = tmp_path / "l.layout.yaml"
+    cli("route", p, "--out", out)
+    good = yaml.safe_load(out.read_text())
+
+    def score_with(change) -> str:
+        doc = yaml.safe_load(yaml.safe_dump(good))
+        change(doc)
+        bad = tmp_path / "bad.layout.yaml"
+        bad.write_text(yaml.safe_dump(doc))
+        r = cli("score", bad)
+        assert r.exit_code == 1 and "Traceback" not in r.output
+        return r.stderr.removeprefix(f"Error: {bad}: ").rstrip("\n")
+
+    assert score_with(lambda d: d["weights"].update(length=float("nan"))) == \
+        "weights.length: expected a finite number, got nan"
+    assert score_with(lambda d: d["weights"].update(elbow=-1.0)) == \
+        "weights: elbow=-1.0 must be a number from 0 to 1e+06"
+    assert score_with(lambda d: d.update(method="bfs")) == "method: 'bfs' is not one of 'dijkstra', 'astar' or 'drl'"
+    assert score_with(lambda d: d["routes"][0]["cells"].__setitem__(0, [10**30, 0, 0])).startswith(
+        "routes[0].cells[0][0]: input should be less than 2147483648")
+    assert score_with(lambda d: d["routes"][0].pop("metrics")) == "routes[0].metrics: missing for a routed pipe"
+    assert score_with(lambda d: d["routes"].append(d["routes"][0])) == \
+        "routes[1].pipe: 'p1' has a route already at routes[0]"
+    empty = tmp_path / "empty.layout.yaml"
+    empty.write_text("")
+    r = cli("score", empty)
+    assert r.exit_code == 1 and r.stderr == f"Error: {empty}: expected a mapping with format: pipetool/layout-1\n"

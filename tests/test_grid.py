@@ -7,7 +7,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 from hypothesis.extra.numpy import arrays
 
-from pipetool.grid import STEP, blocked_grid, install_field, pipe_ports, route_polyline
+from pipetool.grid import STEP, Port, blocked_grid, free_runs, install_field, pipe_ports, route_polyline
 from pipetool.metrics import elbows, move_headings, route_problems
 from pipetool.scene import FREE, Obstacle, Pipe, Scene, scene_from_dict
 
@@ -24,26 +24,27 @@ def test_cell_blocked_iff_centre_inside_inclusive():
     assert not blocked_grid(s).any()
 
 
-def brute_install(blocked):
-    d = np.zeros(blocked.shape, dtype=int)
+def brute_runs(blocked):
+    """(6, ...) free cells from each cell to the nearest blocked cell or face along each heading."""
+    out = np.zeros((6, *blocked.shape), dtype=int)
     for idx in np.ndindex(blocked.shape):
         if blocked[idx]:
             continue
-        best = None
-        for step in STEP:
+        for h, step in enumerate(STEP):
             n, c = 0, np.array(idx) + step
             while all(0 <= c[a] < blocked.shape[a] for a in range(3)) and not blocked[tuple(c)]:
                 n += 1
                 c = c + step
-            best = n if best is None else min(best, n)
-        d[idx] = best
-    return d
+            out[h][idx] = n
+    return out
 
 
 @settings(max_examples=40, deadline=None)
 @given(arrays(np.bool_, st.tuples(st.integers(1, 6), st.integers(1, 6), st.integers(1, 6))))
-def test_install_field_matches_brute_force(blocked):
-    assert (install_field(blocked) == brute_install(blocked)).all()
+def test_install_field_and_runs_match_brute_force(blocked):
+    runs = brute_runs(blocked)
+    assert (free_runs(blocked) == runs).all()
+    assert (install_field(blocked) == runs.min(axis=0)).all()
 
 
 def test_ports_map_to_cells_and_headings():
@@ -72,15 +73,14 @@ def test_elbows_count_port_turns():
 def test_route_problems_name_the_cell():
     usable = np.ones((3, 3, 1), dtype=bool)
     usable[1, 1, 0] = False
-    start = pipe_ports(scene_from_dict(tiny_scene()), scene_from_dict(tiny_scene()).pipes[0])[0]
-    from pipetool.grid import Port
     s, e = Port((0, 0, 0), 0), Port((2, 0, 0), 0)
     assert route_problems(np.array([[0, 0, 0], [1, 0, 0], [2, 0, 0]]), s, e, usable) == []
     assert route_problems(np.array([[0, 0, 0], [2, 0, 0]]), s, e, usable) == [
         "cells[1]: [2, 0, 0] is not a 6-neighbour of [0, 0, 0]"]
     assert route_problems(np.array([[0, 0, 0], [0, 1, 0], [1, 1, 0], [2, 1, 0], [2, 0, 0]]), s, e, usable) == [
         "cells[2]: [1, 1, 0] is blocked"]
-    assert start.heading == 0
+    assert route_problems(np.array([[0, 0, 0], [1, 0, 0], [0, 0, 0], [1, 0, 0], [2, 0, 0]]), s, e, usable) == [
+        "cells: [0, 0, 0] is visited more than once"]
 
 
 def test_polyline_puts_face_ports_on_the_face():

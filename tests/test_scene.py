@@ -119,3 +119,12 @@ def test_missing_file(tmp_path):
     with pytest.raises(InputError) as e:
         load_scene(tmp_path / "nope.yaml")
     assert str(e.value) == f"{tmp_path / 'nope.yaml'}: no such file"
+
+
+def test_non_finite_and_huge_numbers_are_one_line_errors():
+    doc = tiny_scene()
+    doc["obstacles"][0]["min"] = [float("nan"), 0.0, 0.0]
+    assert problems(doc) == ["obstacles[0].min[0]: expected a finite number, got nan"]
+    assert problems(tiny_scene(room=[1.0e308, 0.6, 0.5])) == [
+        "room[0]: 1e+308 is more than 400,000,000 cells of 0.1 m"]
+    assert problems(tiny_scene(room=[1.0, 0.6, 0.5, 2.0])) == ["room: expected three numbers [x, y, z]"]

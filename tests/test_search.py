@@ -18,18 +18,20 @@ from pipetool.solvers.exact import elbow_table, find_route
 
 
 def brute_force(usable, d, start: Port, end: Port, w: Weights):
-    """Minimum integer cost over every simple path, by depth-first enumeration."""
+    """(minimum integer cost, fewest elbows among the routes of that cost) over every simple path, by
+    depth-first enumeration; (None, None) when the end cannot be reached."""
     wl, we, wi, _ = integer_weights(w)
     shape = usable.shape
     best = [None]
     seen = {start.ijk}
 
-    def dfs(cell, heading, cost):
+    def dfs(cell, heading, cost, turns):
         if cell == end.ijk:
             if end.heading == FREE or heading != (end.heading ^ 1):
-                c = cost + (we if end.heading != FREE and heading != end.heading else 0)
-                if best[0] is None or c < best[0]:
-                    best[0] = c
+                last = int(end.heading != FREE and heading != end.heading)
+                key = (cost + we * last, turns + last)
+                if best[0] is None or key < best[0]:
+                    best[0] = key
             return
         for h in range(6):
             if heading != FREE and h == (heading ^ 1):
@@ -38,22 +40,32 @@ def brute_force(usable, d, start: Port, end: Port, w: Weights):
             if not all(0 <= nb[a] < shape[a] for a in range(3)) or not usable[nb] or nb in seen:
                 continue
             seen.add(nb)
-            dfs(nb, h, cost + wl + wi * int(d[nb]) + (we if heading != FREE and h != heading else 0))
+            turn = int(heading != FREE and h != heading)
+            dfs(nb, h, cost + wl + wi * int(d[nb]) + we * turn, turns + turn)
             seen.discard(nb)
 
-    dfs(start.ijk, start.heading, wi * int(d[start.ijk]))
-    return best[0]
+    dfs(start.ijk, start.heading, wi * int(d[start.ijk]), 0)
+    return best[0] if best[0] is not None else (None, None)
+
+
+def random_port(rng, shape, is_start: bool) -> Port:
+    """On a random face (heading its inward normal at a start, outward at an end), or inside with a random
+    heading or a free one."""
+    ijk = [int(rng.integers(0, n)) for n in shape]
+    if rng.random() < 0.6:
+        axis, side = int(rng.integers(3)), int(rng.integers(2))
+        ijk[axis] = 0 if side == 0 else shape[axis] - 1
+        inward = 2 * axis + side
+        return Port(tuple(ijk), inward if is_start else inward ^ 1)
+    return Port(tuple(ijk), int(rng.integers(7)))
 
 
 def random_case(rng, shape):
     blocked = rng.random(shape) < 0.2
-    # Ports on the faces x=0 (start, heading +x) and x=max (end, entered along +x), or free inside.
-    j0, k0 = rng.integers(0, shape[1]), rng.integers(0, shape[2])
-    j1, k1 = rng.integers(0, shape[1]), rng.integers(0, shape[2])
-    if rng.random() < 0.7:
-        start, end = Port((0, int(j0), int(k0)), 0), Port((shape[0] - 1, int(j1), int(k1)), 0)
-    else:
-        start, end = Port((0, int(j0), int(k0)), FREE), Port((shape[0] - 1, int(j1), int(k1)), FREE)
+    while True:
+        start, end = random_port(rng, shape, True), random_port(rng, shape, False)
+        if start.ijk != end.ijk:
+            break
     blocked[start.ijk] = blocked[end.ijk] = False
     return blocked, start, end
 
@@ -67,16 +79,19 @@ def test_matches_brute_force_on_tiny_grids(shape):
         blocked, start, end = random_case(rng, shape)
         d = install_field(blocked)
         for w in weights:
-            want = brute_force(~blocked, d, start, end, w)
+            want, fewest = brute_force(~blocked, d, start, end, w)
             for method in ("astar", "dijkstra"):
                 got = find_route(~blocked, d, start, end, w, method)
-                assert got.cost == want, (shape, w, method)
+                assert got.cost == want, (shape, w, method, start, end)
                 if want is not None:
                     checked += 1
                     c = got.cells
                     assert route_problems(c, start, end, ~blocked) == []
                     wl, we, wi, _ = integer_weights(w)
-                    assert wl * moves(c) + we * elbows(c, start.heading, end.heading) + wi * install_sum(c, d) == want
+                    e = elbows(c, start.heading, end.heading)
+                    assert wl * moves(c) + we * e + wi * install_sum(c, d) == want
+                    if method == "dijkstra":  # among the cheapest routes, Dijkstra returns the fewest elbows
+                        assert e == fewest, (shape, w, start, end)
     assert checked > 100
 
 
@@ -104,16 +119,25 @@ def test_unreachable_end():
         assert r.cells is None and r.cost is None
 
 
-def test_heap_and_bucket_queues_agree():
-    # Weights with six decimals make the f-spread too wide for buckets, which selects the binary heap.
-    scene = generate_room(7, 3, GenConfig(ducts=1))
-    blocked = blocked_grid(scene)
-    d = install_field(blocked)
-    start, end = pipe_ports(scene, scene.pipes[0])
-    w = Weights(0.500001, 5.000003, 0.150007)
-    a = find_route(~blocked, d, start, end, w, "astar")
-    b = find_route(~blocked, d, start, end, w, "dijkstra")
-    assert a.cost == b.cost
+def test_heap_and_bucket_queues_agree(monkeypatch):
+    from pipetool.solvers import exact
+
+    rooms = [generate_room(7, i, GenConfig(ducts=1)) for i in range(3)]
+    runs = {}
+    for mode in ("buckets", "heap"):
+        if mode == "heap":  # no f-spread fits in zero bits: every search falls back to the binary heap
+            monkeypatch.setattr(exact, "MAX_BUCKET_BITS", 0)
+        for i, scene in enumerate(rooms):
+            blocked = blocked_grid(scene)
+            d = install_field(blocked)
+            start, end = pipe_ports(scene, scene.pipes[0])
+            wl, we, wi, _ = integer_weights(PRESETS["length+elbow+install"])
+            bits = exact._bucket_bits(wl, we, wi, int(d.max()), elbow_table())
+            assert (bits > 0) == (mode == "buckets")
+            for method in ("astar", "dijkstra"):
+                runs[mode, i, method] = find_route(~blocked, d, start, end, PRESETS["length+elbow+install"], method)
+    for (mode, i, method), r in runs.items():
+        assert r.cost == runs["buckets", i, method].cost == runs["heap", i, "dijkstra"].cost
 
 
 def test_elbow_heuristic_is_consistent():

@@ -11,11 +11,13 @@ from typing import Optional
 import numpy as np
 
 from ..cost import Weights, integer_weights
+from ..errors import UsageError
 from ..grid import Port
 from ..scene import FREE
 from .search import MAX_BUCKET_BITS, search
 
 METHODS = ("astar", "dijkstra")
+_NO_LIMIT = np.int64(1) << np.int64(62)
 
 
 @functools.lru_cache(maxsize=1)
@@ -94,7 +96,8 @@ def _warm(dtype: type = np.int32) -> None:
     enter[1:4, 1, 1] = 1
     n = enter.size * 6
     search(enter.ravel(), enter.shape, 1 * 9 + 4, 0, 3 * 9 + 4, 0, 1, 1, True, elbow_table(), 3,
-           np.full(n, np.iinfo(dtype).max, dtype=dtype), np.empty(n, dtype=np.int8), np.zeros(n, dtype=np.int32), True)
+           np.full(n, np.iinfo(dtype).max, dtype=dtype), np.empty(n, dtype=np.int8), np.zeros(n, dtype=np.int32), True,
+           _NO_LIMIT)
 
 
 def find_route(free: np.ndarray, d: np.ndarray, start: Port, end: Port, weights: Weights,
@@ -111,6 +114,9 @@ def find_route(free: np.ndarray, d: np.ndarray, start: Port, end: Port, weights:
     dmax = int(d[free].max()) if free.any() else 0
     nstate = 6 * int(np.prod([n + 2 for n in free.shape]))
     edge = wl + we + wi * dmax
+    if wl + wi * dmax >= np.iinfo(np.int32).max or nstate * (edge + 1) >= 2**62:
+        raise UsageError(f"weights {weights.as_dict()} span too wide a range for exact integer costs on this "
+                         f"grid; use fewer decimals or a smaller ratio between the weights")
     # int32 work arrays when no cost can overflow them: half the memory traffic of int64.
     dtype = np.int32 if nstate * (edge + 1) < np.iinfo(np.int32).max else np.int64
     _warm(dtype)
@@ -126,11 +132,41 @@ def find_route(free: np.ndarray, d: np.ndarray, start: Port, end: Port, weights:
     el = np.zeros(nstate, dtype=np.int32)  # calloc: pages untouched unless tie-breaking writes them
     cost, path, expanded = search(enter.ravel(), shape, s, start.heading, e, end.heading, wl, we,
                                   method == "astar", table, _bucket_bits(wl, we, wi, dmax, table),
-                                  dist, par, el, True)
+                                  dist, par, el, True, _NO_LIMIT)
     elapsed = time.perf_counter() - t0
     if cost < 0:
         return SearchResult(None, None, int(expanded), elapsed)
     i, rem = np.divmod(path, ny2 * nz2)
     j, k = np.divmod(rem, nz2)
     cells = np.stack([i - 1, j - 1, k - 1], axis=1)
-    return SearchResult(cells, int(cost), int(expanded), elapsed)
+    # The search charges each cell it enters; the objective also counts the start cell's d.
+    return SearchResult(cells, int(cost) + wi * int(d[start.ijk]), int(expanded), elapsed)
+
+
+def reverse_cost_field(free: np.ndarray, d: np.ndarray, end: Port, weights: Weights,
+                       limit: Optional[int] = None) -> np.ndarray:
+    """(nx, ny, nz, 6) int64: R[c, m] = the cost of the cheapest route from the end backwards that arrives in
+    cell c moving along heading m, in the integer unit of cost.integer_weights; -1 where not reached.
+
+    Forward, a pipe in cell c with heading h whose next move is m still pays R[c, m ^ 1] + w_elbow * [m != h]
+    - w_install * d(c) + w_install * d(end): this is the exact router's cost-to-go, which labels states for
+    imitation learning. `limit` stops the search once costs exceed it (states beyond stay -1).
+    """
+    wl, we, wi, _ = integer_weights(weights)
+    table = elbow_table()
+    shape = tuple(n + 2 for n in free.shape)
+    enter = np.full(shape, -1, dtype=np.int32)
+    enter[1:-1, 1:-1, 1:-1] = np.where(free, wl + wi * d.astype(np.int64), -1)
+    _, ny2, nz2 = shape
+    s = ((end.ijk[0] + 1) * ny2 + end.ijk[1] + 1) * nz2 + end.ijk[2] + 1
+    n = 6 * enter.size
+    _warm(np.int64)
+    dist = np.full(n, np.iinfo(np.int64).max, dtype=np.int64)
+    h0 = FREE if end.heading == FREE else end.heading ^ 1
+    dmax = int(d[free].max()) if free.any() else 0
+    search(enter.ravel(), shape, s, h0, -1, FREE, wl, we, False, table, _bucket_bits(wl, we, wi, dmax, table),
+           dist, np.empty(n, dtype=np.int8), np.zeros(n, dtype=np.int32), False,
+           _NO_LIMIT if limit is None else np.int64(limit))
+    closed = dist < 0
+    out = np.where(closed, -1 - dist, -1).reshape(*shape, 6)[1:-1, 1:-1, 1:-1]
+    return np.ascontiguousarray(out)

@@ -3,7 +3,8 @@
 Costs are exact integers (see cost.integer_weights). The queue is a bucket queue (Dial) over f-values when
 the spread of f between pushes is small, which it is for every preset, else a binary heap. Within one
 f-value the most recent state comes first, which breaks A*'s ties towards the goal. Among routes of equal
-cost the search keeps the predecessor with fewer elbows (exact for Dijkstra, best effort for A*).
+cost the search keeps the predecessor with fewer elbows: exactly for Dijkstra, which settles every state of
+the optimal cost before it stops, and as a best effort for A*, which stops at the first goal.
 """
 
 from __future__ import annotations
@@ -79,12 +80,13 @@ def _heap_pop(hf, hg, hs, n):
 
 
 @numba.njit(cache=True)
-def search(enter, shape, start, h0, end, hr, wl, we, use_h, table, bucket_bits, dist, par, el, tiebreak):
+def search(enter, shape, start, h0, end, hr, wl, we, use_h, table, bucket_bits, dist, par, el, tiebreak, limit):
     """enter: flat (nx+2)(ny+2)(nz+2) int32, the cost of moving into a cell (w_length + w_install * d), -1 where
     blocked, with a blocked one-cell border. start/end: flat indices; h0: start heading or FREE; hr: required
     end heading or FREE. dist (6 * cells, any int dtype, filled with its max), par (int8) and el (int32, zeros)
     are work arrays. Returns (cost, path of flat indices from start to end, states expanded); cost -1 when the
-    end is unreachable. bucket_bits 0 selects the binary heap. A closed state's dist is stored negated - 1."""
+    end is unreachable. bucket_bits 0 selects the binary heap. A closed state's dist is stored negated - 1.
+    end = -1 searches the whole grid (a cost field); the search stops once f exceeds `limit`."""
     nx2, ny2, nz2 = shape
     nstate = nx2 * ny2 * nz2 * 6
     goal = nstate
@@ -154,8 +156,12 @@ def search(enter, shape, start, h0, end, hr, wl, we, use_h, table, bucket_bits, 
         else:
             cur_f, s = _heap_pop(hf, hg, hs, live)
             live -= 1
-        if s == goal:
+        if cur_f > limit or (cur_f > goal_cost):
             break
+        if s == goal:
+            if use_h:
+                break  # A*: the first goal off the queue has the least cost; ties are broken best effort
+            continue  # Dijkstra: settle every state of the goal's cost, so the fewest elbows win the tie
         gs = np.int64(dist[s])
         if gs < 0:
             continue  # closed already; this was a stale queue entry

@@ -1,0 +1,209 @@
+"""The paper's environment: one pipe laid cell by cell, with action masking (gymnasium, sb3-contrib)."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, replace
+from typing import Optional, Sequence
+
+import gymnasium as gym
+import numpy as np
+
+from ..cost import PRESETS
+from ..generate import GenConfig, generate_room
+from ..grid import Port, blocked_grid, free_runs, pipe_ports
+from ..router import usable_cells
+from ..scene import FREE, Scene, load_scene
+from ..solvers.exact import elbow_table
+from .features import STEPS, action_mask, group_mask, obs_size, observe, prefix_counts
+
+#: Training rooms are generate_room(seed, TRAIN_INDEX) with random seeds; evaluation and benchmark rooms use
+#: other indices, so no model ever trains on them.
+TRAIN_INDEX = 0
+
+
+@dataclass(frozen=True)
+class RewardConfig:
+    """The paper's reward (section 3.2.2); a term set to 0 is off."""
+
+    success: float = 100.0
+    """On reaching the end."""
+    closer: float = 1.0
+    """When a move brings the pipe closer to the end (Manhattan distance)."""
+    further: float = -1.0
+    """When a move takes it further."""
+    step: float = -0.5
+    """Every move (the length constraint)."""
+    elbow: float = -5.0
+    """Every change of heading, including the one entering the end against its required heading."""
+    install: float = -0.15
+    """Times the installation distance d of the cell entered."""
+    fail: float = -100.0
+    """Ours: when the pipe is trapped with no allowed move, or an unmasked action collides."""
+
+    @classmethod
+    def for_preset(cls, preset: str, **override) -> "RewardConfig":
+        """The paper's three constraint settings, matching the cost presets: which terms are on."""
+        if preset not in PRESETS:
+            raise ValueError(f"unknown preset {preset!r}")
+        w = PRESETS[preset]
+        base = cls(elbow=cls.elbow if w.elbow else 0.0, install=cls.install if w.install else 0.0)
+        return replace(base, **override)
+
+
+class RoutingTask:
+    """One pipe on one grid: static fields computed once, then the pipe's progress, one move at a time.
+
+    usable: (nx, ny, nz) bool cells the pipe may enter; blocked: the obstacles, for the distance features and
+    the installation distances.
+    """
+
+    def __init__(self, usable: np.ndarray, blocked: np.ndarray, start: Port, end: Port,
+                 drop: Sequence[str] = ()):
+        self.base_occ = np.ascontiguousarray(~usable, dtype=np.uint8)
+        self.runs = free_runs(blocked)
+        self.d = self.runs.min(axis=0)  # = grid.install_field(blocked), from the runs already at hand
+        self.px, self.py, self.pz = prefix_counts(blocked)
+        self.start, self.end = start, end
+        self.groups = group_mask(tuple(drop))
+        self.table = elbow_table()
+        self.obs = np.zeros(obs_size(tuple(drop)), dtype=np.float32)
+        self.mask = np.zeros(6, dtype=np.bool_)
+        self.reset()
+
+    def reset(self) -> None:
+        self.occ = self.base_occ.copy()
+        self.occ[self.start.ijk] = 1
+        self.cell = self.start.ijk
+        self.heading = self.start.heading
+        self.cells = [self.cell]
+        self.elbows = 0
+        self.done = self.cell == self.end.ijk
+
+    def observe(self) -> np.ndarray:
+        (ci, cj, ck), (ei, ej, ek) = self.cell, self.end.ijk
+        observe(self.occ, self.runs, self.d, self.px, self.py, self.pz, ci, cj, ck, self.heading, ei, ej, ek,
+                self.end.heading, self.table, self.groups, self.obs)
+        return self.obs
+
+    def action_mask(self) -> np.ndarray:
+        (ci, cj, ck), (ei, ej, ek) = self.cell, self.end.ijk
+        action_mask(self.occ, ci, cj, ck, self.heading, ei, ej, ek, self.end.heading, self.mask)
+        return self.mask
+
+    def move(self, m: int) -> tuple[int, int, bool]:
+        """Apply an allowed move; returns (elbows it adds, change in Manhattan distance, reached the end)."""
+        c = self.cell
+        nb = (c[0] + int(STEPS[m, 0]), c[1] + int(STEPS[m, 1]), c[2] + int(STEPS[m, 2]))
+        e = self.end.ijk
+        dist0 = abs(e[0] - c[0]) + abs(e[1] - c[1]) + abs(e[2] - c[2])
+        dist1 = abs(e[0] - nb[0]) + abs(e[1] - nb[1]) + abs(e[2] - nb[2])
+        turn = int(self.heading != FREE and m != self.heading)
+        self.heading = m
+        self.cell = nb
+        self.occ[nb] = 1
+        self.cells.append(nb)
+        reached = nb == e
+        if reached and self.end.heading != FREE and m != self.end.heading:
+            turn += 1
+        self.elbows += turn
+        self.done = reached
+        return turn, dist1 - dist0, reached
+
+    @classmethod
+    def for_pipe(cls, scene: Scene, index: int, drop: Sequence[str] = (),
+                 blocked: Optional[np.ndarray] = None) -> "RoutingTask":
+        """The task of pipe `index`, with `blocked` (default: the scene's obstacles) as obstacles."""
+        blocked = blocked_grid(scene) if blocked is None else blocked
+        ports = [pipe_ports(scene, p) for p in scene.pipes]
+        usable = usable_cells(blocked, ports, index)
+        start, end = ports[index]
+        return cls(usable, blocked, start, end, drop)
+
+
+class PipeRoutingEnv(gym.Env):
+    """Lay one pipe from its start port to its end port, one cell per step.
+
+    ## Description
+    A room from the generator (paper-like: 5-10 m by 5-10 m, 2.8-4 m high, beams and columns) is drawn anew at
+    each reset from `reset(seed=...)`, or one of the given scene files (a random pipe of it, the others' ports
+    reserved). The pipe starts at its start cell heading along the start port's heading.
+
+    ## Action Space
+    `Discrete(6)`: move one cell along +x, -x, +y, -y, +z, -z. `action_masks()` forbids moves into obstacles,
+    out of the room, into the pipe's own cells or other pipes' ports, U-turns, and entering the end against
+    its required heading, so a masked agent never collides.
+
+    ## Observation
+    `Box(-1, 1, (n,), float32)`: the groups of pipetool.rl.features (Table 1 of the paper plus two of ours),
+    n = 98 with all groups; `drop=` removes groups.
+
+    ## Rewards
+    RewardConfig: +100 on reaching the end, +1 closer / -1 further, -0.5 per step, -5 per elbow, -0.15 x the
+    installation distance of the cell entered; terms off by preset. -100 when trapped or on an unmasked
+    collision.
+
+    ## Termination
+    Terminated on reaching the end, when trapped, or on a collision; truncated after `max_steps` moves
+    (default 4 x the Manhattan distance + 64).
+    """
+
+    metadata = {"render_modes": []}
+
+    def __init__(self, preset: str = "length+elbow+install", reward: Optional[RewardConfig] = None,
+                 scenes: Optional[Sequence[str]] = None, gen: GenConfig = GenConfig(), drop: Sequence[str] = (),
+                 max_steps: Optional[int] = None):
+        super().__init__()
+        self.reward_cfg = reward or RewardConfig.for_preset(preset)
+        self.scenes = list(scenes) if scenes else None
+        self.gen = gen
+        self.drop = tuple(drop)
+        self.max_steps = max_steps
+        self.observation_space = gym.spaces.Box(-1.0, 1.0, (obs_size(self.drop),), np.float32)
+        self.action_space = gym.spaces.Discrete(6)
+        self.task: Optional[RoutingTask] = None
+        self.scene: Optional[Scene] = None
+
+    def _draw(self) -> tuple[Scene, int]:
+        if self.scenes:
+            scene = load_scene(self.scenes[int(self.np_random.integers(len(self.scenes)))])
+        else:
+            scene = generate_room(int(self.np_random.integers(2**31 - 1)), TRAIN_INDEX, self.gen)
+        return scene, int(self.np_random.integers(len(scene.pipes)))
+
+    def reset(self, *, seed: Optional[int] = None, options: Optional[dict] = None):
+        super().reset(seed=seed)
+        if options and "task" in options:
+            self.task = options["task"]
+            self.task.reset()
+        else:
+            self.scene, index = self._draw()
+            self.task = RoutingTask.for_pipe(self.scene, index, self.drop)
+        s, e = self.task.start.ijk, self.task.end.ijk
+        manhattan = sum(abs(a - b) for a, b in zip(s, e))
+        self.limit = self.max_steps or 4 * manhattan + 64
+        self.steps = 0
+        self._mask = self.task.action_mask().copy()
+        return self.task.observe().copy(), {}
+
+    def action_masks(self) -> np.ndarray:
+        """Allowed moves in the current state (bool, 6)."""
+        return self._mask.copy()
+
+    def step(self, action):
+        task, cfg = self.task, self.reward_cfg
+        m = int(action)
+        if not self._mask[m]:
+            return task.observe().copy(), cfg.fail, True, False, {"is_success": False, "reason": "collision"}
+        turns, closer, reached = task.move(m)
+        self.steps += 1
+        r = cfg.step + cfg.elbow * turns + cfg.install * float(task.d[task.cell])
+        r += cfg.closer if closer < 0 else cfg.further
+        obs = task.observe().copy()
+        self._mask = task.action_mask().copy()
+        if reached:
+            return obs, r + cfg.success, True, False, {"is_success": True}
+        if not self._mask.any():
+            return obs, r + cfg.fail, True, False, {"is_success": False, "reason": "trapped"}
+        if self.steps >= self.limit:
+            return obs, r, False, True, {"is_success": False, "reason": "step limit"}
+        return obs, r, False, False, {}
