@@ -20,6 +20,7 @@ from . import __version__
 from .cost import DEFAULT_PRESET, PRESETS, parse_weights
 from .errors import OutputError, PipetoolError, UsageError
 from .generate import GenConfig
+from .rl.config import TrainConfig
 
 app = typer.Typer(add_completion=False, no_args_is_help=True, pretty_exceptions_enable=False,
                   help="Automatic 3D layout of building pipes: generate rooms, route pipes, score layouts.")
@@ -106,7 +107,7 @@ def _layout_name(scene: Path) -> str:
     return f"{stem}.layout.yaml"
 
 
-def _route_one(scene_path: str, method: str, weights, out: Optional[str]) -> dict:
+def _route_one(scene_path: str, method: str, weights, out: Optional[str], policy=None) -> dict:
     """Route one scene file and write its layout (atomically). Runs in worker processes too."""
     from .layout import layout_to_dict, save_layout
     from .router import route_scene
@@ -115,7 +116,7 @@ def _route_one(scene_path: str, method: str, weights, out: Optional[str]) -> dic
 
     try:
         scene = load_scene(scene_path)
-        layout = route_scene(scene, method, weights, scene_path)
+        layout = route_scene(scene, method, weights, scene_path, policy)
         text = None
         if out is None:
             text = dump_yaml(layout_to_dict(layout))
@@ -138,9 +139,12 @@ def _pool_init() -> None:
 @_guard
 def route(
     scenes: List[Path] = typer.Argument(..., help="Scene files (pipetool/scene-1 YAML)."),
-    method: str = typer.Option("astar", "--method", help="astar or dijkstra (both exact)."),
+    method: str = typer.Option("astar", "--method", help="astar or dijkstra (both exact), or drl (a trained "
+                               "policy)."),
     weights: str = typer.Option(DEFAULT_PRESET, "--weights",
                                 help=f"A preset ({', '.join(PRESETS)}) or length=A,elbow=B,install=C."),
+    model: Optional[Path] = typer.Option(None, "--model", help="With --method drl: the model (.zip); default "
+                                         "the shipped models/drl-PRESET.zip for --weights."),
     out: Optional[Path] = typer.Option(None, "--out", help="Layout file for one scene (default: standard "
                                        "output), or a folder where x.yaml gives x.layout.yaml."),
     jobs: int = typer.Option(1, "--jobs", min=1, help="Worker processes for many scenes."),
@@ -148,9 +152,17 @@ def route(
     """Route every pipe of each scene with the exact minimum-cost search. Exit 3 if some pipe failed."""
     from .solvers.exact import METHODS
 
-    if method not in METHODS:
-        raise UsageError(f"--method: {method!r} is not one of {', '.join(METHODS)}")
+    if method not in (*METHODS, "drl"):
+        raise UsageError(f"--method: {method!r} is not one of {', '.join(METHODS)}, drl")
+    if model is not None and method != "drl":
+        raise UsageError("--model: only with --method drl")
     w = parse_weights(weights)
+    policy = None
+    if method == "drl":
+        from .rl.policy import load_policy
+        from .solvers.drl import default_model
+
+        policy = load_policy(model if model is not None else default_model(w.preset))
     targets: list[Optional[str]]
     if out is None:
         if len(scenes) > 1:
@@ -171,11 +183,11 @@ def route(
         task = bar.add_task("route", total=len(scenes))
         if jobs == 1:
             for s, t in zip(scenes, targets):
-                results.append(_route_one(str(s), method, w, t))
+                results.append(_route_one(str(s), method, w, t, policy))
                 bar.advance(task)
         else:
             with ProcessPoolExecutor(jobs, mp_context=get_context("fork"), initializer=_pool_init) as pool:
-                futures = [pool.submit(_route_one, str(s), method, w, t) for s, t in zip(scenes, targets)]
+                futures = [pool.submit(_route_one, str(s), method, w, t, policy) for s, t in zip(scenes, targets)]
                 for f in as_completed(futures):
                     results.append(f.result())
                     bar.advance(task)
@@ -289,6 +301,67 @@ def score(
             _err(f"Error: {s.layout}: {p}")
     if bad:
         raise typer.Exit(1)
+
+
+@app.command()
+@_guard
+def train(
+    weights: str = typer.Option(TrainConfig.preset, "--weights", help=f"Constraint preset: {', '.join(PRESETS)}."),
+    timesteps: int = typer.Option(TrainConfig.timesteps, "--timesteps", min=0, help="PPO steps after the warm start."),
+    seed: int = typer.Option(TrainConfig.seed, "--seed", help="Seeds the training rooms, the network and PPO."),
+    out: Optional[Path] = typer.Option(None, "--out", help="Model file (default models/drl-PRESET.zip); the "
+                                       "sidecar .yaml, the evaluation log .log.csv and a .ckpt.zip go beside it."),
+    net: str = typer.Option(",".join(map(str, TrainConfig.net)), "--net",
+                            help="Shared MLP widths, e.g. 256,256, or 'paper' for 4 x 512."),
+    bc_rooms: int = typer.Option(TrainConfig.bc_rooms, "--bc-rooms", min=0,
+                                 help="Warm start: rooms of A* routes to clone; 0 trains PPO from scratch."),
+    dagger_rounds: int = typer.Option(TrainConfig.dagger_rounds, "--dagger-rounds", min=0,
+                                      help="DAgger rounds after the cloning."),
+    dagger_rooms: int = typer.Option(TrainConfig.dagger_rooms, "--dagger-rooms", min=1, help="Rooms per DAgger round."),
+    elbow_reward: Optional[float] = typer.Option(None, "--elbow-reward", help="Override the elbow reward "
+                                                 "(the paper's variant: -20)."),
+    drop: List[str] = typer.Option([], "--drop", help="Leave out an observation group (repeatable), e.g. angle."),
+    eval_every: int = typer.Option(TrainConfig.eval_every, "--eval-every", min=1, help="PPO steps between evaluations."),
+    eval_rooms: int = typer.Option(TrainConfig.eval_rooms, "--eval-rooms", min=1,
+                                   help="Fixed evaluation rooms, never trained on."),
+    resume: Optional[Path] = typer.Option(None, "--resume", help="Continue PPO from a checkpoint (.ckpt.zip)."),
+) -> None:
+    """Train the learned router: behaviour cloning and DAgger on the exact router, then masked PPO."""
+    if weights not in PRESETS:
+        raise UsageError(f"--weights: {weights!r} is not a preset ({', '.join(PRESETS)})")
+    if net == "paper":
+        widths = (512, 512, 512, 512)
+    else:
+        try:
+            widths = tuple(int(v) for v in net.split(","))
+            assert widths and all(v > 0 for v in widths)
+        except (ValueError, AssertionError):
+            raise UsageError(f"--net: {net!r} is not a list of positive widths such as 256,256, or 'paper'") from None
+    from .rl.features import GROUPS  # numba only, no torch
+
+    for g in drop:
+        if g not in GROUPS:
+            raise UsageError(f"--drop: {g!r} is not an observation group ({', '.join(GROUPS)})")
+    if resume is not None and not resume.exists():
+        raise UsageError(f"--resume: {resume} does not exist")
+    from .rl.train import train as run_training
+
+    cfg = TrainConfig(preset=weights, timesteps=timesteps, seed=seed, net=widths, bc_rooms=bc_rooms,
+                      dagger_rounds=dagger_rounds, dagger_rooms=dagger_rooms, elbow_reward=elbow_reward,
+                      drop=tuple(drop), eval_every=eval_every, eval_rooms=eval_rooms)
+    out = out or Path("models") / f"drl-{weights}.zip"
+    with _progress(max(timesteps, 2), "train PPO") as bar:
+        task = bar.add_task("train", total=timesteps)
+
+        def progress(done: int, total: int) -> None:
+            bar.update(task, completed=done)
+
+        meta = run_training(cfg, out, resume=resume, log=lambda line: bar.console.print(line, markup=False),
+                            progress=progress)
+    fe = meta["final_eval"]
+    _err(f"wrote {out} (selected at {meta['selected_at_timesteps']:,} PPO steps): success {fe['success_rate']:.0%}, "
+         f"cost x{fe['cost_ratio'] or float('nan'):.3f} of A* on {eval_rooms} evaluation rooms, "
+         f"{meta['wall_time_s']:.0f} s")
 
 
 def run() -> None:

@@ -12,11 +12,13 @@ from .scene import Scene
 from .solvers.exact import METHODS, find_route
 
 
-def route_scene(scene: Scene, method: str, weights: Weights, scene_path: str) -> Layout:
+def route_scene(scene: Scene, method: str, weights: Weights, scene_path: str, policy=None) -> Layout:
     """A layout with one route per pipe, in file order. A pipe that cannot be routed is marked failed with
-    the reason; the others are still routed."""
-    if method not in METHODS:
+    the reason; the others are still routed. method "drl" needs `policy` (pipetool.rl.policy.NumpyPolicy)."""
+    if method not in METHODS and method != "drl":
         raise ValueError(f"unknown method {method!r}")
+    if method == "drl" and policy is None:
+        raise ValueError("method drl needs a policy")
     blocked = blocked_grid(scene)
     ports = [pipe_ports(scene, p) for p in scene.pipes]
     d = install_field(blocked)
@@ -25,10 +27,16 @@ def route_scene(scene: Scene, method: str, weights: Weights, scene_path: str) ->
     for n, pipe in enumerate(scene.pipes):
         start, end = ports[n]
         usable = usable_cells(blocked, ports, n)
-        res = find_route(usable, d, start, end, weights, method)
+        if method == "drl":
+            from .solvers.drl import drl_route
+
+            res = drl_route(policy, usable, blocked, start, end)
+            why = f"the policy did not reach the end: {res.reason}"
+        else:
+            res = find_route(usable, d, start, end, weights, method)
+            why = f"no route from start cell {list(start.ijk)} to end cell {list(end.ijk)} through free cells"
+            why += f" with the {placed} pipe(s) routed before it as obstacles" if placed else ""
         if res.cells is None:
-            why = f"no route from start cell {list(start.ijk)} to end cell {list(end.ijk)}"
-            why += " through free cells" + (f" with the {placed} pipe(s) routed before it as obstacles" if placed else "")
             routes.append(Route(pipe=pipe.id, status="failed", reason=why))
             continue
         metrics = route_metrics(res.cells, start, end, d, weights, scene.cell, res.time_s)

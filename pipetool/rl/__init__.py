@@ -1,8 +1,4 @@
-"""The learned router: the paper's environment, PPO training and the greedy policy rollout."""
+"""The learned router: the paper's environment (env), PPO training (train) and the greedy rollout (policy).
 
-import gymnasium as gym
-
-ENV_ID = "pipetool/PipeRouting-v0"
-
-if ENV_ID not in gym.registry:
-    gym.register(id=ENV_ID, entry_point="pipetool.rl.env:PipeRoutingEnv")
+`import pipetool.rl.env` registers the gymnasium id "pipetool/PipeRouting-v0".
+"""

@@ -2,52 +2,20 @@
 
 from __future__ import annotations
 
-from dataclasses import dataclass, replace
 from typing import Optional, Sequence
 
 import gymnasium as gym
 import numpy as np
 
-from ..cost import PRESETS
 from ..generate import GenConfig, generate_room
 from ..grid import Port, blocked_grid, free_runs, pipe_ports
 from ..router import usable_cells
 from ..scene import FREE, Scene, load_scene
 from ..solvers.exact import elbow_table
+from .config import TRAIN_INDEX, RewardConfig
 from .features import STEPS, action_mask, group_mask, obs_size, observe, prefix_counts
 
-#: Training rooms are generate_room(seed, TRAIN_INDEX) with random seeds; evaluation and benchmark rooms use
-#: other indices, so no model ever trains on them.
-TRAIN_INDEX = 0
-
-
-@dataclass(frozen=True)
-class RewardConfig:
-    """The paper's reward (section 3.2.2); a term set to 0 is off."""
-
-    success: float = 100.0
-    """On reaching the end."""
-    closer: float = 1.0
-    """When a move brings the pipe closer to the end (Manhattan distance)."""
-    further: float = -1.0
-    """When a move takes it further."""
-    step: float = -0.5
-    """Every move (the length constraint)."""
-    elbow: float = -5.0
-    """Every change of heading, including the one entering the end against its required heading."""
-    install: float = -0.15
-    """Times the installation distance d of the cell entered."""
-    fail: float = -100.0
-    """Ours: when the pipe is trapped with no allowed move, or an unmasked action collides."""
-
-    @classmethod
-    def for_preset(cls, preset: str, **override) -> "RewardConfig":
-        """The paper's three constraint settings, matching the cost presets: which terms are on."""
-        if preset not in PRESETS:
-            raise ValueError(f"unknown preset {preset!r}")
-        w = PRESETS[preset]
-        base = cls(elbow=cls.elbow if w.elbow else 0.0, install=cls.install if w.install else 0.0)
-        return replace(base, **override)
+ENV_ID = "pipetool/PipeRouting-v0"
 
 
 class RoutingTask:
@@ -207,3 +175,7 @@ class PipeRoutingEnv(gym.Env):
         if self.steps >= self.limit:
             return obs, r, False, True, {"is_success": False, "reason": "step limit"}
         return obs, r, False, False, {}
+
+
+if ENV_ID not in gym.registry:
+    gym.register(id=ENV_ID, entry_point="pipetool.rl.env:PipeRoutingEnv")

@@ -2,13 +2,11 @@
 
 from __future__ import annotations
 
-import csv
-import json
 import os
 import platform
 import statistics
 import time
-from dataclasses import asdict, dataclass, field
+from dataclasses import asdict, dataclass
 from pathlib import Path
 from typing import Callable, Optional
 
@@ -20,69 +18,11 @@ from ..generate import generate_room
 from ..metrics import elbows, install_sum, moves
 from ..scene import FREE
 from ..solvers.exact import find_route, reverse_cost_field
-from .env import TRAIN_INDEX, PipeRoutingEnv, RewardConfig, RoutingTask
+from .config import EVAL_SEED, TRAIN_INDEX, TrainConfig
+from .env import PipeRoutingEnv, RoutingTask
 from .features import obs_size
 from .policy import NumpyPolicy, greedy_route, sidecar_path
 
-EVAL_SEED = 4242
-"""Evaluation rooms during training: generate_room(EVAL_SEED, i) for i >= 1 (training uses index 0)."""
-
-
-@dataclass(frozen=True)
-class TrainConfig:
-    preset: str = "length+elbow+install"
-    """Constraint setting: which reward terms are on, and the cost the evaluation compares with A*'s."""
-    timesteps: int = 1_000_000
-    """PPO environment steps (after the warm start)."""
-    seed: int = 0
-    """Seeds the training rooms, the network and PPO."""
-    net: tuple[int, ...] = (256, 256)
-    """Shared actor-critic MLP widths. The paper's was (512, 512, 512, 512)."""
-    n_envs: int = 8
-    """Environments stepped together (in one process)."""
-    n_steps: int = 256
-    """Steps per environment per PPO rollout."""
-    batch_size: int = 512
-    n_epochs: int = 5
-    learning_rate: float = 1e-4
-    gamma: float = 0.99
-    gae_lambda: float = 0.95
-    clip_range: float = 0.1
-    ent_coef: float = 0.0
-    bc_rooms: int = 600
-    """Warm start: rooms whose A*-optimal routes are cloned before PPO; 0 trains PPO from scratch."""
-    dagger_rounds: int = 3
-    """Then rounds of DAgger: the policy drives, the exact router labels the states it visits."""
-    dagger_rooms: int = 300
-    """Rooms per DAgger round."""
-    dagger_eps: float = 0.1
-    """Share of random moves while the policy drives, so that it also sees how to recover."""
-    bc_epochs: int = 6
-    elbow_reward: Optional[float] = None
-    """Override the elbow reward (the paper's -20 variant); None keeps the preset's."""
-    drop: tuple[str, ...] = ()
-    """Observation groups left out (the paper's ablation drops 'angle')."""
-    eval_every: int = 50_000
-    """PPO steps between evaluations."""
-    eval_rooms: int = 50
-    """Fixed, seeded evaluation rooms the training never sees."""
-    checkpoint_every: int = 250_000
-    """PPO steps between checkpoints (NAME.ckpt.zip, resumable)."""
-    threads: int = 1
-    """Torch threads."""
-    reward_scale: float = 0.01
-    """PPO sees the paper's rewards times this, so that returns are near 1 for the critic (the optimal policy
-    does not change)."""
-    critic_warmup_rooms: int = 200
-    """Before PPO, fit the value head (trunk frozen) to the warm-started policy's returns on these rooms."""
-
-    def reward(self) -> RewardConfig:
-        over = {} if self.elbow_reward is None else {"elbow": self.elbow_reward}
-        return RewardConfig.for_preset(self.preset, **over)
-
-    def scaled_reward(self) -> RewardConfig:
-        r = self.reward()
-        return RewardConfig(**{k: v * self.reward_scale for k, v in asdict(r).items()})
 
 
 @dataclass
@@ -314,10 +254,19 @@ def train(cfg: TrainConfig, out: Path, resume: Optional[Path] = None,
     rows: list[dict] = []
     log_path = out.with_suffix(".log.csv")
 
-    def record(phase: str, steps: int, policy_np: NumpyPolicy) -> dict:
+    best: dict = {}
+
+    def record(phase: str, steps: int, policy_np: NumpyPolicy, model=None) -> dict:
         res = evalset.evaluate(policy_np)
         row = {"phase": phase, "timesteps": steps, "wall_s": round(time.perf_counter() - t_start, 1), **res}
         rows.append(row)
+        key = (-row["success_rate"], row["cost_ratio"] if row["cost_ratio"] is not None else float("inf"))
+        if model is not None and ("key" not in best or key < best["key"]):
+            # The output is the best evaluation so far (success first, then cost): PPO may also make it worse.
+            best.update(key=key, row=row)
+            tmp = out.with_name(out.stem + ".tmp.zip")
+            model.save(str(tmp))
+            os.replace(tmp, out)
         buf = [",".join(row.keys())] + [",".join("" if r[k] is None else str(round(r[k], 4) if isinstance(r[k], float)
                                                                             else r[k]) for k in row) for r in rows]
         write_atomic(log_path, "\n".join(buf) + "\n")
@@ -342,7 +291,7 @@ def train(cfg: TrainConfig, out: Path, resume: Optional[Path] = None,
             obs, masks, acts, _ = collect(cfg.bc_rooms, cfg, rng, None, 0.0)
             log(f"warm start: {len(acts):,} A* moves from {cfg.bc_rooms} rooms in {time.perf_counter() - t:.0f} s")
             behaviour_clone(model, (obs, masks, acts), cfg, cfg.bc_epochs, log)
-            record("bc", 0, NumpyPolicy.from_sb3(model, cfg.preset, cfg.drop))
+            record("bc", 0, NumpyPolicy.from_sb3(model, cfg.preset, cfg.drop), model)
             for k in range(cfg.dagger_rounds):
                 t = time.perf_counter()
                 pol = NumpyPolicy.from_sb3(model, cfg.preset, cfg.drop)
@@ -351,10 +300,10 @@ def train(cfg: TrainConfig, out: Path, resume: Optional[Path] = None,
                 log(f"dagger round {k + 1}/{cfg.dagger_rounds}: policy reached the end in {ok:.0%} of "
                     f"{cfg.dagger_rooms} rooms, +{len(a2):,} labelled states in {time.perf_counter() - t:.0f} s")
                 behaviour_clone(model, (obs, masks, acts), cfg, cfg.bc_epochs, log)
-                record(f"dagger{k + 1}", 0, NumpyPolicy.from_sb3(model, cfg.preset, cfg.drop))
+                record(f"dagger{k + 1}", 0, NumpyPolicy.from_sb3(model, cfg.preset, cfg.drop), model)
             warm_critic(model, cfg, rng, log)
         else:
-            record("init", 0, NumpyPolicy.from_sb3(model, cfg.preset, cfg.drop))
+            record("init", 0, NumpyPolicy.from_sb3(model, cfg.preset, cfg.drop), model)
 
     ckpt = out.with_name(out.stem + ".ckpt.zip")
 
@@ -369,7 +318,7 @@ def train(cfg: TrainConfig, out: Path, resume: Optional[Path] = None,
             if progress:
                 progress(n - done_steps, cfg.timesteps)
             if n >= self.next_eval:
-                record("ppo", n, NumpyPolicy.from_sb3(self.model, cfg.preset, cfg.drop))
+                record("ppo", n, NumpyPolicy.from_sb3(self.model, cfg.preset, cfg.drop), self.model)
                 self.next_eval += cfg.eval_every
             if n >= self.next_ckpt:
                 self.model.save(str(ckpt))
@@ -380,21 +329,23 @@ def train(cfg: TrainConfig, out: Path, resume: Optional[Path] = None,
     if cfg.timesteps > 0:
         model.learn(total_timesteps=cfg.timesteps, callback=Hooks(), reset_num_timesteps=resume is None)
     ppo_s = time.perf_counter() - t_ppo
-    final = record("final", int(model.num_timesteps), NumpyPolicy.from_sb3(model, cfg.preset, cfg.drop))
-    tmp = out.with_name(out.stem + ".tmp.zip")
-    model.save(str(tmp))
-    os.replace(tmp, out)
+    last = record("final", int(model.num_timesteps), NumpyPolicy.from_sb3(model, cfg.preset, cfg.drop), model)
+    model.save(str(ckpt))  # the last state, to resume from
+    final = best["row"]
     reached = [r for r in rows if r["success_rate"] >= 0.95]
     meta = {
         "format": "pipetool/model-1",
         "config": {**asdict(cfg), "net": list(cfg.net), "drop": list(cfg.drop)},
         "reward": asdict(reward),
         "timesteps": int(model.num_timesteps),
+        "selected_at_timesteps": final["timesteps"],
         "wall_time_s": round(time.perf_counter() - t_start, 1),
         "ppo_steps_per_s": round(cfg.timesteps / ppo_s, 1) if cfg.timesteps else None,
         "time_to_95_success_s": reached[0]["wall_s"] if reached else None,
         "machine": _machine(),
-        "final_eval": {k: final[k] for k in final if k not in ("phase",)},
+        "final_eval": final,
+        "last_eval": last,
+        "checkpoint": ckpt.name,
         "log": log_path.name,
     }
     write_atomic(sidecar_path(out), dump_yaml(meta))

@@ -1,0 +1,102 @@
+"""Configuration of the learned router: the reward and the training run (plain dataclasses, no torch)."""
+
+from __future__ import annotations
+
+from dataclasses import asdict, dataclass, replace
+from typing import Optional
+
+from ..cost import PRESETS
+
+TRAIN_INDEX = 0
+"""Training rooms are generate_room(seed, TRAIN_INDEX) with random seeds; evaluation and benchmark rooms use
+other indices, so no model ever trains on them."""
+EVAL_SEED = 4242
+"""Evaluation rooms during training: generate_room(EVAL_SEED, i) for i >= 1."""
+
+
+@dataclass(frozen=True)
+class RewardConfig:
+    """The paper's reward (section 3.2.2); a term set to 0 is off."""
+
+    success: float = 100.0
+    """On reaching the end."""
+    closer: float = 1.0
+    """When a move brings the pipe closer to the end (Manhattan distance)."""
+    further: float = -1.0
+    """When a move takes it further."""
+    step: float = -0.5
+    """Every move (the length constraint)."""
+    elbow: float = -5.0
+    """Every change of heading, including the one entering the end against its required heading."""
+    install: float = -0.15
+    """Times the installation distance d of the cell entered."""
+    fail: float = -100.0
+    """Ours: when the pipe is trapped with no allowed move, or an unmasked action collides."""
+
+    @classmethod
+    def for_preset(cls, preset: str, **override) -> "RewardConfig":
+        """The paper's three constraint settings, matching the cost presets: which terms are on."""
+        if preset not in PRESETS:
+            raise ValueError(f"unknown preset {preset!r}")
+        w = PRESETS[preset]
+        base = cls(elbow=cls.elbow if w.elbow else 0.0, install=cls.install if w.install else 0.0)
+        return replace(base, **override)
+
+
+@dataclass(frozen=True)
+class TrainConfig:
+    preset: str = "length+elbow+install"
+    """Constraint setting: which reward terms are on, and the cost the evaluation compares with A*'s."""
+    timesteps: int = 200_000
+    """PPO environment steps (after the warm start)."""
+    seed: int = 0
+    """Seeds the training rooms, the network and PPO."""
+    net: tuple[int, ...] = (256, 256)
+    """Shared actor-critic MLP widths. The paper's was (512, 512, 512, 512)."""
+    n_envs: int = 8
+    """Environments stepped together (in one process)."""
+    n_steps: int = 256
+    """Steps per environment per PPO rollout."""
+    batch_size: int = 512
+    n_epochs: int = 5
+    learning_rate: float = 1e-4
+    gamma: float = 0.99
+    gae_lambda: float = 0.95
+    clip_range: float = 0.1
+    ent_coef: float = 0.0
+    bc_rooms: int = 600
+    """Warm start: rooms whose A*-optimal routes are cloned before PPO; 0 trains PPO from scratch."""
+    dagger_rounds: int = 3
+    """Then rounds of DAgger: the policy drives, the exact router labels the states it visits."""
+    dagger_rooms: int = 300
+    """Rooms per DAgger round."""
+    dagger_eps: float = 0.1
+    """Share of random moves while the policy drives, so that it also sees how to recover."""
+    bc_epochs: int = 6
+    elbow_reward: Optional[float] = None
+    """Override the elbow reward (the paper's -20 variant); None keeps the preset's."""
+    drop: tuple[str, ...] = ()
+    """Observation groups left out (the paper's ablation drops 'angle')."""
+    eval_every: int = 25_000
+    """PPO steps between evaluations."""
+    eval_rooms: int = 50
+    """Fixed, seeded evaluation rooms the training never sees."""
+    checkpoint_every: int = 100_000
+    """PPO steps between checkpoints (NAME.ckpt.zip, resumable)."""
+    threads: int = 1
+    """Torch threads."""
+    reward_scale: float = 0.01
+    """PPO sees the paper's rewards times this, so that returns are near 1 for the critic (the optimal policy
+    does not change)."""
+    critic_warmup_rooms: int = 200
+    """Before PPO, fit the value head (trunk frozen) to the warm-started policy's returns on these rooms."""
+
+    def reward(self) -> RewardConfig:
+        over = {} if self.elbow_reward is None else {"elbow": self.elbow_reward}
+        return RewardConfig.for_preset(self.preset, **over)
+
+    def scaled_reward(self) -> RewardConfig:
+        r = self.reward()
+        return RewardConfig(**{k: v * self.reward_scale for k, v in asdict(r).items()})
+
+

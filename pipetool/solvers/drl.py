@@ -1,0 +1,46 @@
+"""The learned router: a trained policy's greedy masked rollout, one pipe at a time."""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Optional
+
+import numpy as np
+
+from ..errors import UsageError
+from ..grid import Port
+
+MODELS_DIR = Path(__file__).resolve().parents[2] / "models"
+
+
+def default_model(preset: Optional[str]) -> Path:
+    """The shipped model for a constraint preset: models/drl-PRESET.zip here, else in the source tree."""
+    if preset is None:
+        raise UsageError("--model: custom --weights have no shipped model; give --model PATH or a preset")
+    name = f"drl-{preset}.zip"
+    local = Path("models") / name
+    return local if local.exists() else MODELS_DIR / name
+
+
+@dataclass(frozen=True)
+class DrlResult:
+    cells: Optional[np.ndarray]
+    reason: Optional[str]
+    time_s: float
+    """Fields, observations and policy, from the grid to the route."""
+    observe_s: float
+    steps: int
+
+
+def drl_route(policy, usable: np.ndarray, blocked: np.ndarray, start: Port, end: Port) -> DrlResult:
+    """Route one pipe with the policy (pipetool.rl.policy.NumpyPolicy)."""
+    from ..rl.env import RoutingTask
+    from ..rl.policy import greedy_route
+
+    t0 = time.perf_counter()
+    task = RoutingTask(usable, blocked, start, end, policy.drop)
+    t1 = time.perf_counter()
+    r = greedy_route(policy, task)
+    return DrlResult(r.cells, r.reason, time.perf_counter() - t0, (t1 - t0) + r.observe_s, r.steps)
