@@ -14,7 +14,7 @@ METHODS := dijkstra astar
 RUNS := $(foreach m,$(METHODS),$(foreach w,$(PRESETS),$(m)__$(w)))
 SCENE_STAMP := scenes/paper/.done
 
-.PHONY: help setup test bench reproduce clean
+.PHONY: help setup test bench bench-drl reproduce clean train
 
 # $(call apt,PACKAGES): install Debian packages, with sudo when not root.
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
@@ -26,9 +26,10 @@ help:  ## list the targets
 $(STAMP): pyproject.toml
 	@command -v $(PYTHON) >/dev/null || { echo "error: $(PYTHON) not found; install Python 3.11" >&2; exit 1; }
 	@$(PYTHON) -c 'import ensurepip' 2>/dev/null || $(call apt,python3.11-venv)
+	@ldconfig -p | grep -q libOSMesa || $(call apt,libosmesa6)
 	$(PYTHON) -m venv $(VENV)
 	$(VENV)/bin/pip install -q --upgrade pip
-	$(VENV)/bin/pip install -q -e '.[rl,dev]'
+	$(VENV)/bin/pip install -q -e '.[rl,render,dev]'
 	@touch $@
 
 setup: $(STAMP)  ## create .venv and install pipetool with its dependencies
@@ -38,6 +39,12 @@ test: $(STAMP)  ## run the test suite
 
 bench: $(STAMP)  ## benchmarks: A*/Dijkstra medians on 100 rooms, a scipy baseline, scaling, start-up
 	$(PY) benchmarks/bench_core.py
+
+bench-drl: $(STAMP)  ## the shipped models on 200 unseen rooms against A*, env and training throughput
+	$(PY) benchmarks/bench_drl.py
+
+train: $(STAMP)  ## retrain the three shipped models (models/drl-PRESET.zip), about 20 minutes
+	$(foreach w,$(PRESETS),$(PIPETOOL) train --weights $(w) --out models/drl-$(w).zip &&) true
 
 $(SCENE_STAMP): $(STAMP)
 	$(PIPETOOL) gen --n $(N) --seed $(SEED) --out scenes/paper

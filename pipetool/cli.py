@@ -364,6 +364,68 @@ def train(
          f"{meta['wall_time_s']:.0f} s")
 
 
+def _size(text: str) -> tuple[int, int]:
+    try:
+        w, h = (int(v) for v in text.lower().split("x"))
+        if not (16 <= w <= 8192 and 16 <= h <= 8192):
+            raise ValueError
+    except ValueError:
+        raise UsageError(f"--size: {text!r} is not WIDTHxHEIGHT in pixels, each 16 to 8192, e.g. 1280x960") from None
+    return w, h
+
+
+@app.command()
+@_guard
+def render(
+    files: List[Path] = typer.Argument(..., help="Layouts of one scene (overlaid, one colour each), or a scene."),
+    out: Path = typer.Option(..., "--out", help="FILE.png (headless render) or FILE.glb (3D model)."),
+    size: str = typer.Option("1280x960", "--size", help="PNG size, WIDTHxHEIGHT."),
+    view: str = typer.Option("iso", "--view", help="iso, top, front or side."),
+    title: Optional[str] = typer.Option(None, "--title", help="A line of text at the top of the PNG."),
+) -> None:
+    """Draw a scene and its pipes: columns, beams and other obstacles by kind, pipes with elbow fittings."""
+    from .errors import InputError
+    from .fileio import parse_yaml, read_bytes
+    from .layout import load_layout
+    from .scene import load_scene
+    from .scoring import resolve_scene_path
+
+    if out.suffix.lower() not in (".png", ".glb"):
+        raise UsageError(f"--out: {out} must end in .png or .glb")
+    if view not in ("iso", "top", "front", "side"):
+        raise UsageError(f"--view: {view!r} is not one of iso, top, front, side")
+    wh = _size(size)
+    scene, layouts = None, []
+    for f in files:
+        doc = parse_yaml(read_bytes(f), str(f))
+        if isinstance(doc, dict) and doc.get("format") == "pipetool/layout-1":
+            layouts.append((f, load_layout(f)))
+        else:
+            if scene is not None:
+                raise UsageError(f"{f}: give at most one scene")
+            scene = load_scene(f)
+    if scene is None:
+        f, lay = layouts[0]
+        scene = load_scene(resolve_scene_path(lay, str(f)))
+    for f, lay in layouts:
+        if lay.scene_sha256 != scene.sha256:
+            raise InputError(str(f), f"scene_sha256: this layout is of another scene (or of an older version of "
+                                     f"it) than {scene.name}")
+    same_weights = len({tuple(lay.weights.as_dict().values()) for _, lay in layouts}) <= 1
+    labels = [lay.method if same_weights else f"{lay.method} ({lay.weights.preset or 'custom'})"
+              for _, lay in layouts]
+    if len(set(labels)) < len(labels):
+        labels = [f"{lab} [{f.name}]" for lab, (f, _) in zip(labels, layouts)]
+    from .render import build_model, render_png, save_glb
+
+    model, legend = build_model(scene, [lay for _, lay in layouts], labels)
+    if out.suffix.lower() == ".glb":
+        save_glb(model, out)
+    else:
+        render_png(model, legend, scene.room, out, wh, view, title)
+    _err(f"wrote {out}")
+
+
 def run() -> None:
     """Console-script entry point."""
     app(prog_name="pipetool")

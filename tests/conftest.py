@@ -1,12 +1,16 @@
 from __future__ import annotations
 
-from pathlib import Path
+import os
 
-import pytest
-import yaml
-from typer.testing import CliRunner
+os.environ.setdefault("PYOPENGL_PLATFORM", "osmesa")  # before any test module imports pyrender or OpenGL
 
-from pipetool.cli import app
+from pathlib import Path  # noqa: E402
+
+import pytest  # noqa: E402
+import yaml  # noqa: E402
+from typer.testing import CliRunner  # noqa: E402
+
+from pipetool.cli import app  # noqa: E402
 
 
 def tiny_scene(**over) -> dict:

@@ -88,7 +88,7 @@ class TrainConfig:
     reward_scale: float = 0.01
     """PPO sees the paper's rewards times this, so that returns are near 1 for the critic (the optimal policy
     does not change)."""
-    critic_warmup_rooms: int = 200
+    critic_warmup_rooms: int = 100
     """Before PPO, fit the value head (trunk frozen) to the warm-started policy's returns on these rooms."""
 
     def reward(self) -> RewardConfig:

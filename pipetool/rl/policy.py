@@ -72,7 +72,17 @@ def load_policy(path) -> NumpyPolicy:
     if n_in != obs_size(drop):
         raise InputError(str(path), f"model expects {n_in} observation features, this pipetool computes "
                                     f"{obs_size(drop)} (drop={list(drop)}): retrain it")
+    _warm_kernels(policy)
     return policy
+
+
+def _warm_kernels(policy: NumpyPolicy) -> None:
+    """Load the observation kernels (numba) once, so that no route's time includes it."""
+    from ..grid import Port
+    from .env import RoutingTask
+
+    usable = np.ones((3, 1, 1), dtype=bool)
+    greedy_route(policy, RoutingTask(usable, ~usable, Port((0, 0, 0), 0), Port((2, 0, 0), 0), policy.drop))
 
 
 @dataclass(frozen=True)

@@ -183,14 +183,15 @@ def warm_critic(model, cfg: TrainConfig, rng: np.random.Generator, log: Callable
     env = PipeRoutingEnv(reward=cfg.scaled_reward(), drop=cfg.drop)
     env.reset(seed=int(rng.integers(2**31 - 1)))
     policy = model.policy
+    fast = NumpyPolicy.from_sb3(model, cfg.preset, cfg.drop)
     obs_all, ret_all = [], []
     for _ in range(cfg.critic_warmup_rooms):
         o, _ = env.reset()
         ep_obs, ep_r = [], []
         while True:
-            with torch.no_grad():
-                t = torch.as_tensor(o[None])
-                a = int(policy.get_distribution(t, action_masks=env.action_masks()[None]).sample()[0])
+            logits = np.where(env.action_masks(), fast.logits(o), -np.inf)
+            p = np.exp(logits - logits.max())
+            a = int(rng.choice(6, p=p / p.sum()))  # sampled, as PPO's rollouts will be
             ep_obs.append(o)
             o, r, term, trunc, _ = env.step(a)
             ep_r.append(r)
@@ -336,15 +337,16 @@ def train(cfg: TrainConfig, out: Path, resume: Optional[Path] = None,
     meta = {
         "format": "pipetool/model-1",
         "config": {**asdict(cfg), "net": list(cfg.net), "drop": list(cfg.drop)},
-        "reward": asdict(reward),
+        "reward": asdict(cfg.reward()),
+        "reward_scale": cfg.reward_scale,
         "timesteps": int(model.num_timesteps),
         "selected_at_timesteps": final["timesteps"],
         "wall_time_s": round(time.perf_counter() - t_start, 1),
         "ppo_steps_per_s": round(cfg.timesteps / ppo_s, 1) if cfg.timesteps else None,
         "time_to_95_success_s": reached[0]["wall_s"] if reached else None,
         "machine": _machine(),
-        "final_eval": final,
-        "last_eval": last,
+        "final_eval": dict(final),
+        "last_eval": dict(last),
         "checkpoint": ckpt.name,
         "log": log_path.name,
     }

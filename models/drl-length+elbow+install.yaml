@@ -1,0 +1,74 @@
+format: pipetool/model-1
+config:
+  preset: length+elbow+install
+  timesteps: 200000
+  seed: 0
+  net:
+  - 256
+  - 256
+  n_envs: 8
+  n_steps: 256
+  batch_size: 512
+  n_epochs: 5
+  learning_rate: 0.0001
+  gamma: 0.99
+  gae_lambda: 0.95
+  clip_range: 0.1
+  ent_coef: 0.0
+  bc_rooms: 600
+  dagger_rounds: 3
+  dagger_rooms: 300
+  dagger_eps: 0.1
+  bc_epochs: 6
+  elbow_reward: null
+  drop: []
+  eval_every: 25000
+  eval_rooms: 50
+  checkpoint_every: 100000
+  threads: 1
+  reward_scale: 0.01
+  critic_warmup_rooms: 100
+reward:
+  success: 100.0
+  closer: 1.0
+  further: -1.0
+  step: -0.5
+  elbow: -5.0
+  install: -0.15
+  fail: -100.0
+reward_scale: 0.01
+timesteps: 200704
+selected_at_timesteps: 0
+wall_time_s: 271.0
+ppo_steps_per_s: 2569.7
+time_to_95_success_s: 61.6
+machine:
+  platform: Linux-6.18.44-fc-v1607-x86_64-with-glibc2.36
+  python: 3.11.7
+  cpus: 2
+  torch: 2.13.0+cpu
+  torch_threads: 1
+final_eval:
+  phase: dagger3
+  timesteps: 0
+  wall_s: 189.5
+  success_rate: 1.0
+  cost_ratio: 1.0440310667439623
+  length: 98.56
+  elbows: 5.52
+  install: 0.216585429409117
+  route_ms_median: 7.252085999880364
+  observe_ms_median: 0.7675680014926911
+last_eval:
+  phase: final
+  timesteps: 200704
+  wall_s: 271.0
+  success_rate: 1.0
+  cost_ratio: 1.0916562974762234
+  length: 94.68
+  elbows: 5.9
+  install: 0.5116229149136936
+  route_ms_median: 5.198414500227955
+  observe_ms_median: 0.6553885000357695
+checkpoint: drl-length+elbow+install.ckpt.zip
+log: drl-length+elbow+install.log.csv

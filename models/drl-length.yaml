@@ -1,0 +1,74 @@
+format: pipetool/model-1
+config:
+  preset: length
+  timesteps: 200000
+  seed: 0
+  net:
+  - 256
+  - 256
+  n_envs: 8
+  n_steps: 256
+  batch_size: 512
+  n_epochs: 5
+  learning_rate: 0.0001
+  gamma: 0.99
+  gae_lambda: 0.95
+  clip_range: 0.1
+  ent_coef: 0.0
+  bc_rooms: 600
+  dagger_rounds: 3
+  dagger_rooms: 300
+  dagger_eps: 0.1
+  bc_epochs: 6
+  elbow_reward: null
+  drop: []
+  eval_every: 25000
+  eval_rooms: 50
+  checkpoint_every: 100000
+  threads: 1
+  reward_scale: 0.01
+  critic_warmup_rooms: 100
+reward:
+  success: 100.0
+  closer: 1.0
+  further: -1.0
+  step: -0.5
+  elbow: 0.0
+  install: 0.0
+  fail: -100.0
+reward_scale: 0.01
+timesteps: 200704
+selected_at_timesteps: 0
+wall_time_s: 214.2
+ppo_steps_per_s: 2394.4
+time_to_95_success_s: 64.7
+machine:
+  platform: Linux-6.18.44-fc-v1607-x86_64-with-glibc2.36
+  python: 3.11.7
+  cpus: 2
+  torch: 2.13.0+cpu
+  torch_threads: 1
+final_eval:
+  phase: dagger2
+  timesteps: 0
+  wall_s: 94.5
+  success_rate: 1.0
+  cost_ratio: 1.0
+  length: 85.44
+  elbows: 4.36
+  install: 4.498548370264484
+  route_ms_median: 4.863445500177477
+  observe_ms_median: 0.6186789994444553
+last_eval:
+  phase: final
+  timesteps: 200704
+  wall_s: 214.2
+  success_rate: 1.0
+  cost_ratio: 1.0
+  length: 85.44
+  elbows: 5.2
+  install: 4.620352902014321
+  route_ms_median: 4.986185999769077
+  observe_ms_median: 0.6174029990688723
+checkpoint: drl-length.ckpt.zip
+log: drl-length.log.csv

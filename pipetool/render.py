@@ -1,0 +1,257 @@
+"""Scenes and layouts as a 3D model (trimesh), rendered headless to PNG (pyrender on OSMesa) or saved as GLB."""
+
+from __future__ import annotations
+
+import os
+
+os.environ.setdefault("PYOPENGL_PLATFORM", "osmesa")  # before anything imports OpenGL
+
+import ctypes.util  # noqa: E402
+import math  # noqa: E402
+from dataclasses import dataclass  # noqa: E402
+from pathlib import Path  # noqa: E402
+from typing import Optional, Sequence  # noqa: E402
+
+import numpy as np  # noqa: E402
+
+from .errors import OutputError, PipetoolError  # noqa: E402
+from .layout import Layout  # noqa: E402
+from .scene import Scene  # noqa: E402
+
+VIEWS = ("iso", "top", "front", "side")
+
+#: RGBA 0-255 per obstacle kind; beams by role.
+KIND_COLOURS = {
+    "column": (112, 122, 140, 255),
+    "beam/main": (150, 104, 70, 255),
+    "beam/secondary": (205, 160, 110, 255),
+    "beam": (170, 125, 85, 255),
+    "wall": (175, 175, 170, 255),
+    "slab": (150, 150, 150, 255),
+    "duct": (120, 180, 215, 255),
+    "pipe": (90, 90, 90, 255),
+    "equipment": (110, 170, 110, 255),
+    "other": (160, 150, 180, 255),
+}
+#: Pipe colours, one per overlaid layout.
+PIPE_COLOURS = [(220, 40, 40, 255), (30, 100, 230, 255), (240, 160, 20, 255), (150, 50, 200, 255),
+                (20, 170, 150, 255), (230, 90, 170, 255)]
+START_COLOUR = (30, 190, 60, 255)
+END_COLOUR = (200, 30, 30, 255)
+FLOOR_COLOUR = (215, 212, 205, 255)
+WALL_COLOUR = (200, 210, 225, 40)
+
+
+class RenderError(PipetoolError):
+    pass
+
+
+def _kind_colour(o) -> tuple[int, int, int, int]:
+    role = o.extra.get("role")
+    return KIND_COLOURS.get(f"{o.kind}/{role}", KIND_COLOURS.get(o.kind, KIND_COLOURS["other"]))
+
+
+def _box(lo, hi, colour):
+    import trimesh
+
+    lo, hi = np.asarray(lo, float), np.asarray(hi, float)
+    size = np.maximum(hi - lo, 1e-3)
+    m = trimesh.creation.box(extents=size, transform=trimesh.transformations.translation_matrix((lo + hi) / 2))
+    m.visual.face_colors = colour
+    return m
+
+
+def _pipe_mesh(points: Sequence, radius: float, colour):
+    """Cylinders along a polyline with a sphere (the elbow fitting) at every bend."""
+    import trimesh
+
+    parts = []
+    pts = [np.asarray(p, float) for p in points]
+    for a, b in zip(pts, pts[1:]):
+        if np.linalg.norm(b - a) < 1e-9:
+            continue
+        parts.append(trimesh.creation.cylinder(radius=radius, segment=np.stack([a, b]), sections=16))
+    for p in pts[1:-1]:
+        s = trimesh.creation.icosphere(subdivisions=2, radius=radius * 1.35)
+        s.apply_translation(p)
+        parts.append(s)
+    m = trimesh.util.concatenate(parts)
+    m.visual.face_colors = colour
+    return m
+
+
+def _marker(p, radius, colour):
+    import trimesh
+
+    m = trimesh.creation.icosphere(subdivisions=2, radius=radius)
+    m.apply_translation(np.asarray(p, float))
+    m.visual.face_colors = colour
+    return m
+
+
+@dataclass(frozen=True)
+class Legend:
+    label: str
+    colour: tuple
+
+
+def build_model(scene: Scene, layouts: Sequence[Layout] = (), labels: Optional[Sequence[str]] = None,
+                walls: bool = True):
+    """A trimesh.Scene in metres: one named node per obstacle (obstacle_N_kind) and per routed pipe
+    (pipe_LABEL_ID), the floor, translucent walls, and start/end markers. Returns (scene, legend)."""
+    import trimesh
+
+    X, Y, Z = scene.room
+    t = 0.02
+    ts = trimesh.Scene()
+    ts.add_geometry(_box((0, 0, -t), (X, Y, 0), FLOOR_COLOUR), node_name="floor", geom_name="floor")
+    if walls:  # thin and translucent, so that they do not hide the inside
+        for name, lo, hi in (("wall_x0", (-t, 0, 0), (0, Y, Z)), ("wall_y1", (0, Y, 0), (X, Y + t, Z))):
+            ts.add_geometry(_box(lo, hi, WALL_COLOUR), node_name=name, geom_name=name)
+    for n, o in enumerate(scene.obstacles):
+        name = f"obstacle_{n}_{o.kind}"
+        ts.add_geometry(_box(o.min, o.max, _kind_colour(o)), node_name=name, geom_name=name)
+    labels = list(labels) if labels else [lay.method for lay in layouts]
+    pipes = {p.id: p for p in scene.pipes}
+    legend = [Legend("start", START_COLOUR), Legend("end", END_COLOUR)] if scene.pipes else []
+    for k, (lay, label) in enumerate(zip(layouts, labels)):
+        colour = PIPE_COLOURS[k % len(PIPE_COLOURS)]
+        legend.append(Legend(label, colour))
+        shrink = 1.0 - 0.12 * k  # overlaid layouts: slightly thinner, so that coincident runs stay visible
+        for r in lay.routes:
+            if not r.routed or len(r.points) < 2:
+                continue
+            radius = 0.5 * pipes[r.pipe].diameter * shrink if r.pipe in pipes else 0.05
+            name = f"pipe_{label}_{r.pipe}"
+            ts.add_geometry(_pipe_mesh(r.points, radius, colour), node_name=name, geom_name=name)
+    # For the camera: sample points along the pipes, and the obstacle boxes that may hide them.
+    samples = []
+    for lay in layouts:
+        for r in lay.routes:
+            for a, b in zip(r.points, r.points[1:]):
+                samples += [np.add(a, np.subtract(b, a) * f) for f in np.linspace(0, 1, 6)]
+    ts.metadata["pipe_points"] = np.array(samples).reshape(-1, 3) if samples else None
+    ts.metadata["boxes"] = np.array([[o.min, o.max] for o in scene.obstacles], dtype=float).reshape(-1, 2, 3)
+    for p in scene.pipes:
+        ts.add_geometry(_marker(p.start, 0.12, START_COLOUR), node_name=f"start_{p.id}", geom_name=f"start_{p.id}")
+        ts.add_geometry(_marker(p.end, 0.12, END_COLOUR), node_name=f"end_{p.id}", geom_name=f"end_{p.id}")
+    return ts, legend
+
+
+ISO_DIRECTIONS = [(sx, sy * 1.3, 0.5) for sx, sy in ((1, -1), (-1, -1), (1, 1), (-1, 1))]
+
+
+def _visible(eye: np.ndarray, points: np.ndarray, boxes: np.ndarray) -> int:
+    """How many points the eye sees past the obstacle boxes (slab test of each sight line against each box)."""
+    if len(points) == 0 or len(boxes) == 0:
+        return len(points)
+    d = points - eye                                   # (p, 3)
+    lo, hi = boxes[:, 0], boxes[:, 1]                  # (b, 3)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        t1 = (lo[None] - eye) / d[:, None]             # (p, b, 3)
+        t2 = (hi[None] - eye) / d[:, None]
+    tmin = np.nanmax(np.minimum(t1, t2), axis=2)
+    tmax = np.nanmin(np.maximum(t1, t2), axis=2)
+    hit = (tmax >= np.maximum(tmin, 0.0)) & (tmin < 0.999)
+    return int((~hit.any(axis=1)).sum())
+
+
+def camera_pose(room, view: str, yfov: float, aspect: float, direction=None) -> np.ndarray:
+    """A 4x4 camera-to-world pose looking at the room's centre from `view`, far enough to see it all."""
+    X, Y, Z = room
+    centre = np.array([X / 2, Y / 2, Z / 2])
+    if direction is None:
+        direction = {"iso": ISO_DIRECTIONS[0], "top": (0.0, -1e-3, 1.0), "front": (0.0, -1.0, 0.15),
+                     "side": (1.0, 0.0, 0.15)}[view]
+    d = np.asarray(direction, dtype=float) / np.linalg.norm(direction)
+    radius = 0.5 * math.sqrt(X * X + Y * Y + Z * Z)
+    half = min(yfov, 2 * math.atan(math.tan(yfov / 2) * aspect)) / 2
+    eye = centre + d * radius / math.sin(half) * 1.05
+    forward = centre - eye
+    forward /= np.linalg.norm(forward)
+    up = np.array([0.0, 0.0, 1.0])
+    right = np.cross(forward, up)
+    right /= np.linalg.norm(right)
+    true_up = np.cross(right, forward)
+    pose = np.eye(4)
+    pose[:3, 0], pose[:3, 1], pose[:3, 2], pose[:3, 3] = right, true_up, -forward, eye
+    return pose
+
+
+def _need_osmesa() -> None:
+    if ctypes.util.find_library("OSMesa") is None:
+        raise RenderError("render: the OSMesa library (headless OpenGL) is not installed; install it with "
+                          "`sudo apt-get install libosmesa6` (make installs it for you)")
+
+
+def render_png(model, legend: Sequence[Legend], room, out: Path, size=(1280, 960), view: str = "iso",
+               title: Optional[str] = None) -> None:
+    """Render with pyrender on OSMesa, draw the legend, and write out atomically."""
+    _need_osmesa()
+    import pyrender
+    from PIL import Image, ImageDraw, ImageFont
+
+    w, h = size
+    yfov = math.radians(40)
+    sc = pyrender.Scene(bg_color=(1.0, 1.0, 1.0, 1.0), ambient_light=(0.35, 0.35, 0.35))
+    for name, geom in model.geometry.items():
+        node = model.graph.geometry_nodes.get(name, [name])[0]
+        tf = model.graph.get(node)[0]
+        mesh = pyrender.Mesh.from_trimesh(geom, smooth=False)
+        for prim in mesh.primitives:
+            if geom.visual.face_colors[0][3] < 255:
+                prim.material = pyrender.MetallicRoughnessMaterial(
+                    baseColorFactor=np.asarray(geom.visual.face_colors[0]) / 255.0, alphaMode="BLEND",
+                    doubleSided=True)
+        sc.add(mesh, pose=tf, name=name)
+    pose = camera_pose(room, view, yfov, w / h)
+    if view == "iso" and model.metadata.get("pipe_points") is not None:
+        # Of the four iso corners, look from the one that sees the most of the pipes past the obstacles.
+        pts, boxes = model.metadata["pipe_points"], model.metadata["boxes"]
+        poses = [camera_pose(room, view, yfov, w / h, dvec) for dvec in ISO_DIRECTIONS]
+        scores = [_visible(p[:3, 3], pts, boxes) for p in poses]
+        pose = poses[int(np.argmax(scores))]
+    sc.add(pyrender.PerspectiveCamera(yfov=yfov, aspectRatio=w / h), pose=pose)
+    sc.add(pyrender.DirectionalLight(color=np.ones(3), intensity=3.0), pose=pose)
+    key = camera_pose(room, "side", yfov, w / h)
+    sc.add(pyrender.DirectionalLight(color=np.ones(3), intensity=1.5), pose=key)
+    try:
+        r = pyrender.OffscreenRenderer(w, h)
+        colour, _ = r.render(sc, flags=pyrender.RenderFlags.SHADOWS_DIRECTIONAL)
+        r.delete()
+    except Exception as e:  # OpenGL failures come as many types; all mean the same thing here
+        raise RenderError(f"render: OpenGL (OSMesa) failed: {type(e).__name__}: {e}") from None
+    img = Image.fromarray(colour)
+    draw = ImageDraw.Draw(img)
+    px = max(12, h // 48)
+    font = ImageFont.load_default(size=px)
+    y = px // 2
+    if title:
+        draw.text((px, y), title, fill=(20, 20, 20), font=font)
+        y += int(px * 1.6)
+    for item in legend:
+        draw.rectangle((px, y + px // 5, px * 2.6, y + px), fill=tuple(item.colour[:3]))
+        draw.text((px * 3, y), item.label, fill=(20, 20, 20), font=font)
+        y += int(px * 1.5)
+    out = Path(out)
+    tmp = out.with_name(f".{out.name}.tmp.png")
+    try:
+        out.parent.mkdir(parents=True, exist_ok=True)
+        img.save(tmp)
+        os.replace(tmp, out)
+    except OSError as e:
+        tmp.unlink(missing_ok=True)
+        raise OutputError(f"{out}: cannot write: {e.strerror}") from None
+
+
+def save_glb(model, out: Path) -> None:
+    data = model.export(file_type="glb")
+    out = Path(out)
+    tmp = out.with_name(f".{out.name}.tmp")
+    try:
+        out.parent.mkdir(parents=True, exist_ok=True)
+        tmp.write_bytes(data)
+        os.replace(tmp, out)
+    except OSError as e:
+        tmp.unlink(missing_ok=True)
+        raise OutputError(f"{out}: cannot write: {e.strerror}") from None
