@@ -1,0 +1,74 @@
+format: pipetool/model-1
+config:
+  preset: length+elbow
+  timesteps: 200000
+  seed: 0
+  net:
+  - 256
+  - 256
+  n_envs: 8
+  n_steps: 256
+  batch_size: 512
+  n_epochs: 5
+  learning_rate: 0.0001
+  gamma: 0.99
+  gae_lambda: 0.95
+  clip_range: 0.1
+  ent_coef: 0.0
+  bc_rooms: 600
+  dagger_rounds: 3
+  dagger_rooms: 300
+  dagger_eps: 0.1
+  bc_epochs: 6
+  elbow_reward: null
+  drop: []
+  eval_every: 25000
+  eval_rooms: 50
+  checkpoint_every: 100000
+  threads: 1
+  reward_scale: 0.01
+  critic_warmup_rooms: 100
+reward:
+  success: 100.0
+  closer: 1.0
+  further: -1.0
+  step: -0.5
+  elbow: -5.0
+  install: 0.0
+  fail: -100.0
+reward_scale: 0.01
+timesteps: 200704
+selected_at_timesteps: 25000
+wall_time_s: 246.5
+ppo_steps_per_s: 2480.4
+time_to_95_success_s: 79.6
+machine:
+  platform: Linux-6.18.44-fc-v1607-x86_64-with-glibc2.36
+  python: 3.11.7
+  cpus: 2
+  torch: 2.13.0+cpu
+  torch_threads: 1
+final_eval:
+  phase: ppo
+  timesteps: 25000
+  wall_s: 175.5
+  success_rate: 1.0
+  cost_ratio: 1.0
+  length: 85.44
+  elbows: 2.2
+  install: 7.257389330507299
+  route_ms_median: 4.866992999950526
+  observe_ms_median: 0.620424498038119
+last_eval:
+  phase: final
+  timesteps: 200704
+  wall_s: 246.5
+  success_rate: 1.0
+  cost_ratio: 1.0028070175438595
+  length: 85.72
+  elbows: 2.22
+  install: 7.387592338446077
+  route_ms_median: 5.000789000177974
+  observe_ms_median: 0.6493469995803025
+checkpoint: drl-length+elbow.ckpt.zip
+log: drl-length+elbow.log.csv
