@@ -10,11 +10,11 @@ SEED   ?= 2024
 
 # The paper's experiment: 100 rooms, both exact methods, the three constraint settings.
 PRESETS := length length+elbow length+elbow+install
-METHODS := dijkstra astar
+METHODS := dijkstra astar drl
 RUNS := $(foreach m,$(METHODS),$(foreach w,$(PRESETS),$(m)__$(w)))
-SCENE_STAMP := scenes/paper/.done
+.SECONDEXPANSION:
 
-.PHONY: help setup test bench bench-drl reproduce clean train
+.PHONY: help setup test bench bench-drl reproduce clean train ablations
 
 # $(call apt,PACKAGES): install Debian packages, with sudo when not root.
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
@@ -37,8 +37,9 @@ setup: $(STAMP)  ## create .venv and install pipetool with its dependencies
 test: $(STAMP)  ## run the test suite
 	$(PY) -m pytest
 
-bench: $(STAMP)  ## benchmarks: A*/Dijkstra medians on 100 rooms, a scipy baseline, scaling, start-up
+bench: $(STAMP)  ## benchmarks: A*/Dijkstra medians on 100 rooms, a scipy baseline, scaling, start-up; rendering
 	$(PY) benchmarks/bench_core.py
+	$(PY) benchmarks/bench_render.py
 
 bench-drl: $(STAMP)  ## the shipped models on 200 unseen rooms against A*, env and training throughput
 	$(PY) benchmarks/bench_drl.py
@@ -46,24 +47,44 @@ bench-drl: $(STAMP)  ## the shipped models on 200 unseen rooms against A*, env a
 train: $(STAMP)  ## retrain the three shipped models (models/drl-PRESET.zip), about 20 minutes
 	$(foreach w,$(PRESETS),$(PIPETOOL) train --weights $(w) --out models/drl-$(w).zip &&) true
 
-$(SCENE_STAMP): $(STAMP)
-	$(PIPETOOL) gen --n $(N) --seed $(SEED) --out scenes/paper
+ablations: $(STAMP)  ## retrain Figure 2's ablations (no angle feature; elbow reward -20), about 12 minutes
+	$(PIPETOOL) train --drop angle --out models/ablations/no-angle.zip
+	$(PIPETOOL) train --elbow-reward -20 --out models/ablations/elbow-20.zip
+
+# `make reproduce` writes under WORK (default: here): scenes/paper, layouts, renders.
+WORK    ?= .
+SCENES  := $(WORK)/scenes/paper
+LAYOUTS := $(WORK)/layouts
+RENDERS := $(WORK)/renders
+LAYOUT_FILES = $(foreach r,$(RUNS),$(LAYOUTS)/$(r)/*.layout.yaml)
+DONE = $(foreach r,$(RUNS),$(LAYOUTS)/$(r)/.done)
+
+$(SCENES)/.done: $(STAMP)
+	$(PIPETOOL) gen --n $(N) --seed $(SEED) --out $(SCENES)
 	@touch $@
 
-layouts/%/.done: $(SCENE_STAMP)
-	$(PIPETOOL) route scenes/paper/*.yaml --method $(firstword $(subst __, ,$*)) \
-	  --weights $(lastword $(subst __, ,$*)) --jobs $(JOBS) --out layouts/$*
+# layouts/METHOD__PRESET/.done; drl layouts also depend on the model they use.
+$(LAYOUTS)/%/.done: $(SCENES)/.done $$(if $$(findstring drl__,$$*),models/drl-$$(lastword $$(subst __, ,$$*)).zip)
+	$(PIPETOOL) route $(SCENES)/*.yaml --method $(firstword $(subst __, ,$*)) \
+	  --weights $(lastword $(subst __, ,$*)) --jobs $(JOBS) --out $(LAYOUTS)/$* || [ $$? = 3 ]
 	@touch $@
 
-LAYOUT_FILES = $(foreach r,$(RUNS),layouts/$(r)/*.layout.yaml)
+$(RENDERS)/table2.md: $(DONE)
+	@mkdir -p $(RENDERS)
+	$(PIPETOOL) score --csv $(LAYOUT_FILES) > $(RENDERS)/routes.csv.tmp && mv $(RENDERS)/routes.csv.tmp $(RENDERS)/routes.csv
+	$(PY) -m pipetool.report table2 $(LAYOUT_FILES) --out $(RENDERS)/table2
 
-renders/table2.csv: $(foreach r,$(RUNS),layouts/$(r)/.done)
-	@mkdir -p renders
-	$(PIPETOOL) score --csv $(LAYOUT_FILES) > renders/routes.csv.tmp && mv renders/routes.csv.tmp renders/routes.csv
-	$(PIPETOOL) score --csv --no-routes $(LAYOUT_FILES) > $@.tmp && mv $@.tmp $@
-	$(PIPETOOL) score --no-routes $(LAYOUT_FILES)
+$(RENDERS)/figure2.png: $(wildcard models/*.log.csv models/ablations/*.log.csv) | $(STAMP)
+	$(PY) -m pipetool.report figure2 --out $@
 
-reproduce: renders/table2.csv  ## the paper's experiment end to end: gen, route (both exact methods), score
+$(RENDERS)/figure3.png: $(DONE)
+	$(PY) -m pipetool.report figure3 --layouts $(LAYOUTS) --out $(RENDERS)
 
-clean:  ## remove generated scenes, layouts and renders (keeps .venv)
-	rm -rf scenes/paper layouts renders/table2.* renders/routes.csv
+ifeq ($(TRAIN),1)
+reproduce: train
+endif
+reproduce: $(RENDERS)/table2.md $(RENDERS)/figure2.png $(RENDERS)/figure3.png  ## the paper's experiment end to end: Table 2, Figures 2 and 3 (TRAIN=1 retrains first)
+	@cat $(RENDERS)/table2.md
+
+clean:  ## remove generated scenes, layouts and renders (keeps .venv and models)
+	rm -rf $(SCENES) $(LAYOUTS) $(RENDERS)/table2.* $(RENDERS)/routes.csv $(RENDERS)/figure*.png $(RENDERS)/room_*.png

@@ -25,8 +25,10 @@ import yaml  # noqa: E402
 from pipetool.cost import PRESETS, route_cost  # noqa: E402
 from pipetool.generate import generate_room  # noqa: E402
 from pipetool.metrics import elbows, install_sum, moves  # noqa: E402
-from pipetool.rl.env import PipeRoutingEnv, RoutingTask  # noqa: E402
-from pipetool.rl.policy import greedy_route, load_policy  # noqa: E402
+from pipetool.grid import blocked_grid, install_field, pipe_ports  # noqa: E402
+from pipetool.rl.env import PipeRoutingEnv  # noqa: E402
+from pipetool.rl.policy import load_policy  # noqa: E402
+from pipetool.solvers.drl import drl_route  # noqa: E402
 from pipetool.solvers.exact import find_route  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -40,11 +42,15 @@ def bench_model(preset: str, n_rooms: int) -> dict:
     w = PRESETS[preset]
     ok, ratios, times, obs_times, fails = 0, [], [], [], {}
     for i in range(1, n_rooms + 1):
-        task = RoutingTask.for_pipe(generate_room(BENCH_SEED, i), 0, policy.drop)
-        best = find_route(task.base_occ == 0, task.d, task.start, task.end, w, "astar")
-        opt = route_cost(w, moves(best.cells), elbows(best.cells, task.start.heading, task.end.heading),
-                         install_sum(best.cells, task.d))
-        r = greedy_route(policy, task)
+        scene = generate_room(BENCH_SEED, i)
+        blocked = blocked_grid(scene)
+        d = install_field(blocked)
+        start, end = pipe_ports(scene, scene.pipes[0])
+        best = find_route(~blocked, d, start, end, w, "astar")
+        opt = route_cost(w, moves(best.cells), elbows(best.cells, start.heading, end.heading),
+                         install_sum(best.cells, d))
+        # As `route --method drl` does: the fields, then the rollout (both timed; fields count as observation).
+        r = drl_route(policy, ~blocked, blocked, start, end)
         times.append(r.time_s)
         obs_times.append(r.observe_s)
         if r.cells is None:
@@ -52,8 +58,7 @@ def bench_model(preset: str, n_rooms: int) -> dict:
             fails[key] = fails.get(key, 0) + 1
             continue
         ok += 1
-        c = route_cost(w, moves(r.cells), elbows(r.cells, task.start.heading, task.end.heading),
-                       install_sum(r.cells, task.d))
+        c = route_cost(w, moves(r.cells), elbows(r.cells, start.heading, end.heading), install_sum(r.cells, d))
         ratios.append(c / opt)
     return {"preset": preset, "rooms": n_rooms, "success_rate": ok / n_rooms,
             "cost_ratio_mean": statistics.fmean(ratios) if ratios else None,

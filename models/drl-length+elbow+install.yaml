@@ -1,7 +1,7 @@
 format: pipetool/model-1
 config:
   preset: length+elbow+install
-  timesteps: 200000
+  timesteps: 300000
   seed: 0
   net:
   - 256
@@ -10,8 +10,8 @@ config:
   n_steps: 256
   batch_size: 512
   n_epochs: 5
-  learning_rate: 0.0001
-  gamma: 0.99
+  learning_rate: 5.0e-05
+  gamma: 0.999
   gae_lambda: 0.95
   clip_range: 0.1
   ent_coef: 0.0
@@ -37,11 +37,11 @@ reward:
   install: -0.15
   fail: -100.0
 reward_scale: 0.01
-timesteps: 200704
-selected_at_timesteps: 0
-wall_time_s: 271.0
-ppo_steps_per_s: 2569.7
-time_to_95_success_s: 61.6
+timesteps: 301056
+selected_at_timesteps: 250000
+wall_time_s: 298.8
+ppo_steps_per_s: 2590.8
+time_to_95_success_s: 58.2
 machine:
   platform: Linux-6.18.44-fc-v1607-x86_64-with-glibc2.36
   python: 3.11.7
@@ -49,26 +49,26 @@ machine:
   torch: 2.13.0+cpu
   torch_threads: 1
 final_eval:
-  phase: dagger3
-  timesteps: 0
-  wall_s: 189.5
+  phase: ppo
+  timesteps: 250000
+  wall_s: 279.0
   success_rate: 1.0
-  cost_ratio: 1.0440310667439623
-  length: 98.56
-  elbows: 5.52
-  install: 0.216585429409117
-  route_ms_median: 7.252085999880364
-  observe_ms_median: 0.7675680014926911
+  cost_ratio: 1.0380034647922027
+  length: 101.36
+  elbows: 5.18
+  install: 0.1716787839546954
+  route_ms_median: 5.921359999774722
+  observe_ms_median: 0.731285495476186
 last_eval:
   phase: final
-  timesteps: 200704
-  wall_s: 271.0
+  timesteps: 301056
+  wall_s: 298.8
   success_rate: 1.0
-  cost_ratio: 1.0916562974762234
-  length: 94.68
-  elbows: 5.9
-  install: 0.5116229149136936
-  route_ms_median: 5.198414500227955
-  observe_ms_median: 0.6553885000357695
+  cost_ratio: 1.0538275501669312
+  length: 102.0
+  elbows: 5.12
+  install: 0.31114838300837827
+  route_ms_median: 5.924195500028873
+  observe_ms_median: 0.7510365007874498
 checkpoint: drl-length+elbow+install.ckpt.zip
 log: drl-length+elbow+install.log.csv

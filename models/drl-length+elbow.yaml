@@ -1,7 +1,7 @@
 format: pipetool/model-1
 config:
   preset: length+elbow
-  timesteps: 200000
+  timesteps: 300000
   seed: 0
   net:
   - 256
@@ -10,8 +10,8 @@ config:
   n_steps: 256
   batch_size: 512
   n_epochs: 5
-  learning_rate: 0.0001
-  gamma: 0.99
+  learning_rate: 5.0e-05
+  gamma: 0.999
   gae_lambda: 0.95
   clip_range: 0.1
   ent_coef: 0.0
@@ -37,11 +37,11 @@ reward:
   install: 0.0
   fail: -100.0
 reward_scale: 0.01
-timesteps: 200704
+timesteps: 301056
 selected_at_timesteps: 25000
-wall_time_s: 246.5
-ppo_steps_per_s: 2480.4
-time_to_95_success_s: 79.6
+wall_time_s: 260.6
+ppo_steps_per_s: 2518.4
+time_to_95_success_s: 72.8
 machine:
   platform: Linux-6.18.44-fc-v1607-x86_64-with-glibc2.36
   python: 3.11.7
@@ -51,24 +51,24 @@ machine:
 final_eval:
   phase: ppo
   timesteps: 25000
-  wall_s: 175.5
+  wall_s: 151.1
   success_rate: 1.0
   cost_ratio: 1.0
   length: 85.44
   elbows: 2.2
-  install: 7.257389330507299
-  route_ms_median: 4.866992999950526
-  observe_ms_median: 0.620424498038119
+  install: 7.2584272870962785
+  route_ms_median: 5.1125429999956395
+  observe_ms_median: 0.6420514978344727
 last_eval:
   phase: final
-  timesteps: 200704
-  wall_s: 246.5
+  timesteps: 301056
+  wall_s: 260.6
   success_rate: 1.0
-  cost_ratio: 1.0028070175438595
-  length: 85.72
-  elbows: 2.22
-  install: 7.387592338446077
-  route_ms_median: 5.000789000177974
-  observe_ms_median: 0.6493469995803025
+  cost_ratio: 1.0068170509886756
+  length: 85.76
+  elbows: 2.26
+  install: 7.2738410218801155
+  route_ms_median: 4.923544499888521
+  observe_ms_median: 0.6135754988463304
 checkpoint: drl-length+elbow.ckpt.zip
 log: drl-length+elbow.log.csv

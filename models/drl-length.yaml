@@ -1,7 +1,7 @@
 format: pipetool/model-1
 config:
   preset: length
-  timesteps: 200000
+  timesteps: 300000
   seed: 0
   net:
   - 256
@@ -10,8 +10,8 @@ config:
   n_steps: 256
   batch_size: 512
   n_epochs: 5
-  learning_rate: 0.0001
-  gamma: 0.99
+  learning_rate: 5.0e-05
+  gamma: 0.999
   gae_lambda: 0.95
   clip_range: 0.1
   ent_coef: 0.0
@@ -37,11 +37,11 @@ reward:
   install: 0.0
   fail: -100.0
 reward_scale: 0.01
-timesteps: 200704
+timesteps: 301056
 selected_at_timesteps: 0
-wall_time_s: 214.2
-ppo_steps_per_s: 2394.4
-time_to_95_success_s: 64.7
+wall_time_s: 255.5
+ppo_steps_per_s: 2506.7
+time_to_95_success_s: 71.7
 machine:
   platform: Linux-6.18.44-fc-v1607-x86_64-with-glibc2.36
   python: 3.11.7
@@ -51,24 +51,24 @@ machine:
 final_eval:
   phase: dagger2
   timesteps: 0
-  wall_s: 94.5
+  wall_s: 99.6
   success_rate: 1.0
   cost_ratio: 1.0
   length: 85.44
   elbows: 4.36
   install: 4.498548370264484
-  route_ms_median: 4.863445500177477
-  observe_ms_median: 0.6186789994444553
+  route_ms_median: 5.100380499698076
+  observe_ms_median: 0.6288354984462785
 last_eval:
   phase: final
-  timesteps: 200704
-  wall_s: 214.2
+  timesteps: 301056
+  wall_s: 255.5
   success_rate: 1.0
   cost_ratio: 1.0
   length: 85.44
-  elbows: 5.2
-  install: 4.620352902014321
-  route_ms_median: 4.986185999769077
-  observe_ms_median: 0.6174029990688723
+  elbows: 4.5
+  install: 4.500313706980815
+  route_ms_median: 4.94927199997619
+  observe_ms_median: 0.6127750007181021
 checkpoint: drl-length.ckpt.zip
 log: drl-length.log.csv

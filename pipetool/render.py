@@ -106,7 +106,8 @@ def build_model(scene: Scene, layouts: Sequence[Layout] = (), labels: Optional[S
     ts = trimesh.Scene()
     ts.add_geometry(_box((0, 0, -t), (X, Y, 0), FLOOR_COLOUR), node_name="floor", geom_name="floor")
     if walls:  # thin and translucent, so that they do not hide the inside
-        for name, lo, hi in (("wall_x0", (-t, 0, 0), (0, Y, Z)), ("wall_y1", (0, Y, 0), (X, Y + t, Z))):
+        for name, lo, hi in (("wall_x0", (-t, 0, 0), (0, Y, Z)), ("wall_x1", (X, 0, 0), (X + t, Y, Z)),
+                             ("wall_y0", (0, -t, 0), (X, 0, Z)), ("wall_y1", (0, Y, 0), (X, Y + t, Z))):
             ts.add_geometry(_box(lo, hi, WALL_COLOUR), node_name=name, geom_name=name)
     for n, o in enumerate(scene.obstacles):
         name = f"obstacle_{n}_{o.kind}"

@@ -209,3 +209,14 @@ def test_bad_model_file_is_a_clear_error(cli, write_yaml, tmp_path):
                                              "`pipetool train`, or use the shipped models in models/)\n")
     r = cli("route", p, "--model", bad)
     assert r.exit_code == 2 and r.stderr == "Error: --model: only with --method drl\n"
+
+
+def test_resume_continues_from_the_checkpoint(tiny_model, tmp_path):
+    from pipetool.rl.train import train
+
+    out, meta = tiny_model
+    ckpt = out.with_name(out.stem + ".ckpt.zip")
+    assert ckpt.exists()
+    cfg = TrainConfig(timesteps=128, n_envs=2, n_steps=64, batch_size=64, n_epochs=1, eval_rooms=2, eval_every=10**6)
+    again = train(cfg, tmp_path / "resumed.zip", resume=ckpt, log=lambda line: None)
+    assert again["timesteps"] >= meta["timesteps"] + 128

@@ -47,7 +47,7 @@ class RewardConfig:
 class TrainConfig:
     preset: str = "length+elbow+install"
     """Constraint setting: which reward terms are on, and the cost the evaluation compares with A*'s."""
-    timesteps: int = 200_000
+    timesteps: int = 300_000
     """PPO environment steps (after the warm start)."""
     seed: int = 0
     """Seeds the training rooms, the network and PPO."""
@@ -59,8 +59,10 @@ class TrainConfig:
     """Steps per environment per PPO rollout."""
     batch_size: int = 512
     n_epochs: int = 5
-    learning_rate: float = 1e-4
-    gamma: float = 0.99
+    learning_rate: float = 5e-5
+    gamma: float = 0.999
+    """Close to 1: the paper's reward sums to minus the route's cost (plus constants), and a shorter horizon
+    would trade cost now for cost later. With 0.99 PPO made the warm-started policy worse; with 0.999 better."""
     gae_lambda: float = 0.95
     clip_range: float = 0.1
     ent_coef: float = 0.0

@@ -1,0 +1,33 @@
+"""`make reproduce` end to end on three rooms, into a temporary folder, and a second run that redoes nothing."""
+
+from __future__ import annotations
+
+import shutil
+import subprocess
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[1]
+
+pytestmark = pytest.mark.skipif(shutil.which("make") is None, reason="needs make")
+
+
+def test_reproduce_smoke(tmp_path):
+    args = ["make", "-C", str(ROOT), "reproduce", "N=3", "JOBS=1", f"WORK={tmp_path}"]
+    r = subprocess.run(args, capture_output=True, text=True, timeout=600)
+    assert r.returncode == 0, r.stdout[-3000:] + r.stderr[-3000:]
+    renders = tmp_path / "renders"
+    table = (renders / "table2.md").read_text()
+    assert table.count("\n| ") == 2 + 9  # header, separator, nine rows
+    for method in ("Dijkstra", "A*", "DRL"):
+        assert f"| {method} | 1, 2, 3 |" in table
+    assert "The paper's:" in table and "Ours:" in table
+    csv_rows = (renders / "table2.csv").read_text().splitlines()
+    assert csv_rows[0].startswith("algorithm,constraint,routes,success,length") and len(csv_rows) == 10
+    assert (renders / "figure2.png").stat().st_size > 10_000
+    assert (renders / "figure3.png").stat().st_size > 10_000
+    assert len(list(renders.glob("room_*_*.png"))) == 9
+    again = subprocess.run(["make", "-n", *args[1:]], capture_output=True, text=True, timeout=60)
+    assert again.returncode == 0
+    assert "pipetool" not in again.stdout, again.stdout  # nothing to regenerate: only the final `cat`
