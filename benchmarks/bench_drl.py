@@ -49,7 +49,8 @@ def bench_model(preset: str, n_rooms: int) -> dict:
         best = find_route(~blocked, d, start, end, w, "astar")
         opt = route_cost(w, moves(best.cells), elbows(best.cells, start.heading, end.heading),
                          install_sum(best.cells, d))
-        # As `route --method drl` does: the fields, then the rollout (both timed; fields count as observation).
+        # As `route --method drl` does for a one-pipe scene (no other ports to reserve): the fields, then the
+        # rollout, both timed; the fields count as observation.
         r = drl_route(policy, ~blocked, blocked, start, end)
         times.append(r.time_s)
         obs_times.append(r.observe_s)

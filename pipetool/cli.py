@@ -324,7 +324,12 @@ def train(
     eval_every: int = typer.Option(TrainConfig.eval_every, "--eval-every", min=1, help="PPO steps between evaluations."),
     eval_rooms: int = typer.Option(TrainConfig.eval_rooms, "--eval-rooms", min=1,
                                    help="Fixed evaluation rooms, never trained on."),
-    resume: Optional[Path] = typer.Option(None, "--resume", help="Continue PPO from a checkpoint (.ckpt.zip)."),
+    learning_rate: float = typer.Option(TrainConfig.learning_rate, "--learning-rate", min=0.0, help="PPO's."),
+    gamma: float = typer.Option(TrainConfig.gamma, "--gamma", min=0.0, max=1.0, help="PPO's discount."),
+    ent_coef: float = typer.Option(TrainConfig.ent_coef, "--ent-coef", min=0.0, help="PPO's entropy bonus."),
+    clip_range: float = typer.Option(TrainConfig.clip_range, "--clip-range", min=0.0, help="PPO's clip range."),
+    resume: Optional[Path] = typer.Option(None, "--resume", help="Continue PPO from a checkpoint (.ckpt.zip) "
+                                          "for --timesteps more steps, keeping --out's evaluation history."),
 ) -> None:
     """Train the learned router: behaviour cloning and DAgger on the exact router, then masked PPO."""
     if weights not in PRESETS:
@@ -348,7 +353,8 @@ def train(
 
     cfg = TrainConfig(preset=weights, timesteps=timesteps, seed=seed, net=widths, bc_rooms=bc_rooms,
                       dagger_rounds=dagger_rounds, dagger_rooms=dagger_rooms, elbow_reward=elbow_reward,
-                      drop=tuple(drop), eval_every=eval_every, eval_rooms=eval_rooms)
+                      drop=tuple(drop), eval_every=eval_every, eval_rooms=eval_rooms, learning_rate=learning_rate,
+                      gamma=gamma, ent_coef=ent_coef, clip_range=clip_range)
     out = out or Path("models") / f"drl-{weights}.zip"
     with _progress(max(timesteps, 2), "train PPO") as bar:
         task = bar.add_task("train", total=timesteps)

@@ -19,7 +19,7 @@ def test_reproduce_smoke(tmp_path):
     assert r.returncode == 0, r.stdout[-3000:] + r.stderr[-3000:]
     renders = tmp_path / "renders"
     table = (renders / "table2.md").read_text()
-    assert table.count("\n| ") == 2 + 9  # header, separator, nine rows
+    assert table.count("\n| ") == 1 + 9 and table.count("\n|---") == 1  # header, nine rows; separator
     for method in ("Dijkstra", "A*", "DRL"):
         assert f"| {method} | 1, 2, 3 |" in table
     assert "The paper's:" in table and "Ours:" in table

@@ -172,21 +172,6 @@ def test_numpy_policy_matches_torch(tiny_model):
         assert fast.act(obs, mask) == int(np.argmax(np.where(mask, want, -np.inf)))
 
 
-def test_route_drl_with_a_trained_model(cli, write_yaml, tmp_path, tiny_model):
-    model = SHIPPED if SHIPPED.exists() else tiny_model[0]
-    p = write_yaml(tiny_scene())
-    out = tmp_path / "d.layout.yaml"
-    r = cli("route", p, "--method", "drl", "--model", model, "--out", out)
-    assert r.exit_code in (0, 3), r.output
-    doc = yaml.safe_load(out.read_text())
-    assert doc["method"] == "drl"
-    route = doc["routes"][0]
-    if route["status"] == "failed":
-        assert route["reason"].startswith("the policy did not reach the end")
-    else:
-        assert cli("score", out).exit_code == 0  # a routed drl layout re-validates like any other
-
-
 @pytest.mark.skipif(not SHIPPED.exists(), reason="no shipped model yet")
 def test_shipped_model_routes_the_tiny_scene(cli, write_yaml, tmp_path):
     p = write_yaml(tiny_scene())
@@ -212,11 +197,79 @@ def test_bad_model_file_is_a_clear_error(cli, write_yaml, tmp_path):
 
 
 def test_resume_continues_from_the_checkpoint(tiny_model, tmp_path):
+    import shutil
+
     from pipetool.rl.train import train
 
-    out, meta = tiny_model
+    src, meta = tiny_model
+    for f in src.parent.iterdir():  # a copy, so that the module's fixture stays as it was
+        shutil.copy(f, tmp_path / f.name)
+    out = tmp_path / src.name
     ckpt = out.with_name(out.stem + ".ckpt.zip")
-    assert ckpt.exists()
+    before = out.with_suffix(".log.csv").read_text().splitlines()
     cfg = TrainConfig(timesteps=128, n_envs=2, n_steps=64, batch_size=64, n_epochs=1, eval_rooms=2, eval_every=10**6)
-    again = train(cfg, tmp_path / "resumed.zip", resume=ckpt, log=lambda line: None)
+    again = train(cfg, out, resume=ckpt, log=lambda line: None)
     assert again["timesteps"] >= meta["timesteps"] + 128
+    after = out.with_suffix(".log.csv").read_text().splitlines()
+    assert after[: len(before)] == before and len(after) == len(before) + 1  # history kept, one new evaluation
+    assert again["wall_time_s"] >= meta["wall_time_s"]
+
+
+def test_final_elbow_into_the_end():
+    # 5 x 5 x 1 cells: start on x=0 heading +x, end on y=Y, to be entered along +y.
+    doc = tiny_scene(room=[0.5, 0.5, 0.1], obstacles=[],
+                     pipes=[{"id": "p1", "start": [0.0, 0.05, 0.05], "end": [0.45, 0.5, 0.05]}])
+    from pipetool.metrics import elbows
+
+    for moves, want_elbows, last in (([0] * 4 + [2] * 4, 1, 100.5), ([2] * 4 + [0] * 4, 3, 95.5)):
+        env = PipeRoutingEnv()
+        env.reset(seed=0, options={"task": RoutingTask.for_pipe(scene_from_dict(doc), 0)})
+        rewards = [env.step(m)[1] for m in moves]
+        assert env.task.done and rewards[-1] == pytest.approx(last)  # the second enters against +y: -5
+        assert env.task.elbows == want_elbows == elbows(np.array(env.task.cells), 0, 2)
+
+
+@settings(max_examples=15, deadline=None)
+@given(seed=st.integers(0, 10**6), data=st.data())
+def test_mask_with_interior_ports(seed, data):
+    """Interior ports with a required heading (or none): the mask never allows entering the end against it."""
+    from pipetool.generate import generate_room
+    from pipetool.grid import blocked_grid
+    from pipetool.scene import HEADINGS, Pipe, Scene
+
+    room = generate_room(seed, 0)
+    free = np.argwhere(~blocked_grid(room))
+    a, b = (free[data.draw(st.integers(0, len(free) - 1))] for _ in range(2))
+    if (a == b).all():
+        return
+    centre = lambda c: tuple(round((v + 0.5) * room.cell, 4) for v in c)  # noqa: E731
+    sd = data.draw(st.sampled_from([None, *HEADINGS]))
+    ed = data.draw(st.sampled_from([None, *HEADINGS]))
+    scene = Scene(room.name, room.room, room.obstacles, (Pipe("p", centre(a), centre(b), start_dir=sd, end_dir=ed),),
+                  room.cell)
+    env = PipeRoutingEnv()
+    env.reset(seed=seed, options={"task": RoutingTask.for_pipe(scene, 0)})
+    task = env.task
+    rnd = random.Random(seed)
+    for _ in range(300):
+        mask = env.action_masks()
+        for m in range(6):
+            nb = tuple(int(v) for v in np.add(task.cell, STEP[m]))
+            if mask[m] and nb == task.end.ijk and task.end.heading != 6:
+                assert m != (task.end.heading ^ 1)
+        valid = np.flatnonzero(mask)
+        if not len(valid):
+            break
+        _, _, term, trunc, _ = env.step(int(valid[rnd.randrange(len(valid))]))
+        if term or trunc:
+            break
+
+
+def test_drl_failure_is_recorded_with_exit_3(cli, write_yaml, tmp_path, tiny_model):
+    model = SHIPPED if SHIPPED.exists() else tiny_model[0]
+    doc = tiny_scene(obstacles=[{"kind": "wall", "min": [0.4, 0.0, 0.0], "max": [0.5, 0.6, 0.5]}])
+    out = tmp_path / "d.layout.yaml"
+    r = cli("route", write_yaml(doc), "--method", "drl", "--model", model, "--out", out)
+    assert r.exit_code == 3
+    route = yaml.safe_load(out.read_text())["routes"][0]
+    assert route["status"] == "failed" and route["reason"].startswith("the policy did not reach the end: ")

@@ -160,3 +160,28 @@ def test_elbow_heuristic_is_consistent():
                         code2 = (n2[0] + 1) * 9 + (n2[1] + 1) * 3 + (n2[2] + 1)
                         assert t[code, h, r] <= int(m != h) + t[code2, m, r]
     assert t[13, 0, 0] == 0 and t[13, 0, 2] == 1 and t[13, 0, FREE] == 0
+
+
+def test_reverse_cost_field_is_the_exact_cost_to_go():
+    """From random states (cell, heading), the field's cost-to-go equals A* started there."""
+    from pipetool.solvers.exact import reverse_cost_field
+
+    for seed in range(3):
+        scene = generate_room(seed, 5)
+        blocked = blocked_grid(scene)
+        d = install_field(blocked)
+        _, end = pipe_ports(scene, scene.pipes[0])
+        w = PRESETS["length+elbow+install"]
+        wl, we, wi, _ = integer_weights(w)
+        R = reverse_cost_field(~blocked, d, end, w)
+        rng = np.random.default_rng(seed)
+        free = np.argwhere(~blocked)
+        for _ in range(15):
+            c = tuple(int(v) for v in free[rng.integers(len(free))])
+            h = int(rng.integers(6))
+            if c == end.ijk:
+                continue
+            ctg = min(R[c + (m ^ 1,)] + we * (m != h) for m in range(6) if m != (h ^ 1) and R[c + (m ^ 1,)] >= 0)
+            want = find_route(~blocked, d, Port(c, h), end, w, "astar").cost
+            # The field charges the cells from c back to before the end; A* charges c itself to the end.
+            assert ctg + wi * int(d[end.ijk]) == want

@@ -60,7 +60,10 @@ def load_policy(path) -> NumpyPolicy:
         raise InputError(str(meta_path), f"unreadable model sidecar: {e}") from None
     try:
         from sb3_contrib import MaskablePPO
-
+    except ImportError:
+        raise InputError(str(path), "loading a model needs the learned router's dependencies: "
+                                    "pip install -e '.[rl]' (make does this)") from None
+    try:
         model = MaskablePPO.load(str(path), device="cpu")
     except Exception as e:  # a zip that is not a MaskablePPO model fails in many ways, all of them bad input
         raise InputError(str(path), f"not a pipetool model (MaskablePPO zip): {type(e).__name__}: {e}") from None

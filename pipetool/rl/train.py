@@ -219,6 +219,28 @@ def warm_critic(model, cfg: TrainConfig, rng: np.random.Generator, log: Callable
         f"(return variance {float(ret.var()):.4f})")
 
 
+def _history(out: Path) -> tuple[list[dict], dict]:
+    """The evaluation rows of an earlier run writing `out`, and its selected (best) evaluation."""
+    log_path, side = out.with_suffix(".log.csv"), sidecar_path(out)
+    rows: list[dict] = []
+    if log_path.exists():
+        import csv
+
+        with open(log_path) as f:
+            for r in csv.DictReader(f):
+                rows.append({k: (v if k == "phase" else None if v == "" else int(v) if k == "timesteps" else float(v))
+                             for k, v in r.items()})
+    best: dict = {}
+    if side.exists() and out.exists():
+        import yaml
+
+        fe = (yaml.safe_load(side.read_text()) or {}).get("final_eval") or {}
+        if "success_rate" in fe:
+            best = {"key": (-fe["success_rate"], fe["cost_ratio"] if fe.get("cost_ratio") is not None
+                            else float("inf")), "row": fe}
+    return rows, best
+
+
 def _machine() -> dict:
     import torch
 
@@ -254,8 +276,12 @@ def train(cfg: TrainConfig, out: Path, resume: Optional[Path] = None,
     evalset = EvalSet.build(cfg.eval_rooms, cfg.preset, cfg.drop)
     rows: list[dict] = []
     log_path = out.with_suffix(".log.csv")
-
     best: dict = {}
+    if resume is not None:
+        # Continue the run's history: earlier evaluations, the best so far, and the wall clock.
+        rows, best = _history(out)
+        if rows:
+            t_start -= rows[-1]["wall_s"]
 
     def record(phase: str, steps: int, policy_np: NumpyPolicy, model=None) -> dict:
         res = evalset.evaluate(policy_np)
@@ -341,6 +367,7 @@ def train(cfg: TrainConfig, out: Path, resume: Optional[Path] = None,
         "reward_scale": cfg.reward_scale,
         "timesteps": int(model.num_timesteps),
         "selected_at_timesteps": final["timesteps"],
+        "selected_at_wall_s": final["wall_s"],
         "wall_time_s": round(time.perf_counter() - t_start, 1),
         "ppo_steps_per_s": round(cfg.timesteps / ppo_s, 1) if cfg.timesteps else None,
         "time_to_95_success_s": reached[0]["wall_s"] if reached else None,

@@ -1,0 +1,74 @@
+format: pipetool/model-1
+config:
+  preset: length+elbow+install
+  timesteps: 600000
+  seed: 0
+  net:
+  - 256
+  - 256
+  n_envs: 8
+  n_steps: 256
+  batch_size: 512
+  n_epochs: 5
+  learning_rate: 0.0003
+  gamma: 0.99
+  gae_lambda: 0.95
+  clip_range: 0.2
+  ent_coef: 0.01
+  bc_rooms: 0
+  dagger_rounds: 0
+  dagger_rooms: 300
+  dagger_eps: 0.1
+  bc_epochs: 6
+  elbow_reward: null
+  drop: []
+  eval_every: 50000
+  eval_rooms: 50
+  checkpoint_every: 100000
+  threads: 1
+  reward_scale: 0.01
+  critic_warmup_rooms: 0
+reward:
+  success: 100.0
+  closer: 1.0
+  further: -1.0
+  step: -0.5
+  elbow: -5.0
+  install: -0.15
+  fail: -100.0
+reward_scale: 0.01
+timesteps: 600064
+selected_at_timesteps: 300000
+wall_time_s: 201.6
+ppo_steps_per_s: 3058.4
+time_to_95_success_s: null
+machine:
+  platform: Linux-6.18.44-fc-v1607-x86_64-with-glibc2.36
+  python: 3.11.7
+  cpus: 2
+  torch: 2.13.0+cpu
+  torch_threads: 1
+final_eval:
+  phase: ppo
+  timesteps: 300000
+  wall_s: 103.0
+  success_rate: 0.06
+  cost_ratio: 3.487335959420765
+  length: 254.33333333333334
+  elbows: 15.333333333333334
+  install: 0.45771407036579853
+  route_ms_median: 21.59644800008209
+  observe_ms_median: 2.640369000573628
+last_eval:
+  phase: final
+  timesteps: 600064
+  wall_s: 201.6
+  success_rate: 0.0
+  cost_ratio: null
+  length: null
+  elbows: null
+  install: null
+  route_ms_median: 22.194484500005274
+  observe_ms_median: 2.6722725026502303
+checkpoint: scratch.ckpt.zip
+log: scratch.log.csv

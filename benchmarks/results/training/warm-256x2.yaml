@@ -1,0 +1,74 @@
+format: pipetool/model-1
+config:
+  preset: length+elbow+install
+  timesteps: 300000
+  seed: 0
+  net:
+  - 256
+  - 256
+  n_envs: 8
+  n_steps: 256
+  batch_size: 512
+  n_epochs: 5
+  learning_rate: 5.0e-05
+  gamma: 0.999
+  gae_lambda: 0.95
+  clip_range: 0.1
+  ent_coef: 0.0
+  bc_rooms: 600
+  dagger_rounds: 3
+  dagger_rooms: 300
+  dagger_eps: 0.1
+  bc_epochs: 6
+  elbow_reward: null
+  drop: []
+  eval_every: 25000
+  eval_rooms: 50
+  checkpoint_every: 100000
+  threads: 1
+  reward_scale: 0.01
+  critic_warmup_rooms: 100
+reward:
+  success: 100.0
+  closer: 1.0
+  further: -1.0
+  step: -0.5
+  elbow: -5.0
+  install: -0.15
+  fail: -100.0
+reward_scale: 0.01
+timesteps: 301056
+selected_at_timesteps: 250000
+wall_time_s: 298.8
+ppo_steps_per_s: 2590.8
+time_to_95_success_s: 58.2
+machine:
+  platform: Linux-6.18.44-fc-v1607-x86_64-with-glibc2.36
+  python: 3.11.7
+  cpus: 2
+  torch: 2.13.0+cpu
+  torch_threads: 1
+final_eval:
+  phase: ppo
+  timesteps: 250000
+  wall_s: 279.0
+  success_rate: 1.0
+  cost_ratio: 1.0380034647922027
+  length: 101.36
+  elbows: 5.18
+  install: 0.1716787839546954
+  route_ms_median: 5.921359999774722
+  observe_ms_median: 0.731285495476186
+last_eval:
+  phase: final
+  timesteps: 301056
+  wall_s: 298.8
+  success_rate: 1.0
+  cost_ratio: 1.0538275501669312
+  length: 102.0
+  elbows: 5.12
+  install: 0.31114838300837827
+  route_ms_median: 5.924195500028873
+  observe_ms_median: 0.7510365007874498
+checkpoint: drl-length+elbow+install.ckpt.zip
+log: drl-length+elbow+install.log.csv
