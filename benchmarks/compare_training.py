@@ -22,7 +22,7 @@ from pathlib import Path
 import yaml
 
 from pipetool.rl.config import TrainConfig
-from pipetool.rl.train import train
+from pipetool.rl.train import _history, train
 
 ROOT = Path(__file__).resolve().parents[1]
 OUT = ROOT / "benchmarks" / "results" / "training"
@@ -37,24 +37,37 @@ VARIANTS = {
 def main() -> None:
     ap = argparse.ArgumentParser()
     ap.add_argument("--only", choices=list(VARIANTS))
+    ap.add_argument("--summary", action="store_true", help="train nothing; summarise the runs on disk")
     args = ap.parse_args()
     for name, cfg in VARIANTS.items():
-        if args.only in (None, name):
+        if not args.summary and args.only in (None, name):
             train(cfg, OUT / f"{name}.zip", log=lambda line, n=name: print(f"[{name}] {line}", flush=True))
     summary = {}
     for name in VARIANTS:
-        side = OUT / f"{name}.yaml"
+        side, log = OUT / f"{name}.yaml", OUT / f"{name}.log.csv"
         if side.exists():
             m = yaml.safe_load(side.read_text())
             summary[name] = {"best": m["final_eval"], "time_to_95_success_s": m["time_to_95_success_s"],
-                             "wall_time_s": m["wall_time_s"], "ppo_steps_per_s": m["ppo_steps_per_s"]}
+                             "wall_time_s": m["wall_time_s"], "ppo_steps_per_s": m["ppo_steps_per_s"],
+                             "complete": True}
+        elif log.exists():  # a run stopped early: what its evaluation log shows so far
+            rows = _history(OUT / f"{name}.zip")[0]
+            best = min(rows, key=lambda r: (-r["success_rate"], r["cost_ratio"] or float("inf")))
+            reached = [r for r in rows if r["success_rate"] >= 0.95]
+            ppo = [r for r in rows if r["phase"] == "ppo"]
+            rate = ((ppo[-1]["timesteps"] - ppo[0]["timesteps"]) / (ppo[-1]["wall_s"] - ppo[0]["wall_s"])
+                    if len(ppo) > 1 else None)
+            summary[name] = {"best": best, "time_to_95_success_s": reached[0]["wall_s"] if reached else None,
+                             "wall_time_s": rows[-1]["wall_s"], "ppo_steps_per_s": rate, "complete": False,
+                             "stopped_at_timesteps": rows[-1]["timesteps"]}
     (ROOT / "benchmarks" / "results" / "compare_training.json").write_text(json.dumps(summary, indent=2) + "\n")
     print(f"{'variant':<15} {'success':>8} {'cost/A*':>8} {'to 95% (s)':>11} {'total (s)':>10}")
     for name, v in summary.items():
         b = v["best"]
         ratio = f"{b['cost_ratio']:.3f}" if b.get("cost_ratio") else "-"
         t95 = f"{v['time_to_95_success_s']:.0f}" if v["time_to_95_success_s"] is not None else "never"
-        print(f"{name:<15} {b['success_rate']:>8.0%} {ratio:>8} {t95:>11} {v['wall_time_s']:>10.0f}")
+        note = "" if v["complete"] else f"  (stopped at {v['stopped_at_timesteps']:,} PPO steps)"
+        print(f"{name:<15} {b['success_rate']:>8.0%} {ratio:>8} {t95:>11} {v['wall_time_s']:>10.0f}{note}")
 
 
 if __name__ == "__main__":

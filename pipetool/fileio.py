@@ -67,8 +67,9 @@ def _umask() -> int:
     return mask
 
 
-def write_atomic(path: str | os.PathLike, text: str) -> None:
-    """Write `text` to `path` through a temp file in the same folder, then rename over it."""
+def write_atomic(path: str | os.PathLike, data: str | bytes) -> None:
+    """Write `data` (text as UTF-8, or bytes) to `path` through a temp file in the same folder, then rename
+    over it: a crash never leaves half a file, and an existing file stays whole until the rename."""
     path = Path(path)
     folder = path.parent if str(path.parent) else Path(".")
     for parent in (folder, *folder.parents):
@@ -83,8 +84,8 @@ def write_atomic(path: str | os.PathLike, text: str) -> None:
         raise OutputError(f"{path}: cannot write: {e.strerror}") from None
     try:
         os.fchmod(fd, 0o666 & ~_umask())  # mkstemp makes 0600; give the file the mode open() would
-        with os.fdopen(fd, "w", encoding="utf-8") as f:
-            f.write(text)
+        with os.fdopen(fd, "wb") as f:
+            f.write(data.encode("utf-8") if isinstance(data, str) else data)
         os.replace(tmp, path)
     except OSError as e:
         try:

@@ -7,6 +7,7 @@ import os
 os.environ.setdefault("PYOPENGL_PLATFORM", "osmesa")  # before anything imports OpenGL
 
 import ctypes.util  # noqa: E402
+import io  # noqa: E402
 import math  # noqa: E402
 from dataclasses import dataclass  # noqa: E402
 from pathlib import Path  # noqa: E402
@@ -14,7 +15,8 @@ from typing import Optional, Sequence  # noqa: E402
 
 import numpy as np  # noqa: E402
 
-from .errors import OutputError, PipetoolError  # noqa: E402
+from .errors import PipetoolError  # noqa: E402
+from .fileio import write_atomic  # noqa: E402
 from .layout import Layout  # noqa: E402
 from .scene import Scene  # noqa: E402
 
@@ -36,8 +38,9 @@ KIND_COLOURS = {
 #: Pipe colours, one per overlaid layout.
 PIPE_COLOURS = [(220, 40, 40, 255), (30, 100, 230, 255), (240, 160, 20, 255), (150, 50, 200, 255),
                 (20, 170, 150, 255), (230, 90, 170, 255)]
+OVERLAY_ALPHA = 120  # layouts after the first: a wider, translucent sleeve, so that coincident runs show both
 START_COLOUR = (30, 190, 60, 255)
-END_COLOUR = (200, 30, 30, 255)
+END_COLOUR = (40, 40, 40, 255)
 FLOOR_COLOUR = (215, 212, 205, 255)
 WALL_COLOUR = (200, 210, 225, 40)
 
@@ -118,11 +121,13 @@ def build_model(scene: Scene, layouts: Sequence[Layout] = (), labels: Optional[S
     for k, (lay, label) in enumerate(zip(layouts, labels)):
         colour = PIPE_COLOURS[k % len(PIPE_COLOURS)]
         legend.append(Legend(label, colour))
-        shrink = 1.0 - 0.12 * k  # overlaid layouts: slightly thinner, so that coincident runs stay visible
+        widen = 1.0 + 0.6 * k
+        if k:
+            colour = (*colour[:3], OVERLAY_ALPHA)
         for r in lay.routes:
             if not r.routed or len(r.points) < 2:
                 continue
-            radius = 0.5 * pipes[r.pipe].diameter * shrink if r.pipe in pipes else 0.05
+            radius = 0.5 * (pipes[r.pipe].diameter if r.pipe in pipes else 0.1) * widen
             name = f"pipe_{label}_{r.pipe}"
             ts.add_geometry(_pipe_mesh(r.points, radius, colour), node_name=name, geom_name=name)
     # For the camera: sample points along the pipes, and the obstacle boxes that may hide them.
@@ -185,36 +190,46 @@ def _need_osmesa() -> None:
                           "`sudo apt-get install libosmesa6` (make installs it for you)")
 
 
-def render_png(model, legend: Sequence[Legend], room, out: Path, size=(1280, 960), view: str = "iso",
-               title: Optional[str] = None) -> None:
-    """Render with pyrender on OSMesa, draw the legend, and write out atomically."""
+YFOV = math.radians(40)
+
+
+def choose_pose(model, room, view: str, size) -> np.ndarray:
+    """The camera: for iso, the corner of the four that sees the most of the pipes past the obstacles."""
+    w, h = size
+    if view != "iso" or model.metadata.get("pipe_points") is None:
+        return camera_pose(room, view, YFOV, w / h)
+    pts, boxes = model.metadata["pipe_points"], model.metadata["boxes"]
+    poses = [camera_pose(room, view, YFOV, w / h, dvec) for dvec in ISO_DIRECTIONS]
+    return poses[int(np.argmax([_visible(p[:3, 3], pts, boxes) for p in poses]))]
+
+
+def render_image(model, legend: Sequence[Legend], room, size=(1280, 960), view: str = "iso",
+                 title: Optional[str] = None, pose: Optional[np.ndarray] = None):
+    """Render with pyrender on OSMesa and draw the title and legend; returns a PIL image."""
     _need_osmesa()
     import pyrender
     from PIL import Image, ImageDraw, ImageFont
 
     w, h = size
-    yfov = math.radians(40)
     sc = pyrender.Scene(bg_color=(1.0, 1.0, 1.0, 1.0), ambient_light=(0.35, 0.35, 0.35))
     for name, geom in model.geometry.items():
         node = model.graph.geometry_nodes.get(name, [name])[0]
         tf = model.graph.get(node)[0]
-        mesh = pyrender.Mesh.from_trimesh(geom, smooth=False)
-        for prim in mesh.primitives:
-            if geom.visual.face_colors[0][3] < 255:
-                prim.material = pyrender.MetallicRoughnessMaterial(
-                    baseColorFactor=np.asarray(geom.visual.face_colors[0]) / 255.0, alphaMode="BLEND",
-                    doubleSided=True)
+        rgba = np.asarray(geom.visual.face_colors[0], dtype=float) / 255.0
+        if rgba[3] < 1.0:
+            # Translucent: colour from the material alone (vertex colours would multiply the alpha again).
+            plain = geom.copy()
+            plain.visual = type(geom.visual)()
+            mat = pyrender.MetallicRoughnessMaterial(baseColorFactor=rgba, alphaMode="BLEND", doubleSided=True,
+                                                     metallicFactor=0.0, roughnessFactor=0.9)
+            mesh = pyrender.Mesh.from_trimesh(plain, material=mat, smooth=False)
+        else:
+            mesh = pyrender.Mesh.from_trimesh(geom, smooth=False)
         sc.add(mesh, pose=tf, name=name)
-    pose = camera_pose(room, view, yfov, w / h)
-    if view == "iso" and model.metadata.get("pipe_points") is not None:
-        # Of the four iso corners, look from the one that sees the most of the pipes past the obstacles.
-        pts, boxes = model.metadata["pipe_points"], model.metadata["boxes"]
-        poses = [camera_pose(room, view, yfov, w / h, dvec) for dvec in ISO_DIRECTIONS]
-        scores = [_visible(p[:3, 3], pts, boxes) for p in poses]
-        pose = poses[int(np.argmax(scores))]
-    sc.add(pyrender.PerspectiveCamera(yfov=yfov, aspectRatio=w / h), pose=pose)
+    pose = choose_pose(model, room, view, size) if pose is None else pose
+    sc.add(pyrender.PerspectiveCamera(yfov=YFOV, aspectRatio=w / h), pose=pose)
     sc.add(pyrender.DirectionalLight(color=np.ones(3), intensity=3.0), pose=pose)
-    key = camera_pose(room, "side", yfov, w / h)
+    key = camera_pose(room, "side", YFOV, w / h)
     sc.add(pyrender.DirectionalLight(color=np.ones(3), intensity=1.5), pose=key)
     try:
         r = pyrender.OffscreenRenderer(w, h)
@@ -234,25 +249,20 @@ def render_png(model, legend: Sequence[Legend], room, out: Path, size=(1280, 960
         draw.rectangle((px, y + px // 5, px * 2.6, y + px), fill=tuple(item.colour[:3]))
         draw.text((px * 3, y), item.label, fill=(20, 20, 20), font=font)
         y += int(px * 1.5)
-    out = Path(out)
-    tmp = out.with_name(f".{out.name}.tmp.png")
-    try:
-        out.parent.mkdir(parents=True, exist_ok=True)
-        img.save(tmp)
-        os.replace(tmp, out)
-    except OSError as e:
-        tmp.unlink(missing_ok=True)
-        raise OutputError(f"{out}: cannot write: {e.strerror}") from None
+    return img
+
+
+def save_png(img, out: Path) -> None:
+    buf = io.BytesIO()
+    img.save(buf, format="PNG")
+    write_atomic(out, buf.getvalue())
+
+
+def render_png(model, legend: Sequence[Legend], room, out: Path, size=(1280, 960), view: str = "iso",
+               title: Optional[str] = None) -> None:
+    """Render (render_image) and write the PNG atomically."""
+    save_png(render_image(model, legend, room, size, view, title), out)
 
 
 def save_glb(model, out: Path) -> None:
-    data = model.export(file_type="glb")
-    out = Path(out)
-    tmp = out.with_name(f".{out.name}.tmp")
-    try:
-        out.parent.mkdir(parents=True, exist_ok=True)
-        tmp.write_bytes(data)
-        os.replace(tmp, out)
-    except OSError as e:
-        tmp.unlink(missing_ok=True)
-        raise OutputError(f"{out}: cannot write: {e.strerror}") from None
+    write_atomic(out, model.export(file_type="glb"))

@@ -86,43 +86,49 @@ FIGURE2_RUNS = {
 
 
 def figure2(out: Path, root: Path = ROOT) -> None:
-    """Success rate against training time, for the observation and the reward ablations (paper's Figure 2)."""
+    """Success rate (top) and cost relative to A* (bottom) against training time, for the observation and
+    the reward ablations: the analogue of the paper's Figure 2."""
     import matplotlib
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    fig, axes = plt.subplots(1, 2, figsize=(11, 4.2), dpi=110, sharey=True)
-    for ax, (title, runs) in zip(axes, FIGURE2_RUNS.items()):
+    fig, axes = plt.subplots(2, 2, figsize=(11, 7), dpi=110, sharex=True, sharey="row")
+    for col, (title, runs) in enumerate(FIGURE2_RUNS.items()):
+        top, bottom = axes[0, col], axes[1, col]
         for label, rel in runs:
             path = root / rel
             if not path.exists():
-                ax.text(0.5, 0.5, f"missing: {rel}", transform=ax.transAxes, ha="center")
+                top.text(0.5, 0.5, f"missing: {rel}", transform=top.transAxes, ha="center")
                 continue
             rows = _read_log(path)
             x = [r["wall_s"] / 60 for r in rows]
-            y = [100 * r["success_rate"] for r in rows]
-            ax.plot(x, y, marker="o", ms=3, label=label)
+            top.plot(x, [100 * r["success_rate"] for r in rows], marker="o", ms=3, label=label)
+            bottom.plot(x, [r["cost_ratio"] if r["cost_ratio"] is not None else float("nan") for r in rows],
+                        marker="o", ms=3, label=label)
             ppo = next((r["wall_s"] / 60 for r in rows if r["phase"] in ("ppo", "final")), None)
             if ppo is not None:
-                ax.axvline(ppo, color="0.8", lw=0.8, zorder=0)
-        ax.set_title(f"{title}: length+elbow+install", fontsize=11)
-        ax.set_xlabel("training time on this machine (min); grey line: PPO starts")
-        ax.grid(alpha=0.3)
-        ax.legend(loc="lower right", fontsize=9)
-    axes[0].set_ylabel("success rate on 50 unseen rooms (%)")
-    axes[0].set_ylim(-3, 103)
-    fig.suptitle("Figure 2, regenerated: warm start (behaviour cloning, DAgger), then PPO", fontsize=12)
+                for ax in (top, bottom):
+                    ax.axvline(ppo, color="0.75", lw=0.8, zorder=0)
+        top.set_title(f"{title}: length+elbow+install", fontsize=11)
+        bottom.set_xlabel("training time on this machine (min); grey line: PPO starts")
+        for ax in (top, bottom):
+            ax.grid(alpha=0.3)
+        top.legend(loc="lower right", fontsize=9)
+    axes[0, 0].set_ylabel("success rate on 50 unseen rooms (%)")
+    axes[0, 0].set_ylim(-3, 103)
+    axes[1, 0].set_ylabel("mean cost / A*'s optimum")
+    fig.suptitle("Figure 2, regenerated: warm start (behaviour cloning, then DAgger), then PPO", fontsize=12)
     fig.tight_layout()
-    tmp = out.with_name(f".{out.name}.tmp.png")
-    out.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(tmp)
+    buf = io.BytesIO()
+    fig.savefig(buf, format="png")
     plt.close(fig)
-    os.replace(tmp, out)
+    write_atomic(out, buf.getvalue())
 
 
 def typical_room(layout_dir: Path, preset: str = "length+elbow+install") -> str:
-    """The scene whose DRL / A* cost ratio is closest to the median ratio over all scenes."""
+    """Among the scenes where DRL's route differs from A*'s, the one whose cost ratio is closest to their
+    median (where they are the same route there is nothing to compare); all scenes if none differ."""
     from .layout import load_layout
 
     ratios = {}
@@ -135,6 +141,8 @@ def typical_room(layout_dir: Path, preset: str = "length+elbow+install") -> str:
             ratios[p.name[: -len(".layout.yaml")]] = b.metrics.cost / a.metrics.cost
     if not ratios:
         raise SystemExit(f"figure3: no routed astar and drl layouts under {layout_dir}")
+    differ = {k: v for k, v in ratios.items() if v > 1.0 + 1e-9}
+    ratios = differ or ratios
     med = statistics.median(ratios.values())
     return min(sorted(ratios), key=lambda k: (abs(ratios[k] - med), k))
 
@@ -143,7 +151,7 @@ def figure3(layout_dir: Path, out_dir: Path, presets=("length", "length+elbow", 
             methods=("dijkstra", "astar", "drl"), size=(1280, 960)) -> str:
     """renders/figure3.png (DRL against A* in a typical room) and one PNG per method and constraint."""
     from .layout import load_layout
-    from .render import build_model, render_png
+    from .render import build_model, choose_pose, render_image, render_png, save_png
     from .scene import load_scene
     from .scoring import resolve_scene_path
 
@@ -152,9 +160,21 @@ def figure3(layout_dir: Path, out_dir: Path, presets=("length", "length+elbow", 
     lay = {(m, w): load_layout(layout_dir / f"{m}__{w}" / f"{name}.layout.yaml") for m in methods for w in presets}
     first = layout_dir / f"astar__{main}" / f"{name}.layout.yaml"
     scene = load_scene(resolve_scene_path(lay["astar", main], str(first)))
-    model, legend = build_model(scene, [lay["drl", main], lay["astar", main]], ["DRL", "A*"])
-    render_png(model, legend, scene.room, out_dir / "figure3.png", size, "iso",
-               f"Figure 3: {name}, DRL against A* (length+elbow+install)")
+    # As the paper's: two panels, (a) DRL and (b) A*, from one camera.
+    both, _ = build_model(scene, [lay["drl", main], lay["astar", main]], ["DRL", "A*"])
+    pose = choose_pose(both, scene.room, "iso", size)
+    panels = []
+    for tag, m in (("(a) DRL", "drl"), ("(b) A*", "astar")):
+        model, legend = build_model(scene, [lay[m, main]], [METHOD_NAMES[m]])
+        c = lay[m, main].routes[0].metrics
+        panels.append(render_image(model, legend, scene.room, size, "iso",
+                                   f"{tag}: {c.length_cells} cells, {c.elbows} elbows, cost {c.cost:g}", pose))
+    from PIL import Image
+
+    fig = Image.new("RGB", (2 * size[0], size[1]), "white")
+    for k, img in enumerate(panels):
+        fig.paste(img, (k * size[0], 0))
+    save_png(fig, out_dir / "figure3.png")
     for (m, w), layout in lay.items():
         model, legend = build_model(scene, [layout], [f"{METHOD_NAMES[m]} ({w})"])
         render_png(model, legend, scene.room, out_dir / f"{name}_{m}_{w}.png", size, "iso", f"{name}: {m}, {w}")

@@ -75,7 +75,7 @@ def test_overlay_and_glb_round_trip(cli, routed, tmp_path):
     assert pipes == ["pipe_astar (length+elbow+install)_p1", "pipe_dijkstra (length)_p1"]
     geom = {n: back.geometry[back.graph[n][1]] for n in names}
     colour = lambda n: tuple(int(v) for v in np.asarray(geom[n].visual.vertex_colors)[0][:3])  # noqa: E731
-    assert colour(pipes[0]) == PIPE_COLOURS[0][:3] and colour(pipes[1]) == PIPE_COLOURS[1][:3]
+    assert colour(pipes[0]) == PIPE_COLOURS[0][:3] and colour(pipes[1]) == PIPE_COLOURS[1][:3]  # 2nd translucent
     lo, hi = geom["floor"].bounds
     assert np.allclose(hi[:2] - lo[:2], [1.0, 0.6])  # metres
 

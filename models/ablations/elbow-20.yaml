@@ -1,0 +1,75 @@
+format: pipetool/model-1
+config:
+  preset: length+elbow+install
+  timesteps: 300000
+  seed: 0
+  net:
+  - 256
+  - 256
+  n_envs: 8
+  n_steps: 256
+  batch_size: 512
+  n_epochs: 5
+  learning_rate: 5.0e-05
+  gamma: 0.999
+  gae_lambda: 0.95
+  clip_range: 0.1
+  ent_coef: 0.0
+  bc_rooms: 600
+  dagger_rounds: 3
+  dagger_rooms: 300
+  dagger_eps: 0.1
+  bc_epochs: 6
+  elbow_reward: -20.0
+  drop: []
+  eval_every: 25000
+  eval_rooms: 50
+  checkpoint_every: 100000
+  threads: 1
+  reward_scale: 0.01
+  critic_warmup_rooms: 100
+reward:
+  success: 100.0
+  closer: 1.0
+  further: -1.0
+  step: -0.5
+  elbow: -20.0
+  install: -0.15
+  fail: -100.0
+reward_scale: 0.01
+timesteps: 301056
+selected_at_timesteps: 0
+selected_at_wall_s: 264.4
+wall_time_s: 382.7
+ppo_steps_per_s: 2610.9
+time_to_95_success_s: 90.9
+machine:
+  platform: Linux-6.18.44-fc-v1607-x86_64-with-glibc2.36
+  python: 3.11.7
+  cpus: 2
+  torch: 2.13.0+cpu
+  torch_threads: 1
+final_eval:
+  phase: dagger3
+  timesteps: 0
+  wall_s: 264.4
+  success_rate: 1.0
+  cost_ratio: 1.0440310667439623
+  length: 98.56
+  elbows: 5.52
+  install: 0.216585429409117
+  route_ms_median: 5.573732999891945
+  observe_ms_median: 0.7110004958121863
+last_eval:
+  phase: final
+  timesteps: 301056
+  wall_s: 382.7
+  success_rate: 1.0
+  cost_ratio: 1.0571738417776098
+  length: 105.0
+  elbows: 4.74
+  install: 0.38251120192453614
+  route_ms_median: 6.176053000217507
+  observe_ms_median: 0.7857265009079129
+checkpoint: elbow-20.ckpt.zip
+log: elbow-20.log.csv
