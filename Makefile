@@ -84,7 +84,7 @@ $(RENDERS)/figure3.png: $(DONE)
 	$(PY) -m pipetool.report figure3 --layouts $(LAYOUTS) --out $(RENDERS)
 
 ifeq ($(TRAIN),1)
-reproduce: train
+reproduce: train ablations
 endif
 reproduce: $(RENDERS)/table2.md $(RENDERS)/figure2.png $(RENDERS)/figure3.png  ## the paper's experiment end to end: Table 2, Figures 2 and 3 (TRAIN=1 retrains first)
 	@cat $(RENDERS)/table2.md

@@ -89,3 +89,16 @@ def test_render_errors(cli, routed, write_yaml, tmp_path):
     other = write_yaml(tiny_scene(name="other", room=[1.2, 0.6, 0.5]), "other.yaml")
     r = cli("render", other, a, "--out", tmp_path / "x.png")
     assert r.exit_code == 1 and "this layout is of another scene" in r.stderr
+
+
+def test_missing_osmesa_is_a_clear_error(cli, routed, tmp_path, monkeypatch):
+    import ctypes.util
+
+    real = ctypes.util.find_library
+    monkeypatch.setattr(ctypes.util, "find_library", lambda name: None if name == "OSMesa" else real(name))
+    _, a, _ = routed
+    r = cli("render", a, "--out", tmp_path / "x.png")
+    assert r.exit_code == 1
+    assert r.stderr == ("Error: render: the OSMesa library (headless OpenGL) is not installed; install it with "
+                        "`sudo apt-get install libosmesa6` (make installs it for you)\n")
+    assert not (tmp_path / "x.png").exists()
