@@ -7,12 +7,14 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Optional
 
+import numpy as np
+
 from .cost import PRESETS
 from .errors import InputError
 from .grid import install_field, pipe_ports
 from .layout import Layout, load_layout
-from .metrics import Metrics, route_metrics, route_problems
-from .router import occupancy_before, usable_cells
+from .metrics import Metrics, move_headings, route_metrics, route_problems
+from .router import forbidden_before, usable_cells
 from .scene import Scene, load_scene
 
 _METRIC_TOL = 1e-6
@@ -70,10 +72,15 @@ def score_routes(scene: Scene, layout: Layout, layout_path: str = "<layout>") ->
         if not r.routed:
             out.append(RouteScore(**base, status="failed", metrics=None, problems=(r.reason or "failed",)))
             continue
-        blocked = occupancy_before(scene, layout, n)
+        blocked = forbidden_before(scene, layout, n)
         start, end = ports_by_id[r.pipe]
         problems = [f"routes[{n}].{p}" for p in route_problems(r.cells, start, end,
                                                                    usable_cells(blocked, ports, order.index(r.pipe)))]
+        pipe = next(p for p in scene.pipes if p.id == r.pipe)
+        if pipe.system == "drainage" and not problems:
+            rises = np.flatnonzero(move_headings(r.cells) == 4)
+            if len(rises):
+                problems.append(f"routes[{n}].cells[{rises[0] + 1}]: drainage rises (moves up along +z)")
         if problems:
             out.append(RouteScore(**base, status="invalid", metrics=None, problems=tuple(problems)))
             continue

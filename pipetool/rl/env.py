@@ -26,7 +26,8 @@ class RoutingTask:
     """
 
     def __init__(self, usable: np.ndarray, blocked: np.ndarray, start: Port, end: Port,
-                 drop: Sequence[str] = ()):
+                 drop: Sequence[str] = (), no_up: bool = False):
+        self.no_up = bool(no_up)  # drainage: never along +z
         self.base_occ = np.ascontiguousarray(~usable, dtype=np.uint8)
         self.runs = free_runs(blocked)
         self.d = self.runs.min(axis=0)  # = grid.install_field(blocked), from the runs already at hand
@@ -55,7 +56,7 @@ class RoutingTask:
 
     def action_mask(self) -> np.ndarray:
         (ci, cj, ck), (ei, ej, ek) = self.cell, self.end.ijk
-        action_mask(self.occ, ci, cj, ck, self.heading, ei, ej, ek, self.end.heading, self.mask)
+        action_mask(self.occ, ci, cj, ck, self.heading, ei, ej, ek, self.end.heading, self.mask, self.no_up)
         return self.mask
 
     def move(self, m: int) -> tuple[int, int, bool]:
@@ -85,7 +86,7 @@ class RoutingTask:
         ports = [pipe_ports(scene, p) for p in scene.pipes]
         usable = usable_cells(blocked, ports, index)
         start, end = ports[index]
-        return cls(usable, blocked, start, end, drop)
+        return cls(usable, blocked, start, end, drop, no_up=scene.pipes[index].system == "drainage")
 
 
 class PipeRoutingEnv(gym.Env):

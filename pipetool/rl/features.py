@@ -64,14 +64,14 @@ def _blocked(occ, i, j, k):
 
 
 @numba.njit(cache=True)
-def action_mask(occ, ci, cj, ck, h, ei, ej, ek, hr, out):
+def action_mask(occ, ci, cj, ck, h, ei, ej, ek, hr, out, no_up):
     """out[m] = 1 where move m enters a free cell, is no U-turn, and does not enter the end against its
     heading. occ: (nx, ny, nz) uint8, nonzero where the pipe may not go (obstacles, reserved ports, itself).
-    Returns the number of allowed moves."""
+    no_up forbids +z (drainage). Returns the number of allowed moves."""
     n = 0
     for m in range(6):
         ok = True
-        if h != FREE and m == (h ^ 1):
+        if (h != FREE and m == (h ^ 1)) or (no_up and m == 4):
             ok = False
         else:
             i = ci + STEPS[m, 0]

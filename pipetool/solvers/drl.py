@@ -34,13 +34,14 @@ class DrlResult:
     steps: int
 
 
-def drl_route(policy, usable: np.ndarray, blocked: np.ndarray, start: Port, end: Port) -> DrlResult:
-    """Route one pipe with the policy (pipetool.rl.policy.NumpyPolicy)."""
+def drl_route(policy, usable: np.ndarray, blocked: np.ndarray, start: Port, end: Port,
+              no_up: bool = False) -> DrlResult:
+    """Route one pipe with the policy (pipetool.rl.policy.NumpyPolicy); no_up for drainage."""
     from ..rl.env import RoutingTask
     from ..rl.policy import greedy_route
 
     t0 = time.perf_counter()
-    task = RoutingTask(usable, blocked, start, end, policy.drop)
+    task = RoutingTask(usable, blocked, start, end, policy.drop, no_up=no_up)
     t1 = time.perf_counter()
     r = greedy_route(policy, task)
     return DrlResult(r.cells, r.reason, time.perf_counter() - t0, (t1 - t0) + r.observe_s, r.steps)

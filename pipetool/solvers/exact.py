@@ -97,11 +97,11 @@ def _warm(dtype: type = np.int32) -> None:
     n = enter.size * 6
     search(enter.ravel(), enter.shape, 1 * 9 + 4, 0, 3 * 9 + 4, 0, 1, 1, True, elbow_table(), 3,
            np.full(n, np.iinfo(dtype).max, dtype=dtype), np.empty(n, dtype=np.int8), np.zeros(n, dtype=np.int32), True,
-           _NO_LIMIT)
+           _NO_LIMIT, False)
 
 
 def find_route(free: np.ndarray, d: np.ndarray, start: Port, end: Port, weights: Weights,
-               method: str = "astar") -> SearchResult:
+               method: str = "astar", no_up: bool = False) -> SearchResult:
     """Minimum-cost route between two ports.
 
     free: (nx, ny, nz) bool, cells the route may use (both ports included). d: (nx, ny, nz) int installation
@@ -132,7 +132,7 @@ def find_route(free: np.ndarray, d: np.ndarray, start: Port, end: Port, weights:
     el = np.zeros(nstate, dtype=np.int32)  # calloc: pages untouched unless tie-breaking writes them
     cost, path, expanded = search(enter.ravel(), shape, s, start.heading, e, end.heading, wl, we,
                                   method == "astar", table, _bucket_bits(wl, we, wi, dmax, table),
-                                  dist, par, el, True, _NO_LIMIT)
+                                  dist, par, el, True, _NO_LIMIT, no_up)
     elapsed = time.perf_counter() - t0
     if cost < 0:
         return SearchResult(None, None, int(expanded), elapsed)
@@ -166,7 +166,7 @@ def reverse_cost_field(free: np.ndarray, d: np.ndarray, end: Port, weights: Weig
     dmax = int(d[free].max()) if free.any() else 0
     search(enter.ravel(), shape, s, h0, -1, FREE, wl, we, False, table, _bucket_bits(wl, we, wi, dmax, table),
            dist, np.empty(n, dtype=np.int8), np.zeros(n, dtype=np.int32), False,
-           _NO_LIMIT if limit is None else np.int64(limit))
+           _NO_LIMIT if limit is None else np.int64(limit), False)
     closed = dist < 0
     out = np.where(closed, -1 - dist, -1).reshape(*shape, 6)[1:-1, 1:-1, 1:-1]
     return np.ascontiguousarray(out)

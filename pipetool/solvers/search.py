@@ -80,13 +80,15 @@ def _heap_pop(hf, hg, hs, n):
 
 
 @numba.njit(cache=True)
-def search(enter, shape, start, h0, end, hr, wl, we, use_h, table, bucket_bits, dist, par, el, tiebreak, limit):
+def search(enter, shape, start, h0, end, hr, wl, we, use_h, table, bucket_bits, dist, par, el, tiebreak, limit,
+           no_up):
     """enter: flat (nx+2)(ny+2)(nz+2) int32, the cost of moving into a cell (w_length + w_install * d), -1 where
     blocked, with a blocked one-cell border. start/end: flat indices; h0: start heading or FREE; hr: required
     end heading or FREE. dist (6 * cells, any int dtype, filled with its max), par (int8) and el (int32, zeros)
     are work arrays. Returns (cost, path of flat indices from start to end, states expanded); cost -1 when the
     end is unreachable. bucket_bits 0 selects the binary heap. A closed state's dist is stored negated - 1.
-    end = -1 searches the whole grid (a cost field); the search stops once f exceeds `limit`."""
+    end = -1 searches the whole grid (a cost field); the search stops once f exceeds `limit`. no_up forbids
+    moves along +z (drainage never rises along its flow)."""
     nx2, ny2, nz2 = shape
     nstate = nx2 * ny2 * nz2 * 6
     goal = nstate
@@ -117,7 +119,7 @@ def search(enter, shape, start, h0, end, hr, wl, we, use_h, table, bucket_bits, 
 
     # Seeds: the first move out of the start cell. The start cell is never re-entered.
     for m in range(6):
-        if h0 != FREE and m == (h0 ^ 1):
+        if (h0 != FREE and m == (h0 ^ 1)) or (no_up and m == 4):
             continue
         nb = start + off[m]
         c = enter[nb]
@@ -194,7 +196,7 @@ def search(enter, shape, start, h0, end, hr, wl, we, use_h, table, bucket_bits, 
             pushes = 6
         for m in range(pushes):
             if pushes == 6:
-                if m == (hd ^ 1):
+                if m == (hd ^ 1) or (no_up and m == 4):
                     continue
                 nb = cell + off[m]
                 c = enter[nb]

@@ -1,0 +1,125 @@
+"""Where a pipe's centreline may run: obstacles and routed pipes dilated by its cross-section and clearance.
+
+A pipe of diameter D occupies a square cross-section of k = ceil(D / cell) cells; its body is the union of
+the k x k x k cubes around its centreline cells, cells lo below and hi above the centre on each axis
+(lo = (k-1) // 2, hi = k // 2). The body of a straight run is then exactly its k x k square swept along
+the run, and at a bend it includes the corner, so a centreline that avoids the dilated grid is
+collision-free everywhere. Clearance g (ceil(clearance / cell) cells) widens the body by g on every side;
+two pipes keep the larger of their two clearances between them.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Sequence
+
+import numpy as np
+
+from .grid import Port
+from .scene import Pipe
+
+_EPS = 1e-9
+
+
+@dataclass(frozen=True)
+class Footprint:
+    lo: int
+    """Cells of the body below the centre cell, on each axis."""
+    hi: int
+    """Cells above."""
+    gap: int
+    """Clearance in cells."""
+
+    @property
+    def k(self) -> int:
+        return self.lo + self.hi + 1
+
+
+def footprint(pipe: Pipe, cell: float) -> Footprint:
+    k = max(1, math.ceil(pipe.diameter / cell - _EPS))
+    return Footprint((k - 1) // 2, k // 2, max(0, math.ceil(pipe.clearance / cell - _EPS)))
+
+
+def grow(mask: np.ndarray, neg: int, pos: int) -> np.ndarray:
+    """mask dilated by the box [-neg, pos]^3: c is set iff c - u is set for some u in that box."""
+    out = mask.copy()
+    for axis in range(3):
+        src = out.copy()
+        n = src.shape[axis]
+        for s in range(1, pos + 1):  # out[c] |= src[c - s]
+            if s < n:
+                dst = [slice(None)] * 3
+                org = [slice(None)] * 3
+                dst[axis], org[axis] = slice(s, None), slice(None, n - s)
+                out[tuple(dst)] |= src[tuple(org)]
+        for s in range(1, neg + 1):  # out[c] |= src[c + s]
+            if s < n:
+                dst = [slice(None)] * 3
+                org = [slice(None)] * 3
+                dst[axis], org[axis] = slice(None, n - s), slice(s, None)
+                out[tuple(dst)] |= src[tuple(org)]
+    return out
+
+
+def body(cells: np.ndarray, shape, fp: Footprint) -> np.ndarray:
+    """(nx, ny, nz) bool: the cells a pipe with footprint fp occupies along these centreline cells."""
+    m = np.zeros(shape, dtype=bool)
+    c = np.asarray(cells, dtype=np.int64).reshape(-1, 3)
+    m[c[:, 0], c[:, 1], c[:, 2]] = True
+    return grow(m, fp.lo, fp.hi) if fp.k > 1 else m
+
+
+def forbidden_cells(static: np.ndarray, fp: Footprint, ports: tuple[Port, Port],
+                    placed: Sequence[tuple[np.ndarray, Footprint]]) -> np.ndarray:
+    """Centreline cells a pipe with footprint fp may not use: where its body (widened by its clearance) would
+    meet an obstacle, leave the room, or come within the larger clearance of a placed pipe's body. The body
+    may pass through the wall a face port is on, along the port's axis, as a pipe through a wall does."""
+    pad = fp.lo + fp.hi + fp.gap + 1
+    if fp.k == 1 and fp.gap == 0:
+        out = static.copy()
+    else:
+        # Obstacles, and the room's outside as a solid shell, grown by the body and its clearance.
+        shape = tuple(n + 2 * pad for n in static.shape)
+        solid = np.ones(shape, dtype=bool)
+        inner = tuple(slice(pad, pad + n) for n in static.shape)
+        solid[inner] = static
+        grown = grow(solid, fp.hi + fp.gap, fp.lo + fp.gap)[inner]
+        obstacles = grow(np.pad(static, pad), fp.hi + fp.gap, fp.lo + fp.gap)[inner]
+        out = grown
+        for port in ports:  # let the body pass through the port's own wall near the port
+            if port.face is None:
+                continue
+            axis, side = port.face
+            reach = fp.lo + fp.hi + fp.gap
+            idx = [slice(max(0, port.ijk[a] - reach), port.ijk[a] + reach + 1) for a in range(3)]
+            idx[axis] = slice(0, reach + 1) if side == 0 else slice(static.shape[axis] - reach - 1, None)
+            near = tuple(idx)
+            # Near the port, only what the wall itself does not cause: obstacles and the other faces.
+            out[near] = obstacles[near] | _other_faces(static.shape, fp, axis)[near]
+    for cells, other in placed:
+        g = max(fp.gap, other.gap)
+        out |= grow(body(cells, static.shape, other), fp.hi + g, fp.lo + g)
+    return out
+
+
+def _other_faces(shape, fp: Footprint, axis: int) -> np.ndarray:
+    """Cells whose widened body would cross a room face other than the two normal to `axis`."""
+    m = np.zeros(shape, dtype=bool)
+    below, above = fp.lo + fp.gap, fp.hi + fp.gap
+    for a in range(3):
+        if a == axis:
+            continue
+        idx = [slice(None)] * 3
+        idx[a] = slice(0, below)
+        m[tuple(idx)] = True
+        idx[a] = slice(shape[a] - above, None) if above else slice(shape[a], None)
+        m[tuple(idx)] = True
+    return m
+
+
+def routing_order(pipes: Sequence[Pipe]) -> list[int]:
+    """The coordination rule, least flexible first: drainage, then larger diameters, then higher priority,
+    then file order."""
+    return sorted(range(len(pipes)), key=lambda i: (pipes[i].system != "drainage", -pipes[i].diameter,
+                                                    -pipes[i].priority, i))

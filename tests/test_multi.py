@@ -1,0 +1,107 @@
+"""Thick pipes, clearances, drainage and the routing order (issue 5, first part)."""
+
+from __future__ import annotations
+
+import numpy as np
+import yaml
+
+from pipetool.cost import PRESETS
+from pipetool.layout import load_layout
+from pipetool.metrics import move_headings
+from pipetool.occupancy import body, footprint, grow
+from pipetool.router import route_scene
+from pipetool.scene import scene_from_dict
+
+from conftest import tiny_scene
+
+
+def gap_room(gap_m: float, diameter: float) -> dict:
+    """2.0 x 1.0 x 1.0 m, a wall across x = 0.9-1.1 m with a full-height slot from y = 0.4 m, `gap_m` wide:
+    its free cells are those whose centres fall strictly inside it (the walls' faces block inclusively)."""
+    y0, y1 = 0.4, round(0.4 + gap_m, 6)
+    return tiny_scene(room=[2.0, 1.0, 1.0], obstacles=[
+        {"kind": "wall", "min": [0.9, 0.0, 0.0], "max": [1.1, y0, 1.0]},
+        {"kind": "wall", "min": [0.9, y1, 0.0], "max": [1.1, 1.0, 1.0]}],
+        pipes=[{"id": "p1", "start": [0.0, 0.45, 0.45], "end": [2.0, 0.55, 0.55], "diameter": diameter}])
+
+
+def test_a_thick_pipe_does_not_pass_a_narrow_gap():
+    w = PRESETS["length"]
+    assert route_scene(scene_from_dict(gap_room(0.2, 0.3)), "astar", w, "x").routes[0].status == "failed"
+    for dia in (0.1, 0.2):
+        lay = route_scene(scene_from_dict(gap_room(0.2, dia)), "astar", w, "x")
+        assert lay.routes[0].status == "routed", dia
+    lay = route_scene(scene_from_dict(gap_room(0.3, 0.3)), "dijkstra", w, "x")
+    assert lay.routes[0].status == "routed"
+    # and the body really fits: it never overlaps the walls
+    scene = scene_from_dict(gap_room(0.3, 0.3))
+    from pipetool.grid import blocked_grid
+
+    b = body(lay.routes[0].cells, scene.shape, footprint(scene.pipes[0], scene.cell))
+    assert not (b & blocked_grid(scene)).any()
+
+
+def test_grow_is_a_box_dilation():
+    m = np.zeros((7, 7, 7), dtype=bool)
+    m[3, 3, 3] = True
+    g = grow(m, 1, 2)
+    assert g.sum() == 4 ** 3 and g[2:6, 2:6, 2:6].all()
+
+
+def test_pipes_keep_their_clearance():
+    doc = tiny_scene(room=[2.0, 1.0, 1.0], obstacles=[], pipes=[
+        {"id": "a", "start": [0.0, 0.45, 0.45], "end": [2.0, 0.45, 0.45], "diameter": 0.1, "clearance": 0.1},
+        {"id": "b", "start": [0.0, 0.65, 0.45], "end": [2.0, 0.45, 0.65], "diameter": 0.2, "clearance": 0.0}])
+    scene = scene_from_dict(doc)
+    lay = route_scene(scene, "astar", PRESETS["length+elbow+install"], "x")
+    assert [r.status for r in lay.routes] == ["routed", "routed"]
+    assert [r.pipe for r in lay.routes] == ["b", "a"]  # the larger diameter goes first
+    fa, fb = (footprint(p, scene.cell) for p in scene.pipes)
+    ra = next(r for r in lay.routes if r.pipe == "a")
+    rb = next(r for r in lay.routes if r.pipe == "b")
+    # Bodies stay at least max(clearance) = 1 cell apart: a's body grown by 1 never meets b's body.
+    assert not (grow(body(ra.cells, scene.shape, fa), 1, 1) & body(rb.cells, scene.shape, fb)).any()
+
+
+def test_drainage_never_rises_and_goes_first(cli, write_yaml, tmp_path):
+    doc = tiny_scene(room=[2.0, 1.0, 1.0], obstacles=[
+        {"kind": "beam", "min": [0.9, 0.0, 0.0], "max": [1.1, 1.0, 0.5]}], pipes=[
+        {"id": "w", "start": [0.0, 0.25, 0.45], "end": [2.0, 0.25, 0.45], "system": "water"},
+        {"id": "dr", "start": [0.0, 0.75, 0.85], "end": [2.0, 0.75, 0.65], "system": "drainage"}])
+    out = tmp_path / "l.layout.yaml"
+    assert cli("route", write_yaml(doc), "--out", out).exit_code == 0
+    lay = load_layout(out)
+    assert [r.pipe for r in lay.routes] == ["dr", "w"]
+    assert not (move_headings(lay.routes[0].cells) == 4).any()
+    assert cli("score", out).exit_code == 0
+    # rising drainage is refused by the router and caught by the scorer
+    doc["pipes"][1]["end"] = [2.0, 0.75, 0.95]
+    r = cli("route", write_yaml(doc, "up.yaml"), "--out", tmp_path / "up.layout.yaml")
+    assert r.exit_code == 3 and "drainage cannot rise" in r.stderr
+
+
+def test_the_scorer_catches_rising_drainage():
+    from pipetool.cost import Weights
+    from pipetool.layout import Layout, Route
+    from pipetool.scoring import score_routes
+
+    scene = scene_from_dict(tiny_scene(room=[1.0, 0.5, 1.0], obstacles=[], pipes=[
+        {"id": "dr", "start": [0.0, 0.25, 0.45], "end": [1.0, 0.25, 0.45], "system": "drainage"}]))
+    cells = [[0, 2, 4], [1, 2, 4]] + [[i, 2, 5] for i in range(1, 9)] + [[8, 2, 4], [9, 2, 4]]
+    lay = Layout("x", "", "astar", Weights(1, 0, 0), (Route("dr", "routed", np.array(cells)),))
+    (score,) = score_routes(scene, lay)
+    assert score.status == "invalid" and score.problems == ("routes[0].cells[2]: drainage rises (moves up along +z)",)
+
+
+def test_thick_pipes_validate_in_the_scorer(cli, write_yaml, tmp_path):
+    doc = gap_room(0.3, 0.3)
+    out = tmp_path / "l.layout.yaml"
+    assert cli("route", write_yaml(doc), "--out", out).exit_code == 0
+    assert cli("score", out).exit_code == 0
+    lay = yaml.safe_load(out.read_text())
+    cells = lay["routes"][0]["cells"]
+    # shift the whole route one cell towards a wall of the slot: the body would touch the wall
+    lay["routes"][0]["cells"] = [[i, j + 1, k] for i, j, k in cells]
+    out.write_text(yaml.safe_dump(lay))
+    r = cli("score", out)
+    assert r.exit_code == 1 and ("is blocked" in r.stderr or "is not the start cell" in r.stderr)
