@@ -126,7 +126,7 @@ def _route_one(scene_path: str, method: str, weights, out: Optional[str], policy
         if _state["debug"]:
             raise
         return {"scene": scene_path, "error": str(e), "code": e.exit_code}
-    return {"scene": scene_path, "out": out, "text": text, "name": scene.name,
+    return {"scene": scene_path, "out": out, "text": text, "name": scene.name, "iterations": layout.iterations,
             "routes": [(r.pipe, r.status, r.reason, r.metrics.as_dict() if r.metrics else None) for r in layout.routes]}
 
 
@@ -202,6 +202,9 @@ def route(
             continue
         if r["text"] is not None:
             sys.stdout.write(r["text"])
+        if r["iterations"] is not None:
+            _err(f"{r['scene']}: routing in order left pipes unrouted; negotiation ran {r['iterations']} "
+                 f"iteration(s)")
         for pipe, status, reason, m in r["routes"]:
             total += 1
             if status != "routed":

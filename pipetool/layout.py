@@ -43,6 +43,8 @@ class Layout:
     weights: Weights
     routes: tuple[Route, ...]
     pipetool_version: str = __version__
+    iterations: Optional[int] = None
+    """Negotiated rip-up-and-reroute iterations, when routing in order left a pipe unrouted."""
 
     @property
     def failed(self) -> list[Route]:
@@ -89,6 +91,7 @@ class _LayoutIn(BaseModel):
     method: Literal[LAYOUT_METHODS]  # type: ignore[valid-type]
     weights: _WeightsIn
     pipetool_version: str
+    negotiation_iterations: Optional[int] = None
     routes: list[_RouteIn]
 
 
@@ -105,7 +108,9 @@ def layout_to_dict(layout: Layout) -> dict:
         routes.append(d)
     return {"format": LAYOUT_FORMAT, "scene": layout.scene, "scene_sha256": layout.scene_sha256,
             "method": layout.method, "weights": layout.weights.as_dict(),
-            "pipetool_version": layout.pipetool_version, "routes": routes}
+            "pipetool_version": layout.pipetool_version,
+            **({"negotiation_iterations": layout.iterations} if layout.iterations is not None else {}),
+            "routes": routes}
 
 
 def save_layout(layout: Layout, path) -> None:
@@ -147,4 +152,5 @@ def load_layout(path) -> Layout:
               metrics=Metrics(**r.metrics.model_dump()) if r.metrics else None)
         for r in m.routes)
     return Layout(scene=m.scene, scene_sha256=m.scene_sha256, method=m.method,
-                  weights=Weights(**m.weights.model_dump()), routes=routes, pipetool_version=m.pipetool_version)
+                  weights=Weights(**m.weights.model_dump()), routes=routes, pipetool_version=m.pipetool_version,
+                  iterations=m.negotiation_iterations)

@@ -2,13 +2,16 @@
 
 from __future__ import annotations
 
+import time
+from typing import Optional
+
 import numpy as np
 
-from .cost import Weights
+from .cost import Weights, integer_weights
 from .grid import blocked_grid, install_field, pipe_ports, route_polyline
 from .layout import Layout, Route
 from .metrics import route_metrics
-from .occupancy import Footprint, footprint, forbidden_cells, routing_order
+from .occupancy import Footprint, body, footprint, forbidden_cells, grow, routing_order
 from .scene import Scene
 from .solvers.exact import METHODS, find_route
 
@@ -62,8 +65,95 @@ def route_scene(scene: Scene, method: str, weights: Weights, scene_path: str, po
         points = tuple(route_polyline(res.cells, start, end, scene.cell, scene.room))
         routes.append(Route(pipe=pipe.id, status="routed", cells=res.cells, points=points, metrics=metrics))
         placed.append((res.cells, fps[n]))
-    return Layout(scene=scene_path, scene_sha256=scene.sha256 or "", method=method, weights=weights,
-                  routes=tuple(routes))
+    layout = Layout(scene=scene_path, scene_sha256=scene.sha256 or "", method=method, weights=weights,
+                    routes=tuple(routes))
+    failed_by_order = [r for r in routes if not r.routed and r.reason and r.reason.startswith("no route")]
+    if method in METHODS and failed_by_order and len(scene.pipes) > 1:
+        layout = negotiate(scene, method, weights, scene_path, layout)
+    return layout
+
+
+def _zone(cells, fp_other: Footprint, fp: Footprint, shape) -> np.ndarray:
+    """Centreline cells of a pipe with footprint fp that would clash with, or come within clearance of, a
+    pipe with footprint fp_other laid along `cells`."""
+    g = max(fp.gap, fp_other.gap)
+    return grow(body(cells, shape, fp_other), fp.hi + g, fp.lo + g)
+
+
+def negotiate(scene: Scene, method: str, weights: Weights, scene_path: str, first: Layout,
+              max_iterations: int = 40) -> Layout:
+    """Negotiated rip-up and reroute (PathFinder): every pipe is routed with the others as soft obstacles
+    whose cost grows with each iteration (present congestion) and with the history of each cell, until no
+    two pipes conflict. Pipes still in conflict at the end are marked failed, naming the pipes they clash
+    with."""
+    t0 = time.perf_counter()
+    static = blocked_grid(scene)
+    shape = static.shape
+    ports = [pipe_ports(scene, p) for p in scene.pipes]
+    fps = [footprint(p, scene.cell) for p in scene.pipes]
+    order = routing_order(scene.pipes)
+    wl, _, _, _ = integer_weights(weights)
+    hard = {n: usable_cells(forbidden_cells(static, fps[n], ports[n], []), ports, n) for n in order}
+    dfield = {n: install_field(~hard[n]) for n in order}
+    no_up = {n: scene.pipes[n].system == "drainage" for n in order}
+    paths: dict[int, Optional[np.ndarray]] = {n: None for n in order}
+    history = np.zeros(shape, dtype=np.float64)
+    present = 0.5
+    iterations, conflicts = 0, {}
+    for iterations in range(1, max_iterations + 1):
+        for n in order:
+            occ = np.zeros(shape, dtype=np.float64)
+            for m in order:
+                if m != n and paths[m] is not None:
+                    occ += _zone(paths[m], fps[m], fps[n], shape)
+            extra = np.rint(wl * (20 * present * occ + 5 * history)).astype(np.int64)
+            res = find_route(hard[n], dfield[n], *ports[n], weights, method, no_up=no_up[n], extra=extra)
+            paths[n] = res.cells
+        conflicts = _conflicts(order, paths, fps, shape)
+        if not conflicts:
+            break
+        for n, others in conflicts.items():
+            c = paths[n]
+            over = np.zeros(shape, dtype=bool)
+            for m in others:
+                over |= _zone(paths[m], fps[m], fps[n], shape)
+            hit = over[c[:, 0], c[:, 1], c[:, 2]]
+            history[c[hit, 0], c[hit, 1], c[hit, 2]] += 1.0
+        present *= 1.6
+    # Keep a clash-free set in routing order; what still conflicts is failed, naming its rivals.
+    routes, placed = [], []
+    for n in order:
+        pipe, (start, end) = scene.pipes[n], ports[n]
+        c = paths[n]
+        blocked = forbidden_cells(static, fps[n], ports[n], placed)
+        if c is None or not usable_cells(blocked, ports, n)[c[:, 0], c[:, 1], c[:, 2]].all():
+            rivals = sorted(scene.pipes[m].id for m in conflicts.get(n, ())) or ["the pipes routed before it"]
+            reason = (f"could not be placed without clashing with {', '.join(rivals)} after {iterations} "
+                      f"negotiation iteration(s)" if c is not None else
+                      f"no route from start cell {list(start.ijk)} to end cell {list(end.ijk)} through free cells")
+            routes.append(Route(pipe=pipe.id, status="failed", reason=reason))
+            continue
+        d = install_field(blocked)
+        metrics = route_metrics(c, start, end, d, weights, scene.cell, time.perf_counter() - t0)
+        routes.append(Route(pipe=pipe.id, status="routed", cells=c, metrics=metrics,
+                            points=tuple(route_polyline(c, start, end, scene.cell, scene.room))))
+        placed.append((c, fps[n]))
+    return Layout(scene=scene_path, scene_sha256=first.scene_sha256, method=method, weights=weights,
+                  routes=tuple(routes), iterations=iterations)
+
+
+def _conflicts(order, paths, fps, shape) -> dict[int, set[int]]:
+    """For each pipe, the pipes it clashes with or comes within clearance of."""
+    out: dict[int, set[int]] = {}
+    for i, n in enumerate(order):
+        for m in order[i + 1:]:
+            if paths[n] is None or paths[m] is None:
+                continue
+            c = paths[m]
+            if _zone(paths[n], fps[n], fps[m], shape)[c[:, 0], c[:, 1], c[:, 2]].any():
+                out.setdefault(n, set()).add(m)
+                out.setdefault(m, set()).add(n)
+    return out
 
 
 def forbidden_before(scene: Scene, layout: Layout, upto: int) -> np.ndarray:

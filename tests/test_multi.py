@@ -105,3 +105,50 @@ def test_thick_pipes_validate_in_the_scorer(cli, write_yaml, tmp_path):
     out.write_text(yaml.safe_dump(lay))
     r = cli("score", out)
     assert r.exit_code == 1 and ("is blocked" in r.stderr or "is not the start cell" in r.stderr)
+
+
+ORDER_ROOM = {
+    # 9 x 5 x 2 cells. A divider at y = 2 with one door at x = 4, z = 0. Pipe b (priority 1, so first) runs
+    # straight along y = 3 through the cell that pipe a needs just past the door; b could hop over in z = 1.
+    "format": "pipetool/scene-1", "name": "order", "cell": 0.1, "room": [0.9, 0.5, 0.2],
+    "obstacles": [{"kind": "wall", "min": [0.0, 0.2, 0.0], "max": [0.4, 0.3, 0.2]},
+                  {"kind": "wall", "min": [0.5, 0.2, 0.0], "max": [0.9, 0.3, 0.2]},
+                  {"kind": "wall", "min": [0.42, 0.22, 0.12], "max": [0.48, 0.28, 0.18]}],
+    "pipes": [{"id": "a", "start": [0.45, 0.0, 0.05], "end": [0.45, 0.5, 0.05]},
+              {"id": "b", "start": [0.0, 0.35, 0.05], "end": [0.9, 0.35, 0.05], "priority": 1}]}
+
+
+def test_negotiation_resolves_a_failure_caused_by_order(cli, write_yaml, tmp_path):
+    from pipetool.occupancy import forbidden_cells
+    from pipetool.grid import blocked_grid, install_field, pipe_ports
+    from pipetool.router import usable_cells
+    from pipetool.solvers.exact import find_route
+
+    scene = scene_from_dict(ORDER_ROOM)
+    w = PRESETS["length+elbow+install"]
+    # In order alone, b's best route takes the cell past the door and a has no way left:
+    ports = [pipe_ports(scene, p) for p in scene.pipes]
+    static = blocked_grid(scene)
+    b = find_route(usable_cells(static, ports, 1), install_field(static), *ports[1], w).cells
+    fa = footprint(scene.pipes[0], scene.cell)
+    blocked = forbidden_cells(static, fa, ports[0], [(b, footprint(scene.pipes[1], scene.cell))])
+    assert find_route(usable_cells(blocked, ports, 0), install_field(blocked), *ports[0], w).cells is None
+    # Negotiation moves b over the top and both are laid, clash-free.
+    out = tmp_path / "l.layout.yaml"
+    r = cli("route", write_yaml(ORDER_ROOM), "--out", out)
+    assert r.exit_code == 0, r.output
+    lay = load_layout(out)
+    assert [x.status for x in lay.routes] == ["routed", "routed"] and lay.iterations >= 1
+    assert "negotiation" in r.stderr
+    assert cli("score", out).exit_code == 0
+
+
+def test_generated_multi_pipe_rooms_have_no_clashes():
+    from pipetool.generate import GenConfig, generate_room
+    from pipetool.scoring import score_routes
+
+    for seed in range(4):
+        scene = generate_room(seed, 3, GenConfig(pipes=4, ducts=1))
+        lay = route_scene(scene, "astar", PRESETS["length+elbow+install"], "x")
+        scores = score_routes(scene, lay)
+        assert all(s.status != "invalid" for s in scores), [s.problems for s in scores]

@@ -80,10 +80,10 @@ class SearchResult:
     time_s: float
 
 
-def _bucket_bits(wl: int, we: int, wi: int, dmax: int, table: np.ndarray) -> int:
+def _bucket_bits(wl: int, we: int, wi: int, dmax: int, table: np.ndarray, extra_max: int = 0) -> int:
     # Largest possible rise of f over one push: an edge's cost plus the heuristic's rise over one move.
     emax = int(table[table < 99].max())
-    spread = (wl + we + wi * dmax) + (wl + we * emax) + 1
+    spread = (wl + we + wi * dmax + extra_max) + (wl + we * emax) + 1
     bits = max(int(spread).bit_length(), 1)
     return bits if bits <= MAX_BUCKET_BITS else 0
 
@@ -101,7 +101,7 @@ def _warm(dtype: type = np.int32) -> None:
 
 
 def find_route(free: np.ndarray, d: np.ndarray, start: Port, end: Port, weights: Weights,
-               method: str = "astar", no_up: bool = False) -> SearchResult:
+               method: str = "astar", no_up: bool = False, extra: Optional[np.ndarray] = None) -> SearchResult:
     """Minimum-cost route between two ports.
 
     free: (nx, ny, nz) bool, cells the route may use (both ports included). d: (nx, ny, nz) int installation
@@ -113,8 +113,9 @@ def find_route(free: np.ndarray, d: np.ndarray, start: Port, end: Port, weights:
     table = elbow_table()
     dmax = int(d[free].max()) if free.any() else 0
     nstate = 6 * int(np.prod([n + 2 for n in free.shape]))
-    edge = wl + we + wi * dmax
-    if wl + wi * dmax >= np.iinfo(np.int32).max or nstate * (edge + 1) >= 2**62:
+    xmax = int(extra.max()) if extra is not None and extra.size else 0
+    edge = wl + we + wi * dmax + xmax
+    if wl + wi * dmax + xmax >= np.iinfo(np.int32).max or nstate * (edge + 1) >= 2**62:
         raise UsageError(f"weights {weights.as_dict()} span too wide a range for exact integer costs on this "
                          f"grid; use fewer decimals or a smaller ratio between the weights")
     # int32 work arrays when no cost can overflow them: half the memory traffic of int64.
@@ -123,7 +124,8 @@ def find_route(free: np.ndarray, d: np.ndarray, start: Port, end: Port, weights:
     t0 = time.perf_counter()
     shape = tuple(n + 2 for n in free.shape)
     enter = np.full(shape, -1, dtype=np.int32)
-    enter[1:-1, 1:-1, 1:-1] = np.where(free, wl + wi * d.astype(np.int64), -1)
+    base = wl + wi * d.astype(np.int64)
+    enter[1:-1, 1:-1, 1:-1] = np.where(free, base if extra is None else base + extra, -1)
     _, ny2, nz2 = shape
     s = ((start.ijk[0] + 1) * ny2 + start.ijk[1] + 1) * nz2 + start.ijk[2] + 1
     e = ((end.ijk[0] + 1) * ny2 + end.ijk[1] + 1) * nz2 + end.ijk[2] + 1
@@ -131,7 +133,7 @@ def find_route(free: np.ndarray, d: np.ndarray, start: Port, end: Port, weights:
     par = np.empty(nstate, dtype=np.int8)
     el = np.zeros(nstate, dtype=np.int32)  # calloc: pages untouched unless tie-breaking writes them
     cost, path, expanded = search(enter.ravel(), shape, s, start.heading, e, end.heading, wl, we,
-                                  method == "astar", table, _bucket_bits(wl, we, wi, dmax, table),
+                                  method == "astar", table, _bucket_bits(wl, we, wi, dmax, table, xmax),
                                   dist, par, el, True, _NO_LIMIT, no_up)
     elapsed = time.perf_counter() - t0
     if cost < 0:
