@@ -14,7 +14,7 @@ METHODS := dijkstra astar drl
 RUNS := $(foreach m,$(METHODS),$(foreach w,$(PRESETS),$(m)__$(w)))
 .SECONDEXPANSION:
 
-.PHONY: help setup test bench bench-drl compare-training reproduce clean train ablations
+.PHONY: help setup test bench bench-drl bench-multi compare-training reproduce clean train ablations
 
 # $(call apt,PACKAGES): install Debian packages, with sudo when not root.
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
@@ -43,6 +43,9 @@ bench: $(STAMP)  ## benchmarks: A*/Dijkstra medians on 100 rooms, a scipy baseli
 
 bench-drl: $(STAMP)  ## the shipped models on 200 unseen rooms against A*, env and training throughput
 	$(PY) benchmarks/bench_drl.py
+
+bench-multi: $(STAMP)  ## 10 mixed pipes in 100 rooms against sequential routing; 30 pipes on a 20 m floor
+	$(PY) benchmarks/bench_multi.py
 
 compare-training: $(STAMP)  ## warm start against PPO from scratch, and (256, 256) against the paper's 4 x 512
 	$(PY) benchmarks/compare_training.py

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import Optional
 
 import numpy as np
 
@@ -11,18 +12,25 @@ from .scene import Obstacle, Pipe, Scene, point_cell
 
 CELL = 0.1
 MAX_ATTEMPTS = 50
+#: With --pipes K > 1: systems drawn from this list (so about a quarter drainage) and diameters in metres.
+MIXED_SYSTEMS = ("drainage", "water", "heating", "sprinkler", "drainage", "gas", "cable", "water")
+MIXED_DIAMETERS = (0.1, 0.1, 0.15, 0.2, 0.3)
 
 
 @dataclass(frozen=True)
 class GenConfig:
     pipes: int = 1
-    """Pipes per room, each 0.1 m, with ports on the walls."""
+    """Pipes per room, with ports on two different walls. One is the paper's 0.1 m pipe; with more, systems
+    and diameters are mixed (about a quarter drainage, starting at the higher port; heating keeps 0.05 m
+    clearance for its insulation)."""
     ducts: int = 0
     """Ducts hung under the beams, running along x or y."""
     equipment: int = 0
     """Boxes standing on the floor."""
     partitions: int = 0
     """Full-height partition walls across the room, each with a door opening."""
+    size: Optional[tuple[float, float, float]] = None
+    """A fixed room size in metres (multiples of 0.1 m) instead of the paper's random 5-10 x 5-10 x 2.8-4 m."""
 
 
 def _box(kind: str, lo, hi, **extra) -> Obstacle:
@@ -122,6 +130,17 @@ def _wall_port(rng: np.random.Generator, n: tuple[int, int, int], wall: int) -> 
     return tuple(round(v, 4) + 0.0 for v in p)  # type: ignore[return-value]
 
 
+def _ports_fit(scene: Scene, blocked, pipe: Pipe) -> bool:
+    """True when the pipe's body, with its clearance, fits the obstacles at both of its ports."""
+    from .grid import pipe_ports
+    from .occupancy import footprint, forbidden_cells
+
+    one = Scene(scene.name, scene.room, scene.obstacles, (pipe,), scene.cell)
+    ports = pipe_ports(one, pipe)
+    forbidden = forbidden_cells(blocked, footprint(pipe, scene.cell), ports, [])
+    return not (forbidden[ports[0].ijk] or forbidden[ports[1].ijk])
+
+
 def generate_room(seed: int, index: int, cfg: GenConfig = GenConfig(), name: str | None = None) -> Scene:
     """Room `index` of the series `seed`: the same pair always gives the same room, whatever n is."""
     from scipy import ndimage
@@ -131,7 +150,10 @@ def generate_room(seed: int, index: int, cfg: GenConfig = GenConfig(), name: str
     rng = np.random.default_rng([seed, index])
     name = name or f"room_{index:04d}"
     for _ in range(MAX_ATTEMPTS):
-        n = (int(rng.integers(50, 101)), int(rng.integers(50, 101)), int(rng.integers(28, 41)))
+        if cfg.size is None:
+            n = (int(rng.integers(50, 101)), int(rng.integers(50, 101)), int(rng.integers(28, 41)))
+        else:
+            n = tuple(int(round(v / CELL)) for v in cfg.size)  # type: ignore[assignment]
         room = tuple(round(v * CELL, 4) for v in n)
         structure = _structure(rng, n)
         deepest = max(int(round((o.max[2] - o.min[2]) / CELL)) for o in structure
@@ -149,8 +171,22 @@ def generate_room(seed: int, index: int, cfg: GenConfig = GenConfig(), name: str
                 ca, cb = point_cell(a, CELL, n), point_cell(b, CELL, n)
                 if blocked[ca] or blocked[cb] or ca in used or cb in used or labels[ca] != labels[cb]:
                     continue
+                if cfg.pipes == 1:  # the paper's rooms: one 0.1 m pipe
+                    used.update((ca, cb))
+                    pipes.append(Pipe(id=f"p{k + 1}", start=a, end=b, diameter=0.1))
+                    break
+                if any(max(abs(u - v) for u, v in zip(c, o)) < 4 for c in (ca, cb) for o in used):
+                    continue  # room around each port for thick pipes
+                system = str(rng.choice(MIXED_SYSTEMS))
+                diameter = float(rng.choice(MIXED_DIAMETERS))
+                if system == "drainage" and a[2] < b[2]:
+                    a, b = b, a  # drainage flows down: start at the higher port
+                pipe = Pipe(id=f"p{k + 1}", start=a, end=b, diameter=diameter, system=system,
+                            clearance=0.05 if system == "heating" else 0.0)
+                if not _ports_fit(scene, blocked, pipe):
+                    continue
                 used.update((ca, cb))
-                pipes.append(Pipe(id=f"p{k + 1}", start=a, end=b, diameter=0.1))
+                pipes.append(pipe)
                 break
             else:
                 break

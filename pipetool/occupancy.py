@@ -97,9 +97,32 @@ def forbidden_cells(static: np.ndarray, fp: Footprint, ports: tuple[Port, Port],
             near = tuple(idx)
             # Near the port, only what the wall itself does not cause: obstacles and the other faces.
             out[near] = obstacles[near] | _other_faces(static.shape, fp, axis)[near]
+    for zone in _zone_groups(placed, fp, static.shape):
+        out |= zone
+    return out
+
+
+def _zone_groups(placed: Sequence[tuple[np.ndarray, Footprint]], fp: Footprint, shape):
+    """Per group of placed pipes with the same extents, the centreline cells of a pipe with footprint fp
+    that would meet them or their clearance: the body (cells + [-lo', hi']) grown by [-(hi+g), lo+g] is one
+    dilation of the centreline by [-(lo'+hi+g), hi'+lo+g], so pipes of one size share a single dilation."""
+    groups: dict[tuple[int, int], list[np.ndarray]] = {}
     for cells, other in placed:
         g = max(fp.gap, other.gap)
-        out |= grow(body(cells, static.shape, other), fp.hi + g, fp.lo + g)
+        groups.setdefault((other.lo + fp.hi + g, other.hi + fp.lo + g), []).append(np.asarray(cells).reshape(-1, 3))
+    for (neg, pos), parts in groups.items():
+        m = np.zeros(shape, dtype=bool)
+        c = np.concatenate(parts)
+        m[c[:, 0], c[:, 1], c[:, 2]] = True
+        yield grow(m, neg, pos)
+
+
+def zone_count(placed: Sequence[tuple[np.ndarray, Footprint]], fp: Footprint, shape) -> np.ndarray:
+    """How many groups of placed pipes (by size) a centreline cell of a pipe with footprint fp would clash
+    with; negotiation's congestion."""
+    out = np.zeros(shape, dtype=np.float64)
+    for zone in _zone_groups(placed, fp, shape):
+        out += zone
     return out
 
 

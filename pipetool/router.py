@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import time
-from typing import Optional
+from typing import Optional, Sequence
 
 import numpy as np
 
@@ -11,16 +11,18 @@ from .cost import Weights, integer_weights
 from .grid import blocked_grid, install_field, pipe_ports, route_polyline
 from .layout import Layout, Route
 from .metrics import route_metrics
-from .occupancy import Footprint, body, footprint, forbidden_cells, grow, routing_order
+from .occupancy import Footprint, body, footprint, forbidden_cells, grow, routing_order, zone_count
 from .scene import Scene
 from .solvers.exact import METHODS, find_route
 
 
-def route_scene(scene: Scene, method: str, weights: Weights, scene_path: str, policy=None) -> Layout:
+def route_scene(scene: Scene, method: str, weights: Weights, scene_path: str, policy=None,
+                order: Optional[Sequence[int]] = None, negotiation: bool = True) -> Layout:
     """A layout with one route per pipe, listed in the order they were routed (occupancy.routing_order:
     drainage, then larger diameters, then higher priority, then file order). Each routed pipe, with its
     clearance, is an obstacle for the next. A pipe that cannot be routed is marked failed with the reason;
-    the others are still routed. method "drl" needs `policy` (pipetool.rl.policy.NumpyPolicy)."""
+    the others are still routed. method "drl" needs `policy` (pipetool.rl.policy.NumpyPolicy). `order`
+    (pipe indices) and negotiation=False give plain sequential routing, for comparisons."""
     if method not in METHODS and method != "drl":
         raise ValueError(f"unknown method {method!r}")
     if method == "drl" and policy is None:
@@ -30,7 +32,7 @@ def route_scene(scene: Scene, method: str, weights: Weights, scene_path: str, po
     fps = [footprint(p, scene.cell) for p in scene.pipes]
     routes = []
     placed: list[tuple[np.ndarray, Footprint]] = []
-    for n in routing_order(scene.pipes):
+    for n in (routing_order(scene.pipes) if order is None else order):
         pipe = scene.pipes[n]
         start, end = ports[n]
         blocked = forbidden_cells(static, fps[n], ports[n], placed)
@@ -43,9 +45,11 @@ def route_scene(scene: Scene, method: str, weights: Weights, scene_path: str, po
             continue
         if not (usable[start.ijk] and usable[end.ijk]):
             at = "start" if not usable[start.ijk] else "end"
+            alone = forbidden_cells(static, fps[n], ports[n], [])
+            by = " next to the pipes routed before it" if not alone[(start if at == "start" else end).ijk] else ""
             routes.append(Route(pipe=pipe.id, status="failed",
                                 reason=f"no room for a {pipe.diameter:g} m pipe with {pipe.clearance:g} m clearance "
-                                       f"at its {at} port"))
+                                       f"at its {at} port{by}"))
             continue
         d = install_field(blocked)
         if method == "drl":
@@ -67,8 +71,9 @@ def route_scene(scene: Scene, method: str, weights: Weights, scene_path: str, po
         placed.append((res.cells, fps[n]))
     layout = Layout(scene=scene_path, scene_sha256=scene.sha256 or "", method=method, weights=weights,
                     routes=tuple(routes))
-    failed_by_order = [r for r in routes if not r.routed and r.reason and r.reason.startswith("no route")]
-    if method in METHODS and failed_by_order and len(scene.pipes) > 1:
+    failed_by_order = [r for r in routes if not r.routed and r.reason and
+                       ("before it" in r.reason or r.reason.startswith("no route"))]
+    if negotiation and method in METHODS and failed_by_order and len(scene.pipes) > 1:
         layout = negotiate(scene, method, weights, scene_path, layout)
     return layout
 
@@ -82,9 +87,10 @@ def _zone(cells, fp_other: Footprint, fp: Footprint, shape) -> np.ndarray:
 
 def negotiate(scene: Scene, method: str, weights: Weights, scene_path: str, first: Layout,
               max_iterations: int = 40) -> Layout:
-    """Negotiated rip-up and reroute (PathFinder): every pipe is routed with the others as soft obstacles
-    whose cost grows with each iteration (present congestion) and with the history of each cell, until no
-    two pipes conflict. Pipes still in conflict at the end are marked failed, naming the pipes they clash
+    """Negotiated rip-up and reroute, after PathFinder: starting from the routes laid in order, the pipes
+    that are unrouted or in conflict are routed again with the others as soft obstacles, whose cost grows
+    with each iteration (present congestion) and with the history of each contested cell, until no two
+    pipes conflict. Pipes still in conflict at the end are marked failed, naming the pipes they clash
     with."""
     t0 = time.perf_counter()
     static = blocked_grid(scene)
@@ -94,18 +100,21 @@ def negotiate(scene: Scene, method: str, weights: Weights, scene_path: str, firs
     order = routing_order(scene.pipes)
     wl, _, _, _ = integer_weights(weights)
     hard = {n: usable_cells(forbidden_cells(static, fps[n], ports[n], []), ports, n) for n in order}
+    # Pipes that cannot be laid even alone keep their first reason and stay out of the negotiation.
+    alone_failed = {r.pipe: r for r in first.routes if not r.routed and r.reason and "before it" not in r.reason
+                    and not r.reason.startswith("no route")}
+    order = [n for n in order if scene.pipes[n].id not in alone_failed]
     dfield = {n: install_field(~hard[n]) for n in order}
     no_up = {n: scene.pipes[n].system == "drainage" for n in order}
-    paths: dict[int, Optional[np.ndarray]] = {n: None for n in order}
+    # Start from the routes laid in order; each iteration reroutes the unrouted pipes and those in conflict.
+    laid = {r.pipe: r.cells for r in first.routes if r.routed}
+    paths: dict[int, Optional[np.ndarray]] = {n: laid.get(scene.pipes[n].id) for n in order}
     history = np.zeros(shape, dtype=np.float64)
     present = 0.5
     iterations, conflicts = 0, {}
     for iterations in range(1, max_iterations + 1):
-        for n in order:
-            occ = np.zeros(shape, dtype=np.float64)
-            for m in order:
-                if m != n and paths[m] is not None:
-                    occ += _zone(paths[m], fps[m], fps[n], shape)
+        for n in [n for n in order if paths[n] is None or n in conflicts]:
+            occ = zone_count([(paths[m], fps[m]) for m in order if m != n and paths[m] is not None], fps[n], shape)
             extra = np.rint(wl * (20 * present * occ + 5 * history)).astype(np.int64)
             res = find_route(hard[n], dfield[n], *ports[n], weights, method, no_up=no_up[n], extra=extra)
             paths[n] = res.cells
@@ -114,14 +123,12 @@ def negotiate(scene: Scene, method: str, weights: Weights, scene_path: str, firs
             break
         for n, others in conflicts.items():
             c = paths[n]
-            over = np.zeros(shape, dtype=bool)
-            for m in others:
-                over |= _zone(paths[m], fps[m], fps[n], shape)
+            over = zone_count([(paths[m], fps[m]) for m in others], fps[n], shape) > 0
             hit = over[c[:, 0], c[:, 1], c[:, 2]]
             history[c[hit, 0], c[hit, 1], c[hit, 2]] += 1.0
         present *= 1.6
     # Keep a clash-free set in routing order; what still conflicts is failed, naming its rivals.
-    routes, placed = [], []
+    routes, placed = list(alone_failed.values()), []
     for n in order:
         pipe, (start, end) = scene.pipes[n], ports[n]
         c = paths[n]
