@@ -93,11 +93,38 @@ def score_routes(scene: Scene, layout: Layout, layout_path: str = "<layout>") ->
                                     f"recomputed {v}")
         out.append(RouteScore(**base, status="invalid" if problems else "routed", metrics=m,
                               problems=tuple(problems)))
+    _pair_problems(scene, layout, out)
     for i in ids:
         if i not in order:
             out.append(RouteScore(layout=layout_path, scene=scene.name, method=layout.method, constraint=constraint,
                                   pipe=i, status="invalid", metrics=None, problems=(f"routes: no route for pipe {i!r}",)))
     return out
+
+
+def _pair_problems(scene: Scene, layout: Layout, scores: list[RouteScore]) -> None:
+    """Name each pair of routed pipes that clash (their bodies meet) or come within the larger of their
+    clearances, on the later route of the pair."""
+    from dataclasses import replace
+
+    from .occupancy import body, footprint, grow
+
+    pipes = {p.id: p for p in scene.pipes}
+    laid = [(n, r) for n, r in enumerate(layout.routes) if r.routed and r.pipe in pipes and len(r.cells)
+            and ((np.asarray(r.cells) >= 0) & (np.asarray(r.cells) < np.array(scene.shape))).all()]
+    bodies = {n: (body(r.cells, scene.shape, footprint(pipes[r.pipe], scene.cell)), footprint(pipes[r.pipe], scene.cell))
+              for n, r in laid}
+    for a, (i, ri) in enumerate(laid):
+        for j, rj in laid[a + 1:]:
+            (bi, fi), (bj, fj) = bodies[i], bodies[j]
+            g = max(fi.gap, fj.gap)
+            if (bi & bj).any():
+                line = f"routes[{j}]: clashes with pipe {ri.pipe} (routes[{i}])"
+            elif g and (grow(bi, g, g) & bj).any():
+                line = f"routes[{j}]: within the {g * scene.cell:g} m clearance of pipe {ri.pipe} (routes[{i}])"
+            else:
+                continue
+            k = next(k for k, sc in enumerate(scores) if sc.pipe == rj.pipe)
+            scores[k] = replace(scores[k], status="invalid", problems=(*scores[k].problems, line))
 
 
 @dataclass(frozen=True)

@@ -152,3 +152,23 @@ def test_generated_multi_pipe_rooms_have_no_clashes():
         lay = route_scene(scene, "astar", PRESETS["length+elbow+install"], "x")
         scores = score_routes(scene, lay)
         assert all(s.status != "invalid" for s in scores), [s.problems for s in scores]
+
+
+def test_score_names_clashing_and_too_close_pairs():
+    from pipetool.cost import Weights
+    from pipetool.layout import Layout, Route
+    from pipetool.scoring import score_routes
+
+    scene = scene_from_dict(tiny_scene(room=[1.0, 0.5, 0.3], obstacles=[], pipes=[
+        {"id": "a", "start": [0.0, 0.15, 0.15], "end": [1.0, 0.15, 0.15], "clearance": 0.1},
+        {"id": "b", "start": [0.0, 0.25, 0.15], "end": [1.0, 0.35, 0.15]}]))
+    a = np.array([[i, 1, 1] for i in range(10)])
+    # b runs right beside a (no free cell between them: inside a's 0.1 m clearance), then steps away
+    beside = np.array([[i, 2, 1] for i in range(9)] + [[8, 3, 1], [9, 3, 1]])
+    lay = Layout("x", "", "astar", Weights(1, 0, 0), (Route("a", "routed", a), Route("b", "routed", beside)))
+    assert "routes[1]: within the 0.1 m clearance of pipe a (routes[0])" in score_routes(scene, lay)[1].problems
+    # b dips into a's cells: a clash
+    crossing = np.array([[0, 2, 1], [1, 2, 1], [2, 2, 1], [2, 1, 1], [3, 1, 1], [3, 2, 1]]
+                        + [[i, 2, 1] for i in range(4, 9)] + [[8, 3, 1], [9, 3, 1]])
+    lay = Layout("x", "", "astar", Weights(1, 0, 0), (Route("a", "routed", a), Route("b", "routed", crossing)))
+    assert "routes[1]: clashes with pipe a (routes[0])" in score_routes(scene, lay)[1].problems
