@@ -11,7 +11,7 @@ from .cost import Weights, integer_weights
 from .grid import blocked_grid, install_field, pipe_ports, route_polyline
 from .layout import Layout, Route
 from .metrics import route_metrics
-from .occupancy import Footprint, body, footprint, forbidden_cells, grow, routing_order, zone_count
+from .occupancy import Footprint, footprint, forbidden_cells, routing_order, zone_count
 from .scene import Scene
 from .solvers.exact import METHODS, find_route
 
@@ -76,13 +76,6 @@ def route_scene(scene: Scene, method: str, weights: Weights, scene_path: str, po
     if negotiation and method in METHODS and failed_by_order and len(scene.pipes) > 1:
         layout = negotiate(scene, method, weights, scene_path, layout)
     return layout
-
-
-def _zone(cells, fp_other: Footprint, fp: Footprint, shape) -> np.ndarray:
-    """Centreline cells of a pipe with footprint fp that would clash with, or come within clearance of, a
-    pipe with footprint fp_other laid along `cells`."""
-    g = max(fp.gap, fp_other.gap)
-    return grow(body(cells, shape, fp_other), fp.hi + g, fp.lo + g)
 
 
 def negotiate(scene: Scene, method: str, weights: Weights, scene_path: str, first: Layout,
@@ -157,7 +150,7 @@ def _conflicts(order, paths, fps, shape) -> dict[int, set[int]]:
             if paths[n] is None or paths[m] is None:
                 continue
             c = paths[m]
-            if _zone(paths[n], fps[n], fps[m], shape)[c[:, 0], c[:, 1], c[:, 2]].any():
+            if zone_count([(paths[n], fps[n])], fps[m], shape)[c[:, 0], c[:, 1], c[:, 2]].any():
                 out.setdefault(n, set()).add(m)
                 out.setdefault(m, set()).add(n)
     return out

@@ -111,8 +111,8 @@ def _pair_problems(scene: Scene, layout: Layout, scores: list[RouteScore]) -> No
     pipes = {p.id: p for p in scene.pipes}
     laid = [(n, r) for n, r in enumerate(layout.routes) if r.routed and r.pipe in pipes and len(r.cells)
             and ((np.asarray(r.cells) >= 0) & (np.asarray(r.cells) < np.array(scene.shape))).all()]
-    bodies = {n: (body(r.cells, scene.shape, footprint(pipes[r.pipe], scene.cell)), footprint(pipes[r.pipe], scene.cell))
-              for n, r in laid}
+    fps = {n: footprint(pipes[r.pipe], scene.cell) for n, r in laid}
+    bodies = {n: (body(r.cells, scene.shape, fps[n]), fps[n]) for n, r in laid}
     for a, (i, ri) in enumerate(laid):
         for j, rj in laid[a + 1:]:
             (bi, fi), (bj, fj) = bodies[i], bodies[j]

@@ -138,7 +138,6 @@ def tiny_model(tmp_path_factory):
 
 def test_training_smoke_saves_and_reloads(tiny_model, tmp_path):
     from pipetool.rl.policy import load_policy
-    from pipetool.rl.train import TrainConfig as _  # noqa: F401  (the module imports without error)
 
     out, meta = tiny_model
     assert out.exists() and out.with_suffix(".yaml").exists() and out.with_suffix(".log.csv").exists()
