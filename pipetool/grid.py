@@ -114,11 +114,8 @@ def route_polyline(cells: np.ndarray, start: Port, end: Port, cell: float, room)
             p = list(cell_centre(port.ijk, cell))
             p[axis] = 0.0 if side == 0 else float(room[axis])
             pts.insert(0, tuple(p)) if first else pts.append(tuple(p))
-    keep = [pts[0]]
-    for prev, cur, nxt in zip(pts, pts[1:], pts[2:]):
-        a = np.subtract(cur, prev)
-        b = np.subtract(nxt, cur)
-        if np.linalg.norm(np.cross(a, b)) > 1e-9 or np.dot(a, b) < 0:
-            keep.append(cur)
-    keep.append(pts[-1])
-    return keep
+    p = np.asarray(pts, dtype=np.float64)
+    step = np.diff(p, axis=0)
+    # A point is a bend where the direction changes: the steps are axis-aligned, so compare their signs.
+    turn = (np.sign(np.round(step[1:], 9)) != np.sign(np.round(step[:-1], 9))).any(axis=1)
+    return [pts[0], *(pts[i + 1] for i in np.flatnonzero(turn)), pts[-1]]

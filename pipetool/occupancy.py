@@ -97,7 +97,13 @@ def forbidden_cells(static: np.ndarray, fp: Footprint, ports: tuple[Port, Port],
             near = tuple(idx)
             # Near the port, only what the wall itself does not cause: obstacles and the other faces.
             out[near] = obstacles[near] | _other_faces(static.shape, fp, axis)[near]
-    for zone in _zone_groups(placed, fp, static.shape):
+    return with_placed(out, fp, placed)
+
+
+def with_placed(alone: np.ndarray, fp: Footprint, placed: Sequence[tuple[np.ndarray, Footprint]]) -> np.ndarray:
+    """forbidden_cells from its result with no placed pipes (`alone`, not modified): adds the placed pipes."""
+    out = alone.copy()
+    for zone in _zone_groups(placed, fp, alone.shape):
         out |= zone
     return out
 
@@ -115,6 +121,24 @@ def _zone_groups(placed: Sequence[tuple[np.ndarray, Footprint]], fp: Footprint, 
         c = np.concatenate(parts)
         m[c[:, 0], c[:, 1], c[:, 2]] = True
         yield grow(m, neg, pos)
+
+
+def meets(cells_a: np.ndarray, fa: Footprint, cells_b: np.ndarray, fb: Footprint) -> bool:
+    """Whether two routed pipes clash or come within the larger of their clearances: some centreline cell a of
+    the first lies in the zone of the second (a - b in [-(lo_b + hi_a + g), hi_b + lo_a + g] on every axis,
+    as _zone_groups dilates), found with a Chebyshev-metric k-d tree instead of a dilated grid."""
+    from scipy.spatial import cKDTree
+
+    g = max(fa.gap, fb.gap)
+    neg, pos = fb.lo + fa.hi + g, fb.hi + fa.lo + g
+    # Doubled coordinates keep the box's centre on the integer lattice.
+    a = 2 * np.asarray(cells_a, dtype=np.int64).reshape(-1, 3) - (pos - neg)
+    b = 2 * np.asarray(cells_b, dtype=np.int64).reshape(-1, 3)
+    lo, hi = a.min(axis=0), a.max(axis=0)
+    if ((b.min(axis=0) > hi + (neg + pos)) | (b.max(axis=0) < lo - (neg + pos))).any():
+        return False  # the bounding boxes are too far apart
+    dist, _ = cKDTree(b).query(a, k=1, p=np.inf, distance_upper_bound=neg + pos + 0.5)
+    return bool(np.isfinite(dist).any())
 
 
 def zone_count(placed: Sequence[tuple[np.ndarray, Footprint]], fp: Footprint, shape) -> np.ndarray:

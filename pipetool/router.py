@@ -1,145 +1,275 @@
-"""Route every pipe of a scene, one after another, each routed pipe becoming an obstacle for the next."""
+"""Route every pipe of a scene: in the coordination order, each routed pipe an obstacle for the next; then,
+for the exact methods, negotiation when that order leaves pipes out, and rip-up for cost.
+
+A pipe is fixed to structure, not to other pipes, so its installation distances count the obstacles and the
+room's faces only. Each pipe's cost is then a function of its own route, and the layout's total cost does
+not depend on the order the routes are listed in.
+"""
 
 from __future__ import annotations
 
 import time
+from dataclasses import dataclass
 from typing import Optional, Sequence
 
 import numpy as np
 
 from .cost import Weights, integer_weights
-from .grid import blocked_grid, install_field, pipe_ports, route_polyline
+from .grid import Port, blocked_grid, install_field, pipe_ports, route_polyline
 from .layout import Layout, Route
 from .metrics import route_metrics
-from .occupancy import Footprint, footprint, forbidden_cells, routing_order, zone_count
+from .occupancy import Footprint, footprint, forbidden_cells, meets, routing_order, with_placed, zone_count
 from .scene import Scene
 from .solvers.exact import METHODS, find_route
+
+#: Rip-up for cost tries at most this many pipes, a deterministic budget (no wall clock).
+MAX_RIPUPS = 10
+#: ... and skips a pipe whose lone route meets more than this many others: such moves rarely pay.
+MAX_BLOCKERS = 3
+
+
+@dataclass
+class _Prep:
+    """What every pass needs per pipe: ports, footprint, the cells it may use alone (obstacles and other
+    pipes' ports) and its installation distances (to structure)."""
+
+    scene: Scene
+    static: np.ndarray
+    ports: list[tuple[Port, Port]]
+    fps: list[Footprint]
+    alone: list[np.ndarray]
+    hard: list[np.ndarray]
+    d: list[np.ndarray]
+    no_up: list[bool]
+
+
+def _prepare(scene: Scene) -> _Prep:
+    static = blocked_grid(scene)
+    ports = [pipe_ports(scene, p) for p in scene.pipes]
+    fps = [footprint(p, scene.cell) for p in scene.pipes]
+    alone = [forbidden_cells(static, fps[n], ports[n], []) for n in range(len(ports))]
+    return _Prep(scene, static, ports, fps, alone, [usable_cells(a, ports, n) for n, a in enumerate(alone)],
+                 [install_field(a) for a in alone], [p.system == "drainage" for p in scene.pipes])
+
+
+def structure_distances(scene: Scene, n: int) -> np.ndarray:
+    """Pipe n's installation-distance field: to the obstacles and room faces, grown for its body and
+    clearance, as the router charges it."""
+    p = scene.pipes[n]
+    return install_field(forbidden_cells(blocked_grid(scene), footprint(p, scene.cell), pipe_ports(scene, p), []))
 
 
 def route_scene(scene: Scene, method: str, weights: Weights, scene_path: str, policy=None,
                 order: Optional[Sequence[int]] = None, negotiation: bool = True) -> Layout:
-    """A layout with one route per pipe, listed in the order they were routed (occupancy.routing_order:
-    drainage, then larger diameters, then higher priority, then file order). Each routed pipe, with its
-    clearance, is an obstacle for the next. A pipe that cannot be routed is marked failed with the reason;
-    the others are still routed. method "drl" needs `policy` (pipetool.rl.policy.NumpyPolicy). `order`
-    (pipe indices) and negotiation=False give plain sequential routing, for comparisons."""
+    """A layout with one route per pipe, listed in routing order (occupancy.routing_order: drainage, then
+    larger diameters, then higher priority, then file order). A pipe that cannot be routed is marked failed
+    with the reason; the others are still routed. method "drl" needs `policy`
+    (pipetool.rl.policy.NumpyPolicy) and routes in order only.
+
+    For the exact methods with several pipes: each pipe is first routed alone, which bounds its cost from
+    below; in order, a pipe whose lone route is still free keeps it. When the order leaves pipes out,
+    negotiation reroutes them (`negotiate`). Then rip-up for cost: the pipe furthest above its bound takes its
+    lone route and the pipes in its way are rerouted around it, kept when the total cost falls.
+    `order` (pipe indices) with negotiation=False gives plain sequential routing, for comparisons."""
     if method not in METHODS and method != "drl":
         raise ValueError(f"unknown method {method!r}")
     if method == "drl" and policy is None:
         raise ValueError("method drl needs a policy")
-    static = blocked_grid(scene)
-    ports = [pipe_ports(scene, p) for p in scene.pipes]
-    fps = [footprint(p, scene.cell) for p in scene.pipes]
-    routes = []
+    prep = _prepare(scene)
+    seq = routing_order(scene.pipes) if order is None else [int(n) for n in order]
+    coordinate = negotiation and method in METHODS and len(scene.pipes) > 1
+    spent = {n: 0.0 for n in seq}
+    paths: dict[int, Optional[np.ndarray]] = {n: None for n in seq}
+    reasons: dict[int, str] = {}
+    solo: dict[int, object] = {}
+    for n in seq:
+        reason = _port_problem(prep, n, [])
+        if reason:
+            reasons[n] = reason
+        elif coordinate:
+            solo[n] = find_route(prep.hard[n], prep.d[n], *prep.ports[n], weights, method, no_up=prep.no_up[n])
+            spent[n] += solo[n].time_s
     placed: list[tuple[np.ndarray, Footprint]] = []
-    for n in (routing_order(scene.pipes) if order is None else order):
-        pipe = scene.pipes[n]
-        start, end = ports[n]
-        blocked = forbidden_cells(static, fps[n], ports[n], placed)
-        usable = usable_cells(blocked, ports, n)
-        drainage = pipe.system == "drainage"
-        if drainage and end.ijk[2] > start.ijk[2]:
-            routes.append(Route(pipe=pipe.id, status="failed",
-                                reason=f"drainage cannot rise: its end cell {list(end.ijk)} is above its start "
-                                       f"cell {list(start.ijk)}"))
+    by_order = []
+    for n in seq:
+        if n in reasons:
             continue
-        if not (usable[start.ijk] and usable[end.ijk]):
-            at = "start" if not usable[start.ijk] else "end"
-            alone = forbidden_cells(static, fps[n], ports[n], [])
-            by = " next to the pipes routed before it" if not alone[(start if at == "start" else end).ijk] else ""
-            routes.append(Route(pipe=pipe.id, status="failed",
-                                reason=f"no room for a {pipe.diameter:g} m pipe with {pipe.clearance:g} m clearance "
-                                       f"at its {at} port{by}"))
+        start, end = prep.ports[n]
+        blocked = with_placed(prep.alone[n], prep.fps[n], placed)
+        usable = usable_cells(blocked, prep.ports, n)
+        reason = _port_problem(prep, n, placed, usable)
+        if reason:
+            reasons[n] = reason
+            by_order += [n] if "before it" in reason else []
             continue
-        d = install_field(blocked)
-        if method == "drl":
+        lone = solo.get(n)
+        if lone is not None and (lone.cells is None or usable[tuple(lone.cells.T)].all()):
+            res = lone  # unreachable even alone, or its lone route is still free: optimal either way
+        elif method == "drl":
             from .solvers.drl import drl_route
 
-            res = drl_route(policy, usable, blocked, start, end, no_up=drainage)
-            why = f"the policy did not reach the end: {res.reason}"
+            res = drl_route(policy, usable, blocked, start, end, no_up=prep.no_up[n])
+            spent[n] += res.time_s
+            if res.cells is None:
+                reasons[n] = f"the policy did not reach the end: {res.reason}"
+                continue
         else:
-            res = find_route(usable, d, start, end, weights, method, no_up=drainage)
-            why = f"no route from start cell {list(start.ijk)} to end cell {list(end.ijk)} through free cells"
-            why += f" with the {len(placed)} pipe(s) routed before it as obstacles" if placed else ""
-            why += " without rising (drainage)" if drainage else ""
+            res = find_route(usable, prep.d[n], start, end, weights, method, no_up=prep.no_up[n])
+            spent[n] += res.time_s
         if res.cells is None:
-            routes.append(Route(pipe=pipe.id, status="failed", reason=why))
+            reason = f"no route from start cell {list(start.ijk)} to end cell {list(end.ijk)} through free cells"
+            if (lone.cells is not None) if lone is not None else bool(placed):
+                reason += f" with the {len(placed)} pipe(s) routed before it as obstacles"
+                by_order.append(n)
+            reasons[n] = reason + (" without rising (drainage)" if prep.no_up[n] else "")
             continue
-        metrics = route_metrics(res.cells, start, end, d, weights, scene.cell, res.time_s)
-        points = tuple(route_polyline(res.cells, start, end, scene.cell, scene.room))
-        routes.append(Route(pipe=pipe.id, status="routed", cells=res.cells, points=points, metrics=metrics))
-        placed.append((res.cells, fps[n]))
-    layout = Layout(scene=scene_path, scene_sha256=scene.sha256 or "", method=method, weights=weights,
-                    routes=tuple(routes))
-    failed_by_order = [r for r in routes if not r.routed and r.reason and
-                       ("before it" in r.reason or r.reason.startswith("no route"))]
-    if negotiation and method in METHODS and failed_by_order and len(scene.pipes) > 1:
-        layout = negotiate(scene, method, weights, scene_path, layout)
-    return layout
+        paths[n] = res.cells
+        placed.append((res.cells, prep.fps[n]))
+    iterations = None
+    if coordinate and by_order:
+        iterations, paths, failed = negotiate(prep, seq, [n for n in seq if n not in reasons or n in by_order],
+                                              paths, weights, method, spent)
+        for n in by_order:
+            reasons.pop(n, None)
+        reasons.update(failed)
+    if coordinate:
+        _ripup(prep, seq, paths, solo, weights, method, spent)
+    routes = []
+    for n in seq:
+        pipe, (start, end) = scene.pipes[n], prep.ports[n]
+        c = paths[n]
+        if c is None:
+            routes.append(Route(pipe=pipe.id, status="failed", reason=reasons.get(n, "not routed")))
+            continue
+        metrics = route_metrics(c, start, end, prep.d[n], weights, scene.cell, spent[n])
+        routes.append(Route(pipe=pipe.id, status="routed", cells=c, metrics=metrics,
+                            points=tuple(route_polyline(c, start, end, scene.cell, scene.room))))
+    return Layout(scene=scene_path, scene_sha256=scene.sha256 or "", method=method, weights=weights,
+                  routes=tuple(routes), iterations=iterations)
 
 
-def negotiate(scene: Scene, method: str, weights: Weights, scene_path: str, first: Layout,
-              max_iterations: int = 40) -> Layout:
-    """Negotiated rip-up and reroute, after PathFinder: starting from the routes laid in order, the pipes
-    that are unrouted or in conflict are routed again with the others as soft obstacles, whose cost grows
-    with each iteration (present congestion) and with the history of each contested cell, until no two
-    pipes conflict. Pipes still in conflict at the end are marked failed, naming the pipes they clash
-    with."""
-    t0 = time.perf_counter()
-    static = blocked_grid(scene)
-    shape = static.shape
-    ports = [pipe_ports(scene, p) for p in scene.pipes]
-    fps = [footprint(p, scene.cell) for p in scene.pipes]
-    order = routing_order(scene.pipes)
+def _port_problem(prep: _Prep, n: int, placed, usable: Optional[np.ndarray] = None) -> Optional[str]:
+    """Why pipe n cannot even start: drainage whose end is higher, or no room for its body at a port."""
+    pipe, (start, end) = prep.scene.pipes[n], prep.ports[n]
+    if prep.no_up[n] and end.ijk[2] > start.ijk[2]:
+        return f"drainage cannot rise: its end cell {list(end.ijk)} is above its start cell {list(start.ijk)}"
+    usable = prep.hard[n] if usable is None else usable
+    for at, port in (("start", start), ("end", end)):
+        if not usable[port.ijk]:
+            by = " next to the pipes routed before it" if placed and prep.hard[n][port.ijk] else ""
+            return f"no room for a {pipe.diameter:g} m pipe with {pipe.clearance:g} m clearance at its {at} port{by}"
+    return None
+
+
+def _int_cost(prep: _Prep, n: int, cells: np.ndarray, weights: Weights) -> int:
+    from .metrics import elbows, install_sum, moves
+
+    wl, we, wi, _ = integer_weights(weights)
+    start, end = prep.ports[n]
+    return wl * moves(cells) + we * elbows(cells, start.heading, end.heading) + wi * install_sum(cells, prep.d[n])
+
+
+def _ripup(prep: _Prep, seq, paths, solo, weights: Weights, method: str, spent) -> None:
+    """Rip-up for cost, in place. A pipe above its lone-route bound takes its lone route, and the pipes it would
+    meet are rerouted in routing order around everything else; the change is kept when the total cost falls.
+    Pipes are tried by excess over their bound, largest first, in rounds until a round changes nothing, at
+    most MAX_RIPUPS tries in all, skipping those whose lone route meets more than MAX_BLOCKERS pipes."""
+    cost = {n: _int_cost(prep, n, paths[n], weights) for n in seq if paths[n] is not None}
+    tries, tried = 0, set()
+    while tries < MAX_RIPUPS:
+        excess = {n: cost[n] - solo[n].cost for n in cost if n in solo and solo[n].cells is not None}
+        todo = sorted((n for n in excess if excess[n] > 0 and (n, excess[n]) not in tried),
+                      key=lambda n: (-excess[n], seq.index(n)))
+        changed = False
+        for q in todo:
+            if tries >= MAX_RIPUPS:
+                break
+            tried.add((q, cost[q] - solo[q].cost))
+            target = solo[q].cells
+            blockers = [m for m in seq if m != q and paths[m] is not None and
+                        meets(target, prep.fps[q], paths[m], prep.fps[m])]
+            if len(blockers) > MAX_BLOCKERS:
+                continue
+            tries += 1
+            trial, tcost = dict(paths), dict(cost)
+            trial[q], tcost[q] = target, solo[q].cost
+            for m in blockers:
+                placed = [(trial[o], prep.fps[o]) for o in seq if o != m and trial[o] is not None]
+                usable = usable_cells(with_placed(prep.alone[m], prep.fps[m], placed), prep.ports, m)
+                if not all(usable[port.ijk] for port in prep.ports[m]):
+                    break  # the search never tests its own ports; here another pipe's clearance may cover one
+                # Only a route that keeps the total below the current one is worth finding; the blockers not
+                # rerouted yet cost at least their lone routes.
+                later = blockers[blockers.index(m) + 1:]
+                room = (sum(cost.values()) - 1 - sum(v for o, v in tcost.items() if o != m and o not in later)
+                        - sum(solo[o].cost if o in solo and solo[o].cells is not None else 0 for o in later))
+                if m in solo and solo[m].cells is not None and room < solo[m].cost:
+                    break
+                res = find_route(usable, prep.d[m], *prep.ports[m], weights, method, no_up=prep.no_up[m],
+                                 limit=room)
+                spent[m] += res.time_s
+                if res.cells is None:
+                    break
+                trial[m], tcost[m] = res.cells, res.cost
+            else:
+                if sum(tcost.values()) < sum(cost.values()):
+                    paths.update(trial)
+                    cost = tcost
+                    changed = True
+                    break  # the excesses have changed: sort again
+        if not changed:
+            return
+
+
+def negotiate(prep: _Prep, seq, pending, paths, weights: Weights, method: str, spent,
+              max_iterations: int = 40) -> tuple[int, dict, dict[int, str]]:
+    """Negotiated rip-up and reroute, after PathFinder. Starting from the routes laid in order, the pending
+    pipes that are unrouted or in conflict are routed again with the others as soft obstacles, whose cost
+    grows with each iteration (present congestion) and with the history of each contested cell, until no two
+    pipes conflict. Returns (iterations, clash-free paths, reasons for the pipes left out): pipes still in
+    conflict are failed, naming the pipes they clash with."""
+    scene, shape = prep.scene, prep.static.shape
     wl, _, _, _ = integer_weights(weights)
-    hard = {n: usable_cells(forbidden_cells(static, fps[n], ports[n], []), ports, n) for n in order}
-    # Pipes that cannot be laid even alone keep their first reason and stay out of the negotiation.
-    alone_failed = {r.pipe: r for r in first.routes if not r.routed and r.reason and "before it" not in r.reason
-                    and not r.reason.startswith("no route")}
-    order = [n for n in order if scene.pipes[n].id not in alone_failed]
-    dfield = {n: install_field(~hard[n]) for n in order}
-    no_up = {n: scene.pipes[n].system == "drainage" for n in order}
-    # Start from the routes laid in order; each iteration reroutes the unrouted pipes and those in conflict.
-    laid = {r.pipe: r.cells for r in first.routes if r.routed}
-    paths: dict[int, Optional[np.ndarray]] = {n: laid.get(scene.pipes[n].id) for n in order}
+    order = [n for n in seq if n in pending]
+    paths = {n: (paths[n] if n in order else None) for n in seq}
     history = np.zeros(shape, dtype=np.float64)
     present = 0.5
     iterations, conflicts = 0, {}
     for iterations in range(1, max_iterations + 1):
         for n in [n for n in order if paths[n] is None or n in conflicts]:
-            occ = zone_count([(paths[m], fps[m]) for m in order if m != n and paths[m] is not None], fps[n], shape)
+            occ = zone_count([(paths[m], prep.fps[m]) for m in order if m != n and paths[m] is not None],
+                             prep.fps[n], shape)
             extra = np.rint(wl * (20 * present * occ + 5 * history)).astype(np.int64)
-            res = find_route(hard[n], dfield[n], *ports[n], weights, method, no_up=no_up[n], extra=extra)
+            res = find_route(prep.hard[n], prep.d[n], *prep.ports[n], weights, method, no_up=prep.no_up[n],
+                             extra=extra)
+            spent[n] += res.time_s
             paths[n] = res.cells
-        conflicts = _conflicts(order, paths, fps, shape)
+        conflicts = _conflicts(order, paths, prep.fps, shape)
         if not conflicts:
             break
         for n, others in conflicts.items():
             c = paths[n]
-            over = zone_count([(paths[m], fps[m]) for m in others], fps[n], shape) > 0
+            over = zone_count([(paths[m], prep.fps[m]) for m in others], prep.fps[n], shape) > 0
             hit = over[c[:, 0], c[:, 1], c[:, 2]]
             history[c[hit, 0], c[hit, 1], c[hit, 2]] += 1.0
         present *= 1.6
     # Keep a clash-free set in routing order; what still conflicts is failed, naming its rivals.
-    routes, placed = list(alone_failed.values()), []
+    kept: dict[int, Optional[np.ndarray]] = {n: None for n in seq}
+    failed: dict[int, str] = {}
+    placed = []
     for n in order:
-        pipe, (start, end) = scene.pipes[n], ports[n]
+        start, end = prep.ports[n]
         c = paths[n]
-        blocked = forbidden_cells(static, fps[n], ports[n], placed)
-        if c is None or not usable_cells(blocked, ports, n)[c[:, 0], c[:, 1], c[:, 2]].all():
+        usable = usable_cells(with_placed(prep.alone[n], prep.fps[n], placed), prep.ports, n)
+        if c is None or not usable[tuple(c.T)].all():
             rivals = sorted(scene.pipes[m].id for m in conflicts.get(n, ())) or ["the pipes routed before it"]
-            reason = (f"could not be placed without clashing with {', '.join(rivals)} after {iterations} "
-                      f"negotiation iteration(s)" if c is not None else
-                      f"no route from start cell {list(start.ijk)} to end cell {list(end.ijk)} through free cells")
-            routes.append(Route(pipe=pipe.id, status="failed", reason=reason))
+            failed[n] = (f"could not be placed without clashing with {', '.join(rivals)} after {iterations} "
+                         f"negotiation iteration(s)" if c is not None else
+                         f"no route from start cell {list(start.ijk)} to end cell {list(end.ijk)} through free cells")
             continue
-        d = install_field(blocked)
-        metrics = route_metrics(c, start, end, d, weights, scene.cell, time.perf_counter() - t0)
-        routes.append(Route(pipe=pipe.id, status="routed", cells=c, metrics=metrics,
-                            points=tuple(route_polyline(c, start, end, scene.cell, scene.room))))
-        placed.append((c, fps[n]))
-    return Layout(scene=scene_path, scene_sha256=first.scene_sha256, method=method, weights=weights,
-                  routes=tuple(routes), iterations=iterations)
+        kept[n] = c
+        placed.append((c, prep.fps[n]))
+    return iterations, kept, failed
 
 
 def _conflicts(order, paths, fps, shape) -> dict[int, set[int]]:
@@ -147,10 +277,7 @@ def _conflicts(order, paths, fps, shape) -> dict[int, set[int]]:
     out: dict[int, set[int]] = {}
     for i, n in enumerate(order):
         for m in order[i + 1:]:
-            if paths[n] is None or paths[m] is None:
-                continue
-            c = paths[m]
-            if zone_count([(paths[n], fps[n])], fps[m], shape)[c[:, 0], c[:, 1], c[:, 2]].any():
+            if paths[n] is not None and paths[m] is not None and meets(paths[m], fps[m], paths[n], fps[n]):
                 out.setdefault(n, set()).add(m)
                 out.setdefault(m, set()).add(n)
     return out

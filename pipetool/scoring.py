@@ -14,7 +14,7 @@ from .errors import InputError
 from .grid import install_field, pipe_ports
 from .layout import Layout, load_layout
 from .metrics import Metrics, move_headings, route_metrics, route_problems
-from .router import forbidden_before, usable_cells
+from .router import forbidden_before, structure_distances, usable_cells
 from .scene import Scene, load_scene
 
 _METRIC_TOL = 1e-6
@@ -84,7 +84,7 @@ def score_routes(scene: Scene, layout: Layout, layout_path: str = "<layout>") ->
         if problems:
             out.append(RouteScore(**base, status="invalid", metrics=None, problems=tuple(problems)))
             continue
-        m = route_metrics(r.cells, start, end, install_field(blocked), layout.weights, scene.cell,
+        m = route_metrics(r.cells, start, end, structure_distances(scene, ids.index(r.pipe)), layout.weights, scene.cell,
                           r.metrics.time_s if r.metrics else 0.0)
         if r.metrics is not None:
             for key, v in m.as_dict().items():

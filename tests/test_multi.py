@@ -172,3 +172,41 @@ def test_score_names_clashing_and_too_close_pairs():
                         + [[i, 2, 1] for i in range(4, 9)] + [[8, 3, 1], [9, 3, 1]])
     lay = Layout("x", "", "astar", Weights(1, 0, 0), (Route("a", "routed", a), Route("b", "routed", crossing)))
     assert "routes[1]: clashes with pipe a (routes[0])" in score_routes(scene, lay)[1].problems
+
+
+def test_meets_agrees_with_the_dilated_grid():
+    from pipetool.occupancy import Footprint, meets, zone_count
+
+    rng = np.random.default_rng(7)
+    shape = (24, 24, 24)
+    for _ in range(500):
+        fa, fb = Footprint(*map(int, rng.integers(0, 3, 3))), Footprint(*map(int, rng.integers(0, 3, 3)))
+        a = rng.integers(0, 24, (int(rng.integers(1, 6)), 3))
+        b = rng.integers(0, 24, (int(rng.integers(1, 6)), 3))
+        assert meets(a, fa, b, fb) == bool(zone_count([(b, fb)], fa, shape)[tuple(a.T)].any())
+
+
+def test_ripup_lowers_the_total_and_stays_above_the_lone_bounds():
+    """Rip-up for cost never ends above plain sequential routing in the same order, ends below it in rooms
+    where a pipe's lone route was blocked by one laid before it, and never below the sum of the pipes'
+    lone optima (each pipe's cost counts structure only, so that sum bounds every layout)."""
+    from pipetool.cost import integer_weights
+    from pipetool.generate import GenConfig, generate_room
+    from pipetool.occupancy import routing_order
+    from pipetool.router import _prepare
+    from pipetool.solvers.exact import find_route
+
+    w = PRESETS["length+elbow+install"]
+    lower = 0
+    for seed in (2, 4, 21):
+        scene = generate_room(seed, 0, GenConfig(pipes=4, size=(5.0, 5.0, 3.0)))
+        ours = route_scene(scene, "astar", w, "x")
+        plain = route_scene(scene, "astar", w, "x", order=routing_order(scene.pipes), negotiation=False)
+        assert all(r.routed for r in ours.routes) and ours.iterations is None
+        total = sum(r.metrics.cost for r in ours.routes)
+        prep = _prepare(scene)
+        bound = sum(find_route(prep.hard[n], prep.d[n], *prep.ports[n], w, no_up=prep.no_up[n]).cost
+                    for n in range(len(scene.pipes))) * float(integer_weights(w)[3])
+        assert bound - 1e-6 <= total
+        lower += total < sum(r.metrics.cost for r in plain.routes) - 1e-6
+    assert lower == 3

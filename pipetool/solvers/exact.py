@@ -8,6 +8,7 @@ import time
 from dataclasses import dataclass
 from typing import Optional
 
+import numba
 import numpy as np
 
 from ..cost import Weights, integer_weights
@@ -18,6 +19,29 @@ from .search import MAX_BUCKET_BITS, search
 
 METHODS = ("astar", "dijkstra")
 _NO_LIMIT = np.int64(1) << np.int64(62)
+_NO_EXTRA = np.zeros((1, 1, 1), dtype=np.int64)
+
+
+@numba.njit(cache=True)
+def _enter_costs(free, d, extra, has_extra, wl, wi, out):
+    """Fill out (the grid with a one-cell border) with the cost of entering each cell, -1 where blocked;
+    returns (the largest d and the largest extra over free cells). Costs that overflow int32 are clipped:
+    the caller refuses such weights anyway."""
+    nx, ny, nz = free.shape
+    out[:] = -1
+    dmax = 0
+    xmax = 0
+    for i in range(nx):
+        for j in range(ny):
+            for k in range(nz):
+                if free[i, j, k]:
+                    x = extra[i, j, k] if has_extra else 0
+                    if d[i, j, k] > dmax:
+                        dmax = d[i, j, k]
+                    if x > xmax:
+                        xmax = x
+                    out[i + 1, j + 1, k + 1] = min(wl + wi * np.int64(d[i, j, k]) + x, 2147483647)
+    return dmax, xmax
 
 
 @functools.lru_cache(maxsize=1)
@@ -93,48 +117,56 @@ def _warm(dtype: type = np.int32) -> None:
     """Load the compiled kernel for one work-array dtype (from numba's cache, or compile it) outside any timed
     route; each dtype is a separate specialization."""
     enter = np.full((5, 3, 3), -1, dtype=np.int32)
-    enter[1:4, 1, 1] = 1
+    for dd in (np.int32, np.int64):
+        _enter_costs(np.ones((3, 1, 1), dtype=bool), np.zeros((3, 1, 1), dtype=dd), np.zeros((3, 1, 1), np.int64),
+                     True, 1, 1, enter)
+        _enter_costs(np.ones((3, 1, 1), dtype=bool), np.zeros((3, 1, 1), dtype=dd), _NO_EXTRA, False, 1, 1, enter)
     n = enter.size * 6
     search(enter.ravel(), enter.shape, 1 * 9 + 4, 0, 3 * 9 + 4, 0, 1, 1, True, elbow_table(), 3,
-           np.full(n, np.iinfo(dtype).max, dtype=dtype), np.empty(n, dtype=np.int8), np.zeros(n, dtype=np.int32), True,
+           np.zeros(n, dtype=dtype), np.empty(n, dtype=np.int8), np.zeros(n, dtype=np.int32), True,
            _NO_LIMIT, False)
 
 
 def find_route(free: np.ndarray, d: np.ndarray, start: Port, end: Port, weights: Weights,
-               method: str = "astar", no_up: bool = False, extra: Optional[np.ndarray] = None) -> SearchResult:
+               method: str = "astar", no_up: bool = False, extra: Optional[np.ndarray] = None,
+               limit: Optional[int] = None) -> SearchResult:
     """Minimum-cost route between two ports.
 
     free: (nx, ny, nz) bool, cells the route may use (both ports included). d: (nx, ny, nz) int installation
     distances. The route never re-enters its start cell, makes no U-turn and ends when it reaches the end cell.
+    extra: (nx, ny, nz) int, an added cost of entering each cell (negotiation's congestion). With `limit`,
+    only a route costing at most that is wanted: the search gives up (cells None) once it proves there is none.
     """
     if method not in METHODS:
         raise ValueError(f"unknown method {method!r}")
     wl, we, wi, _ = integer_weights(weights)
     table = elbow_table()
-    dmax = int(d[free].max()) if free.any() else 0
-    nstate = 6 * int(np.prod([n + 2 for n in free.shape]))
-    xmax = int(extra.max()) if extra is not None and extra.size else 0
+    shape = tuple(n + 2 for n in free.shape)
+    nstate = 6 * int(np.prod(shape))
+    if extra is None:
+        extra = _NO_EXTRA
+    t0 = time.perf_counter()
+    enter = np.empty(shape, dtype=np.int32)
+    dmax, xmax = _enter_costs(free, d, np.asarray(extra, dtype=np.int64), extra is not _NO_EXTRA, wl, wi, enter)
     edge = wl + we + wi * dmax + xmax
     if wl + wi * dmax + xmax >= np.iinfo(np.int32).max or nstate * (edge + 1) >= 2**62:
         raise UsageError(f"weights {weights.as_dict()} span too wide a range for exact integer costs on this "
                          f"grid; use fewer decimals or a smaller ratio between the weights")
     # int32 work arrays when no cost can overflow them: half the memory traffic of int64.
     dtype = np.int32 if nstate * (edge + 1) < np.iinfo(np.int32).max else np.int64
-    _warm(dtype)
-    t0 = time.perf_counter()
-    shape = tuple(n + 2 for n in free.shape)
-    enter = np.full(shape, -1, dtype=np.int32)
-    base = wl + wi * d.astype(np.int64)
-    enter[1:-1, 1:-1, 1:-1] = np.where(free, base if extra is None else base + extra, -1)
+    tw = time.perf_counter()
+    _warm(dtype)  # loading the kernel is start-up, not routing
+    t0 += time.perf_counter() - tw
     _, ny2, nz2 = shape
     s = ((start.ijk[0] + 1) * ny2 + start.ijk[1] + 1) * nz2 + start.ijk[2] + 1
     e = ((end.ijk[0] + 1) * ny2 + end.ijk[1] + 1) * nz2 + end.ijk[2] + 1
-    dist = np.full(nstate, np.iinfo(dtype).max, dtype=dtype)
+    dist = np.zeros(nstate, dtype=dtype)  # calloc: only the pages the search touches are ever written
     par = np.empty(nstate, dtype=np.int8)
     el = np.zeros(nstate, dtype=np.int32)  # calloc: pages untouched unless tie-breaking writes them
     cost, path, expanded = search(enter.ravel(), shape, s, start.heading, e, end.heading, wl, we,
                                   method == "astar", table, _bucket_bits(wl, we, wi, dmax, table, xmax),
-                                  dist, par, el, True, _NO_LIMIT, no_up)
+                                  dist, par, el, True, _NO_LIMIT if limit is None else
+                                  np.int64(limit - wi * int(d[start.ijk])), no_up)
     elapsed = time.perf_counter() - t0
     if cost < 0:
         return SearchResult(None, None, int(expanded), elapsed)
@@ -163,7 +195,7 @@ def reverse_cost_field(free: np.ndarray, d: np.ndarray, end: Port, weights: Weig
     s = ((end.ijk[0] + 1) * ny2 + end.ijk[1] + 1) * nz2 + end.ijk[2] + 1
     n = 6 * enter.size
     _warm(np.int64)
-    dist = np.full(n, np.iinfo(np.int64).max, dtype=np.int64)
+    dist = np.zeros(n, dtype=np.int64)
     h0 = FREE if end.heading == FREE else end.heading ^ 1
     dmax = int(d[free].max()) if free.any() else 0
     search(enter.ravel(), shape, s, h0, -1, FREE, wl, we, False, table, _bucket_bits(wl, we, wi, dmax, table),

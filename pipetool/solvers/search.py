@@ -24,7 +24,11 @@ def _h(cell, hd, ny2, nz2, ei, ej, ek, hr, wl, we, table, use_h):
     i = cell // (ny2 * nz2)
     r = cell - i * ny2 * nz2
     j = r // nz2
-    k = r - j * nz2
+    return _hijk(i, j, r - j * nz2, hd, ei, ej, ek, hr, wl, we, table)
+
+
+@numba.njit(cache=True, inline="always")
+def _hijk(i, j, k, hd, ei, ej, ek, hr, wl, we, table):
     dx = ei - i
     dy = ej - j
     dz = ek - k
@@ -84,15 +88,21 @@ def search(enter, shape, start, h0, end, hr, wl, we, use_h, table, bucket_bits, 
            no_up):
     """enter: flat (nx+2)(ny+2)(nz+2) int32, the cost of moving into a cell (w_length + w_install * d), -1 where
     blocked, with a blocked one-cell border. start/end: flat indices; h0: start heading or FREE; hr: required
-    end heading or FREE. dist (6 * cells, any int dtype, filled with its max), par (int8) and el (int32, zeros)
-    are work arrays. Returns (cost, path of flat indices from start to end, states expanded); cost -1 when the
-    end is unreachable. bucket_bits 0 selects the binary heap. A closed state's dist is stored negated - 1.
+    end heading or FREE. dist (6 * cells, any int dtype, zeros), par (int8) and el (int32, zeros) are work
+    arrays. Returns (cost, path of flat indices from start to end, states expanded); cost -1 when the end is
+    unreachable. bucket_bits 0 selects the binary heap. dist holds g + 1 for a queued state, -(g + 1) for a
+    closed one and 0 for one never reached, so that it starts as zeros: untouched pages of a large np.zeros
+    cost nothing.
     end = -1 searches the whole grid (a cost field); the search stops once f exceeds `limit`. no_up forbids
     moves along +z (drainage never rises along its flow)."""
     nx2, ny2, nz2 = shape
     nstate = nx2 * ny2 * nz2 * 6
     goal = nstate
     off = np.array([ny2 * nz2, -ny2 * nz2, nz2, -nz2, 1, -1], dtype=np.int64)
+    di = np.array([1, -1, 0, 0, 0, 0], dtype=np.int64)
+    dj = np.array([0, 0, 1, -1, 0, 0], dtype=np.int64)
+    dk = np.array([0, 0, 0, 0, 1, -1], dtype=np.int64)
+    ci = cj = ck = np.int64(0)
     ei = end // (ny2 * nz2)
     ej = (end - ei * ny2 * nz2) // nz2
     ek = end - ei * ny2 * nz2 - ej * nz2
@@ -128,7 +138,7 @@ def search(enter, shape, start, h0, end, hr, wl, we, use_h, table, bucket_bits, 
         turn = h0 != FREE and m != h0
         g = c + (we if turn else 0)
         s = nb * 6 + m
-        dist[s] = g
+        dist[s] = g + 1
         par[s] = FROM_START
         el[s] = 1 if turn else 0
         f = g + _h(nb, m, ny2, nz2, ei, ej, ek, hr, wl, we, table, use_h)
@@ -164,13 +174,18 @@ def search(enter, shape, start, h0, end, hr, wl, we, use_h, table, bucket_bits, 
             if use_h:
                 break  # A*: the first goal off the queue has the least cost; ties are broken best effort
             continue  # Dijkstra: settle every state of the goal's cost, so the fewest elbows win the tie
-        gs = np.int64(dist[s])
-        if gs < 0:
+        v = np.int64(dist[s])
+        if v < 0:
             continue  # closed already; this was a stale queue entry
-        dist[s] = -1 - gs
+        gs = v - 1
+        dist[s] = -v
         expanded += 1
         cell = s // 6
         hd = s - cell * 6
+        if use_h:  # the cell's coordinates once; each neighbour's differ by one step
+            ci = cell // (ny2 * nz2)
+            cj = (cell - ci * ny2 * nz2) // nz2
+            ck = cell - ci * ny2 * nz2 - cj * nz2
         if cell == end:
             if hr == FREE or hd == hr:
                 t = 0
@@ -209,19 +224,21 @@ def search(enter, shape, start, h0, end, hr, wl, we, use_h, table, bucket_bits, 
                 g2 = gs + c
                 if m != hd:
                     g2 += we
-                if g2 > old:
+                if old > 0 and g2 > old - 1:
                     continue
-                if g2 == old:
+                if g2 == old - 1:
                     # A tie: keep the predecessor with fewer elbows; s2 is queued already at this f.
                     if tiebreak and el[s] + (m != hd) < el[s2]:
                         par[s2] = hd
                         el[s2] = el[s] + (m != hd)
                     continue
-                dist[s2] = g2
+                dist[s2] = g2 + 1
                 par[s2] = hd
                 if tiebreak:
                     el[s2] = el[s] + (m != hd)
-                f = g2 + _h(nb, m, ny2, nz2, ei, ej, ek, hr, wl, we, table, use_h)
+                f = g2
+                if use_h:
+                    f += _hijk(ci + di[m], cj + dj[m], ck + dk[m], m, ei, ej, ek, hr, wl, we, table)
             if use_buckets:
                 if free_node != -1:
                     node = free_node
