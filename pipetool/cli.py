@@ -127,7 +127,8 @@ def _route_one(scene_path: str, method: str, weights, out: Optional[str], policy
             raise
         return {"scene": scene_path, "error": str(e), "code": e.exit_code}
     return {"scene": scene_path, "out": out, "text": text, "name": scene.name, "iterations": layout.iterations,
-            "routes": [(r.pipe, r.status, r.reason, r.metrics.as_dict() if r.metrics else None) for r in layout.routes]}
+            "routes": [(r.pipe, r.status, r.reason, r.metrics.as_dict() if r.metrics else None, r.note)
+                       for r in layout.routes]}
 
 
 def _pool_init() -> None:
@@ -205,7 +206,7 @@ def route(
         if r["iterations"] is not None:
             _err(f"{r['scene']}: routing in order left pipes unrouted; negotiation ran {r['iterations']} "
                  f"iteration(s)")
-        for pipe, status, reason, m in r["routes"]:
+        for pipe, status, reason, m, note in r["routes"]:
             total += 1
             if status != "routed":
                 failed += 1
@@ -215,6 +216,8 @@ def route(
                 if len(scenes) == 1:
                     _err(f"{r['name']}: pipe {pipe}: {m['length_cells']} cells, {m['elbows']} elbows, "
                          f"install {m['install_cells']:.2f}, cost {m['cost']:g} ({m['time_s'] * 1000:.1f} ms)")
+                if note:
+                    _err(f"{r['name']}: pipe {pipe}: {note}")
     ok_scenes = [r for r in results if "error" not in r]
     if ok_scenes and (len(scenes) > 1 or out is not None):
         where = targets[0] if len(scenes) == 1 else f"{out}/"

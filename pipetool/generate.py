@@ -15,14 +15,16 @@ MAX_ATTEMPTS = 50
 #: With --pipes K > 1: systems drawn from this list (so about a quarter drainage) and diameters in metres.
 MIXED_SYSTEMS = ("drainage", "water", "heating", "sprinkler", "drainage", "gas", "cable", "water")
 MIXED_DIAMETERS = (0.1, 0.1, 0.15, 0.2, 0.3)
+#: Generated drainage gets this min_slope (1 %) when its ports are far enough apart in height.
+DRAIN_SLOPE = 0.01
 
 
 @dataclass(frozen=True)
 class GenConfig:
     pipes: int = 1
     """Pipes per room, with ports on two different walls. One is the paper's 0.1 m pipe; with more, systems
-    and diameters are mixed (about a quarter drainage, starting at the higher port; heating keeps 0.05 m
-    clearance for its insulation)."""
+    and diameters are mixed (about a quarter drainage, starting at the higher port and with a 1 % min_slope
+    where the ports' heights allow it; heating keeps 0.05 m clearance for its insulation)."""
     ducts: int = 0
     """Ducts hung under the beams, running along x or y."""
     equipment: int = 0
@@ -181,8 +183,12 @@ def generate_room(seed: int, index: int, cfg: GenConfig = GenConfig(), name: str
                 diameter = float(rng.choice(MIXED_DIAMETERS))
                 if system == "drainage" and a[2] < b[2]:
                     a, b = b, a  # drainage flows down: start at the higher port
+                # Drainage falls at least DRAIN_SLOPE where the ports leave height for it, with room to spare.
+                run = (abs(a[0] - b[0]) + abs(a[1] - b[1])) / CELL
+                falls = system == "drainage" and (a[2] - b[2]) / CELL >= 2 * run * DRAIN_SLOPE + 1
+                slope = DRAIN_SLOPE if falls else None
                 pipe = Pipe(id=f"p{k + 1}", start=a, end=b, diameter=diameter, system=system,
-                            clearance=0.05 if system == "heating" else 0.0)
+                            clearance=0.05 if system == "heating" else 0.0, min_slope=slope)
                 if not _ports_fit(scene, blocked, pipe):
                     continue
                 used.update((ca, cb))

@@ -29,6 +29,8 @@ class Route:
     points: tuple = ()
     metrics: Optional[Metrics] = None
     reason: Optional[str] = None
+    note: Optional[str] = None
+    """What the grid could not express, such as a drainage fall under one cell."""
 
     @property
     def routed(self) -> bool:
@@ -74,6 +76,7 @@ class _RouteIn(BaseModel):
     cells: list[tuple[_Index, _Index, _Index]] = []
     points: list[tuple[float, float, float]] = []
     metrics: Optional[_MetricsIn] = None
+    note: Optional[str] = None
 
 
 class _WeightsIn(BaseModel):
@@ -105,6 +108,8 @@ def layout_to_dict(layout: Layout) -> dict:
         d["points"] = [flow(round(float(v), 6) + 0.0 for v in p) for p in r.points]
         if r.metrics is not None:
             d["metrics"] = r.metrics.as_dict()
+        if r.note:
+            d["note"] = r.note
         routes.append(d)
     return {"format": LAYOUT_FORMAT, "scene": layout.scene, "scene_sha256": layout.scene_sha256,
             "method": layout.method, "weights": layout.weights.as_dict(),
@@ -149,7 +154,7 @@ def load_layout(path) -> Layout:
     routes = tuple(
         Route(pipe=r.pipe, status=r.status, reason=r.reason,
               cells=np.array(r.cells, dtype=np.int64).reshape(-1, 3), points=tuple(r.points),
-              metrics=Metrics(**r.metrics.model_dump()) if r.metrics else None)
+              metrics=Metrics(**r.metrics.model_dump()) if r.metrics else None, note=r.note)
         for r in m.routes)
     return Layout(scene=m.scene, scene_sha256=m.scene_sha256, method=m.method,
                   weights=Weights(**m.weights.model_dump()), routes=routes, pipetool_version=m.pipetool_version,

@@ -9,7 +9,7 @@ not depend on the order the routes are listed in.
 from __future__ import annotations
 
 import time
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Optional, Sequence
 
 import numpy as np
@@ -20,7 +20,7 @@ from .layout import Layout, Route
 from .metrics import route_metrics
 from .occupancy import Footprint, footprint, forbidden_cells, meets, routing_order, with_placed, zone_count
 from .scene import Scene
-from .solvers.exact import METHODS, find_route
+from .solvers.exact import METHODS, find_route, slope_heuristic
 
 #: Rip-up for cost tries at most this many pipes, a deterministic budget (no wall clock).
 MAX_RIPUPS = 10
@@ -41,6 +41,8 @@ class _Prep:
     hard: list[np.ndarray]
     d: list[np.ndarray]
     no_up: list[bool]
+    max_run: list[Optional[int]]
+    slope_h: dict = field(default_factory=dict)
 
 
 def _prepare(scene: Scene) -> _Prep:
@@ -49,7 +51,19 @@ def _prepare(scene: Scene) -> _Prep:
     fps = [footprint(p, scene.cell) for p in scene.pipes]
     alone = [forbidden_cells(static, fps[n], ports[n], []) for n in range(len(ports))]
     return _Prep(scene, static, ports, fps, alone, [usable_cells(a, ports, n) for n, a in enumerate(alone)],
-                 [install_field(a) for a in alone], [p.system == "drainage" for p in scene.pipes])
+                 [install_field(a) for a in alone], [p.system == "drainage" for p in scene.pipes],
+                 [p.max_run for p in scene.pipes])
+
+
+def _find(prep: _Prep, n: int, usable: np.ndarray, weights: Weights, method: str, **kw):
+    """The exact route of pipe n through `usable`, with its drainage rules."""
+    def slope_h():  # the pipe's lone grid's cost-to-go: admissible on every grid it is searched on later
+        if n not in prep.slope_h:
+            prep.slope_h[n] = slope_heuristic(prep.hard[n], prep.d[n], prep.ports[n][1], weights)
+        return prep.slope_h[n]
+
+    return find_route(usable, prep.d[n], *prep.ports[n], weights, method, no_up=prep.no_up[n],
+                      max_run=prep.max_run[n], slope_h=slope_h, **kw)
 
 
 def structure_distances(scene: Scene, n: int) -> np.ndarray:
@@ -87,7 +101,7 @@ def route_scene(scene: Scene, method: str, weights: Weights, scene_path: str, po
         if reason:
             reasons[n] = reason
         elif coordinate:
-            solo[n] = find_route(prep.hard[n], prep.d[n], *prep.ports[n], weights, method, no_up=prep.no_up[n])
+            solo[n] = _find(prep, n, prep.hard[n], weights, method)
             spent[n] += solo[n].time_s
     placed: list[tuple[np.ndarray, Footprint]] = []
     by_order = []
@@ -108,20 +122,20 @@ def route_scene(scene: Scene, method: str, weights: Weights, scene_path: str, po
         elif method == "drl":
             from .solvers.drl import drl_route
 
-            res = drl_route(policy, usable, blocked, start, end, no_up=prep.no_up[n])
+            res = drl_route(policy, usable, blocked, start, end, no_up=prep.no_up[n], max_run=prep.max_run[n])
             spent[n] += res.time_s
             if res.cells is None:
                 reasons[n] = f"the policy did not reach the end: {res.reason}"
                 continue
         else:
-            res = find_route(usable, prep.d[n], start, end, weights, method, no_up=prep.no_up[n])
+            res = _find(prep, n, usable, weights, method)
             spent[n] += res.time_s
         if res.cells is None:
             reason = f"no route from start cell {list(start.ijk)} to end cell {list(end.ijk)} through free cells"
             if (lone.cells is not None) if lone is not None else bool(placed):
                 reason += f" with the {len(placed)} pipe(s) routed before it as obstacles"
                 by_order.append(n)
-            reasons[n] = reason + (" without rising (drainage)" if prep.no_up[n] else "")
+            reasons[n] = reason + _drainage_terms(prep.scene.pipes[n])
             continue
         paths[n] = res.cells
         placed.append((res.cells, prep.fps[n]))
@@ -143,9 +157,47 @@ def route_scene(scene: Scene, method: str, weights: Weights, scene_path: str, po
             continue
         metrics = route_metrics(c, start, end, prep.d[n], weights, scene.cell, spent[n])
         routes.append(Route(pipe=pipe.id, status="routed", cells=c, metrics=metrics,
-                            points=tuple(route_polyline(c, start, end, scene.cell, scene.room))))
+                            points=tuple(route_polyline(c, start, end, scene.cell, scene.room)),
+                            note=slope_note(pipe, c, scene.cell)))
     return Layout(scene=scene_path, scene_sha256=scene.sha256 or "", method=method, weights=weights,
                   routes=tuple(routes), iterations=iterations)
+
+
+def _drainage_terms(pipe) -> str:
+    if pipe.max_run is not None:
+        return (f" without rising and falling a cell at least every {pipe.max_run} cells of run (drainage, "
+                f"min_slope {pipe.min_slope:g})")
+    return " without rising (drainage)" if pipe.system == "drainage" else ""
+
+
+def level_runs(cells: np.ndarray) -> list[int]:
+    """Lengths of the stretches of horizontal moves between moves down (or the ends) along a route."""
+    from .metrics import move_headings
+
+    runs, n = [], 0
+    for h in move_headings(cells):
+        if h == 5 or h == 4:
+            runs.append(n)
+            n = 0
+        else:
+            n += 1
+    return [*runs, n]
+
+
+def slope_note(pipe, cells: np.ndarray, cell: float) -> Optional[str]:
+    """For drainage with a min_slope, what the grid shows of the fall and what it cannot: a level stretch of
+    n cells needs n * min_slope cells of fall, under one cell, which the pipe takes up within its cells."""
+    if pipe.max_run is None:
+        return None
+    runs = level_runs(cells)
+    longest = max(runs)
+    drops = len(runs) - 1
+    text = (f"min_slope {pipe.min_slope:g}: falls {drops} cell(s) over {sum(runs)} cells of run, at least one "
+            f"every {pipe.max_run}")
+    if longest:
+        text += (f"; a level stretch (up to {longest} cells here) needs a fall of under one cell "
+                 f"({longest * pipe.min_slope:.2f} at most), finer than the {cell:g} m grid can show")
+    return text
 
 
 def _port_problem(prep: _Prep, n: int, placed, usable: Optional[np.ndarray] = None) -> Optional[str]:
@@ -205,8 +257,7 @@ def _ripup(prep: _Prep, seq, paths, solo, weights: Weights, method: str, spent) 
                         - sum(solo[o].cost if o in solo and solo[o].cells is not None else 0 for o in later))
                 if m in solo and solo[m].cells is not None and room < solo[m].cost:
                     break
-                res = find_route(usable, prep.d[m], *prep.ports[m], weights, method, no_up=prep.no_up[m],
-                                 limit=room)
+                res = _find(prep, m, usable, weights, method, limit=room)
                 spent[m] += res.time_s
                 if res.cells is None:
                     break
@@ -240,8 +291,7 @@ def negotiate(prep: _Prep, seq, pending, paths, weights: Weights, method: str, s
             occ = zone_count([(paths[m], prep.fps[m]) for m in order if m != n and paths[m] is not None],
                              prep.fps[n], shape)
             extra = np.rint(wl * (20 * present * occ + 5 * history)).astype(np.int64)
-            res = find_route(prep.hard[n], prep.d[n], *prep.ports[n], weights, method, no_up=prep.no_up[n],
-                             extra=extra)
+            res = _find(prep, n, prep.hard[n], weights, method, extra=extra)
             spent[n] += res.time_s
             paths[n] = res.cells
         conflicts = _conflicts(order, paths, prep.fps, shape)

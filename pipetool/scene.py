@@ -50,6 +50,14 @@ class Pipe:
     priority: int = 0
     min_slope: Optional[float] = None
 
+    @property
+    def max_run(self) -> Optional[int]:
+        """For drainage with a min_slope: the most cells it may run level between two moves down, a fall of
+        one cell per 1 / min_slope cells of run (rounded down); None otherwise."""
+        if self.system != "drainage" or self.min_slope is None:
+            return None
+        return int(math.floor(1 / self.min_slope + 1e-9))
+
 
 @dataclass(frozen=True)
 class Scene:
@@ -227,6 +235,9 @@ def _check(s: _SceneIn) -> list[str]:
             problems.append(f"pipes[{n}].clearance: {_fmt(p.clearance)} must not be negative")
         if p.min_slope is not None and not 0 < p.min_slope <= 1:
             problems.append(f"pipes[{n}].min_slope: {_fmt(p.min_slope)} must be in (0, 1]")
+        elif p.min_slope is not None and p.system != "drainage":
+            problems.append(f"pipes[{n}].min_slope: only a drainage pipe has a minimum slope (system is "
+                            f"{p.system})")
         cells = []
         for key, dkey in (("start", "start_dir"), ("end", "end_dir")):
             pt = getattr(p, key)

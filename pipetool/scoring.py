@@ -11,10 +11,10 @@ import numpy as np
 
 from .cost import PRESETS
 from .errors import InputError
-from .grid import install_field, pipe_ports
+from .grid import pipe_ports
 from .layout import Layout, load_layout
 from .metrics import Metrics, move_headings, route_metrics, route_problems
-from .router import forbidden_before, structure_distances, usable_cells
+from .router import forbidden_before, level_runs, structure_distances, usable_cells
 from .scene import Scene, load_scene
 
 _METRIC_TOL = 1e-6
@@ -81,11 +81,14 @@ def score_routes(scene: Scene, layout: Layout, layout_path: str = "<layout>") ->
             rises = np.flatnonzero(move_headings(r.cells) == 4)
             if len(rises):
                 problems.append(f"routes[{n}].cells[{rises[0] + 1}]: drainage rises (moves up along +z)")
+            elif pipe.max_run is not None and max(level_runs(r.cells)) > pipe.max_run:
+                problems.append(f"routes[{n}].cells: drainage runs {max(level_runs(r.cells))} cells level, more "
+                                f"than the {pipe.max_run} its min_slope {pipe.min_slope:g} allows between falls")
         if problems:
             out.append(RouteScore(**base, status="invalid", metrics=None, problems=tuple(problems)))
             continue
-        m = route_metrics(r.cells, start, end, structure_distances(scene, ids.index(r.pipe)), layout.weights, scene.cell,
-                          r.metrics.time_s if r.metrics else 0.0)
+        d = structure_distances(scene, ids.index(r.pipe))
+        m = route_metrics(r.cells, start, end, d, layout.weights, scene.cell, r.metrics.time_s if r.metrics else 0.0)
         if r.metrics is not None:
             for key, v in m.as_dict().items():
                 if abs(getattr(r.metrics, key) - v) > _METRIC_TOL * max(1.0, abs(v)):

@@ -6,7 +6,7 @@ import numpy as np
 import yaml
 
 from pipetool.cost import PRESETS
-from pipetool.layout import load_layout
+from pipetool.layout import Layout, Route, load_layout
 from pipetool.metrics import move_headings
 from pipetool.occupancy import body, footprint, grow
 from pipetool.router import route_scene
@@ -210,3 +210,61 @@ def test_ripup_lowers_the_total_and_stays_above_the_lone_bounds():
         assert bound - 1e-6 <= total
         lower += total < sum(r.metrics.cost for r in plain.routes) - 1e-6
     assert lower == 3
+
+
+def slope_room(end_z: float, min_slope=0.02) -> dict:
+    """A 6 m corridor, 0.5 m wide and 1 m high, with a drainage pipe from wall x=0 to wall x=6."""
+    return tiny_scene(room=[6.0, 0.5, 1.0], obstacles=[], pipes=[
+        {"id": "d1", "start": [0.0, 0.25, 0.85], "end": [6.0, 0.25, end_z], "system": "drainage",
+         "min_slope": min_slope}])
+
+
+def test_min_slope_falls_a_cell_every_run_limit():
+    from pipetool.router import level_runs
+    from pipetool.scoring import score_routes
+
+    w = PRESETS["length+elbow+install"]
+    scene = scene_from_dict(slope_room(0.25))
+    lay = route_scene(scene, "astar", w, "x")
+    r = lay.routes[0]
+    assert r.routed and max(level_runs(r.cells)) <= 50 and 4 not in move_headings(r.cells)
+    assert "min_slope 0.02" in r.note and "finer than the 0.1 m grid" in r.note
+    assert score_routes(scene, lay)[0].status == "routed"
+    # Without the slope rule the cheapest route runs level all the way (59 moves) and falls at one end.
+    flat = scene_from_dict(tiny_scene(room=[6.0, 0.5, 1.0], obstacles=[], pipes=[
+        {"id": "d1", "start": [0.0, 0.25, 0.85], "end": [6.0, 0.25, 0.25], "system": "drainage"}]))
+    free_route = route_scene(flat, "astar", w, "x").routes[0]
+    assert max(level_runs(free_route.cells)) > 50
+    # The scorer refuses that level route for the pipe with a min_slope.
+    bad = Layout("x", "", "astar", w, (Route("d1", "routed", free_route.cells, metrics=free_route.metrics),))
+    problems = score_routes(scene, bad)[0].problems
+    assert any("drainage runs 59 cells level, more than the 50 its min_slope 0.02 allows" in p for p in problems)
+
+
+def test_min_slope_that_the_room_cannot_give_fails_with_the_reason():
+    lay = route_scene(scene_from_dict(slope_room(0.85)), "astar", PRESETS["length"], "x")
+    assert lay.routes[0].status == "failed"
+    assert "falling a cell at least every 50 cells of run (drainage, min_slope 0.02)" in lay.routes[0].reason
+
+
+def test_min_slope_only_on_drainage(cli, write_yaml):
+    doc = slope_room(0.25)
+    doc["pipes"][0]["system"] = "water"
+    r = cli("route", str(write_yaml(doc)))
+    assert r.exit_code == 1
+    assert "pipes[0].min_slope: only a drainage pipe has a minimum slope (system is water)" in r.stderr
+
+
+def test_the_drl_mask_forces_a_fall_after_the_run_limit():
+    from pipetool.rl.env import RoutingTask
+
+    scene = scene_from_dict(slope_room(0.25, min_slope=0.25))  # at most 4 cells level
+    task = RoutingTask.for_pipe(scene, 0)
+    assert task.max_run == 4
+    for _ in range(4):
+        assert task.action_mask()[0]
+        task.move(0)
+    mask = task.action_mask()
+    assert not mask[:4].any() and mask[5] and not mask[4]
+    task.move(5)
+    assert task.action_mask()[0]

@@ -12,7 +12,7 @@ from hypothesis import strategies as st
 from pipetool.cost import PRESETS, Weights, integer_weights
 from pipetool.generate import GenConfig, generate_room
 from pipetool.grid import STEP, Port, blocked_grid, install_field, pipe_ports
-from pipetool.metrics import elbows, install_sum, moves, route_problems
+from pipetool.metrics import elbows, install_sum, move_headings, moves, route_problems
 from pipetool.scene import FREE
 from pipetool.solvers.exact import elbow_table, find_route
 
@@ -185,3 +185,57 @@ def test_reverse_cost_field_is_the_exact_cost_to_go():
             want = find_route(~blocked, d, Port(c, h), end, w, "astar").cost
             # The field charges the cells from c back to before the end; A* charges c itself to the end.
             assert ctg + wi * int(d[end.ijk]) == want
+
+
+def _brute_slope(free, d, start, end, w, max_run):
+    """Least cost over every simple path that never rises and runs at most max_run cells level between moves
+    down."""
+    from pipetool.cost import integer_weights
+
+    wl, we, wi, _ = integer_weights(w)
+    steps = [(1, 0, 0), (-1, 0, 0), (0, 1, 0), (0, -1, 0), (0, 0, 1), (0, 0, -1)]
+    best = [None]
+
+    def rec(c, hd, run, g, seen):
+        if c == end.ijk:
+            if end.heading == FREE or hd != (end.heading ^ 1):
+                t = 0 if end.heading == FREE or hd == end.heading else we
+                best[0] = g + t if best[0] is None else min(best[0], g + t)
+            return
+        for m, s in enumerate(steps):
+            if m == 4 or (hd != FREE and m == (hd ^ 1)):
+                continue
+            n = (c[0] + s[0], c[1] + s[1], c[2] + s[2])
+            r2 = 0 if m == 5 else run + 1
+            if r2 > max_run or n in seen or not all(0 <= n[a] < free.shape[a] for a in range(3)) or not free[n]:
+                continue
+            rec(n, m, r2, g + wl + wi * int(d[n]) + (we if hd != FREE and m != hd else 0), seen | {n})
+
+    rec(start.ijk, start.heading, 0, wi * int(d[start.ijk]), {start.ijk})
+    return best[0]
+
+
+def test_min_slope_search_matches_brute_force():
+    """The run-limited drainage search (labels with a level-run counter) against enumeration of every simple
+    path, with both queues' methods, random grids, headings, weights and run limits."""
+    from pipetool.router import level_runs
+
+    rng = np.random.default_rng(3)
+    shape = (4, 3, 4)
+    for t in range(90):
+        free = rng.random(shape) > 0.2
+        a, b = rng.choice(free.size, 2, replace=False)
+        s, e = (tuple(int(v) for v in np.unravel_index(x, shape)) for x in (a, b))
+        s, e = (e, s) if s[2] < e[2] else (s, e)
+        free[s] = free[e] = True
+        d = install_field(~free)
+        w = (PRESETS["length"], PRESETS["length+elbow+install"], Weights(1, 3, 2))[t % 3]
+        max_run = int(rng.integers(1, 4))
+        hs, he = int(rng.integers(0, 7)), int(rng.integers(0, 7))
+        start, end = Port(s, FREE if hs == 4 else hs), Port(e, he)
+        want = _brute_slope(free, d, start, end, w, max_run)
+        for method in ("astar", "dijkstra"):
+            r = find_route(free, d, start, end, w, method, no_up=True, max_run=max_run)
+            assert r.cost == want, (t, method)
+            if r.cells is not None:
+                assert 4 not in move_headings(r.cells) and max(level_runs(r.cells)) <= max_run

@@ -26,8 +26,9 @@ class RoutingTask:
     """
 
     def __init__(self, usable: np.ndarray, blocked: np.ndarray, start: Port, end: Port,
-                 drop: Sequence[str] = (), no_up: bool = False):
+                 drop: Sequence[str] = (), no_up: bool = False, max_run: Optional[int] = None):
         self.no_up = bool(no_up)  # drainage: never along +z
+        self.max_run = max_run  # drainage with a minimum slope: horizontal moves between two moves down
         self.base_occ = np.ascontiguousarray(~usable, dtype=np.uint8)
         self.runs = free_runs(blocked)
         self.d = self.runs.min(axis=0)  # = grid.install_field(blocked), from the runs already at hand
@@ -45,6 +46,7 @@ class RoutingTask:
         self.cell = self.start.ijk
         self.heading = self.start.heading
         self.cells = [self.cell]
+        self.run = 0
         self.elbows = 0
         self.done = self.cell == self.end.ijk
 
@@ -57,6 +59,8 @@ class RoutingTask:
     def action_mask(self) -> np.ndarray:
         (ci, cj, ck), (ei, ej, ek) = self.cell, self.end.ijk
         action_mask(self.occ, ci, cj, ck, self.heading, ei, ej, ek, self.end.heading, self.mask, self.no_up)
+        if self.max_run is not None and self.run >= self.max_run:
+            self.mask[:4] = False  # level long enough: the next move is down
         return self.mask
 
     def move(self, m: int) -> tuple[int, int, bool]:
@@ -68,6 +72,7 @@ class RoutingTask:
         dist1 = abs(e[0] - nb[0]) + abs(e[1] - nb[1]) + abs(e[2] - nb[2])
         turn = int(self.heading != FREE and m != self.heading)
         self.heading = m
+        self.run = 0 if m == 5 else self.run + 1
         self.cell = nb
         self.occ[nb] = 1
         self.cells.append(nb)
@@ -86,7 +91,8 @@ class RoutingTask:
         ports = [pipe_ports(scene, p) for p in scene.pipes]
         usable = usable_cells(blocked, ports, index)
         start, end = ports[index]
-        return cls(usable, blocked, start, end, drop, no_up=scene.pipes[index].system == "drainage")
+        pipe = scene.pipes[index]
+        return cls(usable, blocked, start, end, drop, no_up=pipe.system == "drainage", max_run=pipe.max_run)
 
 
 class PipeRoutingEnv(gym.Env):

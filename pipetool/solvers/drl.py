@@ -35,13 +35,14 @@ class DrlResult:
 
 
 def drl_route(policy, usable: np.ndarray, blocked: np.ndarray, start: Port, end: Port,
-              no_up: bool = False) -> DrlResult:
-    """Route one pipe with the policy (pipetool.rl.policy.NumpyPolicy); no_up for drainage."""
+              no_up: bool = False, max_run: Optional[int] = None) -> DrlResult:
+    """Route one pipe with the policy (pipetool.rl.policy.NumpyPolicy); no_up for drainage, max_run for a
+    minimum slope (see find_route)."""
     from ..rl.env import RoutingTask
     from ..rl.policy import greedy_route
 
     t0 = time.perf_counter()
-    task = RoutingTask(usable, blocked, start, end, policy.drop, no_up=no_up)
+    task = RoutingTask(usable, blocked, start, end, policy.drop, no_up=no_up, max_run=max_run)
     t1 = time.perf_counter()
     r = greedy_route(policy, task)
     return DrlResult(r.cells, r.reason, time.perf_counter() - t0, (t1 - t0) + r.observe_s, r.steps)

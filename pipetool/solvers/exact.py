@@ -6,7 +6,7 @@ import functools
 import itertools
 import time
 from dataclasses import dataclass
-from typing import Optional
+from typing import Callable, Optional
 
 import numba
 import numpy as np
@@ -15,7 +15,7 @@ from ..cost import Weights, integer_weights
 from ..errors import UsageError
 from ..grid import Port
 from ..scene import FREE
-from .search import MAX_BUCKET_BITS, search
+from .search import MAX_BUCKET_BITS, forward_cost_to_go, search, slope_search
 
 METHODS = ("astar", "dijkstra")
 _NO_LIMIT = np.int64(1) << np.int64(62)
@@ -122,20 +122,63 @@ def _warm(dtype: type = np.int32) -> None:
                      True, 1, 1, enter)
         _enter_costs(np.ones((3, 1, 1), dtype=bool), np.zeros((3, 1, 1), dtype=dd), _NO_EXTRA, False, 1, 1, enter)
     n = enter.size * 6
+    if dtype is np.int32:
+        slope_search(enter.ravel(), enter.shape, 1 * 9 + 4, 0, 3 * 9 + 4, 0, 1, np.zeros(n, dtype=np.int64), 5,
+                     _NO_LIMIT)
+        forward_cost_to_go(np.zeros(n, dtype=np.int32), enter.ravel(), 3 * 9 + 4, 1, np.zeros(n, dtype=np.int64))
+        forward_cost_to_go(np.zeros(n, dtype=np.int64), enter.ravel(), 3 * 9 + 4, 1, np.zeros(n, dtype=np.int64))
     search(enter.ravel(), enter.shape, 1 * 9 + 4, 0, 3 * 9 + 4, 0, 1, 1, True, elbow_table(), 3,
            np.zeros(n, dtype=dtype), np.empty(n, dtype=np.int8), np.zeros(n, dtype=np.int32), True,
-           _NO_LIMIT, False)
+           _NO_LIMIT, -1)
+
+
+def _cost_to_go(enter, shape, e, end_heading, wl, we, table, bits, dtype, limit) -> np.ndarray:
+    nstate = 6 * int(np.prod(shape))
+    rdist = np.zeros(nstate, dtype=dtype)
+    search(enter.ravel(), shape, e, FREE if end_heading == FREE else end_heading ^ 1, -1, FREE, wl, we, False, table,
+           bits, rdist, np.empty(nstate, dtype=np.int8), np.zeros(nstate, dtype=np.int32), False, np.int64(limit), 5)
+    out = np.empty(nstate, dtype=np.int64)
+    forward_cost_to_go(rdist, enter.ravel(), e, we, out)
+    return out
+
+
+def slope_heuristic(free: np.ndarray, d: np.ndarray, end: Port, weights: Weights) -> np.ndarray:
+    """The heuristic of the run-limited drainage search for one pipe: the exact cost-to-go of a drainage
+    route (never rising, no run limit) on `free`, per state. It stays admissible and consistent on any grid
+    that only removes cells from `free` or adds costs, so one serves every later search of the pipe."""
+    wl, we, wi, _ = integer_weights(weights)
+    table = elbow_table()
+    shape = tuple(n + 2 for n in free.shape)
+    enter = np.empty(shape, dtype=np.int32)
+    dmax, _ = _enter_costs(free, d, _NO_EXTRA, False, wl, wi, enter)
+    nstate = 6 * int(np.prod(shape))
+    dtype = np.int32 if nstate * (wl + we + wi * dmax + 1) < np.iinfo(np.int32).max else np.int64
+    _, ny2, nz2 = shape
+    e = ((end.ijk[0] + 1) * ny2 + end.ijk[1] + 1) * nz2 + end.ijk[2] + 1
+    return _cost_to_go(enter, shape, e, end.heading, wl, we, table, _bucket_bits(wl, we, wi, dmax, table), dtype,
+                       _NO_LIMIT)
+
+
+def _longest_level_run(path: np.ndarray, nz2: int) -> int:
+    """The longest stretch of horizontal moves between vertical ones along a path of flat indices."""
+    vertical = np.flatnonzero(np.abs(np.diff(path)) == 1)
+    bounds = np.concatenate([[-1], vertical, [len(path) - 1]])
+    return int((np.diff(bounds) - 1).max())
 
 
 def find_route(free: np.ndarray, d: np.ndarray, start: Port, end: Port, weights: Weights,
                method: str = "astar", no_up: bool = False, extra: Optional[np.ndarray] = None,
-               limit: Optional[int] = None) -> SearchResult:
+               limit: Optional[int] = None, max_run: Optional[int] = None,
+               slope_h: Optional[Callable[[], np.ndarray]] = None) -> SearchResult:
     """Minimum-cost route between two ports.
 
     free: (nx, ny, nz) bool, cells the route may use (both ports included). d: (nx, ny, nz) int installation
     distances. The route never re-enters its start cell, makes no U-turn and ends when it reaches the end cell.
     extra: (nx, ny, nz) int, an added cost of entering each cell (negotiation's congestion). With `limit`,
     only a route costing at most that is wanted: the search gives up (cells None) once it proves there is none.
+    max_run (drainage with a minimum slope; implies no_up): at most that many horizontal moves between two
+    moves down, from the start and into the end. slope_h, called only when the run limit binds, returns that
+    search's heuristic (`slope_heuristic`) computed once on a grid this one only restricts.
     """
     if method not in METHODS:
         raise ValueError(f"unknown method {method!r}")
@@ -162,11 +205,20 @@ def find_route(free: np.ndarray, d: np.ndarray, start: Port, end: Port, weights:
     e = ((end.ijk[0] + 1) * ny2 + end.ijk[1] + 1) * nz2 + end.ijk[2] + 1
     dist = np.zeros(nstate, dtype=dtype)  # calloc: only the pages the search touches are ever written
     par = np.empty(nstate, dtype=np.int8)
-    el = np.zeros(nstate, dtype=np.int32)  # calloc: pages untouched unless tie-breaking writes them
-    cost, path, expanded = search(enter.ravel(), shape, s, start.heading, e, end.heading, wl, we,
-                                  method == "astar", table, _bucket_bits(wl, we, wi, dmax, table, xmax),
-                                  dist, par, el, True, _NO_LIMIT if limit is None else
-                                  np.int64(limit - wi * int(d[start.ijk])), no_up)
+    el = np.zeros(nstate, dtype=np.int32)
+    klimit = _NO_LIMIT if limit is None else np.int64(limit - wi * int(d[start.ijk]))
+    bits = _bucket_bits(wl, we, wi, dmax, table, xmax)
+    banned = 4 if no_up or max_run is not None else -1
+    cost, path, expanded = search(enter.ravel(), shape, s, start.heading, e, end.heading, wl, we, method == "astar",
+                                  table, bits, dist, par, el, True, klimit, banned)
+    if max_run is not None and cost >= 0 and _longest_level_run(path, nz2) > max_run:
+        # The route without the run limit runs too long level: search again with the limit, guided by the
+        # exact cost-to-go without it (from slope_h, else on this grid).
+        hfield = slope_h() if slope_h is not None else _cost_to_go(enter, shape, e, end.heading, wl, we, table, bits,
+                                                                   dtype, klimit + wl + wi * dmax + xmax)
+        cost, path, more = slope_search(enter.ravel(), shape, s, start.heading, e, end.heading, we, hfield,
+                                        int(max_run), klimit)
+        expanded += more
     elapsed = time.perf_counter() - t0
     if cost < 0:
         return SearchResult(None, None, int(expanded), elapsed)
@@ -200,7 +252,7 @@ def reverse_cost_field(free: np.ndarray, d: np.ndarray, end: Port, weights: Weig
     dmax = int(d[free].max()) if free.any() else 0
     search(enter.ravel(), shape, s, h0, -1, FREE, wl, we, False, table, _bucket_bits(wl, we, wi, dmax, table),
            dist, np.empty(n, dtype=np.int8), np.zeros(n, dtype=np.int32), False,
-           _NO_LIMIT if limit is None else np.int64(limit), False)
+           _NO_LIMIT if limit is None else np.int64(limit), -1)
     closed = dist < 0
     out = np.where(closed, -1 - dist, -1).reshape(*shape, 6)[1:-1, 1:-1, 1:-1]
     return np.ascontiguousarray(out)

@@ -85,7 +85,7 @@ def _heap_pop(hf, hg, hs, n):
 
 @numba.njit(cache=True)
 def search(enter, shape, start, h0, end, hr, wl, we, use_h, table, bucket_bits, dist, par, el, tiebreak, limit,
-           no_up):
+           banned):
     """enter: flat (nx+2)(ny+2)(nz+2) int32, the cost of moving into a cell (w_length + w_install * d), -1 where
     blocked, with a blocked one-cell border. start/end: flat indices; h0: start heading or FREE; hr: required
     end heading or FREE. dist (6 * cells, any int dtype, zeros), par (int8) and el (int32, zeros) are work
@@ -93,8 +93,9 @@ def search(enter, shape, start, h0, end, hr, wl, we, use_h, table, bucket_bits, 
     unreachable. bucket_bits 0 selects the binary heap. dist holds g + 1 for a queued state, -(g + 1) for a
     closed one and 0 for one never reached, so that it starts as zeros: untouched pages of a large np.zeros
     cost nothing.
-    end = -1 searches the whole grid (a cost field); the search stops once f exceeds `limit`. no_up forbids
-    moves along +z (drainage never rises along its flow)."""
+    end = -1 searches the whole grid (a cost field); the search stops once f exceeds `limit`. banned is a
+    heading no move may take, or -1: +z (4) for drainage, which never rises along its flow, and -z (5) for a
+    drainage cost field searched backwards from its end."""
     nx2, ny2, nz2 = shape
     nstate = nx2 * ny2 * nz2 * 6
     goal = nstate
@@ -129,7 +130,7 @@ def search(enter, shape, start, h0, end, hr, wl, we, use_h, table, bucket_bits, 
 
     # Seeds: the first move out of the start cell. The start cell is never re-entered.
     for m in range(6):
-        if (h0 != FREE and m == (h0 ^ 1)) or (no_up and m == 4):
+        if (h0 != FREE and m == (h0 ^ 1)) or m == banned:
             continue
         nb = start + off[m]
         c = enter[nb]
@@ -211,7 +212,7 @@ def search(enter, shape, start, h0, end, hr, wl, we, use_h, table, bucket_bits, 
             pushes = 6
         for m in range(pushes):
             if pushes == 6:
-                if m == (hd ^ 1) or (no_up and m == 4):
+                if m == (hd ^ 1) or m == banned:
                     continue
                 nb = cell + off[m]
                 c = enter[nb]
@@ -299,3 +300,184 @@ def search(enter, shape, start, h0, end, hr, wl, we, use_h, table, bucket_bits, 
         hd = p
     path[0] = start
     return goal_cost, path, expanded
+
+
+@numba.njit(cache=True)
+def slope_search(enter, shape, start, h0, end, hr, we, hfield, max_run, limit):
+    """A* (or Dijkstra, use_h False) for a drainage pipe with a minimum slope: it never moves up, and it moves
+    at most max_run cells horizontally between two moves down (from the start, and into the end).
+
+    The heuristic hfield (per state, -1 where the end cannot be reached: pruned) is the exact cost-to-go
+    without the run limit (`forward_cost_to_go`) on this grid or on one it only restricts, with costs no higher:
+    consistent, and so tight that only labels near the optimum are expanded.
+
+    Labels are (cell, heading, run), run being the horizontal cells since the last move down. A label is
+    dominated by one settled earlier at the same (cell, heading) with a run no longer, which cost no more:
+    every continuation of the first is open to the second. So each state keeps the shortest run settled so
+    far, and the first goal off the queue is optimal, as in A*. Other arguments as for `search`; returns
+    (cost, path, labels expanded), cost -1 when there is no route within `limit`."""
+    nx2, ny2, nz2 = shape
+    nstate = nx2 * ny2 * nz2 * 6
+    off = np.array([ny2 * nz2, -ny2 * nz2, nz2, -nz2, 1, -1], dtype=np.int64)
+    best = np.full(nstate, max_run + 1, dtype=np.int32)  # the shortest run settled per state
+    cap = 1024
+    lab_s = np.empty(cap, dtype=np.int64)
+    lab_r = np.empty(cap, dtype=np.int32)
+    lab_g = np.empty(cap, dtype=np.int64)
+    lab_p = np.empty(cap, dtype=np.int64)
+    nlab = 0
+    hf = np.empty(cap, dtype=np.int64)
+    hg = np.empty(cap, dtype=np.int64)
+    hs = np.empty(cap, dtype=np.int64)
+    live = 0
+    expanded = 0
+    goal = -1
+    goal_cost = -1
+    # Label -1 is the start cell: heading h0, run 0.
+    cell = start
+    hd = h0
+    run = 0
+    gs = np.int64(0)
+    cur = -1
+    while True:
+        if cell == end and cur >= 0:
+            if hd == (hr ^ 1) and hr != FREE:
+                pass  # entering the end against its heading would need a U-turn
+            else:
+                t = 0 if hr == FREE or hd == hr else we
+                # The end as a label of its own, queued at its final cost: the first off the queue wins.
+                if nlab == cap:
+                    cap *= 2
+                    lab_s = _grow(lab_s, cap)
+                    lab_r = _grow32(lab_r, cap)
+                    lab_g = _grow(lab_g, cap)
+                    lab_p = _grow(lab_p, cap)
+                lab_s[nlab] = -1
+                lab_r[nlab] = 0
+                lab_g[nlab] = gs + t
+                lab_p[nlab] = cur
+                if live >= hf.size:
+                    hf = _grow(hf, 2 * hf.size)
+                    hg = _grow(hg, 2 * hg.size)
+                    hs = _grow(hs, 2 * hs.size)
+                _heap_push(hf, hg, hs, live, gs + t, gs + t, nlab)
+                live += 1
+                nlab += 1
+        else:
+            for m in range(6):
+                if m == 4 or (hd != FREE and m == (hd ^ 1)):
+                    continue
+                nb = cell + off[m]
+                c = enter[nb]
+                if c < 0 or nb == start:
+                    continue
+                r2 = 0 if m == 5 else run + 1
+                if r2 > max_run:
+                    continue
+                s2 = nb * 6 + m
+                if best[s2] <= r2:
+                    continue  # a label settled there already runs no longer, and cost no more
+                g2 = gs + c + (we if hd != FREE and m != hd else 0)
+                if nb == end:
+                    hh = 0 if hr == FREE or m == hr else we
+                else:
+                    hh = hfield[s2]
+                    if hh < 0:
+                        continue  # the end cannot be reached from here
+                f = g2 + hh
+                if f > limit:
+                    continue
+                if nlab == cap:
+                    cap *= 2
+                    lab_s = _grow(lab_s, cap)
+                    lab_r = _grow32(lab_r, cap)
+                    lab_g = _grow(lab_g, cap)
+                    lab_p = _grow(lab_p, cap)
+                lab_s[nlab] = s2
+                lab_r[nlab] = r2
+                lab_g[nlab] = g2
+                lab_p[nlab] = cur
+                if live >= hf.size:
+                    hf = _grow(hf, 2 * hf.size)
+                    hg = _grow(hg, 2 * hg.size)
+                    hs = _grow(hs, 2 * hs.size)
+                _heap_push(hf, hg, hs, live, f, g2, nlab)
+                live += 1
+                nlab += 1
+        # The next label that is not dominated.
+        found = False
+        while live > 0:
+            f, lab = _heap_pop(hf, hg, hs, live)
+            live -= 1
+            s = lab_s[lab]
+            if s < 0:
+                goal = lab
+                goal_cost = lab_g[lab]
+                break
+            if best[s] <= lab_r[lab]:
+                continue
+            best[s] = lab_r[lab]
+            found = True
+            break
+        if goal >= 0 or not found:
+            break
+        expanded += 1
+        cur = lab
+        cell = s // 6
+        hd = s - cell * 6
+        run = lab_r[lab]
+        gs = lab_g[lab]
+    if goal < 0:
+        return -1, np.empty(0, dtype=np.int64), expanded
+    n = 1
+    lab = lab_p[goal]
+    while lab >= 0:
+        n += 1
+        lab = lab_p[lab]
+    path = np.empty(n, dtype=np.int64)
+    path[0] = start
+    lab = lab_p[goal]
+    i = n - 1
+    while lab >= 0:
+        path[i] = lab_s[lab] // 6
+        i -= 1
+        lab = lab_p[lab]
+    return goal_cost, path, expanded
+
+
+@numba.njit(cache=True)
+def _grow(a, n):
+    b = np.empty(n, dtype=np.int64)
+    b[:a.size] = a
+    return b
+
+
+@numba.njit(cache=True)
+def _grow32(a, n):
+    b = np.empty(n, dtype=np.int32)
+    b[:a.size] = a
+    return b
+
+
+@numba.njit(cache=True)
+def forward_cost_to_go(rdist, enter, end, we, out):
+    """out[c * 6 + h]: the least cost from cell c with heading h to the end, from rdist, a backward search's
+    work array from the end (closed states hold -(R + 1), R the cost of arriving in c along a heading; see
+    `search`). Leaving c along m is arriving along m ^ 1 backwards, and the backward costs charge c itself but
+    not the end. -1 where the end is not reached. Drainage: no move along +z."""
+    n = out.size // 6
+    eend = np.int64(enter[end])
+    for c in range(n):
+        e = np.int64(enter[c])
+        for h in range(6):
+            best = np.int64(-1)
+            if e >= 0:
+                for m in range(6):
+                    if m == 4 or m == (h ^ 1):
+                        continue
+                    v = np.int64(rdist[c * 6 + (m ^ 1)])
+                    if v < 0:
+                        r = -v - 1 + (we if m != h else 0)
+                        if best < 0 or r < best:
+                            best = r
+            out[c * 6 + h] = best - e + eend if best >= 0 else -1
