@@ -438,6 +438,103 @@ def render(
     _err(f"wrote {out}")
 
 
+def _floats(text: str, n: int, option: str) -> tuple[float, ...]:
+    try:
+        vals = tuple(float(v) for v in text.split(","))
+        if len(vals) != n:
+            raise ValueError
+    except ValueError:
+        raise UsageError(f"{option}: {text!r} is not {n} comma-separated numbers") from None
+    return vals
+
+
+@app.command("import")
+@_guard
+def import_(
+    model: Path = typer.Argument(..., help="An IFC model (IFC2X3 or IFC4)."),
+    storey: str = typer.Option(..., "--storey", help="The name of the building storey to import."),
+    out: Path = typer.Option(..., "--out", help="The scene file to write (YAML)."),
+    cell: float = typer.Option(0.1, "--cell", help="Grid pitch in metres."),
+    region: Optional[str] = typer.Option(None, "--region", help="x0,y0,x1,y1 in metres, model coordinates "
+                                                               "(default: the storey's extent)."),
+    height: Optional[float] = typer.Option(None, "--height", help="Height of the routing space in metres "
+                                                                  "(default: up to the underside of the slab "
+                                                                  "above)."),
+    pipe: List[str] = typer.Option([], "--pipe", help="id=x,y,z:x,y,z, a pipe's start and end; repeatable."),
+    ports: Optional[Path] = typer.Option(None, "--ports", help="A YAML file: pipes: [{id, start, end, ...}], "
+                                                               "and optionally coords: model|scene."),
+    coords: Optional[str] = typer.Option(None, "--coords", help="model (the model's units and coordinates) or "
+                                                                "scene (metres from the routing space's "
+                                                                "corner, the default)."),
+    classes: Optional[str] = typer.Option(None, "--classes", help="Comma-separated IFC classes to import as "
+                                                                  "obstacles (default: columns, beams, walls, "
+                                                                  "slabs, members, stairs, railings, ducts, "
+                                                                  "pipes)."),
+) -> None:
+    """Import one storey of an IFC model as a scene: its elements voxelized and merged into boxes."""
+    from .ifc import DEFAULT_CLASSES, import_storey, load_ports, parse_pipe_arg
+    from .scene import save_scene
+
+    if coords not in (None, "model", "scene"):
+        raise UsageError(f"--coords: {coords!r} is not model or scene")
+    if not cell > 0:
+        raise UsageError(f"--cell: {cell:g} must be positive")
+    reg = _floats(region, 4, "--region") if region else None
+    pipes = [parse_pipe_arg(t, n) for n, t in enumerate(pipe)]
+    file_coords = None
+    if ports is not None:
+        more, file_coords = load_ports(ports)
+        pipes += more
+    if coords and file_coords and coords != file_coords:
+        raise UsageError(f"--coords {coords} contradicts coords: {file_coords} in {ports}")
+    cls = tuple(c.strip() for c in classes.split(",") if c.strip()) if classes else DEFAULT_CLASSES
+    with _progress(2, "import: elements") as bar:
+        task = bar.add_task("import", total=None)
+
+        def tick(done: int, total: int) -> None:
+            bar.update(task, completed=done, total=total)
+
+        scene, summary = import_storey(model, storey, cell=cell, region=reg, height=height, classes=cls,
+                                       pipes=pipes, coords=coords or file_coords or "scene", progress=tick)
+    save_scene(scene, out)
+    by_class = ", ".join(f"{n} {c}" for c, n in summary.elements.most_common())
+    nx, ny, nz = summary.shape
+    _err(f"elements: {by_class or 'none'} ({summary.skipped} outside the routing space)")
+    _err(f"grid {nx} x {ny} x {nz} = {nx * ny * nz / 1e6:.1f} M cells of {cell:g} m; {summary.boxes} boxes, voxel "
+         f"error {summary.voxel_error}; {summary.seconds:.1f} s, peak memory {summary.peak_mib:.0f} MiB")
+    _err(f"wrote {out} ({len(scene.pipes)} pipe(s))")
+
+
+@app.command()
+@_guard
+def export(
+    layout: Path = typer.Argument(..., help="A layout file (pipetool route's output)."),
+    ifc: Path = typer.Option(..., "--ifc", help="The IFC file to write."),
+    into: Optional[Path] = typer.Option(None, "--into", help="Add the pipes to a copy of this model (the one the "
+                                                             "scene was imported from), in its coordinates and "
+                                                             "units; it is never modified."),
+) -> None:
+    """Write routed pipes to IFC: a segment per straight run, a bend fitting per elbow, grouped by system."""
+    from .errors import InputError
+    from .ifc import export_ifc, read_back
+    from .layout import load_layout
+    from .scene import load_scene
+    from .scoring import resolve_scene_path
+
+    lay = load_layout(layout)
+    spath = resolve_scene_path(lay, str(layout))
+    if not spath.exists():
+        raise InputError(str(layout), f"scene: {lay.scene} not found (looked in the working directory and beside "
+                                      f"the layout)")
+    scene = load_scene(spath)
+    if scene.sha256 != lay.scene_sha256:
+        raise InputError(str(layout), f"scene_sha256: {spath} has changed since it was routed; route it again")
+    s = export_ifc(scene, lay, ifc, str(into) if into else None)
+    back = read_back(ifc)
+    _err(f"wrote {ifc} ({back['schema']}): {s.pipes} pipe(s), {back['segments']} segments, {back['bends']} bends, "
+         f"{back['length_m']:.2f} m of pipe, {back['systems']} system(s)")
+
+
 def run() -> None:
     """Console-script entry point."""
     app(prog_name="pipetool")

@@ -57,9 +57,9 @@ def _prepare(scene: Scene) -> _Prep:
 
 def _find(prep: _Prep, n: int, usable: np.ndarray, weights: Weights, method: str, **kw):
     """The exact route of pipe n through `usable`, with its drainage rules."""
-    def slope_h():  # the pipe's lone grid's cost-to-go: admissible on every grid it is searched on later
+    def slope_h(bound: int):  # the pipe's lone grid's cost-to-go: admissible on every grid searched later
         if n not in prep.slope_h:
-            prep.slope_h[n] = slope_heuristic(prep.hard[n], prep.d[n], prep.ports[n][1], weights)
+            prep.slope_h[n] = slope_heuristic(prep.hard[n], prep.d[n], prep.ports[n][1], weights, bound)
         return prep.slope_h[n]
 
     return find_route(usable, prep.d[n], *prep.ports[n], weights, method, no_up=prep.no_up[n],

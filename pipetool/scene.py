@@ -7,7 +7,7 @@ import math
 from dataclasses import dataclass, field
 from typing import Any, Literal, Optional, Union
 
-from pydantic import BaseModel, ConfigDict, ValidationError, field_validator
+from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator
 
 from .errors import InputError
 from .fileio import dump_yaml, flow, parse_yaml, read_bytes, write_atomic
@@ -69,6 +69,9 @@ class Scene:
     pipes: tuple[Pipe, ...] = ()
     cell: float = 0.1
     sha256: Optional[str] = field(default=None, compare=False)
+    ifc: Optional[dict] = field(default=None, compare=False)
+    """For a scene imported from IFC: the model file, storey, schema and how scene coordinates map back:
+    model = (scene + origin) / unit_scale, origin in metres, unit_scale in metres per model length unit."""
 
     @property
     def shape(self) -> tuple[int, int, int]:
@@ -107,9 +110,20 @@ class _PipeIn(_Strict):
         return str(v) if isinstance(v, (int, float)) and not isinstance(v, bool) else v
 
 
+class _IfcIn(_Strict):
+    file: str
+    storey: str
+    schema_: str = Field(alias="schema")
+    unit_scale: float
+    origin: tuple[float, float, float]
+    boxes: Optional[int] = None
+    voxel_error: Optional[int] = None
+
+
 class _SceneIn(_Strict):
     format: str
     name: str
+    ifc: Optional[_IfcIn] = None
     cell: float = 0.1
     room: tuple[float, float, float]
     obstacles: list[_ObstacleIn] = []
@@ -286,7 +300,7 @@ def _to_scene(s: _SceneIn, sha: Optional[str]) -> Scene:
                        start_dir=p.start_dir, end_dir=p.end_dir, clearance=p.clearance, system=p.system,
                        priority=p.priority, min_slope=p.min_slope) for p in s.pipes)
     return Scene(name=s.name, room=tuple(s.room), obstacles=obstacles, pipes=pipes, cell=s.cell,  # type: ignore
-                 sha256=sha)
+                 sha256=sha, ifc=s.ifc.model_dump(by_alias=True) if s.ifc else None)
 
 
 def scene_from_dict(doc: Any, path: str = "<scene>", sha: Optional[str] = None) -> Scene:
@@ -318,6 +332,10 @@ def _num(v: float) -> float:
 def scene_to_dict(scene: Scene) -> dict:
     doc: dict[str, Any] = {"format": SCENE_FORMAT, "name": scene.name, "cell": _num(scene.cell),
                            "room": flow(_num(v) for v in scene.room), "obstacles": [], "pipes": []}
+    if scene.ifc:
+        ifc = {k: v for k, v in scene.ifc.items() if v is not None}
+        ifc["origin"] = flow(_num(v) for v in ifc["origin"])
+        doc = {"format": doc["format"], "name": doc["name"], "ifc": ifc, **{k: doc[k] for k in list(doc)[2:]}}
     for o in scene.obstacles:
         doc["obstacles"].append({"kind": o.kind, "min": flow(_num(v) for v in o.min),
                                  "max": flow(_num(v) for v in o.max), **o.extra})

@@ -125,27 +125,36 @@ def _warm(dtype: type = np.int32) -> None:
     if dtype is np.int32:
         slope_search(enter.ravel(), enter.shape, 1 * 9 + 4, 0, 3 * 9 + 4, 0, 1, np.zeros(n, dtype=np.int64), 5,
                      _NO_LIMIT)
-        forward_cost_to_go(np.zeros(n, dtype=np.int32), enter.ravel(), 3 * 9 + 4, 1, np.zeros(n, dtype=np.int64))
-        forward_cost_to_go(np.zeros(n, dtype=np.int64), enter.ravel(), 3 * 9 + 4, 1, np.zeros(n, dtype=np.int64))
+        for dd in (np.int32, np.int64):
+            forward_cost_to_go(np.zeros(n, dtype=dd), enter.ravel(), 3 * 9 + 4, 1, np.int64(-1),
+                               np.zeros(n, dtype=np.int64))
     search(enter.ravel(), enter.shape, 1 * 9 + 4, 0, 3 * 9 + 4, 0, 1, 1, True, elbow_table(), 3,
            np.zeros(n, dtype=dtype), np.empty(n, dtype=np.int8), np.zeros(n, dtype=np.int32), True,
            _NO_LIMIT, -1)
 
 
-def _cost_to_go(enter, shape, e, end_heading, wl, we, table, bits, dtype, limit) -> np.ndarray:
+def _cost_to_go(enter, shape, e, end_heading, wl, we, table, bits, dtype, max_enter, bound=None) -> np.ndarray:
+    """The run-limited search's heuristic (see forward_cost_to_go): a backward drainage search from the end,
+    complete, or with `bound` (a forward cost the searches are not expected to exceed) stopped where it can
+    no longer matter below that bound."""
     nstate = 6 * int(np.prod(shape))
     rdist = np.zeros(nstate, dtype=dtype)
+    limit = _NO_LIMIT if bound is None else np.int64(bound + max_enter)
     search(enter.ravel(), shape, e, FREE if end_heading == FREE else end_heading ^ 1, -1, FREE, wl, we, False, table,
-           bits, rdist, np.empty(nstate, dtype=np.int8), np.zeros(nstate, dtype=np.int32), False, np.int64(limit), 5)
+           bits, rdist, np.empty(nstate, dtype=np.int8), np.zeros(nstate, dtype=np.int32), False, limit, 5)
     out = np.empty(nstate, dtype=np.int64)
-    forward_cost_to_go(rdist, enter.ravel(), e, we, out)
+    # Unknown backward costs exceed the limit, so the forward ones from there exceed limit + 1 - max_enter + e(end).
+    cap = -1 if bound is None else int(limit) + 1 - max_enter + int(enter.ravel()[e])
+    forward_cost_to_go(rdist, enter.ravel(), e, we, np.int64(cap), out)
     return out
 
 
-def slope_heuristic(free: np.ndarray, d: np.ndarray, end: Port, weights: Weights) -> np.ndarray:
+def slope_heuristic(free: np.ndarray, d: np.ndarray, end: Port, weights: Weights,
+                    bound: Optional[int] = None) -> np.ndarray:
     """The heuristic of the run-limited drainage search for one pipe: the exact cost-to-go of a drainage
-    route (never rising, no run limit) on `free`, per state. It stays admissible and consistent on any grid
-    that only removes cells from `free` or adds costs, so one serves every later search of the pipe."""
+    route (never rising, no run limit) on `free`, per state, capped above `bound` (a route cost in the unit
+    of integer_weights; None: uncapped and complete). It stays admissible and consistent on any grid that
+    only removes cells from `free` or adds costs, so one serves every later search of the pipe."""
     wl, we, wi, _ = integer_weights(weights)
     table = elbow_table()
     shape = tuple(n + 2 for n in free.shape)
@@ -156,7 +165,7 @@ def slope_heuristic(free: np.ndarray, d: np.ndarray, end: Port, weights: Weights
     _, ny2, nz2 = shape
     e = ((end.ijk[0] + 1) * ny2 + end.ijk[1] + 1) * nz2 + end.ijk[2] + 1
     return _cost_to_go(enter, shape, e, end.heading, wl, we, table, _bucket_bits(wl, we, wi, dmax, table), dtype,
-                       _NO_LIMIT)
+                       wl + wi * dmax, bound)
 
 
 def _longest_level_run(path: np.ndarray, nz2: int) -> int:
@@ -169,7 +178,7 @@ def _longest_level_run(path: np.ndarray, nz2: int) -> int:
 def find_route(free: np.ndarray, d: np.ndarray, start: Port, end: Port, weights: Weights,
                method: str = "astar", no_up: bool = False, extra: Optional[np.ndarray] = None,
                limit: Optional[int] = None, max_run: Optional[int] = None,
-               slope_h: Optional[Callable[[], np.ndarray]] = None) -> SearchResult:
+               slope_h: Optional[Callable[[int], np.ndarray]] = None) -> SearchResult:
     """Minimum-cost route between two ports.
 
     free: (nx, ny, nz) bool, cells the route may use (both ports included). d: (nx, ny, nz) int installation
@@ -177,8 +186,8 @@ def find_route(free: np.ndarray, d: np.ndarray, start: Port, end: Port, weights:
     extra: (nx, ny, nz) int, an added cost of entering each cell (negotiation's congestion). With `limit`,
     only a route costing at most that is wanted: the search gives up (cells None) once it proves there is none.
     max_run (drainage with a minimum slope; implies no_up): at most that many horizontal moves between two
-    moves down, from the start and into the end. slope_h, called only when the run limit binds, returns that
-    search's heuristic (`slope_heuristic`) computed once on a grid this one only restricts.
+    moves down, from the start and into the end. slope_h(bound), called only when the run limit binds, returns
+    that search's heuristic (`slope_heuristic`), computed once on a grid this one only restricts.
     """
     if method not in METHODS:
         raise ValueError(f"unknown method {method!r}")
@@ -214,8 +223,11 @@ def find_route(free: np.ndarray, d: np.ndarray, start: Port, end: Port, weights:
     if max_run is not None and cost >= 0 and _longest_level_run(path, nz2) > max_run:
         # The route without the run limit runs too long level: search again with the limit, guided by the
         # exact cost-to-go without it (from slope_h, else on this grid).
-        hfield = slope_h() if slope_h is not None else _cost_to_go(enter, shape, e, end.heading, wl, we, table, bits,
-                                                                   dtype, klimit + wl + wi * dmax + xmax)
+        # A bound for the backward search: the unlimited route's cost and two more drops (four elbows, and
+        # some moves), or the caller's limit.
+        bound = int(min(klimit, cost + 4 * we + 20 * wl))
+        hfield = slope_h(bound) if slope_h is not None else _cost_to_go(enter, shape, e, end.heading, wl, we, table,
+                                                                        bits, dtype, wl + wi * dmax + xmax, bound)
         cost, path, more = slope_search(enter.ravel(), shape, s, start.heading, e, end.heading, we, hfield,
                                         int(max_run), klimit)
         expanded += more

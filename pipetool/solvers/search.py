@@ -460,11 +460,15 @@ def _grow32(a, n):
 
 
 @numba.njit(cache=True)
-def forward_cost_to_go(rdist, enter, end, we, out):
+def forward_cost_to_go(rdist, enter, end, we, cap, out):
     """out[c * 6 + h]: the least cost from cell c with heading h to the end, from rdist, a backward search's
     work array from the end (closed states hold -(R + 1), R the cost of arriving in c along a heading; see
     `search`). Leaving c along m is arriving along m ^ 1 backwards, and the backward costs charge c itself but
-    not the end. -1 where the end is not reached. Drainage: no move along +z."""
+    not the end. Drainage: no move along +z.
+
+    A backward search stopped at a limit leaves costs above it unknown: then every value is capped at `cap`,
+    a lower bound on what the unknown ones can be, which keeps the field consistent (min of two consistent
+    heuristics). cap < 0 means the search was complete: a state it never reached cannot reach the end (-1)."""
     n = out.size // 6
     eend = np.int64(enter[end])
     for c in range(n):
@@ -480,4 +484,10 @@ def forward_cost_to_go(rdist, enter, end, we, out):
                         r = -v - 1 + (we if m != h else 0)
                         if best < 0 or r < best:
                             best = r
-            out[c * 6 + h] = best - e + eend if best >= 0 else -1
+            if best >= 0:
+                best = best - e + eend
+                if cap >= 0 and best > cap:
+                    best = cap
+            elif cap >= 0 and e >= 0:
+                best = cap
+            out[c * 6 + h] = best

@@ -1,0 +1,537 @@
+"""IFC in and out: a storey of a model as a scene, and routed pipes back as IFC pipe segments and bends.
+
+Import reads the model with ifcopenshell (IFC2X3 and IFC4), triangulates each element with its geometry
+iterator in world coordinates and metres (mapped items, clippings and openings applied), voxelizes the
+triangles by cell centre and merges each element's cells greedily into boxes: an ordinary scene, whose
+boxes block exactly the voxelized cells. The scene keeps each box's IFC GlobalId and class, and how to go
+back: model = (scene + origin) / unit_scale.
+
+Export writes one pipe segment per straight run (a circular profile extruded along it) and one bend fitting
+(a sphere of the pipe's diameter) at each bend, connected in order through ports, grouped per system and
+contained in the storey. IFC2X3 has no IfcPipeSegment, IfcPipeFitting or IfcDistributionSystem
+occurrences: there they are IfcFlowSegment and IfcFlowFitting typed by IfcPipeSegmentType and
+IfcPipeFittingType, and IfcSystem.
+"""
+
+from __future__ import annotations
+
+import math
+import os
+import time
+from collections import Counter
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Callable, Optional, Sequence
+
+import numpy as np
+
+from .errors import InputError, OutputError
+from .fileio import parse_yaml, read_bytes
+from .scene import Obstacle, Pipe, Scene, scene_from_dict, scene_to_dict
+
+#: The IFC classes imported as obstacles by default (subclasses included); a schema lacking one skips it.
+DEFAULT_CLASSES = ("IfcColumn", "IfcBeam", "IfcWall", "IfcSlab", "IfcMember", "IfcStair", "IfcStairFlight",
+                   "IfcRailing", "IfcDuctSegment", "IfcDuctFitting", "IfcPipeSegment", "IfcPipeFitting",
+                   "IfcFlowSegment", "IfcFlowFitting")
+_KIND = {"IfcColumn": "column", "IfcBeam": "beam", "IfcWall": "wall", "IfcWallStandardCase": "wall",
+         "IfcSlab": "slab", "IfcDuctSegment": "duct", "IfcDuctFitting": "duct", "IfcPipeSegment": "pipe",
+         "IfcPipeFitting": "pipe", "IfcFlowSegment": "pipe", "IfcFlowFitting": "pipe"}
+_SYSTEM_TYPE = {"drainage": "DRAINAGE", "water": "DOMESTICCOLDWATER", "heating": "HEATING", "gas": "GAS",
+                "sprinkler": "FIREPROTECTION", "cable": "ELECTRICAL", "other": "NOTDEFINED"}
+_EPS = 1e-6
+
+
+def _ifcopenshell():
+    try:
+        import ifcopenshell  # noqa: F401
+        import ifcopenshell.geom  # noqa: F401
+        import ifcopenshell.util.placement  # noqa: F401
+        import ifcopenshell.util.unit  # noqa: F401
+    except ImportError:
+        raise InputError("ifcopenshell", "not installed: run `make setup`, or `pip install ifcopenshell`") from None
+    return ifcopenshell
+
+
+def open_model(path):
+    ifcopenshell = _ifcopenshell()
+    path = str(path)
+    if not os.path.exists(path):
+        raise InputError(path, "no such file")
+    try:
+        return ifcopenshell.open(path)
+    except Exception as e:  # ifcopenshell raises plain errors for files it cannot parse
+        raise InputError(path, f"not a readable IFC file ({str(e).strip() or type(e).__name__})") from None
+
+
+@dataclass
+class ImportSummary:
+    elements: Counter = field(default_factory=Counter)
+    """Elements voxelized, by IFC class (those with cells in the routing space)."""
+    skipped: int = 0
+    """Elements of the classes with no geometry inside the routing space."""
+    shape: tuple[int, int, int] = (0, 0, 0)
+    boxes: int = 0
+    voxel_error: int = 0
+    seconds: float = 0.0
+    peak_mib: float = 0.0
+
+
+def _storey_z(model, storey, scale: float) -> float:
+    import ifcopenshell.util.placement
+
+    if storey.ObjectPlacement is not None:
+        return float(ifcopenshell.util.placement.get_local_placement(storey.ObjectPlacement)[2, 3]) * scale
+    return float(storey.Elevation or 0.0) * scale
+
+
+def _shapes(model, classes: Sequence[str], progress: Optional[Callable[[int, int], None]] = None):
+    """(element, (m, 3, 3) triangles in metres, world coordinates) for every element of the classes."""
+    import ifcopenshell.geom
+
+    elements = []
+    for c in classes:
+        try:
+            elements.extend(model.by_type(c))
+        except RuntimeError:
+            continue  # not in this schema
+    elements = list({e.id(): e for e in elements}.values())
+    if not elements:
+        return
+    settings = ifcopenshell.geom.settings()
+    settings.set("use-world-coords", True)
+    it = ifcopenshell.geom.iterator(settings, model, 1, include=elements)
+    if not it.initialize():
+        return
+    done = 0
+    while True:
+        shape = it.get()
+        verts = np.asarray(shape.geometry.verts, dtype=np.float64).reshape(-1, 3)
+        faces = np.asarray(shape.geometry.faces, dtype=np.int64).reshape(-1, 3)
+        done += 1
+        if progress:
+            progress(done, len(elements))
+        yield model.by_id(shape.id), verts[faces]
+        if not it.next():
+            break
+
+
+def parse_pipe_arg(text: str, n: int) -> dict:
+    """`id=x,y,z:x,y,z` -> a pipe mapping."""
+    where = f"--pipe[{n}]"
+    if "=" not in text or ":" not in text:
+        raise InputError(where, f"{text!r}: expected id=x,y,z:x,y,z")
+    pid, rest = text.split("=", 1)
+    try:
+        a, b = ([float(v) for v in part.split(",")] for part in rest.split(":"))
+    except ValueError:
+        raise InputError(where, f"{text!r}: expected id=x,y,z:x,y,z with numbers") from None
+    if len(a) != 3 or len(b) != 3 or not pid.strip():
+        raise InputError(where, f"{text!r}: expected id=x,y,z:x,y,z")
+    return {"id": pid.strip(), "start": a, "end": b}
+
+
+def load_ports(path) -> tuple[list[dict], Optional[str]]:
+    """A ports file: `pipes:` a list of pipe mappings (the scene's pipe keys), and optionally
+    `coords: model|scene`."""
+    path = str(path)
+    doc = parse_yaml(read_bytes(path), path)
+    if not isinstance(doc, dict) or not isinstance(doc.get("pipes"), list):
+        raise InputError(path, "pipes: expected a list of pipes (id, start, end, and optional scene pipe keys)")
+    coords = doc.get("coords")
+    if coords not in (None, "model", "scene"):
+        raise InputError(path, f"coords: {coords!r} is not model or scene")
+    extra = set(doc) - {"pipes", "coords"}
+    if extra:
+        raise InputError(path, f"{sorted(extra)[0]}: unknown key (expected pipes, coords)")
+    return doc["pipes"], coords
+
+
+def import_storey(model_path, storey_name: str, *, cell: float = 0.1, region: Optional[Sequence[float]] = None,
+                  height: Optional[float] = None, classes: Sequence[str] = DEFAULT_CLASSES,
+                  pipes: Sequence[dict] = (), coords: str = "scene", name: Optional[str] = None,
+                  progress: Optional[Callable[[int, int], None]] = None) -> tuple[Scene, ImportSummary]:
+    """The routing space of one storey as a scene: from the storey's floor to the underside of the slab
+    above (or `height` metres), over `region` (x0, y0, x1, y1 in metres, model coordinates) or the extent of
+    the storey's elements. Pipes' points are in scene metres, or with coords="model" in model units."""
+    from .grid import blocked_grid
+    from .voxel import merge_boxes, voxelize
+
+    t0 = time.perf_counter()
+    path = str(model_path)
+    model = open_model(path)
+    import ifcopenshell.util.unit
+
+    scale = float(ifcopenshell.util.unit.calculate_unit_scale(model))
+    storeys = model.by_type("IfcBuildingStorey")
+    match = [s for s in storeys if s.Name == storey_name]
+    if not match:
+        names = ", ".join(repr(s.Name) for s in storeys) or "none"
+        raise InputError(path, f"--storey: no storey named {storey_name!r} (the model has {names})")
+    storey = match[0]
+    z0 = _storey_z(model, storey, scale)
+    above = sorted(z for z in (_storey_z(model, s, scale) for s in storeys) if z > z0 + 0.5)
+    summary = ImportSummary()
+    shapes = list(_shapes(model, classes, progress))
+
+    # The region: given, or the extent of what the storey contains.
+    if region is not None:
+        x0, y0, x1, y1 = (float(v) for v in region)
+        if not (x1 > x0 and y1 > y0):
+            raise InputError("--region", f"{region}: expected x0,y0,x1,y1 with x1 > x0 and y1 > y0")
+    else:
+        own = [tri for el, tri in shapes if _container(el) is storey]
+        if not own:
+            raise InputError(path, f"--storey: {storey_name!r} contains no elements of the imported classes; "
+                                   f"give --region")
+        pts = np.concatenate([t.reshape(-1, 3) for t in own])
+        x0, y0 = pts[:, :2].min(axis=0)
+        x1, y1 = pts[:, :2].max(axis=0)
+    # The top: the underside of the slabs above the floor, within the region, up to the next storey.
+    if height is None:
+        limit = above[0] + _EPS if above else math.inf
+        undersides = []
+        for el, tri in shapes:
+            if not el.is_a("IfcSlab"):
+                continue
+            p = tri.reshape(-1, 3)
+            lo, hi = p.min(axis=0), p.max(axis=0)
+            if z0 + 0.5 < lo[2] <= limit and lo[0] < x1 and hi[0] > x0 and lo[1] < y1 and hi[1] > y0:
+                undersides.append(lo[2])
+        if undersides:
+            top = min(undersides)
+        elif above:
+            top = above[0]
+        else:
+            raise InputError(path, f"--storey: nothing above {storey_name!r} closes its space; give --height")
+    else:
+        top = z0 + float(height)
+    dims = (x1 - x0, y1 - y0, top - z0)
+    shape = tuple(int(math.floor(v / cell + 1e-6)) for v in dims)
+    if min(shape) < 2:
+        raise InputError(path, f"the routing space {dims[0]:.2f} x {dims[1]:.2f} x {dims[2]:.2f} m is smaller than "
+                               f"two cells of {cell:g} m on some axis")
+    origin = np.array([x0, y0, z0])
+    room = tuple(round(n * cell, 6) for n in shape)
+    summary.shape = shape
+
+    obstacles: list[Obstacle] = []
+    union = np.zeros(shape, dtype=bool)
+    hi_corner = origin + np.array(room)
+    for el, tri in shapes:
+        p = tri.reshape(-1, 3)
+        lo, hi = p.min(axis=0), p.max(axis=0)
+        if (lo >= hi_corner).any() or (hi <= origin).any():
+            summary.skipped += 1
+            continue
+        # Voxelize within the element's own bounds only.
+        a = np.clip(np.floor((lo - origin) / cell).astype(int) - 1, 0, shape)
+        b = np.clip(np.ceil((hi - origin) / cell).astype(int) + 1, 0, shape)
+        sub = voxelize(tri, tuple(int(v) for v in b - a), origin + a * cell, cell)
+        if not sub.any():
+            summary.skipped += 1
+            continue
+        union[a[0]:b[0], a[1]:b[1], a[2]:b[2]] |= sub
+        cls = el.is_a()
+        summary.elements[cls] += 1
+        kind = next((_KIND[c] for c in _KIND if el.is_a(c)), "other")
+        for i0, j0, k0, i1, j1, k1 in merge_boxes(sub):
+            lo_c = (a + np.array([i0, j0, k0])) * cell
+            hi_c = (a + np.array([i1, j1, k1]) + 1) * cell
+            obstacles.append(Obstacle(kind, tuple(round(float(v), 6) for v in lo_c),
+                                      tuple(round(float(v), 6) for v in hi_c),
+                                      {"ifc_class": cls, "global_id": el.GlobalId}))
+    summary.boxes = len(obstacles)
+
+    pipe_docs = []
+    for n, p in enumerate(pipes):
+        d = dict(p)
+        if coords == "model":
+            for key in ("start", "end"):
+                if key in d and isinstance(d[key], (list, tuple)) and len(d[key]) == 3:
+                    d[key] = [round(float(v) * scale - o, 6) for v, o in zip(d[key], origin)]
+        pipe_docs.append(d)
+    meta = {"file": os.path.basename(path), "storey": storey_name, "schema": model.schema, "unit_scale": scale,
+            "origin": [round(float(v), 6) for v in origin], "boxes": len(obstacles), "voxel_error": 0}
+    doc = {"format": "pipetool/scene-1", "name": name or f"{Path(path).stem} {storey_name}", "ifc": meta,
+           "cell": cell, "room": list(room), "obstacles": [], "pipes": pipe_docs}
+    scene = scene_from_dict(doc, "the imported scene")
+    scene = Scene(name=scene.name, room=scene.room, obstacles=tuple(obstacles), pipes=scene.pipes, cell=cell,
+                  ifc=meta)
+    # The merge must be exact: rasterize the boxes back the way every command will, and compare.
+    summary.voxel_error = int((blocked_grid(scene) != union).sum())
+    meta["voxel_error"] = summary.voxel_error
+    summary.seconds = time.perf_counter() - t0
+    summary.peak_mib = _peak_mib()
+    # Validate the pipes against the finished room (ports in blocked cells, outside the room, ...).
+    scene_from_dict(scene_to_dict(scene), "the imported scene")
+    return scene, summary
+
+
+def _container(el):
+    rels = getattr(el, "ContainedInStructure", None) or ()
+    for r in rels:
+        return r.RelatingStructure
+    for r in getattr(el, "Decomposes", None) or ():  # a stair flight is part of a stair
+        return _container(r.RelatingObject)
+    return None
+
+
+def _peak_mib() -> float:
+    try:
+        with open("/proc/self/status") as f:
+            for line in f:
+                if line.startswith("VmHWM:"):
+                    return int(line.split()[1]) / 1024
+    except OSError:
+        pass
+    return float("nan")
+
+
+# --- export ----------------------------------------------------------------------------------------
+
+@dataclass
+class ExportSummary:
+    segments: int = 0
+    bends: int = 0
+    length_m: float = 0.0
+    systems: int = 0
+    pipes: int = 0
+    schema: str = ""
+
+
+def _runs(points: np.ndarray) -> list[tuple[np.ndarray, np.ndarray]]:
+    """The straight runs of a polyline of bend points: (start, end) per consecutive pair."""
+    return [(points[i], points[i + 1]) for i in range(len(points) - 1)
+            if np.linalg.norm(points[i + 1] - points[i]) > _EPS]
+
+
+class _Writer:
+    """Creates the entities of the pipes in one model, for its schema and length unit."""
+
+    def __init__(self, model, storey, context, to_model: Callable[[np.ndarray], np.ndarray], unit: float):
+        import ifcopenshell.guid
+
+        self.f, self.storey, self.context, self.to_model = model, storey, context, to_model
+        self.unit = unit  # model length units per metre
+        self.guid = ifcopenshell.guid.new
+        self.old = model.schema == "IFC2X3"
+        oh = model.by_type("IfcOwnerHistory")
+        self.oh = oh[0] if oh else None
+        self.types: dict[str, object] = {}
+        self.products: list = []
+
+    def _root(self, cls: str, **kw):
+        return self.f.create_entity(cls, GlobalId=self.guid(), OwnerHistory=self.oh, **kw)
+
+    def _placement(self, at: np.ndarray, axis: np.ndarray):
+        f = self.f
+        ref = np.array([1.0, 0, 0]) if abs(axis[0]) < 0.9 else np.array([0, 1.0, 0])
+        ref = ref - axis * float(ref @ axis)
+        ref /= np.linalg.norm(ref)
+        a2p = f.createIfcAxis2Placement3D(f.createIfcCartesianPoint([float(v) for v in at]),
+                                          f.createIfcDirection([float(v) for v in axis]),
+                                          f.createIfcDirection([float(v) for v in ref]))
+        return f.createIfcLocalPlacement(None, a2p)
+
+    def _origin3d(self):
+        return self.f.createIfcAxis2Placement3D(self.f.createIfcCartesianPoint([0.0, 0.0, 0.0]), None, None)
+
+    def _type(self, kind: str):
+        if kind not in self.types:
+            cls, pre = ("IfcPipeSegmentType", "RIGIDSEGMENT") if kind == "segment" else ("IfcPipeFittingType", "BEND")
+            self.types[kind] = self._root(cls, Name=f"pipetool {kind}", PredefinedType=pre)
+        return self.types[kind]
+
+    def piece(self, kind: str, name: str, at: np.ndarray, axis: np.ndarray, radius: float, depth: float):
+        f = self.f
+        r = radius * self.unit
+        if kind == "segment":
+            profile = f.createIfcCircleProfileDef("AREA", None,
+                                                  f.createIfcAxis2Placement2D(f.createIfcCartesianPoint([0.0, 0.0]),
+                                                                              None), r)
+            solid = f.createIfcExtrudedAreaSolid(profile, self._origin3d(), f.createIfcDirection([0.0, 0.0, 1.0]),
+                                                 depth * self.unit)
+            rep_type = "SweptSolid"
+        else:
+            solid = f.createIfcCsgSolid(f.createIfcSphere(self._origin3d(), r))
+            rep_type = "CSG"
+        shape = f.createIfcProductDefinitionShape(None, None, [
+            f.createIfcShapeRepresentation(self.context, "Body", rep_type, [solid])])
+        if self.old:
+            cls = "IfcFlowSegment" if kind == "segment" else "IfcFlowFitting"
+            el = self._root(cls, Name=name, ObjectPlacement=self._placement(self.to_model(at), axis),
+                            Representation=shape)
+        else:
+            cls = "IfcPipeSegment" if kind == "segment" else "IfcPipeFitting"
+            el = self._root(cls, Name=name, ObjectPlacement=self._placement(self.to_model(at), axis),
+                            Representation=shape, PredefinedType="RIGIDSEGMENT" if kind == "segment" else "BEND")
+        self._root("IfcRelDefinesByType", RelatedObjects=[el], RelatingType=self._type(kind))
+        ports = []
+        for flow in ("SINK", "SOURCE"):
+            port = self._root("IfcDistributionPort", Name=f"{name} {flow.lower()}", FlowDirection=flow)
+            if self.old:
+                self._root("IfcRelConnectsPortToElement", RelatingPort=port, RelatedElement=el)
+            ports.append(port)
+        if not self.old:
+            self._root("IfcRelNests", RelatingObject=el, RelatedObjects=ports)
+        self.products.append(el)
+        return el, ports
+
+    def connect(self, a_ports, b_ports) -> None:
+        self._root("IfcRelConnectsPorts", RelatingPort=a_ports[1], RelatedPort=b_ports[0])
+
+    def system(self, name: str, system: str, members) -> None:
+        if self.old:
+            group = self._root("IfcSystem", Name=name, ObjectType=system)
+        else:
+            group = self._root("IfcDistributionSystem", Name=name, ObjectType=system,
+                               PredefinedType=_SYSTEM_TYPE.get(system, "NOTDEFINED"))
+        self._root("IfcRelAssignsToGroup", RelatedObjects=list(members), RelatingGroup=group)
+
+    def contain(self) -> None:
+        if self.products:
+            self._root("IfcRelContainedInSpatialStructure", RelatedElements=self.products,
+                       RelatingStructure=self.storey)
+
+
+def _new_model(storey_name: str):
+    import ifcopenshell.api
+
+    f = ifcopenshell.api.run("project.create_file", version="IFC4")
+    project = ifcopenshell.api.run("root.create_entity", f, ifc_class="IfcProject", name="pipetool")
+    length = ifcopenshell.api.run("unit.add_si_unit", f, unit_type="LENGTHUNIT")
+    ifcopenshell.api.run("unit.assign_unit", f, units=[length])
+    model_ctx = ifcopenshell.api.run("context.add_context", f, context_type="Model")
+    body = ifcopenshell.api.run("context.add_context", f, context_type="Model", context_identifier="Body",
+                                target_view="MODEL_VIEW", parent=model_ctx)
+    site = ifcopenshell.api.run("root.create_entity", f, ifc_class="IfcSite", name="Site")
+    building = ifcopenshell.api.run("root.create_entity", f, ifc_class="IfcBuilding", name="Building")
+    storey = ifcopenshell.api.run("root.create_entity", f, ifc_class="IfcBuildingStorey", name=storey_name)
+    ifcopenshell.api.run("aggregate.assign_object", f, products=[site], relating_object=project)
+    ifcopenshell.api.run("aggregate.assign_object", f, products=[building], relating_object=site)
+    ifcopenshell.api.run("aggregate.assign_object", f, products=[storey], relating_object=building)
+    return f, storey, body
+
+
+def _body_context(model):
+    ctxs = model.by_type("IfcGeometricRepresentationContext")
+    for c in ctxs:  # a Body subcontext first, else the 3D model context
+        if c.is_a("IfcGeometricRepresentationSubContext") and c.ContextIdentifier == "Body":
+            return c
+    for c in ctxs:
+        if not c.is_a("IfcGeometricRepresentationSubContext") and c.ContextType == "Model":
+            return c
+    return ctxs[0] if ctxs else None
+
+
+def export_ifc(scene: Scene, layout, out_path, into: Optional[str] = None) -> ExportSummary:
+    """Write the layout's routed pipes to out_path: a new IFC4 model in metres, or with `into` a copy of that
+    model (never modified) with the pipes added in its storey, coordinates and units."""
+    ifcopenshell = _ifcopenshell()
+    meta = scene.ifc or {}
+    origin = np.array(meta.get("origin", (0.0, 0.0, 0.0)), dtype=np.float64)
+    storey_name = meta.get("storey", "Storey")
+    if into is not None:
+        if Path(into).resolve() == Path(out_path).resolve():
+            raise InputError(str(out_path), "--ifc: is the --into model itself; the input is never modified")
+        model = open_model(into)
+        if not meta:
+            raise InputError(into, f"--into: the scene {scene.name!r} was not imported from IFC, so its place in "
+                                   f"the model is unknown (import it with pipetool import)")
+        import ifcopenshell.util.unit
+
+        scale = float(ifcopenshell.util.unit.calculate_unit_scale(model))
+        if abs(scale - float(meta["unit_scale"])) > 1e-12:
+            raise InputError(into, f"--into: its length unit ({scale:g} m) is not the one the scene was imported "
+                                   f"from ({meta['unit_scale']:g} m)")
+        storeys = [s for s in model.by_type("IfcBuildingStorey") if s.Name == storey_name]
+        if not storeys:
+            raise InputError(into, f"--into: no storey named {storey_name!r}, which the scene was imported from")
+        storey, context = storeys[0], _body_context(model)
+    else:
+        model, storey, context = _new_model(storey_name)
+        scale = 1.0
+    unit = 1.0 / scale
+    w = _Writer(model, storey, context, lambda p: (np.asarray(p) + origin) * unit, unit)
+    pipes = {p.id: p for p in scene.pipes}
+    out = ExportSummary(schema=model.schema)
+    by_system: dict[str, list] = {}
+    for r in layout.routes:
+        if not r.routed or r.pipe not in pipes:
+            continue
+        pipe = pipes[r.pipe]
+        pts = np.asarray(r.points, dtype=np.float64)
+        runs = _runs(pts)
+        prev = None
+        members = []
+        for n, (a, b) in enumerate(runs):
+            if n:  # a bend where this run meets the last
+                axis = (b - a) / np.linalg.norm(b - a)
+                el, ports = w.piece("bend", f"{pipe.id} bend {n}", a, axis, pipe.diameter / 2, 0.0)
+                w.connect(prev, ports)
+                prev = ports
+                members.append(el)
+                out.bends += 1
+            length = float(np.linalg.norm(b - a))
+            el, ports = w.piece("segment", f"{pipe.id} segment {n + 1}", a, (b - a) / length, pipe.diameter / 2,
+                                length)
+            if prev is not None:
+                w.connect(prev, ports)
+            prev = ports
+            members.append(el)
+            out.segments += 1
+            out.length_m += length
+        by_system.setdefault(pipe.system, []).extend(members)
+        out.pipes += 1
+    for system, members in sorted(by_system.items()):
+        if members:
+            w.system(f"pipetool {system}", system, members)
+    out.systems = sum(1 for m in by_system.values() if m)
+    w.contain()
+    _write_model(model, out_path)
+    return out
+
+
+def _write_model(model, path) -> None:
+    path = Path(path)
+    tmp = path.with_name(f".{path.name}.tmp{os.getpid()}")
+    try:
+        model.write(str(tmp))
+        os.replace(tmp, path)
+    except OSError as e:
+        raise OutputError(f"{path}: cannot write ({e.strerror or e})") from None
+    finally:
+        if tmp.exists():
+            tmp.unlink()
+
+
+def read_back(path) -> dict:
+    """What an exported file holds, read with ifcopenshell: pipe segments, bends, their total run length in
+    metres, and systems (the round-trip check)."""
+    model = open_model(path)
+    import ifcopenshell.util.unit
+
+    scale = float(ifcopenshell.util.unit.calculate_unit_scale(model))
+    old = model.schema == "IFC2X3"
+
+    def typed(el, cls):
+        return any(r.RelatingType.is_a(cls) for r in (el.IsDefinedBy if old else el.IsTypedBy) or ()
+                   if r.is_a("IfcRelDefinesByType"))
+
+    if old:
+        segs = [e for e in model.by_type("IfcFlowSegment") if typed(e, "IfcPipeSegmentType")]
+        bends = [e for e in model.by_type("IfcFlowFitting") if typed(e, "IfcPipeFittingType")]
+        systems = model.by_type("IfcSystem")
+    else:
+        segs = model.by_type("IfcPipeSegment")
+        bends = [e for e in model.by_type("IfcPipeFitting") if e.PredefinedType == "BEND"]
+        systems = model.by_type("IfcDistributionSystem")
+    length = 0.0
+    for s in segs:
+        for rep in s.Representation.Representations:
+            for item in rep.Items:
+                if item.is_a("IfcExtrudedAreaSolid"):
+                    length += float(item.Depth) * scale
+    connections = len(model.by_type("IfcRelConnectsPorts"))
+    return {"schema": model.schema, "segments": len(segs), "bends": len(bends), "length_m": length,
+            "systems": len(systems), "connections": connections}
