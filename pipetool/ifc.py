@@ -39,6 +39,8 @@ _KIND = {"IfcColumn": "column", "IfcBeam": "beam", "IfcWall": "wall", "IfcWallSt
 _SYSTEM_TYPE = {"drainage": "DRAINAGE", "water": "DOMESTICCOLDWATER", "heating": "HEATING", "gas": "GAS",
                 "sprinkler": "FIREPROTECTION", "cable": "ELECTRICAL", "other": "NOTDEFINED"}
 _EPS = 1e-6
+#: Imported ports this close to a face of the routing space (metres) are put on it.
+SNAP_M = 0.001
 
 
 def _ifcopenshell():
@@ -179,19 +181,21 @@ def import_storey(model_path, storey_name: str, *, cell: float = 0.1, region: Op
         if not (x1 > x0 and y1 > y0):
             raise InputError("--region", f"{region}: expected x0,y0,x1,y1 with x1 > x0 and y1 > y0")
     else:
-        own = [tri for el, tri in shapes if _container(el) is storey]
+        own = [tri for el, tri in shapes if (c := _container(el)) is not None and c.id() == storey.id()]
         if not own:
             raise InputError(path, f"--storey: {storey_name!r} contains no elements of the imported classes; "
                                    f"give --region")
         pts = np.concatenate([t.reshape(-1, 3) for t in own])
         x0, y0 = pts[:, :2].min(axis=0)
         x1, y1 = pts[:, :2].max(axis=0)
-    # The top: the underside of the slabs above the floor, within the region, up to the next storey.
+    # The top: the underside of the floor slabs of the storeys above, within the region, up to the next one.
     if height is None:
         limit = above[0] + _EPS if above else math.inf
+        upper = {s.id() for s in storeys if _storey_z(model, s, scale) > z0 + 0.5}
         undersides = []
         for el, tri in shapes:
-            if not el.is_a("IfcSlab"):
+            c = _container(el)
+            if not el.is_a("IfcSlab") or c is None or c.id() not in upper:
                 continue
             p = tri.reshape(-1, 3)
             lo, hi = p.min(axis=0), p.max(axis=0)
@@ -206,7 +210,9 @@ def import_storey(model_path, storey_name: str, *, cell: float = 0.1, region: Op
     else:
         top = z0 + float(height)
     dims = (x1 - x0, y1 - y0, top - z0)
-    shape = tuple(int(math.floor(v / cell + 1e-6)) for v in dims)
+    # Whole cells: the plan rounded out to cover the region, the height rounded down to stay under the slab.
+    shape = (int(math.ceil(dims[0] / cell - 1e-6)), int(math.ceil(dims[1] / cell - 1e-6)),
+             int(math.floor(dims[2] / cell + 1e-6)))
     if min(shape) < 2:
         raise InputError(path, f"the routing space {dims[0]:.2f} x {dims[1]:.2f} x {dims[2]:.2f} m is smaller than "
                                f"two cells of {cell:g} m on some axis")
@@ -245,10 +251,14 @@ def import_storey(model_path, storey_name: str, *, cell: float = 0.1, region: Op
     pipe_docs = []
     for n, p in enumerate(pipes):
         d = dict(p)
-        if coords == "model":
-            for key in ("start", "end"):
-                if key in d and isinstance(d[key], (list, tuple)) and len(d[key]) == 3:
-                    d[key] = [round(float(v) * scale - o, 6) for v, o in zip(d[key], origin)]
+        for key in ("start", "end"):
+            v = d.get(key)
+            if not (isinstance(v, (list, tuple)) and len(v) == 3 and all(isinstance(x, (int, float)) for x in v)):
+                continue  # left for the scene's own validation to report
+            xyz = [float(x) * scale - o for x, o in zip(v, origin)] if coords == "model" else [float(x) for x in v]
+            # Model coordinates rarely land on the grid's faces exactly: a point within SNAP_M inside the room
+            # or half a cell outside it is moved onto the face.
+            d[key] = [round(_snap(x, r, cell), 6) for x, r in zip(xyz, room)]
         pipe_docs.append(d)
     meta = {"file": os.path.basename(path), "storey": storey_name, "schema": model.schema, "unit_scale": scale,
             "origin": [round(float(v), 6) for v in origin], "boxes": len(obstacles), "voxel_error": 0}
@@ -265,6 +275,14 @@ def import_storey(model_path, storey_name: str, *, cell: float = 0.1, region: Op
     # Validate the pipes against the finished room (ports in blocked cells, outside the room, ...).
     scene_from_dict(scene_to_dict(scene), "the imported scene")
     return scene, summary
+
+
+def _snap(x: float, r: float, cell: float) -> float:
+    if -cell / 2 < x < SNAP_M:
+        return 0.0
+    if r - SNAP_M < x < r + cell / 2:
+        return r
+    return x
 
 
 def _container(el):

@@ -123,11 +123,11 @@ def _warm(dtype: type = np.int32) -> None:
         _enter_costs(np.ones((3, 1, 1), dtype=bool), np.zeros((3, 1, 1), dtype=dd), _NO_EXTRA, False, 1, 1, enter)
     n = enter.size * 6
     if dtype is np.int32:
-        slope_search(enter.ravel(), enter.shape, 1 * 9 + 4, 0, 3 * 9 + 4, 0, 1, np.zeros(n, dtype=np.int64), 5,
-                     _NO_LIMIT)
         for dd in (np.int32, np.int64):
-            forward_cost_to_go(np.zeros(n, dtype=dd), enter.ravel(), 3 * 9 + 4, 1, np.int64(-1),
-                               np.zeros(n, dtype=np.int64))
+            slope_search(enter.ravel(), enter.shape, 1 * 9 + 4, 0, 3 * 9 + 4, 0, 1, np.zeros(n, dtype=dd), 5,
+                         _NO_LIMIT)
+        for dd in (np.int32, np.int64):
+            forward_cost_to_go(np.zeros(n, dtype=dd), enter.ravel(), 3 * 9 + 4, 1, np.int64(-1), np.zeros(n, dtype=dd))
     search(enter.ravel(), enter.shape, 1 * 9 + 4, 0, 3 * 9 + 4, 0, 1, 1, True, elbow_table(), 3,
            np.zeros(n, dtype=dtype), np.empty(n, dtype=np.int8), np.zeros(n, dtype=np.int32), True,
            _NO_LIMIT, -1)
@@ -142,7 +142,7 @@ def _cost_to_go(enter, shape, e, end_heading, wl, we, table, bits, dtype, max_en
     limit = _NO_LIMIT if bound is None else np.int64(bound + max_enter)
     search(enter.ravel(), shape, e, FREE if end_heading == FREE else end_heading ^ 1, -1, FREE, wl, we, False, table,
            bits, rdist, np.empty(nstate, dtype=np.int8), np.zeros(nstate, dtype=np.int32), False, limit, 5)
-    out = np.empty(nstate, dtype=np.int64)
+    out = np.empty(nstate, dtype=dtype)
     # Unknown backward costs exceed the limit, so the forward ones from there exceed limit + 1 - max_enter + e(end).
     cap = -1 if bound is None else int(limit) + 1 - max_enter + int(enter.ravel()[e])
     forward_cost_to_go(rdist, enter.ravel(), e, we, np.int64(cap), out)
@@ -168,11 +168,15 @@ def slope_heuristic(free: np.ndarray, d: np.ndarray, end: Port, weights: Weights
                        wl + wi * dmax, bound)
 
 
-def _longest_level_run(path: np.ndarray, nz2: int) -> int:
-    """The longest stretch of horizontal moves between vertical ones along a path of flat indices."""
+def _level_runs(path: np.ndarray, nz2: int) -> list[int]:
+    """The stretches of horizontal moves between vertical ones along a path of flat indices."""
     vertical = np.flatnonzero(np.abs(np.diff(path)) == 1)
     bounds = np.concatenate([[-1], vertical, [len(path) - 1]])
-    return int((np.diff(bounds) - 1).max())
+    return [int(v) for v in np.diff(bounds) - 1]
+
+
+def _longest_level_run(path: np.ndarray, nz2: int) -> int:
+    return max(_level_runs(path, nz2))
 
 
 def find_route(free: np.ndarray, d: np.ndarray, start: Port, end: Port, weights: Weights,
@@ -223,9 +227,12 @@ def find_route(free: np.ndarray, d: np.ndarray, start: Port, end: Port, weights:
     if max_run is not None and cost >= 0 and _longest_level_run(path, nz2) > max_run:
         # The route without the run limit runs too long level: search again with the limit, guided by the
         # exact cost-to-go without it (from slope_h, else on this grid).
-        # A bound for the backward search: the unlimited route's cost and two more drops (four elbows, and
-        # some moves), or the caller's limit.
-        bound = int(min(klimit, cost + 4 * we + 20 * wl))
+        # A bound for the backward search: the unlimited route's cost plus two elbows for each drop the run
+        # limit needs beyond the unlimited route's (each drop turns down and back), two drops to spare, and
+        # some moves; or the caller's limit.
+        runs = _level_runs(path, nz2)
+        extra_drops = sum(max(0, -(-r // max(max_run, 1)) - 1) for r in runs)
+        bound = int(min(klimit, cost + 2 * we * (extra_drops + 2) + 20 * wl))
         hfield = slope_h(bound) if slope_h is not None else _cost_to_go(enter, shape, e, end.heading, wl, we, table,
                                                                         bits, dtype, wl + wi * dmax + xmax, bound)
         cost, path, more = slope_search(enter.ravel(), shape, s, start.heading, e, end.heading, we, hfield,

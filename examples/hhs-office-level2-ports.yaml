@@ -1,0 +1,56 @@
+# Ten pipes across Level 2 of the HHS office model, in the model's coordinates (millimetres).
+# Used by `make demo-ifc`; see the README's IFC section.
+coords: model
+pipes:
+- id: dra1
+  start: [-12602.9, 32401.2, 6850.0]
+  end: [52997.1, 18101.2, 5250.0]
+  diameter: 0.15
+  system: drainage
+- id: wat2
+  start: [-8152.9, -12848.8, 6750.0]
+  end: [-4852.9, 40951.2, 6750.0]
+  diameter: 0.1
+  system: water
+- id: hea3
+  start: [-12602.9, 5701.2, 6550.0]
+  end: [52997.1, 10701.2, 6550.0]
+  diameter: 0.1
+  system: heating
+  clearance: 0.05
+- id: spr4
+  start: [27647.1, -12848.8, 6850.0]
+  end: [18947.1, 40951.2, 6850.0]
+  diameter: 0.1
+  system: sprinkler
+- id: wat5
+  start: [-12602.9, 2301.2, 6650.0]
+  end: [52997.1, -2898.8, 6650.0]
+  diameter: 0.1
+  system: water
+- id: dra6
+  start: [31947.1, -12848.8, 6350.0]
+  end: [34647.1, 40951.2, 5250.0]
+  diameter: 0.1
+  system: drainage
+- id: gas7
+  start: [-12602.9, 11701.2, 6750.0]
+  end: [52997.1, 8601.2, 6750.0]
+  diameter: 0.1
+  system: gas
+- id: hea8
+  start: [-6652.9, -12848.8, 6450.0]
+  end: [-3352.9, 40951.2, 6450.0]
+  diameter: 0.1
+  system: heating
+  clearance: 0.05
+- id: cab9
+  start: [-12602.9, 22301.2, 6850.0]
+  end: [52997.1, 18401.2, 6850.0]
+  diameter: 0.1
+  system: cable
+- id: wat10
+  start: [36047.1, -12848.8, 6550.0]
+  end: [48347.1, 40951.2, 6550.0]
+  diameter: 0.2
+  system: water

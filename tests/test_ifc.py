@@ -1,0 +1,224 @@
+"""IFC import and export (issue 6): small models built with ifcopenshell.api, and the real office model."""
+
+from __future__ import annotations
+
+import hashlib
+import math
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+ifcopenshell = pytest.importorskip("ifcopenshell")
+import ifcopenshell.api  # noqa: E402
+
+from pipetool.grid import blocked_grid  # noqa: E402
+from pipetool.ifc import import_storey, read_back  # noqa: E402
+from pipetool.layout import load_layout  # noqa: E402
+from pipetool.scene import load_scene  # noqa: E402
+
+REAL = Path(__file__).resolve().parents[2] / "shared" / "data" / "ifc" / "hhs-office-construction.ifc"
+
+
+def run(f, usecase, **kw):
+    return ifcopenshell.api.run(usecase, f, **kw)
+
+
+def placed(f, el, xyz, angle=0.0):
+    m = np.eye(4)
+    c, s = math.cos(angle), math.sin(angle)
+    m[:2, :2] = [[c, -s], [s, c]]
+    m[:3, 3] = xyz
+    run(f, "geometry.edit_object_placement", product=el, matrix=m)
+
+
+def small_model(path: Path) -> Path:
+    """IFC4 in millimetres: a storey at 0 and one at 3 m whose slab (3.0-3.2 m) closes the space; a beam
+    along x, a wall at 45 degrees and two columns sharing their type's representation (mapped items)."""
+    f = run(None, "project.create_file", version="IFC4")
+    project = run(f, "root.create_entity", ifc_class="IfcProject", name="test")
+    length = run(f, "unit.add_si_unit", unit_type="LENGTHUNIT", prefix="MILLI")
+    run(f, "unit.assign_unit", units=[length])
+    model = run(f, "context.add_context", context_type="Model")
+    body = run(f, "context.add_context", context_type="Model", context_identifier="Body", target_view="MODEL_VIEW",
+               parent=model)
+    site = run(f, "root.create_entity", ifc_class="IfcSite", name="site")
+    building = run(f, "root.create_entity", ifc_class="IfcBuilding", name="building")
+    run(f, "aggregate.assign_object", products=[site], relating_object=project)
+    run(f, "aggregate.assign_object", products=[building], relating_object=site)
+    storeys = []
+    for name, z in (("Ground", 0.0), ("First", 3.0)):
+        s = run(f, "root.create_entity", ifc_class="IfcBuildingStorey", name=name)
+        placed(f, s, (0, 0, z))
+        run(f, "aggregate.assign_object", products=[s], relating_object=building)
+        storeys.append(s)
+    ground, first = storeys
+
+    slab = run(f, "root.create_entity", ifc_class="IfcSlab", name="floor above")
+    rep = run(f, "geometry.add_slab_representation", context=body, depth=0.2,
+              polyline=[(0.0, 0.0), (6.0, 0.0), (6.0, 4.0), (0.0, 4.0)])
+    run(f, "geometry.assign_representation", product=slab, representation=rep)
+    placed(f, slab, (0, 0, 3.0))
+    run(f, "spatial.assign_container", products=[slab], relating_structure=first)
+
+    beam = run(f, "root.create_entity", ifc_class="IfcBeam", name="beam")
+    profile = f.createIfcRectangleProfileDef("AREA", None, None, 400.0, 200.0)  # 0.4 m deep (z), 0.2 m wide
+    rep = run(f, "geometry.add_profile_representation", context=body, profile=profile, depth=6.0)
+    run(f, "geometry.assign_representation", product=beam, representation=rep)
+    m = np.eye(4)
+    m[:3, :3] = [[0, 0, 1], [0, 1, 0], [-1, 0, 0]]  # extrusion (local z) along world x
+    m[:3, 3] = (0.0, 2.02, 2.62)  # its centre line; off the cell boundaries
+    run(f, "geometry.edit_object_placement", product=beam, matrix=m)
+
+    wall = run(f, "root.create_entity", ifc_class="IfcWall", name="diagonal wall")
+    rep = run(f, "geometry.add_wall_representation", context=body, length=2.5, height=3.0, thickness=0.2)
+    run(f, "geometry.assign_representation", product=wall, representation=rep)
+    placed(f, wall, (3.5, 0.5, 0.0), angle=math.pi / 4)
+
+    ctype = run(f, "root.create_entity", ifc_class="IfcColumnType", name="C30")
+    profile = f.createIfcRectangleProfileDef("AREA", None, None, 300.0, 300.0)
+    rep = run(f, "geometry.add_profile_representation", context=body, profile=profile, depth=3.0)
+    run(f, "geometry.assign_representation", product=ctype, representation=rep)
+    cols = []
+    for n, xy in enumerate(((1.02, 1.02), (5.02, 3.02))):
+        col = run(f, "root.create_entity", ifc_class="IfcColumn", name=f"column {n}")
+        run(f, "type.assign_type", related_objects=[col], relating_type=ctype)
+        placed(f, col, (*xy, 0.0))
+        cols.append(col)
+    run(f, "spatial.assign_container", products=[beam, wall, *cols], relating_structure=ground)
+    f.write(str(path))
+    return path
+
+
+@pytest.fixture(scope="module")
+def small(tmp_path_factory) -> Path:
+    return small_model(tmp_path_factory.mktemp("ifc") / "small.ifc")
+
+
+def test_small_model_imports_exactly(small):
+    import ifcopenshell as ios
+
+    f = ios.open(str(small))
+    assert f.schema == "IFC4" and any(i.is_a("IfcMappedItem") for i in f.by_type("IfcRepresentationItem"))
+    scene, summary = import_storey(small, "Ground", cell=0.1)
+    assert scene.ifc["schema"] == "IFC4" and scene.ifc["unit_scale"] == pytest.approx(0.001)
+    # The space runs from the storey's floor to the underside of the slab above, over the storey's extent.
+    assert scene.room[2] == pytest.approx(3.0)
+    assert dict(summary.elements) == {"IfcBeam": 1, "IfcWall": 1, "IfcColumn": 2}
+    assert summary.voxel_error == 0 and summary.boxes == len(scene.obstacles)
+    b = blocked_grid(scene)
+    origin = np.array(scene.ifc["origin"])
+
+    def cell(xyz):
+        return tuple(int(v) for v in np.floor((np.array(xyz) - origin) / 0.1))
+
+    # Both columns of the mapped type are there, 0.3 m square: 3 x 3 cells, full height.
+    for x, y in ((1.02, 1.02), (5.02, 3.02)):
+        i, j, _ = cell((x, y, 0))
+        assert b[i - 1:i + 2, j - 1:j + 2, :].all()
+        assert not b[i + 2, j, 5] and not b[i, j - 2, 5]
+    # The beam along x: 0.2 m wide (y 1.92-2.12) and 0.4 m deep (z 2.42-2.82).
+    _, j, k = cell((0, 2.02, 2.62))
+    assert b[:, j - 1:j + 1, k - 2:k + 2].all()  # 2 x 4 cells along the whole room
+    near = b[:25]  # x < 2.5 m, clear of the diagonal wall
+    assert not near[:, j, k + 2].any() and not near[:, j, k - 3].any() and not near[:, j + 1, k].any()
+    # The diagonal wall blocks a thin band, not its bounding box.
+    walls = [o for o in scene.obstacles if o.extra["ifc_class"] == "IfcWall"]
+    wall = np.zeros_like(b)
+    for o in walls:
+        lo = np.rint(np.array(o.min) / 0.1).astype(int)
+        hi = np.rint(np.array(o.max) / 0.1).astype(int)
+        wall[lo[0]:hi[0], lo[1]:hi[1], lo[2]:hi[2]] = True
+    plan = wall.any(axis=2)
+    ii, jj = np.nonzero(plan)
+    bbox = (ii.max() - ii.min() + 1) * (jj.max() - jj.min() + 1)
+    assert plan.sum() < 0.3 * bbox and len(walls) > 5
+    assert {o.extra["global_id"] for o in walls} == {f.by_type("IfcWall")[0].GlobalId}
+
+
+def test_import_route_export_round_trip(small, tmp_path, cli, write_yaml):
+    ports = write_yaml({"coords": "model", "pipes": [
+        {"id": "a", "start": [0.0, 3500.0, 2500.0], "end": [6000.0, 500.0, 2500.0], "diameter": 0.1},
+        {"id": "b", "start": [2500.0, 0.0, 1500.0], "end": [2000.0, 4000.0, 500.0], "diameter": 0.1,
+         "system": "drainage"}]}, "ports.yaml")
+    scene_path = tmp_path / "s.yaml"
+    r = cli("import", str(small), "--storey", "Ground", "--region", "0,0,6,4", "--ports", str(ports),
+            "--out", str(scene_path))
+    assert r.exit_code == 0, r.stderr
+    assert "1 IfcBeam" in r.stderr and "voxel error 0" in r.stderr and "peak memory" in r.stderr
+    scene = load_scene(scene_path)
+    assert scene.pipes[0].start == (0.0, 3.5, 2.5)  # model millimetres, the storey at the origin
+    lay_path = tmp_path / "s.layout.yaml"
+    assert cli("route", str(scene_path), "--method", "astar", "--out", str(lay_path)).exit_code == 0
+    lay = load_layout(lay_path)
+    want_runs = sum(len(r.points) - 1 for r in lay.routes)
+    want_bends = sum(len(r.points) - 2 for r in lay.routes)
+    want_len = sum(float(np.linalg.norm(np.diff(np.array(r.points), axis=0), axis=1).sum()) for r in lay.routes)
+    before = hashlib.sha256(small.read_bytes()).hexdigest()
+    for into in (None, small):
+        out = tmp_path / ("into.ifc" if into else "alone.ifc")
+        args = ["export", str(lay_path), "--ifc", str(out)] + (["--into", str(into)] if into else [])
+        r = cli(*args)
+        assert r.exit_code == 0, r.stderr
+        back = read_back(out)
+        assert (back["segments"], back["bends"]) == (want_runs, want_bends)
+        assert back["length_m"] == pytest.approx(want_len, abs=1e-6)
+        assert back["systems"] == 2 and back["connections"] == want_runs + want_bends - len(lay.routes)
+        assert back["schema"] == "IFC4"
+    assert hashlib.sha256(small.read_bytes()).hexdigest() == before  # the input is never modified
+    # --into keeps the model's elements and puts the pipes in its storey, in its millimetres.
+    f = ifcopenshell.open(str(tmp_path / "into.ifc"))
+    assert len(f.by_type("IfcColumn")) == 2
+    segs = f.by_type("IfcPipeSegment")
+    assert {s.ContainedInStructure[0].RelatingStructure.Name for s in segs} == {"Ground"}
+    depths = [s.Representation.Representations[0].Items[0].Depth for s in segs]
+    assert sum(depths) == pytest.approx(want_len * 1000, abs=1e-3)  # millimetres, as the model
+
+
+def test_import_errors(small, cli, tmp_path, write_yaml):
+    r = cli("import", str(small), "--storey", "Roof", "--out", str(tmp_path / "x.yaml"))
+    assert r.exit_code == 1 and "--storey: no storey named 'Roof' (the model has 'Ground', 'First')" in r.stderr
+    bad = write_yaml("not ifc", "bad.ifc")
+    r = cli("import", str(bad), "--storey", "Ground", "--out", str(tmp_path / "x.yaml"))
+    assert r.exit_code == 1 and "not a readable IFC file" in r.stderr
+    r = cli("import", str(small), "--storey", "Ground", "--pipe", "a=1,2:3,4,5", "--out", str(tmp_path / "x.yaml"))
+    assert r.exit_code == 1 and "--pipe[0]: 'a=1,2:3,4,5': expected id=x,y,z:x,y,z" in r.stderr
+    assert not (tmp_path / "x.yaml").exists()
+
+
+def test_export_into_needs_an_imported_scene(cli, tmp_path, write_yaml, small):
+    from conftest import tiny_scene
+
+    scene = write_yaml(tiny_scene())
+    lay = tmp_path / "l.yaml"
+    assert cli("route", str(scene), "--out", str(lay)).exit_code == 0
+    r = cli("export", str(lay), "--ifc", str(tmp_path / "o.ifc"), "--into", str(small))
+    assert r.exit_code == 1 and "was not imported from IFC" in r.stderr
+    r = cli("export", str(lay), "--ifc", str(tmp_path / "o.ifc"))  # a new IFC4 model in metres
+    assert r.exit_code == 0 and read_back(tmp_path / "o.ifc")["segments"] >= 1
+
+
+@pytest.mark.skipif(not REAL.exists(), reason="the shared office model is not here")
+def test_real_office_storey(tmp_path, cli):
+    """A 12 m x 10 m part of Level 2 of the real Revit model (IFC2X3, millimetres): import, three pipes with
+    astar, export into a copy of the model, read back."""
+    scene_path = tmp_path / "l2.yaml"
+    r = cli("import", str(REAL), "--storey", "Level 2", "--region", "-13,0,-1,10", "--out", str(scene_path),
+            "--pipe", "a=0,1.05,2.85:12,8.95,2.85", "--pipe", "b=0,5.05,2.55:12,2.05,2.55",
+            "--pipe", "c=3.05,0,2.95:9.05,10,2.95")
+    assert r.exit_code == 0, r.stderr
+    scene = load_scene(scene_path)
+    assert scene.ifc["schema"] == "IFC2X3" and scene.ifc["unit_scale"] == pytest.approx(0.001)
+    assert scene.ifc["voxel_error"] == 0 and scene.room[2] == pytest.approx(3.2)
+    assert any(o.extra["ifc_class"] == "IfcColumn" for o in scene.obstacles)
+    lay_path = tmp_path / "l2.layout.yaml"
+    r = cli("route", str(scene_path), "--method", "astar", "--out", str(lay_path))
+    assert r.exit_code == 0, r.stderr
+    assert cli("score", str(lay_path)).exit_code == 0
+    out = tmp_path / "office-with-pipes.ifc"
+    r = cli("export", str(lay_path), "--ifc", str(out), "--into", str(REAL))
+    assert r.exit_code == 0, r.stderr
+    back = read_back(out)
+    lay = load_layout(lay_path)
+    assert back["schema"] == "IFC2X3" and back["segments"] == sum(len(r.points) - 1 for r in lay.routes)
+    assert back["bends"] == sum(len(r.points) - 2 for r in lay.routes)
