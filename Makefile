@@ -14,7 +14,7 @@ METHODS := dijkstra astar drl
 RUNS := $(foreach m,$(METHODS),$(foreach w,$(PRESETS),$(m)__$(w)))
 .SECONDEXPANSION:
 
-.PHONY: help setup test bench bench-drl bench-multi compare-training reproduce clean train ablations
+.PHONY: help setup test bench bench-drl bench-multi bench-ifc demo-ifc compare-training reproduce clean train ablations
 
 # $(call apt,PACKAGES): install Debian packages, with sudo when not root.
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
@@ -29,7 +29,7 @@ $(STAMP): pyproject.toml
 	@ldconfig -p | grep -q libOSMesa || $(call apt,libosmesa6)
 	$(PYTHON) -m venv $(VENV)
 	$(VENV)/bin/pip install -q --upgrade pip
-	$(VENV)/bin/pip install -q -e '.[rl,render,dev]'
+	$(VENV)/bin/pip install -q -e '.[rl,render,ifc,dev]'
 	@touch $@
 
 setup: $(STAMP)  ## create .venv and install pipetool with its dependencies
@@ -46,6 +46,21 @@ bench-drl: $(STAMP)  ## the shipped models on 200 unseen rooms against A*, env a
 
 bench-multi: $(STAMP)  ## 10 mixed pipes in 100 rooms against sequential routing; 30 pipes on a 20 m floor
 	$(PY) benchmarks/bench_multi.py
+
+bench-ifc: $(STAMP)  ## importing a storey of the shared office model: time and peak memory (fresh processes)
+	$(PY) benchmarks/bench_ifc.py
+
+# `make demo-ifc`: a real building, in and out. Outputs under DEMO; the picture goes to renders/.
+IFC_MODEL ?= ../shared/data/ifc/hhs-office-construction.ifc
+DEMO ?= demo
+demo-ifc: $(STAMP)  ## import Level 2 of the shared office model, route 10 pipes with astar, export them into a copy, render
+	@test -f $(IFC_MODEL) || { echo "error: $(IFC_MODEL) not found (set IFC_MODEL=...)" >&2; exit 1; }
+	@mkdir -p $(DEMO) renders
+	$(PIPETOOL) import $(IFC_MODEL) --storey "Level 2" --ports examples/hhs-office-level2-ports.yaml --out $(DEMO)/level2.yaml
+	$(PIPETOOL) route $(DEMO)/level2.yaml --method astar --out $(DEMO)/level2.layout.yaml
+	$(PIPETOOL) score $(DEMO)/level2.layout.yaml
+	$(PIPETOOL) export $(DEMO)/level2.layout.yaml --ifc $(DEMO)/hhs-office-with-pipes.ifc --into $(IFC_MODEL)
+	$(PIPETOOL) render $(DEMO)/level2.layout.yaml --out renders/ifc-demo.png --view top --size 1400x1150 --title "HHS office, Level 2: 10 pipes routed with A*"
 
 compare-training: $(STAMP)  ## warm start against PPO from scratch, and (256, 256) against the paper's 4 x 512
 	$(PY) benchmarks/compare_training.py
@@ -93,4 +108,4 @@ reproduce: $(RENDERS)/table2.md $(RENDERS)/figure2.png $(RENDERS)/figure3.png  #
 	@cat $(RENDERS)/table2.md
 
 clean:  ## remove generated scenes, layouts and renders (keeps .venv and models)
-	rm -rf $(SCENES) $(LAYOUTS) $(RENDERS)/table2.* $(RENDERS)/routes.csv $(RENDERS)/figure*.png $(RENDERS)/room_*.png
+	rm -rf $(SCENES) $(LAYOUTS) $(RENDERS)/table2.* $(RENDERS)/routes.csv $(RENDERS)/figure*.png $(RENDERS)/room_*.png $(DEMO)
