@@ -268,3 +268,28 @@ def test_the_drl_mask_forces_a_fall_after_the_run_limit():
     assert not mask[:4].any() and mask[5] and not mask[4]
     task.move(5)
     assert task.action_mask()[0]
+
+
+def test_drl_routes_thick_pipes_one_after_another_without_clashes():
+    """--method drl in multi-pipe scenes: each pipe sees the grid dilated for its body and clearance, with
+    the pipes before it as obstacles. The shipped model was trained on 0.1 m pipes; here, over generated
+    rooms with 0.1-0.3 m pipes, every route it lays must be valid and clash-free, and most pipes get one."""
+    from pathlib import Path
+
+    from pipetool.generate import GenConfig, generate_room
+    from pipetool.rl.policy import load_policy
+    from pipetool.scoring import score_routes
+
+    model = Path(__file__).resolve().parents[1] / "models" / "drl-length+elbow+install.zip"
+    policy = load_policy(model)
+    routed = total = thick = 0
+    for seed in range(4):
+        scene = generate_room(seed, 7, GenConfig(pipes=4))
+        lay = route_scene(scene, "drl", PRESETS["length+elbow+install"], "x", policy=policy)
+        scores = score_routes(scene, lay)
+        assert all(s.status != "invalid" for s in scores), [s.problems for s in scores]
+        dia = {p.id: p.diameter for p in scene.pipes}
+        routed += sum(r.routed for r in lay.routes)
+        thick += sum(r.routed and dia[r.pipe] > 0.1 for r in lay.routes)
+        total += len(lay.routes)
+    assert thick >= 1 and routed >= 0.6 * total, (routed, total, thick)

@@ -122,12 +122,6 @@ def _warm(dtype: type = np.int32) -> None:
                      True, 1, 1, enter)
         _enter_costs(np.ones((3, 1, 1), dtype=bool), np.zeros((3, 1, 1), dtype=dd), _NO_EXTRA, False, 1, 1, enter)
     n = enter.size * 6
-    if dtype is np.int32:
-        for dd in (np.int32, np.int64):
-            slope_search(enter.ravel(), enter.shape, 1 * 9 + 4, 0, 3 * 9 + 4, 0, 1, np.zeros(n, dtype=dd), 5,
-                         _NO_LIMIT)
-        for dd in (np.int32, np.int64):
-            forward_cost_to_go(np.zeros(n, dtype=dd), enter.ravel(), 3 * 9 + 4, 1, np.int64(-1), np.zeros(n, dtype=dd))
     search(enter.ravel(), enter.shape, 1 * 9 + 4, 0, 3 * 9 + 4, 0, 1, 1, True, elbow_table(), 3,
            np.zeros(n, dtype=dtype), np.empty(n, dtype=np.int8), np.zeros(n, dtype=np.int32), True,
            _NO_LIMIT, -1)
@@ -166,6 +160,16 @@ def slope_heuristic(free: np.ndarray, d: np.ndarray, end: Port, weights: Weights
     e = ((end.ijk[0] + 1) * ny2 + end.ijk[1] + 1) * nz2 + end.ijk[2] + 1
     return _cost_to_go(enter, shape, e, end.heading, wl, we, table, _bucket_bits(wl, we, wi, dmax, table), dtype,
                        wl + wi * dmax, bound)
+
+
+@functools.lru_cache(maxsize=None)
+def _warm_slope(dtype: type) -> None:
+    """Load the run-limited search's kernels, only needed by drainage with a min_slope."""
+    enter = np.full((5, 3, 3), -1, dtype=np.int32)
+    enter[1:4, 1, 1] = 1
+    n = enter.size * 6
+    slope_search(enter.ravel(), enter.shape, 1 * 9 + 4, 0, 3 * 9 + 4, 0, 1, np.zeros(n, dtype=dtype), 5, _NO_LIMIT)
+    forward_cost_to_go(np.zeros(n, dtype=dtype), enter.ravel(), 3 * 9 + 4, 1, np.int64(-1), np.zeros(n, dtype=dtype))
 
 
 def _level_runs(path: np.ndarray, nz2: int) -> list[int]:
@@ -225,6 +229,9 @@ def find_route(free: np.ndarray, d: np.ndarray, start: Port, end: Port, weights:
     cost, path, expanded = search(enter.ravel(), shape, s, start.heading, e, end.heading, wl, we, method == "astar",
                                   table, bits, dist, par, el, True, klimit, banned)
     if max_run is not None and cost >= 0 and _longest_level_run(path, nz2) > max_run:
+        tw = time.perf_counter()
+        _warm_slope(dtype)  # compiling or loading these kernels is start-up too
+        t0 += time.perf_counter() - tw
         # The route without the run limit runs too long level: search again with the limit, guided by the
         # exact cost-to-go without it (from slope_h, else on this grid).
         # A bound for the backward search: the unlimited route's cost plus two elbows for each drop the run
