@@ -80,7 +80,8 @@ def main() -> None:
     out.write_text(json.dumps(res, indent=2) + "\n")
     g = res["grid"]
     print(f"import Level 2 at 0.1 m: median {res['import_median_s']:.1f} s, peak "
-          f"{res['import_peak_rss_mib_max']:.0f} MiB; grid {g[0]} x {g[1]} x {g[2]}, {res['boxes']} boxes, voxel error {res['voxel_error']}")
+          f"{res['import_peak_rss_mib_max']:.0f} MiB; grid {g[0]} x {g[1]} x {g[2]}, {res['boxes']} boxes, "
+          f"voxel error {res['voxel_error']}")
     print(f"10 pipes with astar: {route['routed']}/{route['pipes']} routed in {route['route_s']:.1f} s, clash-free: "
           f"{route['clash_free']}, peak {route['peak_rss_mib']:.0f} MiB")
     print(f"wrote {out}")

@@ -4,8 +4,9 @@
    room, success (every pipe routed), clash-free and drainage checks through the scorer. The same rooms
    routed plainly in file order (no coordination order, no negotiation), and our success on the rooms
    where that fails at least once.
-2. On 10 of those rooms: our total cost against the best of 20 random orders of plain sequential routing.
-3. 30 pipes on a 20 m x 20 m x 4 m floor: time and peak memory (fresh process per room).
+2. The same 100 rooms with their drainage at a 1 % min_slope (where the ports leave height for it).
+3. On 10 of the first rooms: our total cost against the best of 20 random orders of plain sequential routing.
+4. 30 pipes on a 20 m x 20 m x 4 m floor: time and peak memory (fresh process per room).
 Writes benchmarks/results/bench_multi.json. One core.
 """
 
@@ -59,7 +60,7 @@ from pipetool.router import route_scene
 from pipetool.solvers.exact import _warm
 import numpy
 _warm(); _warm(numpy.int64)
-scene = generate_room(int(sys.argv[1]), int(sys.argv[2]), GenConfig(pipes=30, size=(20.0, 20.0, 4.0)))
+scene = generate_room(int(sys.argv[1]), int(sys.argv[2]), GenConfig(pipes=30, size=(20.0, 20.0, 4.0), drain_slope=None))
 t = time.perf_counter()
 lay = route_scene(scene, "astar", PRESETS["length+elbow+install"], "x")
 el = time.perf_counter() - t
@@ -69,14 +70,34 @@ print(json.dumps({"time_s": el, "routed": sum(r.routed for r in lay.routes), "pi
 """
 
 
+def _floors(n: int) -> list[dict]:
+    floors = []
+    for i in range(n):
+        r = subprocess.run([sys.executable, "-c", _FLOOR_CHILD, str(SEED), str(1000 + i)], capture_output=True,
+                           text=True, check=True, cwd=ROOT)
+        floors.append(json.loads(r.stdout))
+        print(f"  floor {i + 1}/{n}: {floors[-1]['time_s']:.1f} s", file=sys.stderr, flush=True)
+    return floors
+
+
 def main() -> None:
     ap = argparse.ArgumentParser()
     ap.add_argument("--rooms", type=int, default=100)
     ap.add_argument("--order-rooms", type=int, default=10)
     ap.add_argument("--floors", type=int, default=3)
     ap.add_argument("--out", default=str(ROOT / "benchmarks" / "results" / "bench_multi.json"))
+    ap.add_argument("--floors-only", action="store_true", help="rerun part 4 only, updating --out in place")
     args = ap.parse_args()
-    cfg = GenConfig(pipes=10, size=(10.0, 10.0, 4.0))
+    if args.floors_only:
+        res = json.loads(Path(args.out).read_text())
+        res["floors_30_pipes"] = _floors(args.floors)
+        Path(args.out).write_text(json.dumps(res, indent=2) + "\n")
+        for f in res["floors_30_pipes"]:
+            print(f"30 pipes, 20 x 20 x 4 m: {f['time_s']:.1f} s, {f['routed']}/{f['pipes']} routed, "
+                  f"{f['peak_rss_mib']:.0f} MiB peak")
+        return
+    cfg = GenConfig(pipes=10, size=(10.0, 10.0, 4.0), drain_slope=None)
+    sloped = GenConfig(pipes=10, size=(10.0, 10.0, 4.0))  # the same rooms, drainage with a 1 % min_slope
     rows = []
     for i in range(args.rooms):
         scene = generate_room(SEED, i, cfg)
@@ -90,6 +111,17 @@ def main() -> None:
                      "plain_valid": check(scene, plain)[1], "drainage_pipes": sum(p.system == "drainage"
                                                                                for p in scene.pipes)})
         print(f"\r  rooms {i + 1}/{args.rooms}", end="", file=sys.stderr, flush=True)
+    print(file=sys.stderr)
+    slope_rows = []
+    for i in range(args.rooms):
+        scene = generate_room(SEED, i, sloped)
+        t = time.perf_counter()
+        lay = route_scene(scene, "astar", W, "x")
+        el = time.perf_counter() - t
+        routed, valid, dry = check(scene, lay)
+        slope_rows.append({"room": i, "time_s": el, "routed": routed, "valid": valid, "drainage_ok": dry,
+                           "sloped_pipes": sum(p.min_slope is not None for p in scene.pipes)})
+        print(f"\r  rooms with slopes {i + 1}/{args.rooms}", end="", file=sys.stderr, flush=True)
     print(file=sys.stderr)
     hard = [r for r in rows if not r["plain_routed"]]
     ratios = []
@@ -107,12 +139,7 @@ def main() -> None:
                        "ratio": ours / best if ours is not None and best is not None else None})
         print(f"\r  orders {i + 1}/{args.order_rooms}", end="", file=sys.stderr, flush=True)
     print(file=sys.stderr)
-    floors = []
-    for i in range(args.floors):
-        r = subprocess.run([sys.executable, "-c", _FLOOR_CHILD, str(SEED), str(1000 + i)], capture_output=True,
-                           text=True, check=True, cwd=ROOT)
-        floors.append(json.loads(r.stdout))
-        print(f"  floor {i + 1}/{args.floors}: {floors[-1]['time_s']:.1f} s", file=sys.stderr, flush=True)
+    floors = _floors(args.floors)
     valid_ratios = [r["ratio"] for r in ratios if r["ratio"] is not None]
     res = {
         "rooms": args.rooms, "pipes_per_room": 10, "room_m": [10, 10, 4],
@@ -128,6 +155,13 @@ def main() -> None:
         "cost_ratio_median": statistics.median(valid_ratios) if valid_ratios else None,
         "cost_ratio_max": max(valid_ratios) if valid_ratios else None,
         "floors_30_pipes": floors,
+        "with_slopes": {"rooms": len(slope_rows), "min_slope": sloped.drain_slope,
+                        "sloped_pipes": sum(r["sloped_pipes"] for r in slope_rows),
+                        "time_median_s": statistics.median(r["time_s"] for r in slope_rows),
+                        "time_max_s": max(r["time_s"] for r in slope_rows),
+                        "success_rate": sum(r["routed"] for r in slope_rows) / len(slope_rows),
+                        "all_valid": all(r["valid"] for r in slope_rows),
+                        "drainage_never_rises": all(r["drainage_ok"] for r in slope_rows)},
     }
     Path(args.out).write_text(json.dumps(res, indent=2) + "\n")
     print(f"{args.rooms} rooms 10 x 10 x 4 m, 10 pipes each: median {res['time_median_s']:.2f} s per room "
@@ -138,6 +172,10 @@ def main() -> None:
           f"{res['our_success_on_those']:.0%}" if hard else "plain sequential in file order never failed")
     print(f"total cost against the best of 20 random orders ({len(valid_ratios)} rooms): median "
           f"{res['cost_ratio_median']:.3f}, max {res['cost_ratio_max']:.3f}" if valid_ratios else "no cost ratios")
+    ws = res["with_slopes"]
+    print(f"the same rooms with {ws['sloped_pipes']} drainage pipes at a {ws['min_slope']:g} min_slope: median "
+          f"{ws['time_median_s']:.2f} s (max {ws['time_max_s']:.2f}), all routed in {ws['success_rate']:.0%}, valid "
+          f"(clash-free, slopes kept): {ws['all_valid']}")
     for f in floors:
         print(f"30 pipes, 20 x 20 x 4 m: {f['time_s']:.1f} s, {f['routed']}/{f['pipes']} routed, "
               f"{f['peak_rss_mib']:.0f} MiB peak, negotiation iterations: {f['iterations']}")

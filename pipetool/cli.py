@@ -84,13 +84,16 @@ def gen(
     equipment: int = typer.Option(GenConfig.equipment, "--equipment", min=0, help="Floor-standing boxes per room."),
     partitions: int = typer.Option(GenConfig.partitions, "--partitions", min=0,
                                    help="Partition walls with a door opening, per room."),
+    drain_slope: float = typer.Option(GenConfig.drain_slope, "--drain-slope", min=0.0, max=1.0,
+                                      help="With --pipes > 1: min_slope of the drainage pipes (0: none)."),
     prefix: str = typer.Option("room", "--prefix", help="File names are PREFIX_0000.yaml, ..."),
 ) -> None:
     """Generate random rooms after the paper's rules (5-10 m by 5-10 m, 2.8-4 m high, beams and columns)."""
     from .generate import generate_room
     from .scene import save_scene
 
-    cfg = GenConfig(pipes=pipes, ducts=ducts, equipment=equipment, partitions=partitions)
+    cfg = GenConfig(pipes=pipes, ducts=ducts, equipment=equipment, partitions=partitions,
+                    drain_slope=drain_slope or None)
     if out.exists() and not out.is_dir():
         raise OutputError(f"{out}: exists and is not a folder")
     with _progress(n, "gen") as bar:

@@ -23,8 +23,8 @@ DRAIN_SLOPE = 0.01
 class GenConfig:
     pipes: int = 1
     """Pipes per room, with ports on two different walls. One is the paper's 0.1 m pipe; with more, systems
-    and diameters are mixed (about a quarter drainage, starting at the higher port and with a 1 % min_slope
-    where the ports' heights allow it; heating keeps 0.05 m clearance for its insulation)."""
+    and diameters are mixed (about a quarter drainage, starting at the higher port and with drain_slope as
+    its min_slope where the ports' heights allow it; heating keeps 0.05 m clearance for its insulation)."""
     ducts: int = 0
     """Ducts hung under the beams, running along x or y."""
     equipment: int = 0
@@ -33,6 +33,9 @@ class GenConfig:
     """Full-height partition walls across the room, each with a door opening."""
     size: Optional[tuple[float, float, float]] = None
     """A fixed room size in metres (multiples of 0.1 m) instead of the paper's random 5-10 x 5-10 x 2.8-4 m."""
+    drain_slope: Optional[float] = DRAIN_SLOPE
+    """With several pipes: the min_slope of drainage whose ports leave height for it; None for none. The
+    rooms are otherwise the same."""
 
 
 def _box(kind: str, lo, hi, **extra) -> Obstacle:
@@ -183,10 +186,11 @@ def generate_room(seed: int, index: int, cfg: GenConfig = GenConfig(), name: str
                 diameter = float(rng.choice(MIXED_DIAMETERS))
                 if system == "drainage" and a[2] < b[2]:
                     a, b = b, a  # drainage flows down: start at the higher port
-                # Drainage falls at least DRAIN_SLOPE where the ports leave height for it, with room to spare.
+                # Drainage falls at least drain_slope where the ports leave height for it, with room to spare.
                 run = (abs(a[0] - b[0]) + abs(a[1] - b[1])) / CELL
-                falls = system == "drainage" and (a[2] - b[2]) / CELL >= 2 * run * DRAIN_SLOPE + 1
-                slope = DRAIN_SLOPE if falls else None
+                ds = cfg.drain_slope
+                falls = system == "drainage" and ds is not None and (a[2] - b[2]) / CELL >= 2 * run * ds + 1
+                slope = ds if falls else None
                 pipe = Pipe(id=f"p{k + 1}", start=a, end=b, diameter=diameter, system=system,
                             clearance=0.05 if system == "heating" else 0.0, min_slope=slope)
                 if not _ports_fit(scene, blocked, pipe):

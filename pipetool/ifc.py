@@ -27,7 +27,7 @@ import numpy as np
 
 from .errors import InputError, OutputError
 from .fileio import parse_yaml, read_bytes
-from .scene import Obstacle, Pipe, Scene, scene_from_dict, scene_to_dict
+from .scene import Obstacle, Scene, scene_from_dict, scene_to_dict
 
 #: The IFC classes imported as obstacles by default (subclasses included); a schema lacking one skips it.
 DEFAULT_CLASSES = ("IfcColumn", "IfcBeam", "IfcWall", "IfcSlab", "IfcMember", "IfcStair", "IfcStairFlight",

@@ -8,7 +8,6 @@ not depend on the order the routes are listed in.
 
 from __future__ import annotations
 
-import time
 from dataclasses import dataclass, field
 from typing import Optional, Sequence
 

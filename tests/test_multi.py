@@ -293,3 +293,18 @@ def test_drl_routes_thick_pipes_one_after_another_without_clashes():
         thick += sum(r.routed and dia[r.pipe] > 0.1 for r in lay.routes)
         total += len(lay.routes)
     assert thick >= 1 and routed >= 0.6 * total, (routed, total, thick)
+
+
+def test_gen_drain_slope_changes_only_the_slopes(cli, tmp_path):
+    a, b = tmp_path / "a", tmp_path / "b"
+    assert cli("gen", "--n", "3", "--pipes", "8", "--out", str(a)).exit_code == 0
+    assert cli("gen", "--n", "3", "--pipes", "8", "--drain-slope", "0", "--out", str(b)).exit_code == 0
+    with_slope = [yaml.safe_load(p.read_text()) for p in sorted(a.glob("*.yaml"))]
+    without = [yaml.safe_load(p.read_text()) for p in sorted(b.glob("*.yaml"))]
+    slopes = [p.get("min_slope") for d in with_slope for p in d["pipes"]]
+    assert 0.01 in slopes and all(s in (None, 0.01) for s in slopes)
+    assert all(p.get("system") == "drainage" for d in with_slope for p in d["pipes"] if "min_slope" in p)
+    for d in with_slope:
+        for p in d["pipes"]:
+            p.pop("min_slope", None)
+    assert with_slope == without

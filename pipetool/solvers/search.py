@@ -340,31 +340,19 @@ def slope_search(enter, shape, start, h0, end, hr, we, hfield, max_run, limit):
     gs = np.int64(0)
     cur = -1
     while True:
-        if cell == end and cur >= 0:
-            if hd == (hr ^ 1) and hr != FREE:
-                pass  # entering the end against its heading would need a U-turn
-            else:
-                t = 0 if hr == FREE or hd == hr else we
-                # The end as a label of its own, queued at its final cost: the first off the queue wins.
-                if nlab == cap:
-                    cap *= 2
-                    lab_s = _grow(lab_s, cap)
-                    lab_r = _grow32(lab_r, cap)
-                    lab_g = _grow(lab_g, cap)
-                    lab_p = _grow(lab_p, cap)
-                lab_s[nlab] = -1
-                lab_r[nlab] = 0
-                lab_g[nlab] = gs + t
-                lab_p[nlab] = cur
-                if live >= hf.size:
-                    hf = _grow(hf, 2 * hf.size)
-                    hg = _grow(hg, 2 * hg.size)
-                    hs = _grow(hs, 2 * hs.size)
-                _heap_push(hf, hg, hs, live, gs + t, gs + t, nlab)
-                live += 1
-                nlab += 1
+        at_end = cell == end and cur >= 0
+        if at_end and hd == (hr ^ 1) and hr != FREE:
+            pushes = 0  # entering the end against its heading would need a U-turn
         else:
-            for m in range(6):
+            pushes = 1 if at_end else 6
+        for m in range(pushes):
+            if at_end:
+                # The end as a label of its own (state -1), queued at its final cost: the first off the queue wins.
+                s2 = -1
+                r2 = 0
+                g2 = gs + (0 if hr == FREE or hd == hr else we)
+                f = g2
+            else:
                 if m == 4 or (hd != FREE and m == (hd ^ 1)):
                     continue
                 nb = cell + off[m]
@@ -387,23 +375,23 @@ def slope_search(enter, shape, start, h0, end, hr, we, hfield, max_run, limit):
                 f = g2 + hh
                 if f > limit:
                     continue
-                if nlab == cap:
-                    cap *= 2
-                    lab_s = _grow(lab_s, cap)
-                    lab_r = _grow32(lab_r, cap)
-                    lab_g = _grow(lab_g, cap)
-                    lab_p = _grow(lab_p, cap)
-                lab_s[nlab] = s2
-                lab_r[nlab] = r2
-                lab_g[nlab] = g2
-                lab_p[nlab] = cur
-                if live >= hf.size:
-                    hf = _grow(hf, 2 * hf.size)
-                    hg = _grow(hg, 2 * hg.size)
-                    hs = _grow(hs, 2 * hs.size)
-                _heap_push(hf, hg, hs, live, f, g2, nlab)
-                live += 1
-                nlab += 1
+            if nlab == cap:
+                cap *= 2
+                lab_s = _grow(lab_s, cap)
+                lab_r = _grow32(lab_r, cap)
+                lab_g = _grow(lab_g, cap)
+                lab_p = _grow(lab_p, cap)
+            lab_s[nlab] = s2
+            lab_r[nlab] = r2
+            lab_g[nlab] = g2
+            lab_p[nlab] = cur
+            if live >= hf.size:
+                hf = _grow(hf, 2 * hf.size)
+                hg = _grow(hg, 2 * hg.size)
+                hs = _grow(hs, 2 * hs.size)
+            _heap_push(hf, hg, hs, live, f, g2, nlab)
+            live += 1
+            nlab += 1
         # The next label that is not dominated.
         found = False
         while live > 0:
