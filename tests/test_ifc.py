@@ -11,6 +11,7 @@ import pytest
 
 ifcopenshell = pytest.importorskip("ifcopenshell")
 import ifcopenshell.api  # noqa: E402
+from ifcopenshell import geom  # noqa: E402
 
 from pipetool.grid import blocked_grid  # noqa: E402
 from pipetool.ifc import import_storey, read_back  # noqa: E402
@@ -173,6 +174,26 @@ def test_import_route_export_round_trip(small, tmp_path, cli, write_yaml):
     assert {s.ContainedInStructure[0].RelatingStructure.Name for s in segs} == {"Ground"}
     depths = [s.Representation.Representations[0].Items[0].Depth for s in segs]
     assert sum(depths) == pytest.approx(want_len * 1000, abs=1e-3)  # millimetres, as the model
+    # The geometry sits where the routes are: ifcopenshell triangulates every piece, and in world metres their
+    # extent is the routes' extent, widened by at most the pipe radius (not at all along a pipe's own axis
+    # where it ends on a face).
+    settings = geom.settings()
+    settings.set("use-world-coords", True)
+    pieces = list(segs) + list(f.by_type("IfcPipeFitting"))
+    it = geom.iterator(settings, f, 1, include=pieces)
+    assert it.initialize()
+    verts, shapes = [], 0
+    while True:
+        verts.append(np.asarray(it.get().geometry.verts).reshape(-1, 3))
+        shapes += 1
+        if not it.next():
+            break
+    assert shapes == len(pieces)
+    got = np.concatenate(verts)
+    pts = np.concatenate([np.asarray(r.points) for r in lay.routes]) + np.array(scene.ifc["origin"])
+    lo, hi = got.min(axis=0) - pts.min(axis=0), got.max(axis=0) - pts.max(axis=0)
+    assert (lo >= -0.05 - 1e-3).all() and (lo <= 1e-3).all(), lo
+    assert (hi <= 0.05 + 1e-3).all() and (hi >= -1e-3).all(), hi
 
 
 def test_import_errors(small, cli, tmp_path, write_yaml):
