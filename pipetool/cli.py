@@ -497,8 +497,10 @@ def import_(
         def tick(done: int, total: int) -> None:
             bar.update(task, completed=done, total=total)
 
+        source = (f"{ports} (after the {len(pipe)} --pipe)" if pipe and ports else str(ports) if ports else "--pipe")
         scene, summary = import_storey(model, storey, cell=cell, region=reg, height=height, classes=cls,
-                                       pipes=pipes, coords=coords or file_coords or "scene", progress=tick)
+                                       pipes=pipes, coords=coords or file_coords or "scene", progress=tick,
+                                       pipes_from=source)
     save_scene(scene, out)
     by_class = ", ".join(f"{n} {c}" for c, n in summary.elements.most_common())
     nx, ny, nz = summary.shape

@@ -145,16 +145,21 @@ def load_ports(path) -> tuple[list[dict], Optional[str]]:
     extra = set(doc) - {"pipes", "coords"}
     if extra:
         raise InputError(path, f"{sorted(extra)[0]}: unknown key (expected pipes, coords)")
+    bad = [n for n, p in enumerate(doc["pipes"]) if not isinstance(p, dict)]
+    if bad:
+        raise InputError(path, f"pipes[{bad[0]}]: expected a mapping with id, start and end")
     return doc["pipes"], coords
 
 
 def import_storey(model_path, storey_name: str, *, cell: float = 0.1, region: Optional[Sequence[float]] = None,
                   height: Optional[float] = None, classes: Sequence[str] = DEFAULT_CLASSES,
                   pipes: Sequence[dict] = (), coords: str = "scene", name: Optional[str] = None,
-                  progress: Optional[Callable[[int, int], None]] = None) -> tuple[Scene, ImportSummary]:
+                  progress: Optional[Callable[[int, int], None]] = None,
+                  pipes_from: str = "the pipes") -> tuple[Scene, ImportSummary]:
     """The routing space of one storey as a scene: from the storey's floor to the underside of the slab
     above (or `height` metres), over `region` (x0, y0, x1, y1 in metres, model coordinates) or the extent of
-    the storey's elements. Pipes' points are in scene metres, or with coords="model" in model units."""
+    the storey's elements. Pipes' points are in scene metres, or with coords="model" in model units;
+    `pipes_from` names where they came from in error messages."""
     from .grid import blocked_grid
     from .voxel import merge_boxes, voxelize
 
@@ -264,7 +269,7 @@ def import_storey(model_path, storey_name: str, *, cell: float = 0.1, region: Op
             "origin": [round(float(v), 6) for v in origin], "boxes": len(obstacles), "voxel_error": 0}
     doc = {"format": "pipetool/scene-1", "name": name or f"{Path(path).stem} {storey_name}", "ifc": meta,
            "cell": cell, "room": list(room), "obstacles": [], "pipes": pipe_docs}
-    scene = scene_from_dict(doc, "the imported scene")
+    scene = scene_from_dict(doc, pipes_from)
     scene = Scene(name=scene.name, room=scene.room, obstacles=tuple(obstacles), pipes=scene.pipes, cell=cell,
                   ifc=meta)
     # The merge must be exact: rasterize the boxes back the way every command will, and compare.
@@ -273,7 +278,7 @@ def import_storey(model_path, storey_name: str, *, cell: float = 0.1, region: Op
     summary.seconds = time.perf_counter() - t0
     summary.peak_mib = _peak_mib()
     # Validate the pipes against the finished room (ports in blocked cells, outside the room, ...).
-    scene_from_dict(scene_to_dict(scene), "the imported scene")
+    scene_from_dict(scene_to_dict(scene), pipes_from)
     return scene, summary
 
 
