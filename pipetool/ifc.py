@@ -27,7 +27,7 @@ import numpy as np
 
 from .errors import InputError, OutputError
 from .fileio import parse_yaml, read_bytes
-from .scene import Obstacle, Scene, scene_from_dict, scene_to_dict
+from .scene import MAX_CELLS, Obstacle, Scene, scene_from_dict, scene_to_dict
 
 #: The IFC classes imported as obstacles by default (subclasses included); a schema lacking one skips it.
 DEFAULT_CLASSES = ("IfcColumn", "IfcBeam", "IfcWall", "IfcSlab", "IfcMember", "IfcStair", "IfcStairFlight",
@@ -181,9 +181,11 @@ def import_storey(model_path, storey_name: str, *, cell: float = 0.1, region: Op
     shapes = list(_shapes(model, classes, progress))
 
     # The region: given, or the extent of what the storey contains.
+    if height is not None and not (math.isfinite(height) and height > 0):
+        raise InputError("--height", f"{height}: expected a positive number of metres")
     if region is not None:
         x0, y0, x1, y1 = (float(v) for v in region)
-        if not (x1 > x0 and y1 > y0):
+        if not all(math.isfinite(v) for v in (x0, y0, x1, y1)) or not (x1 > x0 and y1 > y0):
             raise InputError("--region", f"{region}: expected x0,y0,x1,y1 with x1 > x0 and y1 > y0")
     else:
         own = [tri for el, tri in shapes if (c := _container(el)) is not None and c.id() == storey.id()]
@@ -218,6 +220,10 @@ def import_storey(model_path, storey_name: str, *, cell: float = 0.1, region: Op
     # Whole cells: the plan rounded out to cover the region, the height rounded down to stay under the slab.
     shape = (int(math.ceil(dims[0] / cell - 1e-6)), int(math.ceil(dims[1] / cell - 1e-6)),
              int(math.floor(dims[2] / cell + 1e-6)))
+    if math.prod(shape) > MAX_CELLS:
+        raise InputError(path, f"the routing space {dims[0]:.1f} x {dims[1]:.1f} x {dims[2]:.1f} m is "
+                               f"{math.prod(shape):,} cells of {cell:g} m, more than {MAX_CELLS:,}; give a smaller "
+                               f"--region or a larger --cell")
     if min(shape) < 2:
         raise InputError(path, f"the routing space {dims[0]:.2f} x {dims[1]:.2f} x {dims[2]:.2f} m is smaller than "
                                f"two cells of {cell:g} m on some axis")
@@ -258,7 +264,8 @@ def import_storey(model_path, storey_name: str, *, cell: float = 0.1, region: Op
         d = dict(p)
         for key in ("start", "end"):
             v = d.get(key)
-            if not (isinstance(v, (list, tuple)) and len(v) == 3 and all(isinstance(x, (int, float)) for x in v)):
+            if not (isinstance(v, (list, tuple)) and len(v) == 3 and
+                    all(isinstance(x, (int, float)) and not isinstance(x, bool) for x in v)):
                 continue  # left for the scene's own validation to report
             xyz = [float(x) * scale - o for x, o in zip(v, origin)] if coords == "model" else [float(x) for x in v]
             # Model coordinates rarely land on the grid's faces exactly: a point within SNAP_M inside the room
@@ -341,7 +348,10 @@ class _Writer:
         oh = model.by_type("IfcOwnerHistory")
         self.oh = oh[0] if oh else None
         self.types: dict[str, object] = {}
+        self.typed: dict[str, list] = {}
         self.products: list = []
+        if self.oh is None and self.old:  # IFC2X3 requires an owner history on every rooted entity
+            self.oh = _owner_history(model)
 
     def _root(self, cls: str, **kw):
         return self.f.create_entity(cls, GlobalId=self.guid(), OwnerHistory=self.oh, **kw)
@@ -388,7 +398,8 @@ class _Writer:
             cls = "IfcPipeSegment" if kind == "segment" else "IfcPipeFitting"
             el = self._root(cls, Name=name, ObjectPlacement=self._placement(self.to_model(at), axis),
                             Representation=shape, PredefinedType="RIGIDSEGMENT" if kind == "segment" else "BEND")
-        self._root("IfcRelDefinesByType", RelatedObjects=[el], RelatingType=self._type(kind))
+        self._type(kind)
+        self.typed.setdefault(kind, []).append(el)
         ports = []
         for flow in ("SINK", "SOURCE"):
             port = self._root("IfcDistributionPort", Name=f"{name} {flow.lower()}", FlowDirection=flow)
@@ -412,9 +423,25 @@ class _Writer:
         self._root("IfcRelAssignsToGroup", RelatedObjects=list(members), RelatingGroup=group)
 
     def contain(self) -> None:
+        for kind, els in self.typed.items():  # one typing relation per type, as both schemas require
+            self._root("IfcRelDefinesByType", RelatedObjects=els, RelatingType=self.types[kind])
         if self.products:
             self._root("IfcRelContainedInSpatialStructure", RelatedElements=self.products,
                        RelatingStructure=self.storey)
+
+
+def _owner_history(model):
+    import time as _time
+
+    person = model.create_entity("IfcPerson", FamilyName="pipetool")
+    org = model.create_entity("IfcOrganization", Name="pipetool")
+    who = model.create_entity("IfcPersonAndOrganization", ThePerson=person, TheOrganization=org)
+    from . import __version__
+
+    app = model.create_entity("IfcApplication", ApplicationDeveloper=org, Version=__version__,
+                              ApplicationFullName="pipetool", ApplicationIdentifier="pipetool")
+    return model.create_entity("IfcOwnerHistory", OwningUser=who, OwningApplication=app, ChangeAction="ADDED",
+                               CreationDate=int(_time.time()))
 
 
 def _new_model(storey_name: str):
@@ -537,24 +564,21 @@ def read_back(path) -> dict:
     scale = float(ifcopenshell.util.unit.calculate_unit_scale(model))
     old = model.schema == "IFC2X3"
 
-    def typed(el, cls):
-        return any(r.RelatingType.is_a(cls) for r in (el.IsDefinedBy if old else el.IsTypedBy) or ()
+    def ours(el, name):  # typed by pipetool's own type: a model given to --into may hold pipes already
+        return any(r.RelatingType.Name == name for r in (el.IsDefinedBy if old else el.IsTypedBy) or ()
                    if r.is_a("IfcRelDefinesByType"))
 
-    if old:
-        segs = [e for e in model.by_type("IfcFlowSegment") if typed(e, "IfcPipeSegmentType")]
-        bends = [e for e in model.by_type("IfcFlowFitting") if typed(e, "IfcPipeFittingType")]
-        systems = model.by_type("IfcSystem")
-    else:
-        segs = model.by_type("IfcPipeSegment")
-        bends = [e for e in model.by_type("IfcPipeFitting") if e.PredefinedType == "BEND"]
-        systems = model.by_type("IfcDistributionSystem")
+    segs = [e for e in model.by_type("IfcFlowSegment" if old else "IfcPipeSegment") if ours(e, "pipetool segment")]
+    bends = [e for e in model.by_type("IfcFlowFitting" if old else "IfcPipeFitting") if ours(e, "pipetool bend")]
+    systems = [g for g in model.by_type("IfcSystem") if (g.Name or "").startswith("pipetool ")]
     length = 0.0
     for s in segs:
-        for rep in s.Representation.Representations:
+        for rep in (s.Representation.Representations if s.Representation else ()):
             for item in rep.Items:
                 if item.is_a("IfcExtrudedAreaSolid"):
                     length += float(item.Depth) * scale
-    connections = len(model.by_type("IfcRelConnectsPorts"))
+    names = {e.Name for e in segs + bends}
+    connections = sum(1 for r in model.by_type("IfcRelConnectsPorts")
+                      if (r.RelatingPort.Name or "").rsplit(" ", 1)[0] in names)
     return {"schema": model.schema, "segments": len(segs), "bends": len(bends), "length_m": length,
             "systems": len(systems), "connections": connections}

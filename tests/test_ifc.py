@@ -21,6 +21,29 @@ from pipetool.scene import load_scene  # noqa: E402
 REAL = Path(__file__).resolve().parents[2] / "shared" / "data" / "ifc" / "hhs-office-construction.ifc"
 
 
+def schema_problems(path) -> list[str]:
+    """ifcopenshell.validate's findings (schema types, cardinalities, inverses) for a file."""
+    import logging
+
+    import ifcopenshell.validate
+
+    class Keep(logging.Handler):
+        def __init__(self):
+            super().__init__()
+            self.lines = []
+
+        def emit(self, record):
+            self.lines.append(record.getMessage()[:300])
+
+    log = logging.getLogger(f"validate {path}")
+    log.setLevel(logging.ERROR)
+    log.propagate = False
+    keep = Keep()
+    log.addHandler(keep)
+    ifcopenshell.validate.validate(ifcopenshell.open(str(path)), log, express_rules=False)
+    return keep.lines
+
+
 def run(f, usecase, **kw):
     return ifcopenshell.api.run(usecase, f, **kw)
 
@@ -166,6 +189,7 @@ def test_import_route_export_round_trip(small, tmp_path, cli, write_yaml):
         assert back["length_m"] == pytest.approx(want_len, abs=1e-6)
         assert back["systems"] == 2 and back["connections"] == want_runs + want_bends - len(lay.routes)
         assert back["schema"] == "IFC4"
+        assert schema_problems(out) == []
     assert hashlib.sha256(small.read_bytes()).hexdigest() == before  # the input is never modified
     # --into keeps the model's elements and puts the pipes in its storey, in its millimetres.
     f = ifcopenshell.open(str(tmp_path / "into.ifc"))
@@ -197,6 +221,10 @@ def test_import_route_export_round_trip(small, tmp_path, cli, write_yaml):
 
 
 def test_import_errors(small, cli, tmp_path, write_yaml):
+    for args, want in ((["--region", "0,0,inf,4"], "--region"), (["--height", "nan"], "--height: nan"),
+                       (["--region", "0,0,1e6,1e6"], "more than 400,000,000")):
+        r = cli("import", str(small), "--storey", "Ground", *args, "--out", str(tmp_path / "x.yaml"))
+        assert r.exit_code == 1 and want in r.stderr and "Traceback" not in r.stderr, r.stderr
     r = cli("import", str(small), "--storey", "Roof", "--out", str(tmp_path / "x.yaml"))
     assert r.exit_code == 1 and "--storey: no storey named 'Roof' (the model has 'Ground', 'First')" in r.stderr
     bad = write_yaml("not ifc", "bad.ifc")
@@ -243,3 +271,5 @@ def test_real_office_storey(tmp_path, cli):
     lay = load_layout(lay_path)
     assert back["schema"] == "IFC2X3" and back["segments"] == sum(len(r.points) - 1 for r in lay.routes)
     assert back["bends"] == sum(len(r.points) - 2 for r in lay.routes)
+    assert back["connections"] == back["segments"] + back["bends"] - len(lay.routes)
+    assert schema_problems(out) == []  # the model itself has none either
