@@ -70,6 +70,15 @@ print(json.dumps({"time_s": el, "routed": sum(r.routed for r in lay.routes), "pi
 """
 
 
+def _timed(scene, i: int):
+    """Our layout of a room, and its row: time, all routed, clash-free, drainage never rising."""
+    t = time.perf_counter()
+    lay = route_scene(scene, "astar", W, "x")
+    el = time.perf_counter() - t
+    routed, valid, dry = check(scene, lay)
+    return lay, {"room": i, "time_s": el, "routed": routed, "valid": valid, "drainage_ok": dry}
+
+
 def _floors(n: int) -> list[dict]:
     floors = []
     for i in range(n):
@@ -101,13 +110,9 @@ def main() -> None:
     rows = []
     for i in range(args.rooms):
         scene = generate_room(SEED, i, cfg)
-        t = time.perf_counter()
-        ours = route_scene(scene, "astar", W, "x")
-        el = time.perf_counter() - t
+        ours, row = _timed(scene, i)
         plain = route_scene(scene, "astar", W, "x", order=range(len(scene.pipes)), negotiation=False)
-        routed, valid, dry = check(scene, ours)
-        rows.append({"room": i, "time_s": el, "routed": routed, "valid": valid, "drainage_ok": dry,
-                     "iterations": ours.iterations, "plain_routed": all(r.routed for r in plain.routes),
+        rows.append({**row, "iterations": ours.iterations, "plain_routed": all(r.routed for r in plain.routes),
                      "plain_valid": check(scene, plain)[1], "drainage_pipes": sum(p.system == "drainage"
                                                                                for p in scene.pipes)})
         print(f"\r  rooms {i + 1}/{args.rooms}", end="", file=sys.stderr, flush=True)
@@ -115,12 +120,8 @@ def main() -> None:
     slope_rows = []
     for i in range(args.rooms):
         scene = generate_room(SEED, i, sloped)
-        t = time.perf_counter()
-        lay = route_scene(scene, "astar", W, "x")
-        el = time.perf_counter() - t
-        routed, valid, dry = check(scene, lay)
-        slope_rows.append({"room": i, "time_s": el, "routed": routed, "valid": valid, "drainage_ok": dry,
-                           "sloped_pipes": sum(p.min_slope is not None for p in scene.pipes)})
+        _, row = _timed(scene, i)
+        slope_rows.append({**row, "sloped_pipes": sum(p.min_slope is not None for p in scene.pipes)})
         print(f"\r  rooms with slopes {i + 1}/{args.rooms}", end="", file=sys.stderr, flush=True)
     print(file=sys.stderr)
     hard = [r for r in rows if not r["plain_routed"]]
