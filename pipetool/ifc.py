@@ -274,18 +274,14 @@ def import_storey(model_path, storey_name: str, *, cell: float = 0.1, region: Op
         pipe_docs.append(d)
     meta = {"file": os.path.basename(path), "storey": storey_name, "schema": model.schema, "unit_scale": scale,
             "origin": [round(float(v), 6) for v in origin], "boxes": len(obstacles), "voxel_error": 0}
-    doc = {"format": "pipetool/scene-1", "name": name or f"{Path(path).stem} {storey_name}", "ifc": meta,
-           "cell": cell, "room": list(room), "obstacles": [], "pipes": pipe_docs}
-    scene = scene_from_dict(doc, pipes_from)
-    scene = Scene(name=scene.name, room=scene.room, obstacles=tuple(obstacles), pipes=scene.pipes, cell=cell,
+    scene = Scene(name=name or f"{Path(path).stem} {storey_name}", room=room, obstacles=tuple(obstacles), cell=cell,
                   ifc=meta)
     # The merge must be exact: rasterize the boxes back the way every command will, and compare.
-    summary.voxel_error = int((blocked_grid(scene) != union).sum())
-    meta["voxel_error"] = summary.voxel_error
+    summary.voxel_error = meta["voxel_error"] = int((blocked_grid(scene) != union).sum())
+    # The pipes, validated against the finished room (ports in blocked cells, outside the room, ...).
+    scene = scene_from_dict({**scene_to_dict(scene), "pipes": pipe_docs}, pipes_from)
     summary.seconds = time.perf_counter() - t0
     summary.peak_mib = _peak_mib()
-    # Validate the pipes against the finished room (ports in blocked cells, outside the room, ...).
-    scene_from_dict(scene_to_dict(scene), pipes_from)
     return scene, summary
 
 

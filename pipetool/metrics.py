@@ -22,6 +22,13 @@ def move_headings(cells: np.ndarray) -> np.ndarray:
     return out
 
 
+def level_runs(cells: np.ndarray) -> list[int]:
+    """Lengths of the stretches of horizontal moves between vertical ones (or the ends) along a route."""
+    vertical = np.flatnonzero(move_headings(cells) >= 4)
+    bounds = np.concatenate([[-1], vertical, [max(len(cells) - 1, 0)]])
+    return [int(v) for v in np.diff(bounds) - 1]
+
+
 def moves(cells: np.ndarray) -> int:
     return max(len(cells) - 1, 0)
 

@@ -16,7 +16,7 @@ import numpy as np
 from .cost import Weights, integer_weights
 from .grid import Port, blocked_grid, install_field, pipe_ports, route_polyline
 from .layout import Layout, Route
-from .metrics import route_metrics
+from .metrics import level_runs, route_metrics
 from .occupancy import Footprint, footprint, forbidden_cells, meets, routing_order, with_placed, zone_count
 from .scene import Scene
 from .solvers.exact import METHODS, find_route, slope_heuristic
@@ -167,20 +167,6 @@ def _drainage_terms(pipe) -> str:
         return (f" without rising and falling a cell at least every {pipe.max_run} cells of run (drainage, "
                 f"min_slope {pipe.min_slope:g})")
     return " without rising (drainage)" if pipe.system == "drainage" else ""
-
-
-def level_runs(cells: np.ndarray) -> list[int]:
-    """Lengths of the stretches of horizontal moves between moves down (or the ends) along a route."""
-    from .metrics import move_headings
-
-    runs, n = [], 0
-    for h in move_headings(cells):
-        if h == 5 or h == 4:
-            runs.append(n)
-            n = 0
-        else:
-            n += 1
-    return [*runs, n]
 
 
 def slope_note(pipe, cells: np.ndarray, cell: float) -> Optional[str]:

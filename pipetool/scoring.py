@@ -13,8 +13,8 @@ from .cost import PRESETS
 from .errors import InputError
 from .grid import pipe_ports
 from .layout import Layout, load_layout
-from .metrics import Metrics, move_headings, route_metrics, route_problems
-from .router import forbidden_before, level_runs, structure_distances, usable_cells
+from .metrics import Metrics, level_runs, move_headings, route_metrics, route_problems
+from .router import forbidden_before, structure_distances, usable_cells
 from .scene import Scene, load_scene
 
 _METRIC_TOL = 1e-6

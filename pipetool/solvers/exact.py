@@ -14,6 +14,7 @@ import numpy as np
 from ..cost import Weights, integer_weights
 from ..errors import UsageError
 from ..grid import Port
+from ..metrics import level_runs
 from ..scene import FREE
 from .search import MAX_BUCKET_BITS, forward_cost_to_go, search, slope_search
 
@@ -172,15 +173,11 @@ def _warm_slope(dtype: type) -> None:
     forward_cost_to_go(np.zeros(n, dtype=dtype), enter.ravel(), 3 * 9 + 4, 1, np.int64(-1), np.zeros(n, dtype=dtype))
 
 
-def _level_runs(path: np.ndarray, nz2: int) -> list[int]:
-    """The stretches of horizontal moves between vertical ones along a path of flat indices."""
-    vertical = np.flatnonzero(np.abs(np.diff(path)) == 1)
-    bounds = np.concatenate([[-1], vertical, [len(path) - 1]])
-    return [int(v) for v in np.diff(bounds) - 1]
-
-
-def _longest_level_run(path: np.ndarray, nz2: int) -> int:
-    return max(_level_runs(path, nz2))
+def _cells(path: np.ndarray, ny2: int, nz2: int) -> np.ndarray:
+    """(n, 3) ijk of a path of flat indices into the grid with its one-cell border."""
+    i, rem = np.divmod(path, ny2 * nz2)
+    j, k = np.divmod(rem, nz2)
+    return np.stack([i - 1, j - 1, k - 1], axis=1)
 
 
 def find_route(free: np.ndarray, d: np.ndarray, start: Port, end: Port, weights: Weights,
@@ -228,7 +225,8 @@ def find_route(free: np.ndarray, d: np.ndarray, start: Port, end: Port, weights:
     banned = 4 if no_up or max_run is not None else -1
     cost, path, expanded = search(enter.ravel(), shape, s, start.heading, e, end.heading, wl, we, method == "astar",
                                   table, bits, dist, par, el, True, klimit, banned)
-    if max_run is not None and cost >= 0 and _longest_level_run(path, nz2) > max_run:
+    runs = level_runs(_cells(path, ny2, nz2)) if max_run is not None and cost >= 0 else [0]
+    if max(runs) > (max_run or 0):
         tw = time.perf_counter()
         _warm_slope(dtype)  # compiling or loading these kernels is start-up too
         t0 += time.perf_counter() - tw
@@ -237,7 +235,6 @@ def find_route(free: np.ndarray, d: np.ndarray, start: Port, end: Port, weights:
         # A bound for the backward search: the unlimited route's cost plus two elbows for each drop the run
         # limit needs beyond the unlimited route's (each drop turns down and back), two drops to spare, and
         # some moves; or the caller's limit.
-        runs = _level_runs(path, nz2)
         extra_drops = sum(max(0, -(-r // max(max_run, 1)) - 1) for r in runs)
         bound = int(min(klimit, cost + 2 * we * (extra_drops + 2) + 20 * wl))
         hfield = slope_h(bound) if slope_h is not None else _cost_to_go(enter, shape, e, end.heading, wl, we, table,
@@ -248,9 +245,7 @@ def find_route(free: np.ndarray, d: np.ndarray, start: Port, end: Port, weights:
     elapsed = time.perf_counter() - t0
     if cost < 0:
         return SearchResult(None, None, int(expanded), elapsed)
-    i, rem = np.divmod(path, ny2 * nz2)
-    j, k = np.divmod(rem, nz2)
-    cells = np.stack([i - 1, j - 1, k - 1], axis=1)
+    cells = _cells(path, ny2, nz2)
     # The search charges each cell it enters; the objective also counts the start cell's d.
     return SearchResult(cells, int(cost) + wi * int(d[start.ijk]), int(expanded), elapsed)
 
