@@ -6,11 +6,9 @@ import csv
 import functools
 import io
 import json
-import os
 import statistics
 import sys
-from concurrent.futures import ProcessPoolExecutor, as_completed
-from multiprocessing import get_context
+from concurrent.futures import as_completed
 from pathlib import Path
 from typing import Callable, List, Optional
 
@@ -19,6 +17,7 @@ import typer
 from . import __version__
 from .cost import DEFAULT_PRESET, PRESETS, parse_weights
 from .errors import OutputError, PipetoolError, UsageError
+from .fileio import excerpt, printable
 from .generate import GenConfig
 from .rl.config import TrainConfig
 
@@ -30,7 +29,8 @@ EXIT_UNROUTED = 3
 
 
 def _err(line: str) -> None:
-    sys.stderr.write(line + "\n")
+    """One line to standard error, its control characters escaped (names and paths come from files)."""
+    sys.stderr.write(printable(line) + "\n")
 
 
 def _guard(fn: Callable) -> Callable:
@@ -46,6 +46,16 @@ def _guard(fn: Callable) -> Callable:
             for line in str(e).splitlines():
                 _err(f"Error: {line}")
             raise typer.Exit(e.exit_code) from None
+        except MemoryError:
+            if _state["debug"]:
+                raise
+            _err("Error: out of memory (nothing was written); use a coarser cell or a smaller room")
+            raise typer.Exit(1) from None
+        except KeyboardInterrupt:
+            if _state["debug"]:
+                raise
+            _err("interrupted (outputs already written are whole; the one in progress was not written)")
+            raise typer.Exit(130) from None
 
     return wrapper
 
@@ -92,6 +102,9 @@ def gen(
     from .generate import generate_room
     from .scene import save_scene
 
+    if not _plain_name(prefix):
+        raise UsageError(f"--prefix: {excerpt(prefix)} must be a plain file name part: no '/', '\\', '..', "
+                         f"control characters or leading '.', so that every file lands in --out")
     cfg = GenConfig(pipes=pipes, ducts=ducts, equipment=equipment, partitions=partitions,
                     drain_slope=drain_slope or None)
     if out.exists() and not out.is_dir():
@@ -103,6 +116,12 @@ def gen(
             save_scene(generate_room(seed, i, cfg, name=name), out / f"{name}.yaml")
             bar.advance(task)
     _err(f"wrote {n} scene(s) to {out}/")
+
+
+def _plain_name(text: str) -> bool:
+    """Whether `text` can only name a file inside the folder it is joined to."""
+    return (bool(text) and len(text) <= 200 and not text.startswith(".") and printable(text) == text
+            and not any(c in text for c in "/\\\0\t\n") and Path(text).name == text)
 
 
 def _layout_name(scene: Path) -> str:
@@ -132,11 +151,6 @@ def _route_one(scene_path: str, method: str, weights, out: Optional[str], policy
     return {"scene": scene_path, "out": out, "text": text, "name": scene.name, "iterations": layout.iterations,
             "routes": [(r.pipe, r.status, r.reason, r.metrics.as_dict() if r.metrics else None, r.note)
                        for r in layout.routes]}
-
-
-def _pool_init() -> None:
-    # Each worker routes on one core; numba and BLAS must not oversubscribe.
-    os.environ.setdefault("NUMBA_NUM_THREADS", "1")
 
 
 @app.command()
@@ -190,7 +204,9 @@ def route(
                 results.append(_route_one(str(s), method, w, t, policy))
                 bar.advance(task)
         else:
-            with ProcessPoolExecutor(jobs, mp_context=get_context("fork"), initializer=_pool_init) as pool:
+            from .workers import worker_pool
+
+            with worker_pool(jobs) as pool:
                 futures = [pool.submit(_route_one, str(s), method, w, t, policy) for s, t in zip(scenes, targets)]
                 for f in as_completed(futures):
                     results.append(f.result())
@@ -278,10 +294,14 @@ def score(
             for r in rows:
                 wr.writerow(["" if v is None else (round(v, 6) if isinstance(v, float) else v)
                              for v in r.as_dict().values()])
-        sys.stdout.write(buf.getvalue())
+        sys.stdout.write(printable(buf.getvalue()))
     else:
         from rich.console import Console
         from rich.table import Table
+        from rich.text import Text
+
+        def row(*cells: str) -> list:  # plain text, never rich markup, control characters escaped
+            return [Text(printable(str(c))) for c in cells]
 
         console = Console(width=max(Console().width, 120))
         if per_route:
@@ -291,18 +311,18 @@ def score(
                 t.add_column(c, justify="right" if c in ("length", "elbows", "install", "cost", "time (ms)") else "left")
             for s in scores:
                 m = s.metrics
-                t.add_row(s.scene, s.pipe, s.method, s.constraint, s.status,
+                t.add_row(*row(s.scene, s.pipe, s.method, s.constraint, s.status,
                           str(m.length_cells) if m else "-", str(m.elbows) if m else "-",
                           _fmt(m.install_cells if m else None), _fmt(m.cost if m else None),
-                          _fmt(m.time_s * 1000 if m else None, 1))
+                          _fmt(m.time_s * 1000 if m else None, 1)))
             console.print(t)
         t = Table(title="Table 2: means over routed pipes")
         for c in ("Algorithm", "Constraint", "Length", "Elbow", "Installation distance", "Cost", "Time (s)",
                   "Success"):
             t.add_column(c, justify="left" if c in ("Algorithm", "Constraint") else "right")
         for r in rows:
-            t.add_row(r.method, r.constraint, _fmt(r.length), _fmt(r.elbows), _fmt(r.install), _fmt(r.cost),
-                      _fmt(r.time_s, 4), f"{r.success_rate:.0%} of {r.routes}")
+            t.add_row(*row(r.method, r.constraint, _fmt(r.length), _fmt(r.elbows), _fmt(r.install), _fmt(r.cost),
+                           _fmt(r.time_s, 4), f"{r.success_rate:.0%} of {r.routes}"))
         console.print(t)
     bad = [s for s in scores if s.status == "invalid"]
     for s in bad:
@@ -403,7 +423,7 @@ def render(
     from .fileio import parse_yaml, read_bytes
     from .layout import load_layout
     from .scene import load_scene
-    from .scoring import resolve_scene_path
+    from .scoring import resolve_scene_path, score_routes
 
     if out.suffix.lower() not in (".png", ".glb"):
         raise UsageError(f"--out: {out} must end in .png or .glb")
@@ -426,6 +446,10 @@ def render(
         if lay.scene_sha256 != scene.sha256:
             raise InputError(str(f), f"scene_sha256: this layout is of another scene (or of an older version of "
                                      f"it) than {scene.name}")
+        # Draw only what `score` accepts: the same re-validation, so a picture never shows an invalid layout.
+        problems = [p for sc in score_routes(scene, lay, str(f)) if sc.status == "invalid" for p in sc.problems]
+        if problems:
+            raise InputError(str(f), problems + ["(render draws only layouts that `pipetool score` accepts)"])
     same_weights = len({tuple(lay.weights.as_dict().values()) for _, lay in layouts}) <= 1
     labels = [lay.method if same_weights else f"{lay.method} ({lay.weights.preset or 'custom'})"
               for _, lay in layouts]

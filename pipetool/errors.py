@@ -25,6 +25,10 @@ class OutputError(PipetoolError):
     """An output could not be written (nothing was left half-written)."""
 
 
+class ResourceError(PipetoolError):
+    """The machine has too little of something (memory) for the task; said before anything is allocated."""
+
+
 class UsageError(PipetoolError):
     """Options that do not fit together."""
 

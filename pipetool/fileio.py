@@ -1,8 +1,12 @@
-"""Reading YAML with positions in error messages, and atomic writes (temp file, then rename)."""
+"""Reading input files safely (regular files under a size limit, YAML with positions in errors and a bounded
+alias expansion), atomic writes (temp file, then rename) and text that is safe to print."""
 
 from __future__ import annotations
 
 import os
+import re
+import reprlib
+import stat
 import tempfile
 from pathlib import Path
 from typing import Any
@@ -18,28 +22,134 @@ except AttributeError:  # pragma: no cover - depends on how PyYAML was built
     _Loader = yaml.SafeLoader
     _Dumper = yaml.SafeDumper
 
+#: The largest YAML file pipetool reads (scenes, layouts, ports): 256 MB. A 100-pipe storey's layout is a
+#: few MB; anything near this is a mistake (or /dev/zero), and reading it whole would exhaust memory.
+MAX_YAML_BYTES = 256 * 1024 * 1024
+#: Aliases may add at most this many nodes to a YAML document beyond the nodes it spells out: a
+#: "billion laughs" file of 1 KB expands to 10^9 nodes. pipetool's own files use no aliases at all.
+MAX_ALIAS_NODES = 1_000_000
 
-def read_bytes(path: str | os.PathLike) -> bytes:
+
+def _mb(n: int) -> str:
+    return f"{n / 1e6:,.0f} MB" if n >= 1e6 else f"{n:,} bytes"
+
+
+def read_bytes(path: str | os.PathLike, limit: int = MAX_YAML_BYTES, what: str = "a YAML file") -> bytes:
+    """The bytes of a regular file of at most `limit` bytes; anything else (a folder, a device such as
+    /dev/zero, a FIFO, a larger file) is an InputError naming the file."""
+    p = str(path)
     try:
-        return Path(path).read_bytes()
+        # O_NONBLOCK: opening a FIFO with no writer must not hang; fstat then refuses it by its mode.
+        fd = os.open(p, os.O_RDONLY | os.O_NONBLOCK)
+        with os.fdopen(fd, "rb") as f:
+            st = os.fstat(fd)
+            if stat.S_ISDIR(st.st_mode):
+                raise InputError(p, f"is a directory, expected {what}")
+            if not stat.S_ISREG(st.st_mode):
+                raise InputError(p, f"is not a regular file (a device, pipe or socket), expected {what}")
+            if st.st_size > limit:
+                raise InputError(p, f"is {_mb(st.st_size)}, more than the {_mb(limit)} pipetool reads")
+            os.set_blocking(fd, True)
+            data = f.read(limit + 1)
     except FileNotFoundError:
-        raise InputError(str(path), "no such file") from None
+        raise InputError(p, "no such file") from None
     except IsADirectoryError:
-        raise InputError(str(path), "is a directory, expected a YAML file") from None
+        raise InputError(p, f"is a directory, expected {what}") from None
     except OSError as e:
-        raise InputError(str(path), f"cannot read: {e.strerror}") from None
+        raise InputError(p, f"cannot read: {e.strerror or e}") from None
+    if len(data) > limit:  # it grew while we read it
+        raise InputError(p, f"is more than the {_mb(limit)} pipetool reads")
+    return data
+
+
+def _expanded_nodes(root: yaml.Node, path: str) -> int:
+    """Nodes the document has once every alias is expanded (a node reached twice counts twice), without
+    expanding anything; a recursive alias is an InputError."""
+    size: dict[int, int] = {}
+    active: set[int] = set()
+    stack: list[tuple[yaml.Node, bool]] = [(root, False)]
+    while stack:
+        node, done = stack.pop()
+        key = id(node)
+        if done:
+            active.discard(key)
+            kids = (node.value if isinstance(node, yaml.SequenceNode) else
+                    [x for kv in node.value for x in kv] if isinstance(node, yaml.MappingNode) else [])
+            size[key] = 1 + sum(size[id(k)] for k in kids)
+            continue
+        if key in size:
+            continue
+        if key in active:
+            raise InputError(path, f"line {node.start_mark.line + 1}: a recursive alias (an anchor used inside "
+                                   f"itself)")
+        active.add(key)
+        stack.append((node, True))
+        if isinstance(node, yaml.SequenceNode):
+            stack.extend((k, False) for k in node.value)
+        elif isinstance(node, yaml.MappingNode):
+            stack.extend((x, False) for kv in node.value for x in kv)
+    return size[id(root)]
+
+
+def _distinct_nodes(root: yaml.Node) -> int:
+    seen: set[int] = set()
+    stack = [root]
+    while stack:
+        node = stack.pop()
+        if id(node) in seen:
+            continue
+        seen.add(id(node))
+        if isinstance(node, yaml.SequenceNode):
+            stack.extend(node.value)
+        elif isinstance(node, yaml.MappingNode):
+            stack.extend(x for kv in node.value for x in kv)
+    return len(seen)
 
 
 def parse_yaml(data: bytes, path: str) -> Any:
-    """Parse YAML; a syntax error names the line and column."""
+    """Parse one YAML document; a syntax error names the line and column. Aliases that would expand the
+    document by more than MAX_ALIAS_NODES nodes are refused before anything is built from them."""
+    loader = _Loader(data)
     try:
-        return yaml.load(data, Loader=_Loader)
+        node = loader.get_single_node()
+        if node is None:
+            return None
+        if b"*" in data:  # only a document with aliases can expand; skip the walk for pipetool's own files
+            extra = _expanded_nodes(node, path) - _distinct_nodes(node)
+            if extra > MAX_ALIAS_NODES:
+                raise InputError(path, f"aliases expand the document by {extra:,} nodes, more than the "
+                                       f"{MAX_ALIAS_NODES:,} pipetool allows (a \"billion laughs\" file?)")
+        return loader.construct_document(node)
     except yaml.MarkedYAMLError as e:
         mark = e.problem_mark or e.context_mark
         where = f"line {mark.line + 1}, column {mark.column + 1}: " if mark else ""
         raise InputError(path, f"{where}malformed YAML: {e.problem or e.context}") from None
     except yaml.YAMLError as e:
         raise InputError(path, f"malformed YAML: {e}") from None
+    finally:
+        loader.dispose()
+
+
+_SHORT = reprlib.Repr()
+_SHORT.maxlevel, _SHORT.maxlist, _SHORT.maxtuple, _SHORT.maxdict = 3, 4, 4, 4
+_SHORT.maxstring, _SHORT.maxother, _SHORT.maxlong = 60, 60, 40
+
+
+def excerpt(value: Any, limit: int = 80) -> str:
+    """A bounded repr of a value from a user's file, for error messages: its work and length do not grow with
+    the value (a huge or deeply aliased structure prints as a few items and '...')."""
+    text = _SHORT.repr(value)
+    return printable(text if len(text) <= limit else text[:limit - 3] + "...")
+
+
+_CONTROL = re.compile(r"[\x00-\x08\x0b-\x1f\x7f-\x9f\u2028\u2029]")
+
+
+def printable(text: str) -> str:
+    """`text` with control characters (terminal escape sequences among them) shown as \\xNN escapes, so a
+    name from a file cannot drive the terminal; tabs and newlines are kept."""
+    return _CONTROL.sub(lambda m: f"\\x{ord(m.group()):02x}" if ord(m.group()) < 0x100 else
+                        f"\\u{ord(m.group()):04x}", text)
 
 
 class _FlowList(list):

@@ -25,8 +25,8 @@ from typing import Callable, Optional, Sequence
 
 import numpy as np
 
-from .errors import InputError, OutputError
-from .fileio import parse_yaml, read_bytes
+from .errors import InputError
+from .fileio import excerpt, parse_yaml, read_bytes, write_atomic
 from .scene import MAX_CELLS, Obstacle, Scene, scene_from_dict, scene_to_dict
 
 #: The IFC classes imported as obstacles by default (subclasses included); a schema lacking one skips it.
@@ -121,14 +121,14 @@ def parse_pipe_arg(text: str, n: int) -> dict:
     """`id=x,y,z:x,y,z` -> a pipe mapping."""
     where = f"--pipe[{n}]"
     if "=" not in text or ":" not in text:
-        raise InputError(where, f"{text!r}: expected id=x,y,z:x,y,z")
+        raise InputError(where, f"{excerpt(text)}: expected id=x,y,z:x,y,z")
     pid, rest = text.split("=", 1)
     try:
         a, b = ([float(v) for v in part.split(",")] for part in rest.split(":"))
     except ValueError:
-        raise InputError(where, f"{text!r}: expected id=x,y,z:x,y,z with numbers") from None
+        raise InputError(where, f"{excerpt(text)}: expected id=x,y,z:x,y,z with numbers") from None
     if len(a) != 3 or len(b) != 3 or not pid.strip():
-        raise InputError(where, f"{text!r}: expected id=x,y,z:x,y,z")
+        raise InputError(where, f"{excerpt(text)}: expected id=x,y,z:x,y,z")
     return {"id": pid.strip(), "start": a, "end": b}
 
 
@@ -141,7 +141,7 @@ def load_ports(path) -> tuple[list[dict], Optional[str]]:
         raise InputError(path, "pipes: expected a list of pipes (id, start, end, and optional scene pipe keys)")
     coords = doc.get("coords")
     if coords not in (None, "model", "scene"):
-        raise InputError(path, f"coords: {coords!r} is not model or scene")
+        raise InputError(path, f"coords: {excerpt(coords)} is not model or scene")
     extra = set(doc) - {"pipes", "coords"}
     if extra:
         raise InputError(path, f"{sorted(extra)[0]}: unknown key (expected pipes, coords)")
@@ -539,16 +539,9 @@ def export_ifc(scene: Scene, layout, out_path, into: Optional[str] = None) -> Ex
 
 
 def _write_model(model, path) -> None:
-    path = Path(path)
-    tmp = path.with_name(f".{path.name}.tmp{os.getpid()}")
-    try:
-        model.write(str(tmp))
-        os.replace(tmp, path)
-    except OSError as e:
-        raise OutputError(f"{path}: cannot write ({e.strerror or e})") from None
-    finally:
-        if tmp.exists():
-            tmp.unlink()
+    """The model as IFC text, written atomically (write_atomic): on a read-only folder or a full disk, one
+    OutputError line and no temp file left behind; an existing file stays whole."""
+    write_atomic(path, model.to_string())
 
 
 def read_back(path) -> dict:

@@ -11,7 +11,7 @@ from pydantic import BaseModel, ConfigDict, Field, ValidationError
 from . import __version__
 from .cost import Weights, check_weights
 from .errors import InputError, PipetoolError
-from .fileio import dump_yaml, flow, parse_yaml, read_bytes, write_atomic
+from .fileio import dump_yaml, excerpt, flow, parse_yaml, read_bytes, write_atomic
 from .metrics import Metrics
 from .scene import pydantic_problems
 
@@ -129,7 +129,7 @@ def load_layout(path) -> Layout:
         raise InputError(path, f"expected a mapping with format: {LAYOUT_FORMAT}")
     if doc.get("format") != LAYOUT_FORMAT:
         got = doc.get("format")
-        raise InputError(path, f"format: {got!r} is not supported (expected {LAYOUT_FORMAT!r})"
+        raise InputError(path, f"format: {excerpt(got)} is not supported (expected {LAYOUT_FORMAT!r})"
                          if got is not None else f"format: missing (expected {LAYOUT_FORMAT!r})")
     try:
         m = _LayoutIn.model_validate(doc)
@@ -143,7 +143,7 @@ def load_layout(path) -> Layout:
     seen: dict[str, int] = {}
     for n, r in enumerate(m.routes):
         if r.pipe in seen:
-            problems.append(f"routes[{n}].pipe: {r.pipe!r} has a route already at routes[{seen[r.pipe]}]")
+            problems.append(f"routes[{n}].pipe: {excerpt(r.pipe)} has a route already at routes[{seen[r.pipe]}]")
         seen.setdefault(r.pipe, n)
         if r.status == "routed" and r.metrics is None:
             problems.append(f"routes[{n}].metrics: missing for a routed pipe")

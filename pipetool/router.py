@@ -14,6 +14,7 @@ from typing import Optional, Sequence
 import numpy as np
 
 from .cost import Weights, integer_weights
+from .errors import ResourceError
 from .grid import Port, blocked_grid, install_field, pipe_ports, route_polyline
 from .layout import Layout, Route
 from .metrics import level_runs, route_metrics
@@ -65,6 +66,54 @@ def _find(prep: _Prep, n: int, usable: np.ndarray, weights: Weights, method: str
                       max_run=prep.max_run[n], slope_h=slope_h, **kw)
 
 
+#: Peak memory of routing, per grid cell (measured with `ru_maxrss` on 3.6 M-cell rooms: 120 B for one pipe,
+#: about 9 B more for each further pipe, more for thick pipes' dilations), with some margin.
+BYTES_PER_CELL = 130
+BYTES_PER_CELL_PER_PIPE = 12
+BYTES_PER_CELL_THICK = 40
+
+
+def memory_needed(scene: Scene) -> int:
+    """Bytes route_scene needs at its peak for this scene, estimated before anything is allocated."""
+    nx, ny, nz = scene.shape
+    fps = [footprint(p, scene.cell) for p in scene.pipes]
+    per_cell = (BYTES_PER_CELL + BYTES_PER_CELL_PER_PIPE * max(0, len(fps) - 1)
+                + (BYTES_PER_CELL_THICK if any(f.k > 1 or f.gap for f in fps) else 0))
+    return nx * ny * nz * per_cell
+
+
+def available_memory() -> Optional[int]:
+    """Bytes this process may still allocate: MemAvailable, or less under a cgroup limit; None if unknown."""
+    avail = None
+    try:
+        with open("/proc/meminfo") as f:
+            for line in f:
+                if line.startswith("MemAvailable:"):
+                    avail = int(line.split()[1]) * 1024
+    except (OSError, ValueError):
+        pass
+    try:
+        with open("/sys/fs/cgroup/memory.max") as f:
+            limit = f.read().strip()
+        if limit != "max":
+            with open("/sys/fs/cgroup/memory.current") as f:
+                left = int(limit) - int(f.read().strip())
+            avail = left if avail is None else min(avail, left)
+    except (OSError, ValueError):
+        pass
+    return avail
+
+
+def check_memory(scene: Scene, where: str) -> None:
+    """Refuse, with how much is needed and how much there is, a scene this machine cannot route in memory."""
+    need, have = memory_needed(scene), available_memory()
+    if have is not None and need > have:
+        nx, ny, nz = scene.shape
+        raise ResourceError(f"{where}: routing {nx} x {ny} x {nz} = {nx * ny * nz:,} cells of {scene.cell:g} m "
+                            f"needs about {need / 2**30:.1f} GiB of memory, and {have / 2**30:.1f} GiB is "
+                            f"available; use a coarser cell or a smaller room (an import's --cell or --region)")
+
+
 def structure_distances(scene: Scene, n: int) -> np.ndarray:
     """Pipe n's installation-distance field: to the obstacles and room faces, grown for its body and
     clearance, as the router charges it."""
@@ -88,6 +137,7 @@ def route_scene(scene: Scene, method: str, weights: Weights, scene_path: str, po
         raise ValueError(f"unknown method {method!r}")
     if method == "drl" and policy is None:
         raise ValueError("method drl needs a policy")
+    check_memory(scene, scene_path)
     prep = _prepare(scene)
     seq = routing_order(scene.pipes) if order is None else [int(n) for n in order]
     coordinate = negotiation and method in METHODS and len(scene.pipes) > 1

@@ -10,7 +10,7 @@ from typing import Any, Literal, Optional, Union
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator
 
 from .errors import InputError
-from .fileio import dump_yaml, flow, parse_yaml, read_bytes, write_atomic
+from .fileio import dump_yaml, excerpt, flow, parse_yaml, read_bytes, write_atomic
 
 SCENE_FORMAT = "pipetool/scene-1"
 OBSTACLE_KINDS = ("column", "beam", "wall", "slab", "duct", "pipe", "equipment", "other")
@@ -21,6 +21,8 @@ HEADINGS = ("+x", "-x", "+y", "-y", "+z", "-z")
 FREE = 6
 MAX_CELLS = 400_000_000  # a 4 GiB bitmap; beyond that the search arrays cannot fit in memory
 _EPS = 1e-9
+MIN_SLOPE = 1e-4
+"""The smallest min_slope (0.01 %): a fall of one cell per 10,000 cells of run."""
 
 XYZ = tuple[float, float, float]
 
@@ -152,17 +154,17 @@ def pydantic_problems(err: ValidationError, model: type[BaseModel]) -> list[str]
             # a short or long coordinate
             line = f"{_loc(loc[:-1] if e['type'] == 'missing' else loc)}: expected three numbers [x, y, z]"
         elif e["type"] == "finite_number":
-            line = f"{where}: expected a finite number, got {e['input']!r}"
+            line = f"{where}: expected a finite number, got {excerpt(e['input'])}"
         elif e["type"] == "missing":
             line = f"{where}: missing required key"
         elif e["type"] == "extra_forbidden":
             line = f"{where}: unknown key"
         elif e["type"] == "literal_error":
-            line = f"{where}: {e['input']!r} is not one of {e['ctx']['expected']}"
+            line = f"{where}: {excerpt(e['input'])} is not one of {e['ctx']['expected']}"
         elif e["type"] == "model_type":
-            line = f"{where}: expected a mapping of keys, got {e['input']!r}"
+            line = f"{where}: expected a mapping of keys, got {excerpt(e['input'])}"
         else:
-            line = f"{where}: {e['msg'][0].lower() + e['msg'][1:]}, got {e['input']!r}"
+            line = f"{where}: {e['msg'][0].lower() + e['msg'][1:]}, got {excerpt(e['input'])}"
         if line not in problems:
             problems.append(line)
     return problems
@@ -171,15 +173,26 @@ def pydantic_problems(err: ValidationError, model: type[BaseModel]) -> list[str]
 # --- semantic checks -------------------------------------------------------------------------------
 
 def _fmt(v: float) -> str:
+    if not abs(v) < 1e12:  # huge, or not finite: no rounding tricks (they overflow)
+        return f"{v:g}"
     return f"{v:g}" if abs(v - round(v, 6)) < _EPS else repr(v)
 
 
+def _dm(v: float) -> str:
+    """A length as people write it: one decimal when it is a whole number of decimetres."""
+    return f"{float(v):.1f}" if abs(v) < 1e12 and abs(v * 10 - round(v * 10)) < 1e-9 else _fmt(float(v))
+
+
 def fmt_xyz(p) -> str:
-    return "(" + ", ".join(f"{float(v):.1f}" if abs(v * 10 - round(v * 10)) < 1e-9 else _fmt(v) for v in p) + ")"
+    return "(" + ", ".join(_dm(v) for v in p) + ")"
+
+
+def _metres(v: float) -> str:
+    return "more than 1e308 m" if not math.isfinite(v) else f"{_dm(v)} m"
 
 
 def _room_text(room: XYZ) -> str:
-    return " x ".join(f"{v:.1f}" if abs(v * 10 - round(v * 10)) < 1e-9 else _fmt(v) for v in room) + " m"
+    return " x ".join(_dm(v) for v in room) + " m"
 
 
 def port_faces(p: XYZ, room: XYZ) -> list[tuple[int, int]]:
@@ -209,9 +222,9 @@ _AXIS = "xyz"
 def _check(s: _SceneIn) -> list[str]:
     problems: list[str] = []
     if s.format != SCENE_FORMAT:
-        problems.append(f"format: {s.format!r} is not supported (expected {SCENE_FORMAT!r})")
+        problems.append(f"format: {excerpt(s.format)} is not supported (expected {SCENE_FORMAT!r})")
     if not (s.cell > 0 and math.isfinite(s.cell)):
-        return problems + [f"cell: {s.cell!r} must be a positive number of metres"]
+        return problems + [f"cell: {excerpt(s.cell)} must be a positive number of metres"]
     room_ok = True
     for a, v in enumerate(s.room):
         n = v / s.cell
@@ -241,17 +254,21 @@ def _check(s: _SceneIn) -> list[str]:
     seen_cells: dict[tuple[int, int, int], str] = {}
     for n, p in enumerate(s.pipes):
         if p.id in seen_ids:
-            problems.append(f"pipes[{n}].id: {p.id!r} is used by pipes[{seen_ids[p.id]}] too")
+            problems.append(f"pipes[{n}].id: {excerpt(p.id)} is used by pipes[{seen_ids[p.id]}] too")
         seen_ids.setdefault(p.id, n)
         if not p.diameter > 0:
             problems.append(f"pipes[{n}].diameter: {_fmt(p.diameter)} must be positive")
         if p.clearance < 0:
             problems.append(f"pipes[{n}].clearance: {_fmt(p.clearance)} must not be negative")
-        if p.min_slope is not None and not 0 < p.min_slope <= 1:
-            problems.append(f"pipes[{n}].min_slope: {_fmt(p.min_slope)} must be in (0, 1]")
+        if p.min_slope is not None and not MIN_SLOPE <= p.min_slope <= 1:
+            problems.append(f"pipes[{n}].min_slope: {_fmt(p.min_slope)} must be from {MIN_SLOPE:g} to 1")
         elif p.min_slope is not None and p.system != "drainage":
             problems.append(f"pipes[{n}].min_slope: only a drainage pipe has a minimum slope (system is "
                             f"{p.system})")
+        fit = _fit_problem(p, s.cell, room, shape) if p.diameter > 0 and p.clearance >= 0 else None
+        if fit:
+            alone = _fit_problem(p.model_copy(update={"clearance": 0.0}), s.cell, room, shape)
+            problems.append(f"pipes[{n}].{'diameter' if alone else 'clearance'}: {fit}")
         cells = []
         for key, dkey in (("start", "start_dir"), ("end", "end_dir")):
             pt = getattr(p, key)
@@ -269,7 +286,7 @@ def _check(s: _SceneIn) -> list[str]:
             if faces and given is not None:
                 need = face_heading(faces[0], key == "start")
                 if given != HEADINGS[need]:
-                    problems.append(f"pipes[{n}].{dkey}: {given!r} contradicts the face the port is on "
+                    problems.append(f"pipes[{n}].{dkey}: {excerpt(given)} contradicts the face the port is on "
                                     f"(a {key} there heads {HEADINGS[need]!r})")
             ijk = point_cell(pt, s.cell, shape)  # type: ignore[arg-type]
             for m, o in enumerate(s.obstacles):
@@ -283,6 +300,29 @@ def _check(s: _SceneIn) -> list[str]:
                 seen_cells.setdefault(ijk, where)
             cells.append(ijk)
     return problems
+
+
+def _fit_problem(p: _PipeIn, cell: float, room: XYZ, shape) -> Optional[str]:
+    """Why a pipe's body and clearance cannot fit the room at one of its ports, or None. Its cross-section is
+    ceil(diameter / cell) cells plus ceil(clearance / cell) on each side, and at a port on a face it must fit
+    within the room on the two axes along that face (on all three at an interior port), as the router requires.
+    Computed in floats first, so that a diameter of 1e308 is an error, not an overflow."""
+    across = p.diameter / cell + 2 * p.clearance / cell
+    if across <= min(shape):
+        return None  # fits everywhere
+    k = math.ceil(p.diameter / cell - _EPS) if across <= 2 * max(shape) + 2 else None
+    need = k + 2 * math.ceil(p.clearance / cell - _EPS) if k is not None else None
+    for key in ("start", "end"):
+        pt = getattr(p, key)
+        faces = port_faces(pt, room)
+        axes = [a for a in range(3) if not (faces and faces[0][0] == a)]
+        short = [a for a in axes if need is None or need > shape[a]]
+        if short:
+            a = short[0]
+            return (f"{_fmt(p.diameter)} m with {_fmt(p.clearance)} m clearance does not fit the room at its "
+                    f"{key} port: it needs {_metres(need * cell if need is not None else p.diameter + 2 * p.clearance)}"
+                    f" across, the room is {_metres(room[a])} along {_AXIS[a]}")
+    return None
 
 
 def face_heading(face: tuple[int, int], is_start: bool) -> int:
@@ -308,7 +348,7 @@ def scene_from_dict(doc: Any, path: str = "<scene>", sha: Optional[str] = None) 
     if not isinstance(doc, dict):
         raise InputError(path, f"expected a mapping with format: {SCENE_FORMAT}, got {type(doc).__name__}")
     if "format" in doc and doc["format"] != SCENE_FORMAT:
-        raise InputError(path, f"format: {doc['format']!r} is not supported (expected {SCENE_FORMAT!r})")
+        raise InputError(path, f"format: {excerpt(doc['format'])} is not supported (expected {SCENE_FORMAT!r})")
     try:
         model = _SceneIn.model_validate(doc)
     except ValidationError as e:

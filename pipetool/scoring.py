@@ -11,6 +11,7 @@ import numpy as np
 
 from .cost import PRESETS
 from .errors import InputError
+from .fileio import excerpt
 from .grid import pipe_ports
 from .layout import Layout, load_layout
 from .metrics import Metrics, level_runs, move_headings, route_metrics, route_problems
@@ -67,7 +68,7 @@ def score_routes(scene: Scene, layout: Layout, layout_path: str = "<layout>") ->
         base = dict(layout=layout_path, scene=scene.name, method=layout.method, constraint=constraint, pipe=r.pipe)
         if r.pipe not in ports_by_id:
             out.append(RouteScore(**base, status="invalid", metrics=None,
-                                  problems=(f"routes[{n}].pipe: {r.pipe!r} is not a pipe of the scene",)))
+                                  problems=(f"routes[{n}].pipe: {excerpt(r.pipe)} is not a pipe of the scene",)))
             continue
         if not r.routed:
             out.append(RouteScore(**base, status="failed", metrics=None, problems=(r.reason or "failed",)))
@@ -100,7 +101,7 @@ def score_routes(scene: Scene, layout: Layout, layout_path: str = "<layout>") ->
     for i in ids:
         if i not in order:
             out.append(RouteScore(layout=layout_path, scene=scene.name, method=layout.method, constraint=constraint,
-                                  pipe=i, status="invalid", metrics=None, problems=(f"routes: no route for pipe {i!r}",)))
+                                  pipe=i, status="invalid", metrics=None, problems=(f"routes: no route for pipe {excerpt(i)}",)))
     return out
 
 

@@ -1,0 +1,315 @@
+"""Hostile and careless input (issue 10): each case ends in one exact line and exit code, with no traceback
+and nothing lost or half-written."""
+
+from __future__ import annotations
+
+import glob
+import os
+import re
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pytest
+import yaml
+
+from pipetool import router
+from pipetool.fileio import MAX_ALIAS_NODES, parse_yaml, read_bytes
+from pipetool.errors import InputError
+
+from conftest import tiny_scene
+
+PIPETOOL = [sys.executable, "-m", "pipetool"]
+
+
+def _laughs(levels: int, target: str) -> str:
+    lines = ['l0: &l0 ["lol", "lol", "lol", "lol", "lol", "lol", "lol", "lol", "lol"]']
+    for i in range(1, levels):
+        lines.append(f"l{i}: &l{i} [" + ", ".join([f"*l{i - 1}"] * 9) + "]")
+    return "\n".join(lines) + f"\nformat: pipetool/scene-1\nname: x\nroom: [1.0, 1.0, 1.0]\n{target}: *l{levels - 1}\n"
+
+
+def test_billion_laughs_is_refused_before_expansion(cli, write_yaml):
+    text = _laughs(9, "cell")  # 9^9 = 387 M strings, under 1 KB of YAML
+    assert len(text) < 1024
+    p = write_yaml(text)
+    t = time.perf_counter()
+    r = cli("route", p)
+    assert time.perf_counter() - t < 5
+    assert r.exit_code == 1
+    m = re.fullmatch(rf"Error: {re.escape(str(p))}: aliases expand the document by ([0-9,]+) nodes, more than the "
+                     rf"{MAX_ALIAS_NODES:,} pipetool allows \(a \"billion laughs\" file\?\)\n", r.stderr)
+    assert m and int(m.group(1).replace(",", "")) > 9**9
+
+
+def test_errors_show_a_bounded_excerpt_of_a_large_value(cli, write_yaml):
+    # Aliases within the budget, but a value whose repr would be megabytes.
+    p = write_yaml(_laughs(5, "name").replace("name: x\n", ""))
+    r = cli("route", p)
+    assert r.exit_code == 1
+    line = next(x for x in r.stderr.splitlines() if ": name:" in x)
+    head = f"Error: {p}: name: input should be a valid string, got [[[[...], [...], [...], [...], ...], "
+    assert line.startswith(head) and line.endswith("...") and len(line.split(", got ", 1)[1]) == 80
+    assert len(r.stderr) < 2000
+
+
+def test_recursive_alias_is_an_error():
+    with pytest.raises(InputError) as e:
+        parse_yaml(b"a: &x [1, *x]\n", "f.yaml")
+    assert str(e.value) == "f.yaml: line 1: a recursive alias (an anchor used inside itself)"
+    assert parse_yaml(b"a: &x [1, 2]\nb: *x\n", "f.yaml") == {"a": [1, 2], "b": [1, 2]}
+
+
+def test_devices_folders_and_huge_files_are_refused(cli, write_yaml, tmp_path):
+    r = cli("route", "/dev/zero")
+    assert r.exit_code == 1
+    assert r.stderr == "Error: /dev/zero: is not a regular file (a device, pipe or socket), expected a YAML file\n"
+    r = cli("route", tmp_path)
+    assert r.stderr == f"Error: {tmp_path}: is a directory, expected a YAML file\n" and r.exit_code == 1
+    big = tmp_path / "big.yaml"
+    with open(big, "wb") as f:
+        f.truncate(300 * 1024 * 1024)  # sparse: no disk used
+    r = cli("route", big)
+    assert r.stderr == f"Error: {big}: is 315 MB, more than the 268 MB pipetool reads\n" and r.exit_code == 1
+    # A layout that names /dev/zero as its scene.
+    scene = write_yaml(tiny_scene())
+    out = tmp_path / "a.layout.yaml"
+    assert cli("route", scene, "--out", out).exit_code == 0
+    doc = yaml.safe_load(out.read_text())
+    doc["scene"] = "/dev/zero"
+    out.write_text(yaml.safe_dump(doc))
+    for cmd in (("score", out), ("render", out, "--out", tmp_path / "x.png"), ("export", out, "--ifc",
+                                                                                 tmp_path / "x.ifc")):
+        r = cli(*cmd)
+        assert r.exit_code == 1, cmd
+        assert r.stderr == "Error: /dev/zero: is not a regular file (a device, pipe or socket), expected a YAML " \
+                           "file\n", cmd
+    fifo = tmp_path / "fifo.yaml"
+    os.mkfifo(fifo)
+    with pytest.raises(InputError, match="is not a regular file"):
+        read_bytes(fifo)  # opening a FIFO with no writer would block: refused by its mode before reading
+
+
+def test_a_room_beyond_memory_is_refused_before_allocating(cli, write_yaml, monkeypatch):
+    monkeypatch.setattr(router, "available_memory", lambda: 2**30)
+    p = write_yaml(tiny_scene(room=[40.0, 40.0, 6.0], obstacles=[],
+                              pipes=[{"id": "a", "start": [0, 1.05, 1.05], "end": [40, 1.05, 1.05]}]))
+    r = cli("route", p)
+    assert r.exit_code == 1
+    assert r.stderr == (f"Error: {p}: routing 400 x 400 x 60 = 9,600,000 cells of 0.1 m needs about 1.2 GiB of "
+                        f"memory, and 1.0 GiB is available; use a coarser cell or a smaller room (an import's "
+                        f"--cell or --region)\n")
+
+
+def test_memory_estimate_counts_pipes_and_thick_bodies():
+    from pipetool.scene import scene_from_dict
+
+    one = scene_from_dict(tiny_scene(), "t")
+    two = scene_from_dict(tiny_scene(pipes=[*tiny_scene()["pipes"],
+                                            {"id": "p2", "start": [0, 0.45, 0.25], "end": [1, 0.45, 0.25],
+                                             "clearance": 0.05}]), "t")
+    cells = 10 * 6 * 5
+    assert router.memory_needed(one) == cells * router.BYTES_PER_CELL
+    assert router.memory_needed(two) == cells * (router.BYTES_PER_CELL + router.BYTES_PER_CELL_PER_PIPE
+                                                 + router.BYTES_PER_CELL_THICK)
+
+
+@pytest.mark.parametrize("pipe, field, message", [
+    ({"diameter": 1e308}, "diameter", "1e+308 m with 0 m clearance does not fit the room at its start port: it "
+                                      "needs 1e+308 m across, the room is 0.6 m along y"),
+    ({"clearance": 1e308}, "clearance", "0.1 m with 1e+308 m clearance does not fit the room at its start port: "
+                                        "it needs more than 1e308 m across, the room is 0.6 m along y"),
+    ({"diameter": 50.0}, "diameter", "50 m with 0 m clearance does not fit the room at its start port: it needs "
+                                     "50.0 m across, the room is 0.6 m along y"),
+    ({"diameter": 0.4, "clearance": 0.1}, "clearance", "0.4 m with 0.1 m clearance does not fit the room at its "
+                                                       "start port: it needs 0.6 m across, the room is 0.5 m along "
+                                                       "z"),
+])
+def test_a_pipe_that_cannot_fit_the_room_is_a_clear_error(cli, write_yaml, pipe, field, message):
+    doc = tiny_scene(obstacles=[])
+    doc["pipes"][0].update(pipe)
+    p = write_yaml(doc)
+    t = time.perf_counter()
+    r = cli("route", p)
+    assert time.perf_counter() - t < 5
+    assert r.exit_code == 1
+    assert r.stderr == f"Error: {p}: pipes[0].{field}: {message}\n"
+
+
+def test_huge_coordinates_and_slopes_are_errors_not_overflows(cli, write_yaml):
+    doc = tiny_scene(obstacles=[{"kind": "column", "min": [0, 0, 0], "max": [1e308, 0.1, 0.1]}])
+    doc["pipes"][0]["end"] = [1.0, 1e308, 0.25]
+    p = write_yaml(doc)
+    r = cli("route", p)
+    assert r.exit_code == 1
+    assert r.stderr == (f"Error: {p}: obstacles[0]: box (0.0, 0.0, 0.0)-(1e+308, 0.1, 0.1) extends outside the room "
+                        f"(1.0 x 0.6 x 0.5 m)\n"
+                        f"Error: {p}: pipes[0].end: (1.0, 1e+308, 0.25) is outside the room (1.0 x 0.6 x 0.5 m)\n")
+    doc = tiny_scene()
+    doc["pipes"][0].update(system="drainage", min_slope=1e-300)
+    p = write_yaml(doc)
+    r = cli("route", p)
+    assert r.stderr == f"Error: {p}: pipes[0].min_slope: 1e-300 must be from 0.0001 to 1\n" and r.exit_code == 1
+
+
+def _scenes(tmp_path: Path, n: int, pipes: int) -> list[str]:
+    out = tmp_path / "scenes"
+    subprocess.run([*PIPETOOL, "gen", "--n", str(n), "--seed", "3", "--pipes", str(pipes), "--out", str(out)],
+                   check=True, capture_output=True)
+    return sorted(glob.glob(str(out / "*.yaml")))
+
+
+def _children(pid: int) -> list[int]:
+    r = subprocess.run(["pgrep", "-P", str(pid)], capture_output=True, text=True)
+    return [int(x) for x in r.stdout.split()]
+
+
+def _alive(pid: int) -> bool:
+    try:
+        with open(f"/proc/{pid}/stat") as f:
+            return f.read().split(")")[-1].split()[0] != "Z"
+    except FileNotFoundError:
+        return False
+
+
+def _start_jobs(tmp_path: Path, scenes: list[str]):
+    out = tmp_path / "layouts"
+    p = subprocess.Popen([*PIPETOOL, "route", *scenes, "--jobs", "2", "--out", str(out)], stderr=subprocess.PIPE,
+                         text=True, start_new_session=True)
+    deadline = time.time() + 60
+    while time.time() < deadline and not (out.exists() and any(out.iterdir()) and len(_children(p.pid)) >= 2):
+        time.sleep(0.1)
+    workers = _children(p.pid)
+    assert len(workers) >= 2 and p.poll() is None, "the run ended before the test could stop it"
+    return p, workers, out
+
+
+@pytest.mark.skipif(not sys.platform.startswith("linux"), reason="reads /proc")
+def test_kill_9_of_route_jobs_takes_its_workers_with_it(tmp_path):
+    scenes = _scenes(tmp_path, 30, 10)
+    p, workers, out = _start_jobs(tmp_path, scenes)
+    os.kill(p.pid, signal.SIGKILL)
+    p.wait()
+    deadline = time.time() + 5
+    while time.time() < deadline and any(_alive(w) for w in workers):
+        time.sleep(0.05)
+    assert not any(_alive(w) for w in workers)
+    written = sorted(os.listdir(out))
+    time.sleep(1.0)
+    assert sorted(os.listdir(out)) == written  # nobody writes after the parent is gone
+    assert len(written) < len(scenes) and not [f for f in written if f.startswith(".")]
+    for f in written:
+        yaml.safe_load((out / f).read_text())  # every layout written is whole
+
+
+@pytest.mark.skipif(not sys.platform.startswith("linux"), reason="reads /proc")
+def test_ctrl_c_stops_route_jobs_cleanly(tmp_path):
+    scenes = _scenes(tmp_path, 30, 10)
+    p, workers, out = _start_jobs(tmp_path, scenes)
+    os.killpg(p.pid, signal.SIGINT)  # what the terminal does: the whole process group
+    assert p.wait(timeout=10) == 130
+    err = p.stderr.read()
+    assert err.endswith("interrupted (outputs already written are whole; the one in progress was not written)\n")
+    assert "Traceback" not in err
+    time.sleep(0.2)
+    assert not any(_alive(w) for w in workers)
+    assert not [f for f in os.listdir(out) if f.startswith(".")]
+
+
+def _mount_tmpfs(path: Path, options: str) -> bool:
+    path.mkdir()
+    r = subprocess.run(["mount", "-t", "tmpfs", "-o", options, "tmpfs", str(path)], capture_output=True)
+    return r.returncode == 0
+
+
+@pytest.fixture
+def mounts(tmp_path):
+    made = []
+
+    def mount(name: str, options: str) -> Path:
+        p = tmp_path / name
+        if os.geteuid() != 0 or not _mount_tmpfs(p, options):
+            pytest.skip("needs root and tmpfs mounts")
+        made.append(p)
+        return p
+
+    yield mount
+    for p in made:
+        subprocess.run(["umount", str(p)], capture_output=True)
+
+
+def test_export_to_a_read_only_folder_or_a_full_disk(cli, write_yaml, tmp_path, mounts):
+    scene = write_yaml(tiny_scene())
+    lay = tmp_path / "a.layout.yaml"
+    assert cli("route", scene, "--out", lay).exit_code == 0
+    ro, full = mounts("ro", "ro,size=64k"), mounts("full", "size=8k")
+    r = cli("export", lay, "--ifc", ro / "x.ifc")
+    assert r.exit_code == 1 and r.stderr == f"Error: {ro}/x.ifc: cannot write: Read-only file system\n"
+    r = cli("export", lay, "--ifc", full / "x.ifc")
+    assert r.exit_code == 1 and r.stderr == f"Error: {full}/x.ifc: cannot write: No space left on device\n"
+    assert os.listdir(full) == []  # no temp file left behind
+    (full / "x.ifc").write_text("the previous export\n")
+    r = cli("export", lay, "--ifc", full / "x.ifc")
+    assert r.exit_code == 1 and (full / "x.ifc").read_text() == "the previous export\n"
+    assert os.listdir(full) == ["x.ifc"]
+    r = cli("route", scene, "--out", full / "big" / "l.layout.yaml")
+    assert r.exit_code == 1 or r.exit_code == 0  # a small layout may fit; either way nothing half-written
+    assert not [f for f in os.listdir(full) if f.startswith(".")]
+
+
+def test_export_errors_without_mounts(cli, write_yaml, tmp_path):
+    scene = write_yaml(tiny_scene())
+    lay = tmp_path / "a.layout.yaml"
+    assert cli("route", scene, "--out", lay).exit_code == 0
+    blocker = tmp_path / "file"
+    blocker.write_text("x")
+    r = cli("export", lay, "--ifc", blocker / "x.ifc")
+    assert r.exit_code == 1 and r.stderr == f"Error: {blocker}/x.ifc: cannot write: {blocker} is not a folder\n"
+
+
+ESC = "\x1b[2J\x1b]0;owned\x07"
+
+
+def test_escape_sequences_in_names_are_shown_escaped(cli, write_yaml, tmp_path):
+    doc = tiny_scene(name=f"room{ESC}")
+    doc["pipes"][0]["id"] = f"p{ESC}"
+    doc["pipes"].append({"id": "[bold red]markup[/]", "start": [0.0, 0.45, 0.25], "end": [1.0, 0.45, 0.25]})
+    p = write_yaml(doc)
+    out = tmp_path / "l.yaml"
+    r = cli("route", p, "--out", out)
+    assert r.exit_code == 0
+    assert "\x1b" not in r.stderr and "\x07" not in r.stderr
+    assert "room\\x1b[2J\\x1b]0;owned\\x07: pipe p\\x1b[2J\\x1b]0;owned\\x07: 13 cells" in r.stderr
+    for args in ((), ("--csv",), ("--json",)):
+        r = cli("score", out, *args)
+        assert r.exit_code == 0
+        assert "\x1b" not in r.stdout and "\x07" not in r.stdout, args
+    assert "[bold" in cli("score", out).stdout  # shown as text, not taken as rich markup
+    assert "p\\x1b[2J\\x1b]0;owned\\x07" in cli("score", out, "--csv").stdout
+
+
+@pytest.mark.parametrize("prefix", ["../x", "/tmp/abs", "a/b", ".hidden", "", "x\x1b[1m"])
+def test_gen_prefix_cannot_leave_the_out_folder(cli, tmp_path, prefix):
+    r = cli("gen", "--n", 1, "--out", tmp_path / "s", "--prefix", prefix)
+    assert r.exit_code == 2
+    assert r.stderr == (f"Error: --prefix: {repr(prefix)} must be a plain file name part: no '/', '\\', '..', "
+                        f"control characters or leading '.', so that every file lands in --out\n")
+    assert "\x1b" not in r.stderr
+    assert not (tmp_path / "s").exists() and not (tmp_path / "x_0000.yaml").exists()
+
+
+def test_render_refuses_a_layout_that_score_rejects(cli, write_yaml, tmp_path):
+    scene = write_yaml(tiny_scene())
+    lay = tmp_path / "a.layout.yaml"
+    assert cli("route", scene, "--out", lay).exit_code == 0
+    doc = yaml.safe_load(lay.read_text())
+    doc["routes"][0]["cells"][1] = [5, 1, 2]
+    lay.write_text(yaml.safe_dump(doc))
+    score = cli("score", lay)
+    assert score.exit_code == 1
+    r = cli("render", lay, "--out", tmp_path / "x.png")
+    assert r.exit_code == 1 and not (tmp_path / "x.png").exists()
+    assert "is blocked" in score.stderr
+    assert r.stderr == score.stderr + f"Error: {lay}: (render draws only layouts that `pipetool score` accepts)\n"
