@@ -199,14 +199,25 @@ def bench_startup(scene_path: Path) -> dict:
         subprocess.run(exe, env=env, check=True, capture_output=True)
         return time.perf_counter() - t0
 
+    def median_of_5(cmd, env=None) -> float:
+        out = []
+        for _ in range(5):
+            t0 = time.perf_counter()
+            subprocess.run(cmd, env=env, check=True, capture_output=True)
+            out.append(time.perf_counter() - t0)
+        return statistics.median(out)
+
     with tempfile.TemporaryDirectory() as cache:
         env = dict(os.environ, NUMBA_CACHE_DIR=cache)
         cold = run(env)  # empty numba cache: compiles every kernel
-        warm = statistics.median(run(env) for _ in range(5))
-    t0 = time.perf_counter()
-    subprocess.run([exe[0], "--help"], check=True, capture_output=True)
-    help_s = time.perf_counter() - t0
-    return {"cold_s": cold, "warm_median_s": warm, "help_s": help_s}
+        warm = median_of_5(exe, env)
+    # Baselines in the same run, fresh processes too: the interpreter alone, and importing numba alone (the
+    # floor for any command that runs a kernel).
+    python_s = median_of_5([sys.executable, "-c", "pass"])
+    numba_s = median_of_5([sys.executable, "-c", "import numba"])
+    help_s = median_of_5([exe[0], "--help"])
+    return {"cold_s": cold, "warm_median_s": warm, "help_median_s": help_s, "python_median_s": python_s,
+            "import_numba_median_s": numba_s, "target_warm_s": 0.7}
 
 
 def main() -> None:
@@ -251,8 +262,10 @@ def main() -> None:
     for s in scaling:
         print(f"  {s['side_m']:>6g} m {s['cells']:>12,} {s['grid_s']:>8.2f} {s['astar_s']:>8.2f} {s['total_s']:>8.2f} "
               f"{s['peak_rss_mib']:>9.0f}")
-    print(f"start-up of `pipetool route` on one room: cold (empty numba cache) {startup['cold_s']:.2f} s, "
-          f"warm {startup['warm_median_s']:.2f} s; `pipetool --help` {startup['help_s']:.2f} s")
+    print(f"start-up of `pipetool route` on one room (median of 5 fresh processes): warm {startup['warm_median_s']:.2f} s "
+          f"(target <= {startup['target_warm_s']} s), cold (empty numba cache) {startup['cold_s']:.2f} s; "
+          f"`pipetool --help` {startup['help_median_s']:.2f} s; baselines: `python -c pass` "
+          f"{startup['python_median_s']:.2f} s, `python -c 'import numba'` {startup['import_numba_median_s']:.2f} s")
     print(f"wrote {args.out}")
 
 

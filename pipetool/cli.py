@@ -74,13 +74,31 @@ def main_options(
     _state["debug"] = debug
 
 
+class _NoBar:
+    """What _progress gives for a single item: the same calls, nothing drawn, and rich never imported."""
+
+    def __enter__(self) -> "_NoBar":
+        return self
+
+    def __exit__(self, *exc) -> None:
+        return None
+
+    def add_task(self, *args, **kwargs) -> int:
+        return 0
+
+    def advance(self, *args, **kwargs) -> None:
+        return None
+
+
 def _progress(total: int, label: str):
+    if total < 2:
+        return _NoBar()
     from rich.console import Console
     from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeRemainingColumn
 
     console = Console(stderr=True)
     return Progress(TextColumn(label), BarColumn(), MofNCompleteColumn(), TimeRemainingColumn(),
-                    console=console, transient=True, disable=not console.is_terminal or total < 2)
+                    console=console, transient=True, disable=not console.is_terminal)
 
 
 @app.command()

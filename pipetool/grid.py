@@ -6,7 +6,7 @@ import math
 from dataclasses import dataclass
 from typing import Optional
 
-import numba
+from .jit import numba
 import numpy as np
 
 from .scene import FREE, HEADINGS, Pipe, Scene, face_heading, point_cell, port_faces

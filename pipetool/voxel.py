@@ -7,7 +7,7 @@ then covers the solid cells with boxes that block exactly those cells.
 
 from __future__ import annotations
 
-import numba
+from .jit import numba
 import numpy as np
 
 # Ray positions are nudged off the lattice by these fractions of a cell, so that no ray passes exactly

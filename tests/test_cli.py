@@ -215,6 +215,21 @@ def test_help_does_not_import_heavy_modules():
     assert r.returncode == 0 and "route" in r.stdout
 
 
+def test_route_astar_loads_only_what_it_needs(write_yaml, tmp_path):
+    """Start-up (issue 10): `route --method astar` on one scene imports neither torch, pyrender, rich's
+    progress bars nor scipy.linalg (numba's BLAS probe, skipped by pipetool.jit), and no drl module."""
+    p = write_yaml(tiny_scene())
+    code = ("import sys, runpy; sys.argv = ['pipetool', 'route', sys.argv[1], '--out', sys.argv[2]]\n"
+            "try:\n    runpy.run_module('pipetool', run_name='__main__')\nexcept SystemExit as e:\n"
+            "    assert not e.code, e.code\n"
+            "bad = ('torch', 'pyrender', 'rich.progress', 'scipy.linalg', 'pipetool.rl.env', 'sb3_contrib')\n"
+            "print(','.join(m for m in bad if m in sys.modules))")
+    r = subprocess.run([sys.executable, "-c", code, str(p), str(tmp_path / "l.yaml")], capture_output=True,
+                       text=True)
+    assert r.returncode == 0, r.stderr
+    assert r.stdout.strip() == ""
+
+
 def test_readme_commands_are_documented():
     readme = (Path(__file__).parents[1] / "README.md").read_text()
     for cmd in ("pipetool gen", "pipetool route", "pipetool score", "make test", "make reproduce", "make bench"):

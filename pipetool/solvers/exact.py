@@ -8,7 +8,7 @@ import time
 from dataclasses import dataclass
 from typing import Callable, Optional
 
-import numba
+from ..jit import numba
 import numpy as np
 
 from ..cost import Weights, integer_weights

@@ -9,7 +9,7 @@ the optimal cost before it stops, and as a best effort for A*, which stops at th
 
 from __future__ import annotations
 
-import numba
+from ..jit import numba
 import numpy as np
 
 FREE = 6
