@@ -4,7 +4,11 @@ VENV   := .venv
 PY     := $(VENV)/bin/python
 PIPETOOL := $(VENV)/bin/pipetool
 STAMP  := $(VENV)/.installed
+# NO_SETUP=1 (with PIPETOOL=... PY=... of an installed pipetool) runs the reproduce chain without creating
+# .venv or installing anything: the test suite's smoke test does this.
+SETUP  := $(if $(NO_SETUP),,$(STAMP))
 JOBS   ?= 2
+TEST_JOBS ?= 2
 N      ?= 100
 SEED   ?= 2024
 
@@ -35,7 +39,7 @@ $(STAMP): pyproject.toml
 setup: $(STAMP)  ## create .venv and install pipetool with its dependencies
 
 test: $(STAMP)  ## run the test suite
-	$(PY) -m pytest
+	$(PY) -m pytest -n $(TEST_JOBS)
 
 bench: $(STAMP)  ## benchmarks: A*/Dijkstra medians on 100 rooms, a scipy baseline, scaling, start-up; rendering
 	$(PY) benchmarks/bench_core.py
@@ -65,12 +69,12 @@ demo-ifc: $(STAMP)  ## import Level 2 of the shared office model, route 10 pipes
 compare-training: $(STAMP)  ## warm start against PPO from scratch, and (256, 256) against the paper's 4 x 512
 	$(PY) benchmarks/compare_training.py
 
-train: $(STAMP)  ## retrain the three shipped models (models/drl-PRESET.zip), about 20 minutes
-	$(foreach w,$(PRESETS),$(PIPETOOL) train --weights $(w) --out models/drl-$(w).zip &&) true
+train: $(STAMP)  ## retrain the three shipped models (pipetool/models/drl-PRESET.zip), about 20 minutes
+	$(foreach w,$(PRESETS),$(PIPETOOL) train --weights $(w) --out pipetool/models/drl-$(w).zip &&) true
 
 ablations: $(STAMP)  ## retrain Figure 2's ablations (no angle feature; elbow reward -20), about 12 minutes
-	$(PIPETOOL) train --drop angle --out models/ablations/no-angle.zip
-	$(PIPETOOL) train --elbow-reward -20 --out models/ablations/elbow-20.zip
+	$(PIPETOOL) train --drop angle --out pipetool/models/ablations/no-angle.zip
+	$(PIPETOOL) train --elbow-reward -20 --out pipetool/models/ablations/elbow-20.zip
 
 # `make reproduce` writes under WORK (default: here): scenes/paper, layouts, renders.
 WORK    ?= .
@@ -80,12 +84,14 @@ RENDERS := $(WORK)/renders
 LAYOUT_FILES = $(foreach r,$(RUNS),$(LAYOUTS)/$(r)/*.layout.yaml)
 DONE = $(foreach r,$(RUNS),$(LAYOUTS)/$(r)/.done)
 
-$(SCENES)/.done: $(STAMP)
+$(SCENES)/.done: $(SETUP)
 	$(PIPETOOL) gen --n $(N) --seed $(SEED) --out $(SCENES)
 	@touch $@
 
-# layouts/METHOD__PRESET/.done; drl layouts also depend on the model they use.
-$(LAYOUTS)/%/.done: $(SCENES)/.done $$(if $$(findstring drl__,$$*),models/drl-$$(lastword $$(subst __, ,$$*)).zip)
+# layouts/METHOD__PRESET/.done; drl layouts also depend on the model they use: the shipped
+# pipetool/models/drl-PRESET.zip, and ./models/drl-PRESET.zip where `pipetool train` wrote one (route prefers it).
+DRL_MODELS = pipetool/models/drl-$(1).zip $(wildcard models/drl-$(1).zip)
+$(LAYOUTS)/%/.done: $(SCENES)/.done $$(if $$(findstring drl__,$$*),$$(call DRL_MODELS,$$(lastword $$(subst __, ,$$*))))
 	$(PIPETOOL) route $(SCENES)/*.yaml --method $(firstword $(subst __, ,$*)) \
 	  --weights $(lastword $(subst __, ,$*)) --jobs $(JOBS) --out $(LAYOUTS)/$* || [ $$? = 3 ]
 	@touch $@
@@ -95,7 +101,7 @@ $(RENDERS)/table2.md: $(DONE)
 	$(PIPETOOL) score --csv $(LAYOUT_FILES) > $(RENDERS)/routes.csv.tmp && mv $(RENDERS)/routes.csv.tmp $(RENDERS)/routes.csv
 	$(PY) -m pipetool.report table2 $(LAYOUT_FILES) --out $(RENDERS)/table2
 
-$(RENDERS)/figure2.png: $(wildcard models/*.log.csv models/ablations/*.log.csv) | $(STAMP)
+$(RENDERS)/figure2.png: $(wildcard pipetool/models/*.log.csv pipetool/models/ablations/*.log.csv models/*.log.csv models/ablations/*.log.csv) | $(SETUP)
 	$(PY) -m pipetool.report figure2 --out $@
 
 $(RENDERS)/figure3.png: $(DONE)

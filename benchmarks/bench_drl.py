@@ -1,7 +1,7 @@
 """`make bench-drl`: the shipped models on 200 generated rooms none of them trained on, against A*.
 
 Reports, per constraint setting: success rate, mean cost relative to the exact optimum, median inference per
-route (and its observation part), the training wall time to 95% success (from the model's sidecar); then the
+route (and its observation part), the training wall time to 95% success (from the model's metadata); then the
 environment's throughput with random masked actions and PPO's training throughput with the default network.
 Writes benchmarks/results/bench_drl.json. One process; torch on one thread.
 """
@@ -20,15 +20,14 @@ from pathlib import Path
 
 os.environ.setdefault("NUMBA_NUM_THREADS", "1")
 
-import yaml  # noqa: E402
-
 from pipetool.cost import PRESETS, route_cost  # noqa: E402
 from pipetool.generate import generate_room  # noqa: E402
 from pipetool.metrics import elbows, install_sum, moves  # noqa: E402
 from pipetool.grid import blocked_grid, install_field, pipe_ports  # noqa: E402
 from pipetool.rl.env import PipeRoutingEnv  # noqa: E402
+from pipetool.rl.modelfile import read_model_metadata  # noqa: E402
 from pipetool.rl.policy import load_policy  # noqa: E402
-from pipetool.solvers.drl import drl_route  # noqa: E402
+from pipetool.solvers.drl import SHIPPED_MODELS, drl_route  # noqa: E402
 from pipetool.solvers.exact import find_route  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -36,9 +35,9 @@ BENCH_SEED = 777  # rooms generate_room(777, i), i >= 1; training draws index 0 
 
 
 def bench_model(preset: str, n_rooms: int) -> dict:
-    path = ROOT / "models" / f"drl-{preset}.zip"
+    path = SHIPPED_MODELS / f"drl-{preset}.zip"
     policy = load_policy(path)
-    side = yaml.safe_load(path.with_suffix(".yaml").read_text())
+    side = read_model_metadata(path)
     w = PRESETS[preset]
     ok, ratios, times, obs_times, fails = 0, [], [], [], {}
     for i in range(1, n_rooms + 1):

@@ -8,7 +8,8 @@ best evaluation (success, cost / A*), the wall time to 95% success and the total
   scratch-256x2  PPO alone from random weights, 600,000 steps, with settings for learning from zero
                  (learning rate 3e-4, entropy 0.01, clip 0.2, discount 0.99)
 
-Logs and sidecars go to benchmarks/results/training/, the summary to benchmarks/results/compare_training.json.
+Models (their metadata inside; a readable .yaml copy beside each, the part that is committed) and logs go to
+benchmarks/results/training/, the summary to benchmarks/results/compare_training.json.
 About 20 minutes on 2 cores. `--only NAME` runs one variant (the others are read back from earlier runs).
 """
 
@@ -22,7 +23,8 @@ from pathlib import Path
 import yaml
 
 from pipetool.rl.config import TrainConfig
-from pipetool.rl.train import _history, train
+from pipetool.rl.modelfile import read_model_metadata
+from pipetool.rl.train import read_log, train
 
 ROOT = Path(__file__).resolve().parents[1]
 OUT = ROOT / "benchmarks" / "results" / "training"
@@ -44,14 +46,15 @@ def main() -> None:
             train(cfg, OUT / f"{name}.zip", log=lambda line, n=name: print(f"[{name}] {line}", flush=True))
     summary = {}
     for name in VARIANTS:
-        side, log = OUT / f"{name}.yaml", OUT / f"{name}.log.csv"
-        if side.exists():
-            m = yaml.safe_load(side.read_text())
+        model, side, log = OUT / f"{name}.zip", OUT / f"{name}.yaml", OUT / f"{name}.log.csv"
+        if model.exists() or side.exists():
+            # The metadata inside the model; the models are not committed, their readable .yaml copies are.
+            m = read_model_metadata(model) if model.exists() else yaml.safe_load(side.read_text())
             summary[name] = {"best": m["final_eval"], "time_to_95_success_s": m["time_to_95_success_s"],
                              "wall_time_s": m["wall_time_s"], "ppo_steps_per_s": m["ppo_steps_per_s"],
                              "complete": True}
         elif log.exists():  # a run stopped early: what its evaluation log shows so far
-            rows = _history(OUT / f"{name}.zip")[0]
+            rows = read_log(log)
             best = min(rows, key=lambda r: (-r["success_rate"], r["cost_ratio"] or float("inf")))
             reached = [r for r in rows if r["success_rate"] >= 0.95]
             ppo = [r for r in rows if r["phase"] == "ppo"]

@@ -179,8 +179,9 @@ def route(
                                "policy)."),
     weights: str = typer.Option(DEFAULT_PRESET, "--weights",
                                 help=f"A preset ({', '.join(PRESETS)}) or length=A,elbow=B,install=C."),
-    model: Optional[Path] = typer.Option(None, "--model", help="With --method drl: the model (.zip); default "
-                                         "the shipped models/drl-PRESET.zip for --weights."),
+    model: Optional[Path] = typer.Option(None, "--model", help="With --method drl: the model (a pipetool/model-2 "
+                                         ".zip, data only); default for --weights: ./models/drl-PRESET.zip if there, "
+                                         "else the shipped pipetool/models/drl-PRESET.zip."),
     out: Optional[Path] = typer.Option(None, "--out", help="Layout file for one scene (default: standard "
                                        "output), or a folder where x.yaml gives x.layout.yaml."),
     jobs: int = typer.Option(1, "--jobs", min=1, help="Worker processes for many scenes."),
@@ -198,7 +199,11 @@ def route(
         from .rl.policy import load_policy
         from .solvers.drl import default_model
 
-        policy = load_policy(model if model is not None else default_model(w.preset))
+        mpath = model if model is not None else default_model(w.preset)
+        policy = load_policy(mpath)
+        if policy.preset != w.preset:
+            _err(f"warning: {mpath} was trained for --weights {policy.preset}; its routes are scored with "
+                 f"{weights}, which it did not learn")
     targets: list[Optional[str]]
     if out is None:
         if len(scenes) > 1:
@@ -356,8 +361,9 @@ def train(
     weights: str = typer.Option(TrainConfig.preset, "--weights", help=f"Constraint preset: {', '.join(PRESETS)}."),
     timesteps: int = typer.Option(TrainConfig.timesteps, "--timesteps", min=0, help="PPO steps after the warm start."),
     seed: int = typer.Option(TrainConfig.seed, "--seed", help="Seeds the training rooms, the network and PPO."),
-    out: Optional[Path] = typer.Option(None, "--out", help="Model file (default models/drl-PRESET.zip); the "
-                                       "sidecar .yaml, the evaluation log .log.csv and a .ckpt.zip go beside it."),
+    out: Optional[Path] = typer.Option(None, "--out", help="Model file (default models/drl-PRESET.zip), replaced "
+                                       "only when the run finishes; a readable copy of its metadata .yaml, the "
+                                       "evaluation log .log.csv and the checkpoint .ckpt.zip go beside it."),
     net: str = typer.Option(",".join(map(str, TrainConfig.net)), "--net",
                             help="Shared MLP widths, e.g. 256,256, or 'paper' for 4 x 512."),
     bc_rooms: int = typer.Option(TrainConfig.bc_rooms, "--bc-rooms", min=0,
@@ -375,8 +381,12 @@ def train(
     gamma: float = typer.Option(TrainConfig.gamma, "--gamma", min=0.0, max=1.0, help="PPO's discount."),
     ent_coef: float = typer.Option(TrainConfig.ent_coef, "--ent-coef", min=0.0, help="PPO's entropy bonus."),
     clip_range: float = typer.Option(TrainConfig.clip_range, "--clip-range", min=0.0, help="PPO's clip range."),
+    checkpoint_every: int = typer.Option(TrainConfig.checkpoint_every, "--checkpoint-every", min=1,
+                                         help="PPO steps between checkpoints (.ckpt.zip, for --resume); one is also "
+                                         "written after the warm start and at the end."),
     resume: Optional[Path] = typer.Option(None, "--resume", help="Continue PPO from a checkpoint (.ckpt.zip) "
-                                          "for --timesteps more steps, keeping --out's evaluation history."),
+                                          "for --timesteps more steps, keeping its evaluation history; --weights, "
+                                          "--net, --drop and --elbow-reward must be the checkpoint's."),
 ) -> None:
     """Train the learned router: behaviour cloning and DAgger on the exact router, then masked PPO."""
     if weights not in PRESETS:
@@ -401,7 +411,7 @@ def train(
     cfg = TrainConfig(preset=weights, timesteps=timesteps, seed=seed, net=widths, bc_rooms=bc_rooms,
                       dagger_rounds=dagger_rounds, dagger_rooms=dagger_rooms, elbow_reward=elbow_reward,
                       drop=tuple(drop), eval_every=eval_every, eval_rooms=eval_rooms, learning_rate=learning_rate,
-                      gamma=gamma, ent_coef=ent_coef, clip_range=clip_range)
+                      gamma=gamma, ent_coef=ent_coef, clip_range=clip_range, checkpoint_every=checkpoint_every)
     out = out or Path("models") / f"drl-{weights}.zip"
     with _progress(max(timesteps, 2), "train PPO") as bar:
         task = bar.add_task("train", total=timesteps)

@@ -15,6 +15,7 @@ import platform
 import statistics
 import sys
 from pathlib import Path
+from typing import Optional
 
 from .fileio import write_atomic
 from .paper import CONSTRAINT_LABELS, MACHINE, TABLE2
@@ -78,17 +79,21 @@ def _read_log(path: Path) -> list[dict]:
 
 
 FIGURE2_RUNS = {
-    "(a) observation": [("all features (shipped)", "models/drl-length+elbow+install.log.csv"),
-                        ("without angle", "models/ablations/no-angle.log.csv")],
-    "(b) reward": [("elbow -5 (shipped)", "models/drl-length+elbow+install.log.csv"),
-                   ("elbow -20", "models/ablations/elbow-20.log.csv")],
+    "(a) observation": [("all features (shipped)", "drl-length+elbow+install.log.csv"),
+                        ("without angle", "ablations/no-angle.log.csv")],
+    "(b) reward": [("elbow -5 (shipped)", "drl-length+elbow+install.log.csv"),
+                   ("elbow -20", "ablations/elbow-20.log.csv")],
 }
+"""Evaluation logs, relative to a models folder: ./models/ in the working directory where `pipetool train`
+wrote one, else the shipped pipetool/models/ (pipetool.solvers.drl.model_file)."""
 
 
-def figure2(out: Path, root: Path = ROOT) -> None:
+def figure2(out: Path, models: Optional[Path] = None) -> None:
     """Success rate (top) and cost relative to A* (bottom) against training time, for the observation and
-    the reward ablations: the analogue of the paper's Figure 2."""
+    the reward ablations: the analogue of the paper's Figure 2. `models`: read every log from that folder."""
     import matplotlib
+
+    from .solvers.drl import model_file
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
@@ -97,7 +102,7 @@ def figure2(out: Path, root: Path = ROOT) -> None:
     for col, (title, runs) in enumerate(FIGURE2_RUNS.items()):
         top, bottom = axes[0, col], axes[1, col]
         for label, rel in runs:
-            path = root / rel
+            path = models / rel if models is not None else model_file(rel)
             if not path.exists():
                 top.text(0.5, 0.5, f"missing: {rel}", transform=top.transAxes, ha="center")
                 continue

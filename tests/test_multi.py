@@ -280,7 +280,7 @@ def test_drl_routes_thick_pipes_one_after_another_without_clashes():
     from pipetool.rl.policy import load_policy
     from pipetool.scoring import score_routes
 
-    model = Path(__file__).resolve().parents[1] / "models" / "drl-length+elbow+install.zip"
+    model = Path(__file__).resolve().parents[1] / "pipetool" / "models" / "drl-length+elbow+install.zip"
     policy = load_policy(model)
     routed = total = thick = 0
     for seed in range(4):

@@ -1,9 +1,13 @@
-"""`make reproduce` end to end on three rooms, into a temporary folder, and a second run that redoes nothing."""
+"""`make reproduce` end to end on three rooms, into a temporary folder, and a second run that redoes nothing.
+
+It runs the Makefile's chain with the pipetool this test runs under (NO_SETUP=1, PIPETOOL and PY given), so
+the suite never creates a virtual environment or installs anything."""
 
 from __future__ import annotations
 
 import shutil
 import subprocess
+import sys
 from pathlib import Path
 
 import pytest
@@ -14,7 +18,10 @@ pytestmark = pytest.mark.skipif(shutil.which("make") is None, reason="needs make
 
 
 def test_reproduce_smoke(tmp_path):
-    args = ["make", "-C", str(ROOT), "reproduce", "N=3", "JOBS=1", f"WORK={tmp_path}"]
+    pipetool = Path(sys.executable).with_name("pipetool")
+    assert pipetool.exists(), f"{pipetool}: the suite runs under an installed pipetool (make test installs it)"
+    args = ["make", "-C", str(ROOT), "reproduce", "N=3", "JOBS=2", f"WORK={tmp_path}", "NO_SETUP=1",
+            f"PIPETOOL={pipetool}", f"PY={sys.executable}"]
     r = subprocess.run(args, capture_output=True, text=True, timeout=600)
     assert r.returncode == 0, r.stdout[-3000:] + r.stderr[-3000:]
     renders = tmp_path / "renders"

@@ -2,7 +2,15 @@
 
 from __future__ import annotations
 
+import io
+import os
+import pickle
 import random
+import signal
+import subprocess
+import sys
+import time
+import zipfile
 from pathlib import Path
 
 import numpy as np
@@ -22,7 +30,10 @@ from pipetool.scene import scene_from_dict  # noqa: E402
 from conftest import tiny_scene  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[1]
-SHIPPED = ROOT / "models" / "drl-length+elbow+install.zip"
+SHIPPED_DIR = ROOT / "pipetool" / "models"
+SHIPPED = SHIPPED_DIR / "drl-length+elbow+install.zip"
+TINY = dict(n_envs=2, n_steps=64, batch_size=64, n_epochs=1, eval_rooms=2)
+"""A PPO run small enough for a test."""
 
 
 def corridor(**over):
@@ -137,11 +148,18 @@ def tiny_model(tmp_path_factory):
 
 
 def test_training_smoke_saves_and_reloads(tiny_model, tmp_path):
+    from pipetool.rl.modelfile import MODEL_META, read_model_metadata
     from pipetool.rl.policy import load_policy
 
     out, meta = tiny_model
     assert out.exists() and out.with_suffix(".yaml").exists() and out.with_suffix(".log.csv").exists()
     side = yaml.safe_load(out.with_suffix(".yaml").read_text())
+    assert side == read_model_metadata(out) == meta and side["format"] == "pipetool/model-2"  # the copy is the inside
+    with zipfile.ZipFile(out) as z:
+        assert z.namelist() == [MODEL_META, "layer0.weight.npy", "layer0.bias.npy", "layer1.weight.npy",
+                                "layer1.bias.npy", "head.weight.npy", "head.bias.npy"]
+    assert [r["timesteps"] for r in side["evaluations"]] == [int(line.split(",")[1]) for line in
+                                                             out.with_suffix(".log.csv").read_text().splitlines()[1:]]
     assert side["timesteps"] >= 256 and side["config"]["preset"] == "length+elbow+install"
     assert set(side["final_eval"]) >= {"success_rate", "cost_ratio", "route_ms_median", "observe_ms_median"}
     log = out.with_suffix(".log.csv").read_text().splitlines()
@@ -152,11 +170,11 @@ def test_training_smoke_saves_and_reloads(tiny_model, tmp_path):
 
 def test_numpy_policy_matches_torch(tiny_model):
     import torch
-    from sb3_contrib import MaskablePPO
 
     from pipetool.rl.policy import NumpyPolicy
+    from pipetool.rl.train import ckpt_path, load_checkpoint_model
 
-    model = MaskablePPO.load(str(tiny_model[0]), device="cpu")
+    model = load_checkpoint_model(ckpt_path(tiny_model[0]))  # a fresh MaskablePPO with the checkpoint's state
     fast = NumpyPolicy.from_sb3(model, "length+elbow+install", ())
     env = PipeRoutingEnv()
     for seed in range(5):
@@ -186,11 +204,11 @@ def test_bad_model_file_is_a_clear_error(cli, write_yaml, tmp_path):
     bad.write_text("not a zip")
     r = cli("route", p, "--method", "drl", "--model", bad)
     assert r.exit_code == 1
-    assert r.stderr.startswith(f"Error: {bad}: not a pipetool model (MaskablePPO zip): ")
+    assert r.stderr.startswith(f"Error: {bad}: not a pipetool model (pipetool/model-2 zip): ")
     assert "Traceback" not in r.output
     r = cli("route", p, "--method", "drl", "--model", tmp_path / "none.zip")
     assert r.exit_code == 1 and r.stderr == (f"Error: {tmp_path / 'none.zip'}: no such model file (train one with "
-                                             "`pipetool train`, or use the shipped models in models/)\n")
+                                             "`pipetool train`, or leave out --model to use the shipped one)\n")
     r = cli("route", p, "--model", bad)
     assert r.exit_code == 2 and r.stderr == "Error: --model: only with --method drl\n"
 
@@ -272,3 +290,372 @@ def test_drl_failure_is_recorded_with_exit_3(cli, write_yaml, tmp_path, tiny_mod
     assert r.exit_code == 3
     route = yaml.safe_load(out.read_text())["routes"][0]
     assert route["status"] == "failed" and route["reason"].startswith("the policy did not reach the end: ")
+
+
+# --- model files are data only (issue: a shared model must never run code) -----------------------------
+
+
+class _Payload:
+    """Unpickling this creates `path`: what a hostile model's pickled entry would do (or worse)."""
+
+    def __init__(self, path: Path):
+        self.path = str(path)
+
+    def __reduce__(self):
+        return open, (self.path, "w")
+
+
+def sb3_style_zip(path: Path, marker: Path) -> Path:
+    """A stable-baselines3-style model whose `data` (JSON with a ":serialized:" pickle, as SB3 writes it) and
+    `policy.pth` run the payload when unpickled."""
+    import base64
+    import json
+
+    blob = pickle.dumps(_Payload(marker))
+    data = {"policy_class": {":type:": "<class 'abc.ABCMeta'>", ":serialized:": base64.b64encode(blob).decode()}}
+    with zipfile.ZipFile(path, "w") as z:
+        z.writestr("data", json.dumps(data))
+        z.writestr("pytorch_variables.pth", blob)
+        z.writestr("policy.pth", blob)
+        z.writestr("_stable_baselines3_version", "2.9.2")
+    return path
+
+
+EVIL_MESSAGE = ("`data` is a pickled entry (a stable-baselines3 model?); pipetool loads only data-only models "
+                "(pipetool/model-2: pipetool-model.yaml and .npy arrays): retrain it with `pipetool train`")
+
+
+def test_a_pickled_model_is_refused_without_running_it(cli, write_yaml, tmp_path):
+    import base64
+    import json
+
+    from pipetool.errors import InputError
+    from pipetool.rl.policy import load_policy
+
+    canary, marker = tmp_path / "canary", tmp_path / "pwned"
+    evil = sb3_style_zip(tmp_path / "evil.zip", marker)
+    # The payload is live: unpickling the entry SB3 would unpickle creates the file it names.
+    live = sb3_style_zip(tmp_path / "live.zip", canary)
+    blob = json.loads(zipfile.ZipFile(live).read("data"))["policy_class"][":serialized:"]
+    pickle.loads(base64.b64decode(blob))
+    assert canary.exists()
+
+    with pytest.raises(InputError) as e:
+        load_policy(evil)
+    assert str(e.value) == f"{evil}: {EVIL_MESSAGE}"
+    r = cli("route", write_yaml(tiny_scene()), "--method", "drl", "--model", evil)
+    assert r.exit_code == 1 and r.stderr == f"Error: {evil}: {EVIL_MESSAGE}\n"
+    assert not marker.exists()
+
+
+def _tiny_model_bytes(src: Path, change) -> bytes:
+    """The entries of a real model, passed through change(entries: dict name -> bytes), zipped again."""
+    with zipfile.ZipFile(src) as z:
+        entries = {n: z.read(n) for n in z.namelist()}
+    change(entries)
+    buf = io.BytesIO()
+    with zipfile.ZipFile(buf, "w", zipfile.ZIP_DEFLATED) as z:
+        for n, data in entries.items():
+            z.writestr(n, data)
+    return buf.getvalue()
+
+
+def _npy(a, allow_pickle=False) -> bytes:
+    b = io.BytesIO()
+    np.save(b, a, allow_pickle=allow_pickle)
+    return b.getvalue()
+
+
+def _meta_edit(**over):
+    def change(entries):
+        meta = yaml.safe_load(entries["pipetool-model.yaml"])
+        for k, v in over.items():
+            meta[k] = v
+        entries["pipetool-model.yaml"] = yaml.safe_dump(meta).encode()
+    return change
+
+
+MALFORMED = {
+    "object array": (lambda e, m: e.__setitem__("head.bias.npy", _npy(np.array([_Payload(m)] * 6, dtype=object), True)),
+                     "entry `head.bias.npy` holds Python objects or records (object); pipetool reads only plain "
+                     "numeric arrays"),
+    "wrong shape": (lambda e, m: e.__setitem__("head.weight.npy", _npy(np.zeros((5, 256), np.float32))),
+                    "entry `head.weight.npy`: shape (5, 256), expected (6, 256): retrain it with `pipetool train`"),
+    "float64 weights": (lambda e, m: e.__setitem__("head.bias.npy", _npy(np.zeros(6))),
+                        "entry `head.bias.npy`: dtype <f8, expected <f4"),
+    "no metadata": (lambda e, m: e.pop("pipetool-model.yaml"),
+                    "no `pipetool-model.yaml` entry: not a pipetool model (pipetool/model-2): retrain it with "
+                    "`pipetool train`"),
+    "unknown format": (lambda e, m: _meta_edit(format="pipetool/model-9")(e),
+                       "pipetool-model.yaml: format: 'pipetool/model-9' is not 'pipetool/model-2' (the only model "
+                       "format this pipetool reads): retrain it with `pipetool train`"),
+    "net against shapes": (lambda e, m: _meta_edit(config={"preset": "length", "net": [128, 256], "drop": []})(e),
+                           "entry `layer0.weight.npy`: shape (256, 98), expected (128, 98): retrain it with "
+                           "`pipetool train`"),
+    "observation size": (lambda e, m: _meta_edit(observation_size=78)(e),
+                         "model expects 78 observation features, this pipetool computes 98 (drop=[]): retrain it "
+                         "with `pipetool train`"),
+    "extra entry": (lambda e, m: e.__setitem__("notes.txt", b"hi"),
+                    "unexpected entry `notes.txt`; expected a model (pipetool/model-2 zip: pipetool-model.yaml and "
+                    ".npy arrays)"),
+    "missing layer": (lambda e, m: e.pop("layer1.bias.npy"),
+                      "missing entry `layer1.bias.npy`; expected a model (pipetool/model-2 zip: pipetool-model.yaml "
+                      "and .npy arrays)"),
+    "pickle beside the weights": (lambda e, m: e.__setitem__("extra.pkl", pickle.dumps(_Payload(m))),
+                                  "`extra.pkl` is a pickled entry; pipetool loads only data-only models "
+                                  "(pipetool/model-2: pipetool-model.yaml and .npy arrays): retrain it with "
+                                  "`pipetool train`"),
+}
+
+
+@pytest.mark.parametrize("case", list(MALFORMED))
+def test_malformed_models_are_one_line_errors(tiny_model, tmp_path, case):
+    from pipetool.errors import InputError
+    from pipetool.rl.policy import load_policy
+
+    change, message = MALFORMED[case]
+    marker = tmp_path / "pwned"
+    bad = tmp_path / "bad.zip"
+    bad.write_bytes(_tiny_model_bytes(tiny_model[0], lambda e: change(e, marker)))
+    with pytest.raises(InputError) as e:
+        load_policy(bad)
+    assert str(e.value) == f"{bad}: {message}"
+    assert not marker.exists()
+
+
+def test_metadata_is_read_with_the_safe_yaml_loader(tiny_model, tmp_path):
+    from pipetool.errors import InputError
+    from pipetool.rl.policy import load_policy
+
+    marker = tmp_path / "pwned"
+    bad = tmp_path / "bad.zip"
+    tag = f"format: !!python/object/apply:builtins.open [{str(marker)!r}, 'w']\n".encode()
+    bad.write_bytes(_tiny_model_bytes(tiny_model[0], lambda e: e.__setitem__("pipetool-model.yaml", tag)))
+    with pytest.raises(InputError) as e:
+        load_policy(bad)
+    assert str(e.value).startswith(f"{bad}: pipetool-model.yaml: ") and "\n" not in str(e.value)
+    assert not marker.exists()
+
+
+def test_a_zip_bomb_is_refused_unread(tmp_path):
+    """300 MB of zeros compress to 300 kB; the declared size is checked before anything is inflated."""
+    from pipetool.errors import InputError
+    from pipetool.rl.modelfile import MAX_MODEL_BYTES
+    from pipetool.rl.policy import load_policy
+
+    bomb = tmp_path / "bomb.zip"
+    with zipfile.ZipFile(bomb, "w", zipfile.ZIP_DEFLATED, compresslevel=1) as z:
+        z.writestr("pipetool-model.yaml", "format: pipetool/model-2\n")
+        with z.open("layer0.weight.npy", "w", force_zip64=True) as f:
+            chunk = bytes(2**20)
+            for _ in range(300):
+                f.write(chunk)
+    assert bomb.stat().st_size < 2_000_000 and MAX_MODEL_BYTES == 256 * 2**20
+    with pytest.raises(InputError) as e:
+        load_policy(bomb)
+    assert str(e.value) == (f"{bomb}: its entries declare 300 MiB uncompressed, more than the 256 MiB a pipetool model "
+                            "may hold (a zip bomb?)")
+
+
+def test_loading_and_routing_import_neither_torch_nor_sb3():
+    code = ("import sys\n"
+            "from pipetool.generate import generate_room\n"
+            "from pipetool.grid import blocked_grid, pipe_ports\n"
+            "from pipetool.rl.policy import load_policy\n"
+            "from pipetool.solvers.drl import default_model, drl_route\n"
+            "p = load_policy(default_model('length+elbow+install'))\n"
+            "s = generate_room(1, 1)\n"
+            "b = blocked_grid(s)\n"
+            "assert drl_route(p, ~b, b, *pipe_ports(s, s.pipes[0])).cells is not None\n"
+            "print(','.join(m for m in ('torch', 'stable_baselines3', 'sb3_contrib') if m in sys.modules))\n")
+    r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, cwd=ROOT / "tests")
+    assert r.returncode == 0, r.stderr
+    assert r.stdout.strip() == ""
+
+
+def test_shipped_models_are_data_only_and_packaged(tmp_path, monkeypatch):
+    from pipetool.rl.modelfile import MODEL_META, read_model_metadata
+    from pipetool.rl.policy import load_policy
+    from pipetool.solvers.drl import SHIPPED_MODELS, default_model
+
+    assert SHIPPED_MODELS == SHIPPED_DIR
+    monkeypatch.chdir(tmp_path)
+    assert default_model("length") == SHIPPED_DIR / "drl-length.zip"  # no ./models here
+    (tmp_path / "models").mkdir()
+    (tmp_path / "models" / "drl-length.zip").write_bytes((SHIPPED_DIR / "drl-length.zip").read_bytes())
+    assert default_model("length") == Path("models") / "drl-length.zip"  # what `pipetool train` wrote comes first
+    zips = sorted(SHIPPED_DIR.glob("drl-*.zip")) + sorted((SHIPPED_DIR / "ablations").glob("*.zip"))
+    assert [z.name for z in zips] == ["drl-length+elbow+install.zip", "drl-length+elbow.zip", "drl-length.zip",
+                                      "elbow-20.zip", "no-angle.zip"]
+    for z in zips:
+        with zipfile.ZipFile(z) as f:
+            names = f.namelist()
+        assert names[0] == MODEL_META and all(n.endswith(".npy") for n in names[1:]), names
+        meta = read_model_metadata(z)
+        assert yaml.safe_load(z.with_suffix(".yaml").read_text()) == meta  # the readable copy is the inside
+        assert z.with_suffix(".log.csv").exists() and len(meta["evaluations"]) >= 10
+        policy = load_policy(z)
+        assert policy.preset == meta["config"]["preset"] and list(policy.drop) == meta["config"]["drop"]
+
+
+# --- training: output checked first, nothing replaced until the end, data-only checkpoints ------------
+
+
+def _no_training(monkeypatch):
+    import pipetool.rl.train as tr
+
+    def boom(*a, **k):
+        raise AssertionError("training work started")
+
+    for name in ("collect", "PipeRoutingEnv", "_new_model"):
+        monkeypatch.setattr(tr, name, boom)
+    monkeypatch.setattr(tr.EvalSet, "build", boom)
+
+
+def test_an_unwritable_output_fails_before_any_training(cli, tmp_path, monkeypatch):
+    from pipetool.errors import OutputError
+    from pipetool.rl.train import train
+
+    _no_training(monkeypatch)
+    blocker = tmp_path / "a-file"
+    blocker.write_text("")
+    out = blocker / "m.zip"  # its folder is a regular file: as root, the only way to be refused writing
+    r = cli("train", "--out", out, "--timesteps", "0", "--bc-rooms", "0")
+    assert r.exit_code == 1 and r.stderr == f"Error: {out}: cannot write: {blocker} is not a folder\n"
+
+    def refuse(*a, **k):  # a read-only folder, as a user who is not root sees one
+        raise PermissionError(13, "Permission denied")
+
+    monkeypatch.setattr("pipetool.rl.train.tempfile.mkstemp", refuse)
+    with pytest.raises(OutputError) as e:
+        train(TrainConfig(), tmp_path / "ro" / "m.zip")
+    assert str(e.value) == f"{tmp_path / 'ro' / 'm.zip'}: cannot write: Permission denied"
+
+
+def test_train_checkpoint_every_option(cli, tmp_path, monkeypatch):
+    """`pipetool train --checkpoint-every N` sets TrainConfig.checkpoint_every (the CLI's part)."""
+    import inspect
+
+    import pipetool.cli
+
+    if "checkpoint_every" not in inspect.signature(pipetool.cli.train).parameters:
+        pytest.skip("pipetool train has no --checkpoint-every yet")
+    seen = {}
+
+    def fake(cfg, out, **kw):
+        seen["cfg"] = cfg
+        return {"final_eval": {"success_rate": 1.0, "cost_ratio": 1.0}, "selected_at_timesteps": 0, "wall_time_s": 0}
+
+    monkeypatch.setattr("pipetool.rl.train.train", fake)
+    r = cli("train", "--out", tmp_path / "m.zip", "--checkpoint-every", "5000")
+    assert r.exit_code == 0, r.output
+    assert seen["cfg"].checkpoint_every == 5000
+
+
+def test_resuming_needs_a_matching_data_only_checkpoint(tiny_model, tmp_path, monkeypatch):
+    from pipetool.errors import InputError
+    from pipetool.rl.train import ckpt_path, train
+
+    _no_training(monkeypatch)  # both are refused before any work
+    ckpt = ckpt_path(tiny_model[0])
+    with pytest.raises(InputError) as e:
+        train(TrainConfig(net=(64,), drop=("angle",), **TINY), tmp_path / "m.zip", resume=ckpt)
+    assert str(e.value) == (f"{ckpt}: checkpoint of another run: net is [256, 256] there, [64] here, drop is [] there, "
+                            "['angle'] here; resume with the same --weights, --net, --drop and --elbow-reward, or "
+                            "train without --resume")
+    marker = tmp_path / "pwned"
+    old = sb3_style_zip(tmp_path / "m.ckpt.zip", marker)  # what the previous pipetool wrote: an SB3 zip
+    with pytest.raises(InputError) as e:
+        train(TrainConfig(**TINY), tmp_path / "m.zip", resume=old)
+    assert str(e.value) == (f"{old}: `data` is a pickled entry (a stable-baselines3 model?); pipetool loads only "
+                            "data-only checkpoints (pipetool/checkpoint-1: pipetool-checkpoint.yaml and .npy arrays): "
+                            "start the run again without --resume")
+    assert not marker.exists()
+
+
+def test_checkpoint_restores_the_whole_ppo_state(tiny_model, tmp_path):
+    """A fresh MaskablePPO given the checkpoint's state writes the same checkpoint again: policy (value head
+    included), Adam's moments and steps, timesteps, evaluations and the best weights."""
+    from pipetool.rl.modelfile import read_checkpoint
+    from pipetool.rl.train import _Resumed, _checkpoint, ckpt_path, config_from_doc, load_checkpoint_model
+
+    ckpt = ckpt_path(tiny_model[0])
+    meta, arrays = read_checkpoint(ckpt)
+    cfg = config_from_doc(meta["config"])
+    model = load_checkpoint_model(ckpt)
+    state = _Resumed(ckpt, cfg)
+    again = _checkpoint(model, cfg, state.rows, state.best, meta["wall_s"])
+    path = tmp_path / "again.ckpt.zip"
+    path.write_bytes(again)
+    meta2, arrays2 = read_checkpoint(path)
+    assert meta2 == meta and arrays2.keys() == arrays.keys()
+    assert all(np.array_equal(arrays[k], arrays2[k]) for k in arrays)
+    assert any(k.startswith("optimizer/") for k in arrays) and "policy/value_net.weight.npy" in arrays
+
+
+def test_an_interrupted_run_leaves_the_previous_model_and_a_checkpoint(tiny_model, tmp_path):
+    """The model is replaced only at the end; checkpoints come every checkpoint_every PPO steps."""
+    import shutil
+
+    from pipetool.rl.modelfile import read_checkpoint
+    from pipetool.rl.train import ckpt_path, train
+
+    out = tmp_path / "m.zip"
+    shutil.copy(tiny_model[0], out)
+    before = out.read_bytes()
+
+    def stop(done, total):
+        if done >= 200:
+            raise KeyboardInterrupt
+
+    cfg = TrainConfig(timesteps=10**6, bc_rooms=0, critic_warmup_rooms=0, eval_every=10**6, checkpoint_every=64,
+                      **TINY)
+    with pytest.raises(KeyboardInterrupt):
+        train(cfg, out, log=lambda line: None, progress=stop)
+    assert out.read_bytes() == before
+    meta, _ = read_checkpoint(ckpt_path(out))
+    assert 64 <= meta["num_timesteps"] < 200 and meta["config"]["checkpoint_every"] == 64
+
+
+def test_kill_9_during_training_then_resume(cli, write_yaml, tiny_model, tmp_path):
+    """A real `pipetool train` killed with SIGKILL after its checkpoint and some later evaluations: the previous
+    model is untouched and still routes; resuming drops the log rows past the checkpoint, so the log's
+    timesteps never go backwards, and writes a model that loads."""
+    import shutil
+
+    from pipetool.rl.modelfile import read_checkpoint
+    from pipetool.rl.policy import load_policy
+    from pipetool.rl.train import ckpt_path, read_log, train
+
+    out = tmp_path / "m.zip"
+    shutil.copy(tiny_model[0], out)
+    before = out.read_bytes()
+    ckpt, log = ckpt_path(out), out.with_suffix(".log.csv")
+    args = [sys.executable, "-m", "pipetool", "train", "--out", str(out), "--timesteps", "10000000", "--bc-rooms", "2",
+            "--dagger-rounds", "0", "--eval-rooms", "2", "--eval-every", "512"]
+    with open(tmp_path / "train.out", "w") as sink:
+        proc = subprocess.Popen(args, stdout=sink, stderr=subprocess.STDOUT, cwd=tmp_path)
+        try:
+            deadline = time.monotonic() + 120
+            while not (ckpt.exists() and log.exists() and "\nppo," in log.read_text()):
+                assert proc.poll() is None, (tmp_path / "train.out").read_text()
+                assert time.monotonic() < deadline, "no checkpoint and PPO evaluation within 120 s"
+                time.sleep(0.05)
+        finally:
+            os.kill(proc.pid, signal.SIGKILL)
+            proc.wait()
+    assert proc.returncode == -signal.SIGKILL
+    assert out.read_bytes() == before  # the previous model, whole and unchanged
+    load_policy(out)
+    r = cli("route", write_yaml(tiny_scene()), "--method", "drl", "--model", out, "--out", tmp_path / "l.layout.yaml")
+    assert r.exit_code in (0, 3), r.output
+    saved = read_checkpoint(ckpt)[0]
+    assert max(row["timesteps"] for row in read_log(log)) > saved["num_timesteps"]  # rows past the checkpoint
+
+    meta = train(TrainConfig(timesteps=128, eval_every=64, **TINY), out, resume=ckpt, log=lambda line: None)
+    steps = [row["timesteps"] for row in read_log(log)]
+    assert steps == sorted(steps) and steps == [row["timesteps"] for row in meta["evaluations"]]
+    key = lambda rows: [(row["phase"], row["timesteps"], row["wall_s"]) for row in rows]  # noqa: E731
+    assert key(read_log(log))[: len(saved["evaluations"])] == key(saved["evaluations"])
+    assert meta["timesteps"] >= saved["num_timesteps"] + 128
+    assert load_policy(out).layers[0][0].shape == (256, obs_size())

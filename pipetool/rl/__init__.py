@@ -1,4 +1,5 @@
-"""The learned router: the paper's environment (env), PPO training (train) and the greedy rollout (policy).
+"""The learned router: the paper's environment (env), PPO training (train), the greedy rollout (policy) and the
+data-only model and checkpoint files (modelfile).
 
 `import pipetool.rl.env` registers the gymnasium id "pipetool/PipeRouting-v0".
 """

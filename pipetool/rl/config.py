@@ -84,7 +84,9 @@ class TrainConfig:
     eval_rooms: int = 50
     """Fixed, seeded evaluation rooms the training never sees."""
     checkpoint_every: int = 100_000
-    """PPO steps between checkpoints (NAME.ckpt.zip, resumable)."""
+    """PPO steps between checkpoints (NAME.ckpt.zip, data only, for `train --resume`; `--checkpoint-every`); one is
+    also written after the warm start and at the end. Until the run ends the best weights so far live there: the
+    output model is replaced only then. 0: only those two."""
     threads: int = 1
     """Torch threads."""
     reward_scale: float = 0.01

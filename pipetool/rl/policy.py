@@ -8,7 +8,6 @@ from pathlib import Path
 from typing import Optional
 
 import numpy as np
-import yaml
 
 from ..errors import InputError
 
@@ -33,48 +32,40 @@ class NumpyPolicy:
         return int(np.argmax(np.where(mask, self.logits(obs), -np.inf)))
 
     @classmethod
-    def from_sb3(cls, model, preset: str, drop: tuple[str, ...]) -> "NumpyPolicy":
-        sd = {k: v.detach().cpu().numpy().astype(np.float32) for k, v in model.policy.state_dict().items()}
+    def from_state_dict(cls, sd: dict, preset: str, drop: tuple[str, ...]) -> "NumpyPolicy":
+        """From a MaskablePPO policy's state dict (name -> array): the shared extractor's Linear layers, then
+        the action head; the value head is left out."""
+        sd = {k: np.asarray(v, dtype=np.float32) for k, v in sd.items()}
         layers, i = [], 0
         while f"features_extractor.net.{i}.weight" in sd:
             layers.append((sd[f"features_extractor.net.{i}.weight"], sd[f"features_extractor.net.{i}.bias"]))
             i += 2  # Linear, ReLU, Linear, ReLU, ...
         return cls(tuple(layers), (sd["action_net.weight"], sd["action_net.bias"]), preset, tuple(drop))
 
+    @classmethod
+    def from_sb3(cls, model, preset: str, drop: tuple[str, ...]) -> "NumpyPolicy":
+        """From a live MaskablePPO model (training); the arrays are copies."""
+        sd = {k: v.detach().cpu().numpy().astype(np.float32) for k, v in model.policy.state_dict().items()}
+        return cls.from_state_dict(sd, preset, drop)
+
 
 def sidecar_path(model_path: Path) -> Path:
+    """NAME.yaml beside NAME.zip: a copy of the metadata inside the model, for people (and diffs); pipetool
+    never reads it."""
     return model_path.with_suffix(".yaml")
 
 
 def load_policy(path) -> NumpyPolicy:
-    """Load a model written by `pipetool train` (the .zip and its sidecar .yaml); a bad file is an InputError."""
+    """Load a model written by `pipetool train` (pipetool/model-2: one zip of metadata and .npy weights,
+    see pipetool.rl.modelfile); a bad file is an InputError. Data only: nothing in the file is unpickled or
+    run, and neither torch nor stable-baselines3 is imported."""
+    from .modelfile import read_model
+
     path = Path(path)
     if not path.exists():
-        raise InputError(str(path), "no such model file (train one with `pipetool train`, or use the shipped "
-                                    "models in models/)")
-    meta_path = sidecar_path(path)
-    try:
-        meta = yaml.safe_load(meta_path.read_text()) if meta_path.exists() else {}
-        config = (meta or {}).get("config", {})
-    except (OSError, yaml.YAMLError) as e:
-        raise InputError(str(meta_path), f"unreadable model sidecar: {e}") from None
-    try:
-        from sb3_contrib import MaskablePPO
-    except ImportError:
-        raise InputError(str(path), "loading a model needs the learned router's dependencies: "
-                                    "pip install -e '.[rl]' (make does this)") from None
-    try:
-        model = MaskablePPO.load(str(path), device="cpu")
-    except Exception as e:  # a zip that is not a MaskablePPO model fails in many ways, all of them bad input
-        raise InputError(str(path), f"not a pipetool model (MaskablePPO zip): {type(e).__name__}: {e}") from None
-    drop = tuple(config.get("drop", ()))
-    policy = NumpyPolicy.from_sb3(model, config.get("preset", "length+elbow+install"), drop)
-    n_in = policy.layers[0][0].shape[1] if policy.layers else policy.head[0].shape[1]
-    from .features import obs_size
-
-    if n_in != obs_size(drop):
-        raise InputError(str(path), f"model expects {n_in} observation features, this pipetool computes "
-                                    f"{obs_size(drop)} (drop={list(drop)}): retrain it")
+        raise InputError(str(path), "no such model file (train one with `pipetool train`, or leave out --model "
+                                    "to use the shipped one)")
+    _, policy = read_model(path)
     _warm_kernels(policy)
     return policy
 

@@ -2,18 +2,21 @@
 
 from __future__ import annotations
 
+import csv
 import os
 import platform
 import statistics
+import tempfile
 import time
-from dataclasses import asdict, dataclass
+from dataclasses import asdict, dataclass, fields
 from pathlib import Path
 from typing import Callable, Optional
 
 import numpy as np
 
 from ..cost import PRESETS, integer_weights, route_cost
-from ..fileio import dump_yaml, write_atomic
+from ..errors import InputError, OutputError
+from ..fileio import write_atomic
 from ..generate import generate_room
 from ..metrics import elbows, install_sum, moves
 from ..scene import FREE
@@ -21,8 +24,9 @@ from ..solvers.exact import find_route, reverse_cost_field
 from .config import EVAL_SEED, TRAIN_INDEX, TrainConfig
 from .env import PipeRoutingEnv, RoutingTask
 from .features import obs_size
+from .modelfile import (CKPT_META, N_ACTIONS, checkpoint_bytes, policy_arrays, read_checkpoint, read_model_metadata,
+                        write_metadata_copy, write_model)
 from .policy import NumpyPolicy, greedy_route, sidecar_path
-
 
 
 @dataclass
@@ -219,26 +223,221 @@ def warm_critic(model, cfg: TrainConfig, rng: np.random.Generator, log: Callable
         f"(return variance {float(ret.var()):.4f})")
 
 
-def _history(out: Path) -> tuple[list[dict], dict]:
-    """The evaluation rows of an earlier run writing `out`, and its selected (best) evaluation."""
-    log_path, side = out.with_suffix(".log.csv"), sidecar_path(out)
-    rows: list[dict] = []
-    if log_path.exists():
-        import csv
+def read_log(path: Path) -> list[dict]:
+    """The rows of an evaluation log (NAME.log.csv), typed: phase a string, timesteps an int, the rest floats or
+    None."""
+    with open(path) as f:
+        return [{k: (v if k == "phase" else None if v == "" else int(v) if k == "timesteps" else float(v))
+                 for k, v in r.items()} for r in csv.DictReader(f)]
 
-        with open(log_path) as f:
-            for r in csv.DictReader(f):
-                rows.append({k: (v if k == "phase" else None if v == "" else int(v) if k == "timesteps" else float(v))
-                             for k, v in r.items()})
-    best: dict = {}
-    if side.exists() and out.exists():
-        import yaml
 
-        fe = (yaml.safe_load(side.read_text()) or {}).get("final_eval") or {}
-        if "success_rate" in fe:
-            best = {"key": (-fe["success_rate"], fe["cost_ratio"] if fe.get("cost_ratio") is not None
-                            else float("inf")), "row": fe}
-    return rows, best
+def _log_text(rows: list[dict]) -> str:
+    if not rows:
+        return ""
+    buf = [",".join(rows[0].keys())] + [",".join("" if r[k] is None else str(round(r[k], 4) if isinstance(r[k], float)
+                                                                          else r[k]) for k in rows[0]) for r in rows]
+    return "\n".join(buf) + "\n"
+
+
+def _key(row: dict) -> tuple[float, float]:
+    """Which evaluation is better: success first, then cost (smaller is better)."""
+    return (-row["success_rate"], row["cost_ratio"] if row["cost_ratio"] is not None else float("inf"))
+
+
+def check_writable(out: Path) -> None:
+    """Fail now, before minutes of training, if `out` (and its checkpoint and log beside it) cannot be written:
+    its folder must be a folder, or be creatable, and a file must be creatable there (a probe, deleted)."""
+    out = Path(out)
+    folder = out.parent if str(out.parent) else Path(".")
+    for parent in (folder, *folder.parents):
+        if parent.exists():
+            if not parent.is_dir():
+                raise OutputError(f"{out}: cannot write: {parent} is not a folder")
+            break
+    for p in (out, out.with_suffix(".log.csv"), ckpt_path(out)):
+        if p.is_dir():
+            raise OutputError(f"{out}: cannot write: {p} is a folder")
+    try:
+        folder.mkdir(parents=True, exist_ok=True)
+        fd, probe = tempfile.mkstemp(prefix=f".{out.name}.", suffix=".probe.tmp", dir=folder)
+        os.close(fd)
+        os.unlink(probe)
+    except OSError as e:
+        raise OutputError(f"{out}: cannot write: {e.strerror or e}") from None
+
+
+def ckpt_path(out: Path) -> Path:
+    """NAME.ckpt.zip beside NAME.zip."""
+    return Path(out).with_name(Path(out).stem + ".ckpt.zip")
+
+
+def _config_doc(cfg: TrainConfig) -> dict:
+    return {**asdict(cfg), "net": list(cfg.net), "drop": list(cfg.drop)}
+
+
+def _check_resume_config(cfg: TrainConfig, meta: dict, path: Path) -> None:
+    """A resumed run must share its checkpoint's preset, net and drop (the network's shape and observation) and
+    its reward (the elbow reward, which --elbow-reward may override); the other settings may change."""
+    want, have = _config_doc(cfg), meta["config"]
+    diff = [f for f in ("preset", "net", "drop") if have.get(f) != want[f]]
+    if not diff and config_from_doc(have).reward() != cfg.reward():
+        diff.append("elbow_reward")
+    if diff:
+        raise InputError(str(path), "checkpoint of another run: " + ", ".join(
+            f"{f} is {have.get(f)!r} there, {want[f]!r} here" for f in diff) +
+            "; resume with the same --weights, --net, --drop and --elbow-reward, or train without --resume")
+
+
+class _Resumed:
+    """What a checkpoint holds, checked: the PPO state (applied to a fresh model by `apply`), the evaluation
+    rows, the best evaluation and its weights, the wall clock."""
+
+    def __init__(self, path: Path, cfg: TrainConfig):
+        self.path = Path(path)
+        meta, self.arrays = read_checkpoint(path)
+        _check_resume_config(cfg, meta, path)
+        p = str(path)
+
+        def need(key, kind, what):
+            v = meta.get(key)
+            if not isinstance(v, kind) or isinstance(v, bool):
+                raise InputError(p, f"{CKPT_META}: {key}: {v!r} is not {what}")
+            return v
+
+        self.num_timesteps = need("num_timesteps", int, "a whole number")
+        self.n_updates = need("n_updates", int, "a whole number")
+        self.wall_s = float(need("wall_s", (int, float), "a number of seconds"))
+        self.rows = need("evaluations", list, "a list of evaluations")
+        need("aliases", dict, "a mapping")
+        need("optimizer", dict, "a mapping")
+        self.meta = meta
+        try:
+            for r in self.rows:
+                _key(r), int(r["timesteps"]), float(r["wall_s"])
+            best = meta.get("best")
+            self.best: Optional[tuple[dict, NumpyPolicy]] = None
+            if best is not None:
+                layers = tuple((self.arrays[f"best/layer{i}.weight.npy"], self.arrays[f"best/layer{i}.bias.npy"])
+                               for i in range(len(cfg.net)))
+                head = (self.arrays["best/head.weight.npy"], self.arrays["best/head.bias.npy"])
+                self.best = (best, NumpyPolicy(layers, head, cfg.preset, tuple(cfg.drop)))
+                _key(best)
+                n = obs_size(tuple(cfg.drop))
+                for i, ((w, bias), width) in enumerate(zip((*layers, head), (*cfg.net, N_ACTIONS))):
+                    if w.shape != (width, n) or bias.shape != (width,) or w.dtype != np.float32:
+                        raise ValueError(f"best/{'head' if i == len(cfg.net) else f'layer{i}'} has shape {w.shape}")
+                    n = width
+        except (KeyError, TypeError, ValueError, AttributeError) as e:
+            raise InputError(p, f"{CKPT_META}: damaged evaluations or best weights ({type(e).__name__}: {e})"
+                                f": start the run again without --resume") from None
+
+    def apply(self, model) -> None:
+        """Load the policy and optimizer state into a fresh MaskablePPO built from the same config."""
+        import torch
+
+        p, meta, arrays = str(self.path), self.meta, self.arrays
+        try:
+            sd = {}
+            for k in model.policy.state_dict():
+                src = meta["aliases"].get(k, k)
+                a = arrays.get(f"policy/{src}.npy")
+                if a is None:
+                    raise InputError(p, f"the policy state has no `{k}`: a checkpoint of another network")
+                sd[k] = torch.from_numpy(np.array(a))
+            model.policy.load_state_dict(sd, strict=True)
+            opt = model.policy.optimizer
+            fresh = opt.state_dict()["param_groups"]
+            groups = meta["optimizer"]["param_groups"]
+            if len(groups) != len(fresh):
+                raise ValueError(f"{len(groups)} parameter groups, the network's optimizer has {len(fresh)}")
+            groups = [{k: tuple(v) if isinstance(f.get(k), tuple) else v for k, v in g.items()}
+                      for g, f in zip(groups, fresh)]
+            state = {}
+            for ent in meta["optimizer"]["state"]:
+                i = int(ent["param"])
+                state[i] = {name: torch.from_numpy(np.array(arrays[f"optimizer/{i}/{name}.npy"]))
+                            for name in ent["tensors"]}
+                state[i].update(ent.get("scalars") or {})
+            opt.load_state_dict({"state": state, "param_groups": groups})
+        except InputError:
+            raise
+        except (KeyError, TypeError, ValueError, RuntimeError, AttributeError) as e:
+            msg = str(e).strip().splitlines()[0] if str(e).strip() else type(e).__name__
+            raise InputError(p, f"the checkpoint's PPO state does not fit this run's network: {msg}") from None
+        model.num_timesteps = self.num_timesteps
+        model._n_updates = self.n_updates
+
+
+def _checkpoint(model, cfg: TrainConfig, rows: list[dict], best, wall_s: float) -> bytes:
+    """The run's state as a data-only checkpoint: the policy's full state dict (tensors that alias another, as
+    the shared extractor's three names do, stored once), Adam's state, timesteps, the evaluations so far, the
+    best evaluation and its inference weights, and the config."""
+    import torch
+
+    arrays: dict[str, np.ndarray] = {}
+    aliases, seen = {}, {}
+    for k, v in model.policy.state_dict().items():
+        t = v.detach().cpu()
+        ident = (t.data_ptr(), tuple(t.shape), str(t.dtype))
+        if t.numel() and ident in seen:
+            aliases[k] = seen[ident]
+            continue
+        seen[ident] = k
+        arrays[f"policy/{k}.npy"] = t.numpy().copy()
+    osd = model.policy.optimizer.state_dict()
+    state = []
+    for i, st in osd["state"].items():
+        tensors, scalars = [], {}
+        for name, val in st.items():
+            if torch.is_tensor(val):
+                arrays[f"optimizer/{i}/{name}.npy"] = val.detach().cpu().numpy().copy()
+                tensors.append(name)
+            else:
+                scalars[name] = val
+        state.append({"param": int(i), "tensors": tensors, **({"scalars": scalars} if scalars else {})})
+    groups = [{k: list(v) if isinstance(v, tuple) else v for k, v in g.items()} for g in osd["param_groups"]]
+    if best is not None:
+        arrays.update(policy_arrays(best[1], "best/"))
+    meta = {"config": _config_doc(cfg), "num_timesteps": int(model.num_timesteps), "n_updates": int(model._n_updates),
+            "wall_s": round(wall_s, 1), "evaluations": rows, "best": dict(best[0]) if best else None,
+            "aliases": aliases, "optimizer": {"param_groups": groups, "state": state}}
+    return checkpoint_bytes(meta, arrays)
+
+
+def _new_model(cfg: TrainConfig, venv):
+    """A fresh MaskablePPO for the config: the shared MLP trunk, empty actor and critic heads' hidden layers."""
+    from sb3_contrib import MaskablePPO
+
+    from .nets import SharedMLP
+
+    return MaskablePPO(
+        "MlpPolicy", venv, learning_rate=cfg.learning_rate, n_steps=cfg.n_steps, batch_size=cfg.batch_size,
+        n_epochs=cfg.n_epochs, gamma=cfg.gamma, gae_lambda=cfg.gae_lambda, clip_range=cfg.clip_range,
+        ent_coef=cfg.ent_coef, seed=cfg.seed, device="cpu", verbose=0,
+        policy_kwargs=dict(features_extractor_class=SharedMLP, features_extractor_kwargs=dict(net=tuple(cfg.net)),
+                           net_arch=dict(pi=[], vf=[]), share_features_extractor=True))
+
+
+def config_from_doc(doc: dict) -> TrainConfig:
+    """A TrainConfig from the `config` mapping of a model or a checkpoint (unknown keys ignored)."""
+    names = {f.name for f in fields(TrainConfig)}
+    kw = {k: v for k, v in doc.items() if k in names}
+    kw["net"], kw["drop"] = tuple(kw.get("net", TrainConfig.net)), tuple(kw.get("drop", ()))
+    return TrainConfig(**kw)
+
+
+def load_checkpoint_model(path, cfg: Optional[TrainConfig] = None):
+    """A fresh MaskablePPO rebuilt from a checkpoint's config (or `cfg`), with the checkpoint's policy and
+    optimizer state: for inspection; `train(resume=...)` continues a run."""
+    from stable_baselines3.common.vec_env import DummyVecEnv
+
+    if cfg is None:
+        cfg = config_from_doc(read_checkpoint(path)[0]["config"])
+    state = _Resumed(Path(path), cfg)
+    venv = DummyVecEnv([lambda: PipeRoutingEnv(reward=cfg.scaled_reward(), drop=cfg.drop) for _ in range(cfg.n_envs)])
+    model = _new_model(cfg, venv)
+    state.apply(model)
+    return model
 
 
 def _machine() -> dict:
@@ -250,20 +449,27 @@ def _machine() -> dict:
 
 def train(cfg: TrainConfig, out: Path, resume: Optional[Path] = None,
           log: Callable[[str], None] = print, progress: Optional[Callable[[int, int], None]] = None) -> dict:
-    """Train and write out (.zip), its sidecar (.yaml) and the evaluation log (.log.csv). Returns the sidecar."""
+    """Train and write `out` (a pipetool/model-2 zip holding its metadata), a readable copy of the metadata
+    (.yaml) and the evaluation log (.log.csv). Returns the metadata.
+
+    `out` is replaced only when the run has finished: until then the best weights so far live in the
+    checkpoint NAME.ckpt.zip (written after the warm start, every cfg.checkpoint_every PPO steps and at the
+    end, each time atomically), so a run that is killed leaves the previous model as it was, and
+    `resume=NAME.ckpt.zip` continues it: the evaluation log is the checkpoint's rows, then the new ones.
+    """
+    out = Path(out)
+    check_writable(out)  # before any work: a read-only folder is one line now, not a traceback in minutes
+    resumed = _Resumed(resume, cfg) if resume is not None else None
+
     import torch
-    from sb3_contrib import MaskablePPO
     from stable_baselines3.common.callbacks import BaseCallback
     from stable_baselines3.common.vec_env import DummyVecEnv
 
-    from .nets import SharedMLP
-
     torch.set_num_threads(cfg.threads)
-    out = Path(out)
-    out.parent.mkdir(parents=True, exist_ok=True)
     t_start = time.perf_counter()
     rng = np.random.default_rng(cfg.seed)
     reward = cfg.scaled_reward()
+    log_path, ckpt = out.with_suffix(".log.csv"), ckpt_path(out)
 
     def make(rank: int):
         def f():
@@ -274,51 +480,43 @@ def train(cfg: TrainConfig, out: Path, resume: Optional[Path] = None,
 
     venv = DummyVecEnv([make(i) for i in range(cfg.n_envs)])
     evalset = EvalSet.build(cfg.eval_rooms, cfg.preset, cfg.drop)
+    model = _new_model(cfg, venv)
     rows: list[dict] = []
-    log_path = out.with_suffix(".log.csv")
-    best: dict = {}
-    if resume is not None:
-        # Continue the run's history: earlier evaluations, the best so far, and the wall clock.
-        rows, best = _history(out)
-        if rows:
-            t_start -= rows[-1]["wall_s"]
+    best: Optional[tuple[dict, NumpyPolicy]] = None  # the best evaluation so far, and its weights
+    if resumed is not None:
+        # Continue the run: its PPO state, its evaluations up to the checkpoint (rows logged after it, by a run
+        # that was then killed, are dropped), the best so far and the wall clock.
+        resumed.apply(model)
+        rows, best = list(resumed.rows), resumed.best
+        t_start -= resumed.wall_s
+        write_atomic(log_path, _log_text(rows))
+        done_steps = int(model.num_timesteps)
+        log(f"resumed {resume} at {done_steps:,} steps")
+    else:
+        done_steps = 0
 
-    def record(phase: str, steps: int, policy_np: NumpyPolicy, model=None) -> dict:
+    def record(phase: str, steps: int, policy_np: NumpyPolicy) -> dict:
+        nonlocal best
         res = evalset.evaluate(policy_np)
-        row = {"phase": phase, "timesteps": steps, "wall_s": round(time.perf_counter() - t_start, 1), **res}
+        row = {"phase": phase, "timesteps": int(steps), "wall_s": round(time.perf_counter() - t_start, 1), **res}
         rows.append(row)
-        key = (-row["success_rate"], row["cost_ratio"] if row["cost_ratio"] is not None else float("inf"))
-        if model is not None and ("key" not in best or key < best["key"]):
-            # The output is the best evaluation so far (success first, then cost): PPO may also make it worse.
-            best.update(key=key, row=row)
-            tmp = out.with_name(out.stem + ".tmp.zip")
-            model.save(str(tmp))
-            os.replace(tmp, out)
-        buf = [",".join(row.keys())] + [",".join("" if r[k] is None else str(round(r[k], 4) if isinstance(r[k], float)
-                                                                            else r[k]) for k in row) for r in rows]
-        write_atomic(log_path, "\n".join(buf) + "\n")
+        if best is None or _key(row) < _key(best[0]):
+            best = (row, policy_np)  # the model is the best evaluation (success, then cost): PPO may also worsen it
+        write_atomic(log_path, _log_text(rows))
         log(f"eval at {steps:,} steps ({row['wall_s']:.0f} s): success {res['success_rate']:.0%}, cost x"
             f"{res['cost_ratio'] or float('nan'):.3f} of A*")
         return row
 
-    if resume is not None:
-        model = MaskablePPO.load(str(resume), env=venv, device="cpu")
-        done_steps = int(model.num_timesteps)
-        log(f"resumed {resume} at {done_steps:,} steps")
-    else:
-        model = MaskablePPO(
-            "MlpPolicy", venv, learning_rate=cfg.learning_rate, n_steps=cfg.n_steps, batch_size=cfg.batch_size,
-            n_epochs=cfg.n_epochs, gamma=cfg.gamma, gae_lambda=cfg.gae_lambda, clip_range=cfg.clip_range,
-            ent_coef=cfg.ent_coef, seed=cfg.seed, device="cpu", verbose=0,
-            policy_kwargs=dict(features_extractor_class=SharedMLP, features_extractor_kwargs=dict(net=tuple(cfg.net)),
-                               net_arch=dict(pi=[], vf=[]), share_features_extractor=True))
-        done_steps = 0
+    def save_checkpoint() -> None:
+        write_atomic(ckpt, _checkpoint(model, cfg, rows, best, time.perf_counter() - t_start))
+
+    if resumed is None:
         if cfg.bc_rooms:
             t = time.perf_counter()
             obs, masks, acts, _ = collect(cfg.bc_rooms, cfg, rng, None, 0.0)
             log(f"warm start: {len(acts):,} A* moves from {cfg.bc_rooms} rooms in {time.perf_counter() - t:.0f} s")
             behaviour_clone(model, (obs, masks, acts), cfg, cfg.bc_epochs, log)
-            record("bc", 0, NumpyPolicy.from_sb3(model, cfg.preset, cfg.drop), model)
+            record("bc", 0, NumpyPolicy.from_sb3(model, cfg.preset, cfg.drop))
             for k in range(cfg.dagger_rounds):
                 t = time.perf_counter()
                 pol = NumpyPolicy.from_sb3(model, cfg.preset, cfg.drop)
@@ -327,42 +525,40 @@ def train(cfg: TrainConfig, out: Path, resume: Optional[Path] = None,
                 log(f"dagger round {k + 1}/{cfg.dagger_rounds}: policy reached the end in {ok:.0%} of "
                     f"{cfg.dagger_rooms} rooms, +{len(a2):,} labelled states in {time.perf_counter() - t:.0f} s")
                 behaviour_clone(model, (obs, masks, acts), cfg, cfg.bc_epochs, log)
-                record(f"dagger{k + 1}", 0, NumpyPolicy.from_sb3(model, cfg.preset, cfg.drop), model)
+                record(f"dagger{k + 1}", 0, NumpyPolicy.from_sb3(model, cfg.preset, cfg.drop))
             warm_critic(model, cfg, rng, log)
         else:
-            record("init", 0, NumpyPolicy.from_sb3(model, cfg.preset, cfg.drop), model)
-
-    ckpt = out.with_name(out.stem + ".ckpt.zip")
+            record("init", 0, NumpyPolicy.from_sb3(model, cfg.preset, cfg.drop))
+        save_checkpoint()  # the warm start is minutes of work: resumable from here on
 
     class Hooks(BaseCallback):
         def __init__(self):
             super().__init__()
             self.next_eval = done_steps + cfg.eval_every
-            self.next_ckpt = done_steps + cfg.checkpoint_every
+            self.next_ckpt = done_steps + cfg.checkpoint_every if cfg.checkpoint_every > 0 else None
 
         def _on_step(self) -> bool:
             n = self.model.num_timesteps
             if progress:
                 progress(n - done_steps, cfg.timesteps)
             if n >= self.next_eval:
-                record("ppo", n, NumpyPolicy.from_sb3(self.model, cfg.preset, cfg.drop), self.model)
+                record("ppo", n, NumpyPolicy.from_sb3(self.model, cfg.preset, cfg.drop))
                 self.next_eval += cfg.eval_every
-            if n >= self.next_ckpt:
-                self.model.save(str(ckpt))
+            if self.next_ckpt is not None and n >= self.next_ckpt:
+                save_checkpoint()
                 self.next_ckpt += cfg.checkpoint_every
             return True
 
     t_ppo = time.perf_counter()
     if cfg.timesteps > 0:
-        model.learn(total_timesteps=cfg.timesteps, callback=Hooks(), reset_num_timesteps=resume is None)
+        model.learn(total_timesteps=cfg.timesteps, callback=Hooks(), reset_num_timesteps=resumed is None)
     ppo_s = time.perf_counter() - t_ppo
-    last = record("final", int(model.num_timesteps), NumpyPolicy.from_sb3(model, cfg.preset, cfg.drop), model)
-    model.save(str(ckpt))  # the last state, to resume from
-    final = best["row"]
+    last = record("final", int(model.num_timesteps), NumpyPolicy.from_sb3(model, cfg.preset, cfg.drop))
+    save_checkpoint()  # the last state, to resume from
+    final, chosen = best
     reached = [r for r in rows if r["success_rate"] >= 0.95]
     meta = {
-        "format": "pipetool/model-1",
-        "config": {**asdict(cfg), "net": list(cfg.net), "drop": list(cfg.drop)},
+        "config": _config_doc(cfg),
         "reward": asdict(cfg.reward()),
         "reward_scale": cfg.reward_scale,
         "timesteps": int(model.num_timesteps),
@@ -376,6 +572,9 @@ def train(cfg: TrainConfig, out: Path, resume: Optional[Path] = None,
         "last_eval": dict(last),
         "checkpoint": ckpt.name,
         "log": log_path.name,
+        "evaluations": [dict(r) for r in rows],
     }
-    write_atomic(sidecar_path(out), dump_yaml(meta))
+    write_model(out, chosen, meta)  # only now, and atomically, is the previous model replaced
+    meta = read_model_metadata(out)  # as written, and checked as `route` will read it
+    write_metadata_copy(sidecar_path(out), meta)
     return meta

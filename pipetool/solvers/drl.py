@@ -12,16 +12,25 @@ import numpy as np
 from ..errors import UsageError
 from ..grid import Port
 
-MODELS_DIR = Path(__file__).resolve().parents[2] / "models"
+SHIPPED_MODELS = Path(__file__).resolve().parents[1] / "models"
+"""pipetool/models/: the shipped models (drl-PRESET.zip, pipetool/model-2) and their evaluation logs, package data,
+so they are there in an installed wheel too; pipetool/models/ablations/ holds Figure 2's two ablations."""
+LOCAL_MODELS = Path("models")
+"""Where `pipetool train` writes by default (models/drl-PRESET.zip, in the working directory)."""
+
+
+def model_file(name: str) -> Path:
+    """models/NAME in the working directory if it is there (what `pipetool train` wrote), else the shipped one."""
+    local = LOCAL_MODELS / name
+    return local if local.is_file() else SHIPPED_MODELS / name
 
 
 def default_model(preset: Optional[str]) -> Path:
-    """The shipped model for a constraint preset: models/drl-PRESET.zip here, else in the source tree."""
+    """The model for a constraint preset: ./models/drl-PRESET.zip in the working directory first, then the
+    shipped pipetool/models/drl-PRESET.zip."""
     if preset is None:
         raise UsageError("--model: custom --weights have no shipped model; give --model PATH or a preset")
-    name = f"drl-{preset}.zip"
-    local = Path("models") / name
-    return local if local.exists() else MODELS_DIR / name
+    return model_file(f"drl-{preset}.zip")
 
 
 @dataclass(frozen=True)

@@ -1,0 +1,68 @@
+"""Packaging (issue 10): a wheel built from the checkout, installed into a fresh virtual environment outside
+it, runs `--version`, `--help` and `route --method drl` with the models it ships. Nothing is downloaded: the
+wheel is built without build isolation, and the new environment borrows this one's dependencies through a
+path entry (which does not activate this environment's editable install of pipetool)."""
+
+from __future__ import annotations
+
+import subprocess
+import sys
+import sysconfig
+import zipfile
+from pathlib import Path
+
+import pytest
+
+from pipetool import __version__
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+@pytest.fixture(scope="module")
+def installed(tmp_path_factory) -> Path:
+    d = tmp_path_factory.mktemp("wheel")
+    r = subprocess.run([sys.executable, "-m", "pip", "wheel", "--no-deps", "--no-build-isolation", "--no-index",
+                        "-q", "-w", str(d / "dist"), str(ROOT)], capture_output=True, text=True, timeout=300)
+    assert r.returncode == 0, r.stderr[-3000:]
+    wheel = next((d / "dist").glob("pipetool-*.whl"))
+    venv = d / "venv"
+    subprocess.run([sys.executable, "-m", "venv", "--without-pip", str(venv)], check=True, timeout=120)
+    r = subprocess.run([sys.executable, "-m", "pip", "--python", str(venv / "bin" / "python"), "install", "-q",
+                        "--no-deps", "--no-index", str(wheel)], capture_output=True, text=True, timeout=300)
+    assert r.returncode == 0, r.stderr[-3000:]
+    site = Path(subprocess.run([str(venv / "bin" / "python"), "-c", "import sysconfig; print(sysconfig.get_path("
+                                "'purelib'))"], capture_output=True, text=True, check=True).stdout.strip())
+    (site / "_borrowed_deps.pth").write_text(sysconfig.get_path("purelib") + "\n")
+    return d
+
+
+def _run(d: Path, *args: str) -> subprocess.CompletedProcess:
+    work = d / "work"
+    work.mkdir(exist_ok=True)
+    return subprocess.run([str(d / "venv" / "bin" / "pipetool"), *args], cwd=work, capture_output=True, text=True,
+                          timeout=300)
+
+
+def test_the_wheel_ships_the_models_as_data(installed):
+    wheel = next((installed / "dist").glob("pipetool-*.whl"))
+    names = zipfile.ZipFile(wheel).namelist()
+    for preset in ("length", "length+elbow", "length+elbow+install"):
+        assert f"pipetool/models/drl-{preset}.zip" in names
+    assert not [n for n in names if n.startswith(("tests/", "benchmarks/"))]
+
+
+def test_installed_wheel_runs_outside_the_checkout(installed):
+    py = installed / "venv" / "bin" / "python"
+    where = subprocess.run([str(py), "-c", "import pipetool; print(pipetool.__file__)"], cwd=installed,
+                           capture_output=True, text=True, check=True).stdout.strip()
+    assert where.startswith(str(installed / "venv")), where
+    r = _run(installed, "--version")
+    assert r.returncode == 0 and r.stdout == f"pipetool {__version__}\n"
+    r = _run(installed, "--help")
+    assert r.returncode == 0 and "route" in r.stdout and "train" in r.stdout
+    assert _run(installed, "gen", "--n", "1", "--seed", "7", "--out", "scenes").returncode == 0
+    r = _run(installed, "route", "scenes/room_0000.yaml", "--method", "drl", "--out", "drl.layout.yaml")
+    assert r.returncode == 0, r.stderr
+    assert "routed 1/1 pipe(s)" in r.stderr
+    r = _run(installed, "score", "drl.layout.yaml", "--json")
+    assert r.returncode == 0 and '"status": "routed"' in r.stdout
