@@ -313,3 +313,16 @@ def test_render_refuses_a_layout_that_score_rejects(cli, write_yaml, tmp_path):
     assert r.exit_code == 1 and not (tmp_path / "x.png").exists()
     assert "is blocked" in score.stderr
     assert r.stderr == score.stderr + f"Error: {lay}: (render draws only layouts that `pipetool score` accepts)\n"
+
+
+def test_a_model_of_another_preset_warns(cli, write_yaml, tmp_path):
+    from pipetool.solvers.drl import SHIPPED_MODELS
+
+    p = write_yaml(tiny_scene())
+    r = cli("route", p, "--method", "drl", "--weights", "length", "--out", tmp_path / "a.yaml")
+    assert r.exit_code == 0 and "warning" not in r.stderr
+    model = SHIPPED_MODELS / "drl-length.zip"
+    r = cli("route", p, "--method", "drl", "--weights", "length+elbow", "--model", model, "--out", tmp_path / "b.yaml")
+    assert r.exit_code == 0
+    assert r.stderr.splitlines()[0] == (f"warning: {model} was trained for --weights length; its routes are scored "
+                                        f"with length+elbow, which it did not learn")

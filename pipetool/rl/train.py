@@ -139,10 +139,10 @@ def collect(n_rooms: int, cfg: TrainConfig, rng: np.random.Generator, policy: Op
     seeds = rng.integers(2**31 - 1, size=n_rooms)
     chunks = [(c, cfg, policy, eps) for c in np.array_split(seeds, max(1, min(workers, n_rooms))) if len(c)]
     if workers > 1 and len(chunks) > 1:
-        import multiprocessing as mp
+        from ..workers import worker_pool  # workers that die with this process and leave Ctrl-C to it
 
-        with mp.get_context("fork").Pool(len(chunks)) as pool:
-            parts = pool.map(_collect, chunks)
+        with worker_pool(len(chunks)) as pool:
+            parts = list(pool.map(_collect, chunks))
     else:
         parts = [_collect(c) for c in chunks]
     return (np.concatenate([p[0] for p in parts]), np.concatenate([p[1] for p in parts]),
