@@ -17,6 +17,7 @@ from __future__ import annotations
 
 import math
 import os
+import stat
 import time
 from collections import Counter
 from dataclasses import dataclass, field
@@ -54,11 +55,23 @@ def _ifcopenshell():
     return ifcopenshell
 
 
+#: The largest IFC file import and export --into open: 2 GiB (the shared office model is 12 MB).
+MAX_IFC_BYTES = 2 * 1024**3
+
+
 def open_model(path):
     ifcopenshell = _ifcopenshell()
     path = str(path)
     if not os.path.exists(path):
         raise InputError(path, "no such file")
+    st = os.stat(path)
+    if stat.S_ISDIR(st.st_mode):
+        raise InputError(path, "is a directory, expected an IFC file")
+    if not stat.S_ISREG(st.st_mode):
+        raise InputError(path, "is not a regular file (a device, pipe or socket), expected an IFC file")
+    if st.st_size > MAX_IFC_BYTES:
+        raise InputError(path, f"is {st.st_size / 1e9:,.1f} GB, more than the {MAX_IFC_BYTES / 1e9:.1f} GB "
+                               f"pipetool opens")
     try:
         return ifcopenshell.open(path)
     except Exception as e:  # ifcopenshell raises plain errors for files it cannot parse

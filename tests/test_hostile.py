@@ -326,3 +326,13 @@ def test_a_model_of_another_preset_warns(cli, write_yaml, tmp_path):
     assert r.exit_code == 0
     assert r.stderr.splitlines()[0] == (f"warning: {model} was trained for --weights length; its routes are scored "
                                         f"with length+elbow, which it did not learn")
+
+
+def test_ifc_inputs_must_be_regular_files(cli, tmp_path):
+    pytest.importorskip("ifcopenshell")
+    out = tmp_path / "s.yaml"
+    r = cli("import", "/dev/zero", "--storey", "0", "--out", out)
+    assert r.exit_code == 1 and not out.exists()
+    assert r.stderr == "Error: /dev/zero: is not a regular file (a device, pipe or socket), expected an IFC file\n"
+    r = cli("import", tmp_path, "--storey", "0", "--out", out)
+    assert r.stderr == f"Error: {tmp_path}: is a directory, expected an IFC file\n" and r.exit_code == 1
