@@ -254,9 +254,15 @@ def test_export_to_a_read_only_folder_or_a_full_disk(cli, write_yaml, tmp_path, 
     r = cli("export", lay, "--ifc", full / "x.ifc")
     assert r.exit_code == 1 and (full / "x.ifc").read_text() == "the previous export\n"
     assert os.listdir(full) == ["x.ifc"]
-    r = cli("route", scene, "--out", full / "big" / "l.layout.yaml")
-    assert r.exit_code == 1 or r.exit_code == 0  # a small layout may fit; either way nothing half-written
-    assert not [f for f in os.listdir(full) if f.startswith(".")]
+    with open(full / "filler", "wb", buffering=0) as f:  # fill the disk to the last byte
+        try:
+            while True:
+                f.write(b"x" * 512)
+        except OSError:
+            pass
+    r = cli("route", scene, "--out", full / "l.layout.yaml")
+    assert r.exit_code == 1 and r.stderr == f"Error: {full}/l.layout.yaml: cannot write: No space left on device\n"
+    assert sorted(os.listdir(full)) == ["filler", "x.ifc"]  # no layout, no temp file
 
 
 def test_export_errors_without_mounts(cli, write_yaml, tmp_path):
