@@ -46,6 +46,11 @@ def _guard(fn: Callable) -> Callable:
             for line in str(e).splitlines():
                 _err(f"Error: {line}")
             raise typer.Exit(e.exit_code) from None
+        except SystemError as e:  # Ctrl-C inside a numba kernel surfaces as "returned a result with an exception set"
+            if _state["debug"] or not isinstance(e.__context__, KeyboardInterrupt):
+                raise
+            _err("interrupted (outputs already written are whole; the one in progress was not written)")
+            raise typer.Exit(130) from None
         except MemoryError:
             if _state["debug"]:
                 raise
@@ -105,12 +110,14 @@ def _progress(total: int, label: str):
 @_guard
 def gen(
     n: int = typer.Option(100, "--n", min=1, help="Number of rooms."),
-    seed: int = typer.Option(0, "--seed", help="Series seed: room i of seed S is always the same room."),
+    seed: int = typer.Option(0, "--seed", min=0, max=2**63 - 1,
+                             help="Series seed: room i of seed S is always the same room."),
     out: Path = typer.Option(Path("scenes"), "--out", help="Folder for the scene files."),
-    pipes: int = typer.Option(GenConfig.pipes, "--pipes", min=1, help="Pipes per room."),
-    ducts: int = typer.Option(GenConfig.ducts, "--ducts", min=0, help="Ducts per room, under the beams."),
-    equipment: int = typer.Option(GenConfig.equipment, "--equipment", min=0, help="Floor-standing boxes per room."),
-    partitions: int = typer.Option(GenConfig.partitions, "--partitions", min=0,
+    pipes: int = typer.Option(GenConfig.pipes, "--pipes", min=1, max=1000, help="Pipes per room."),
+    ducts: int = typer.Option(GenConfig.ducts, "--ducts", min=0, max=1000, help="Ducts per room, under the beams."),
+    equipment: int = typer.Option(GenConfig.equipment, "--equipment", min=0, max=1000,
+                                  help="Floor-standing boxes per room."),
+    partitions: int = typer.Option(GenConfig.partitions, "--partitions", min=0, max=1000,
                                    help="Partition walls with a door opening, per room."),
     drain_slope: float = typer.Option(GenConfig.drain_slope, "--drain-slope", min=0.0, max=1.0,
                                       help="With --pipes > 1: min_slope of the drainage pipes (0: none)."),
@@ -229,11 +236,18 @@ def route(
         else:
             from .workers import worker_pool
 
-            with worker_pool(jobs) as pool:
-                futures = [pool.submit(_route_one, str(s), method, w, t, policy) for s, t in zip(scenes, targets)]
-                for f in as_completed(futures):
-                    results.append(f.result())
-                    bar.advance(task)
+            from concurrent.futures.process import BrokenProcessPool
+
+            try:
+                with worker_pool(jobs) as pool:
+                    futures = [pool.submit(_route_one, str(s), method, w, t, policy)
+                               for s, t in zip(scenes, targets)]
+                    for f in as_completed(futures):
+                        results.append(f.result())
+                        bar.advance(task)
+            except BrokenProcessPool:
+                raise PipetoolError(f"a --jobs worker died (killed, or out of memory: try fewer --jobs) after "
+                                    f"{len(results)} of {len(scenes)} scene(s); the layouts written are whole") from None
     results.sort(key=lambda r: [str(s) for s in scenes].index(r["scene"]))
     bad_input = False
     times, failed, total = [], 0, 0
@@ -317,7 +331,7 @@ def score(
             for r in rows:
                 wr.writerow(["" if v is None else (round(v, 6) if isinstance(v, float) else v)
                              for v in r.as_dict().values()])
-        sys.stdout.write(printable(buf.getvalue()))
+        sys.stdout.write(printable(buf.getvalue(), newlines=True))
     else:
         from rich.console import Console
         from rich.table import Table
@@ -360,7 +374,8 @@ def score(
 def train(
     weights: str = typer.Option(TrainConfig.preset, "--weights", help=f"Constraint preset: {', '.join(PRESETS)}."),
     timesteps: int = typer.Option(TrainConfig.timesteps, "--timesteps", min=0, help="PPO steps after the warm start."),
-    seed: int = typer.Option(TrainConfig.seed, "--seed", help="Seeds the training rooms, the network and PPO."),
+    seed: int = typer.Option(TrainConfig.seed, "--seed", min=0, max=2**31 - 1,
+                             help="Seeds the training rooms, the network and PPO."),
     out: Optional[Path] = typer.Option(None, "--out", help="Model file (default models/drl-PRESET.zip), replaced "
                                        "only when the run finishes; a readable copy of its metadata .yaml, the "
                                        "evaluation log .log.csv and the checkpoint .ckpt.zip go beside it."),
@@ -396,9 +411,12 @@ def train(
     else:
         try:
             widths = tuple(int(v) for v in net.split(","))
-            assert widths and all(v > 0 for v in widths)
+            assert widths and len(widths) <= 16 and all(0 < v <= 4096 for v in widths)
         except (ValueError, AssertionError):
-            raise UsageError(f"--net: {net!r} is not a list of positive widths such as 256,256, or 'paper'") from None
+            raise UsageError(f"--net: {excerpt(net)} is not a list of up to 16 widths from 1 to 4096 such as "
+                             f"256,256, or 'paper'") from None
+    if elbow_reward is not None and not -1000 <= elbow_reward <= 0:
+        raise UsageError(f"--elbow-reward: {elbow_reward:g} must be from -1000 to 0 (a penalty)")
     from .rl.features import GROUPS  # numba only, no torch
 
     for g in drop:
@@ -451,7 +469,7 @@ def render(
     from .fileio import parse_yaml, read_bytes
     from .layout import load_layout
     from .scene import load_scene
-    from .scoring import resolve_scene_path, score_routes
+    from .scoring import layout_scene, score_routes
 
     if out.suffix.lower() not in (".png", ".glb"):
         raise UsageError(f"--out: {out} must end in .png or .glb")
@@ -469,7 +487,7 @@ def render(
             scene = load_scene(f)
     if scene is None:
         f, lay = layouts[0]
-        scene = load_scene(resolve_scene_path(lay, str(f)))
+        scene = layout_scene(lay, str(f))
     for f, lay in layouts:
         if lay.scene_sha256 != scene.sha256:
             raise InputError(str(f), f"scene_sha256: this layout is of another scene (or of an older version of "
@@ -572,20 +590,12 @@ def export(
                                                              "units; it is never modified."),
 ) -> None:
     """Write routed pipes to IFC: a segment per straight run, a bend fitting per elbow, grouped by system."""
-    from .errors import InputError
     from .ifc import export_ifc, read_back
     from .layout import load_layout
-    from .scene import load_scene
-    from .scoring import resolve_scene_path
+    from .scoring import layout_scene
 
     lay = load_layout(layout)
-    spath = resolve_scene_path(lay, str(layout))
-    if not spath.exists():
-        raise InputError(str(layout), f"scene: {lay.scene} not found (looked in the working directory and beside "
-                                      f"the layout)")
-    scene = load_scene(spath)
-    if scene.sha256 != lay.scene_sha256:
-        raise InputError(str(layout), f"scene_sha256: {spath} has changed since it was routed; route it again")
+    scene = layout_scene(lay, str(layout))
     s = export_ifc(scene, lay, ifc, str(into) if into else None)
     back = read_back(ifc)
     _err(f"wrote {ifc} ({back['schema']}): {s.pipes} pipe(s), {back['segments']} segments, {back['bends']} bends, "

@@ -18,7 +18,9 @@ class InputError(PipetoolError):
     def __init__(self, path: str, problems: list[str] | str):
         self.path = str(path)
         self.problems = [problems] if isinstance(problems, str) else list(problems)
-        super().__init__("\n".join(f"{self.path}: {p}" for p in self.problems))
+        # One line per problem: a newline in a name or path must not start a line of its own (a forged one).
+        one = lambda t: t.replace("\r", "\\r").replace("\n", "\\n")  # noqa: E731
+        super().__init__("\n".join(f"{one(self.path)}: {one(p)}" for p in self.problems))
 
 
 class OutputError(PipetoolError):

@@ -22,7 +22,7 @@ except AttributeError:  # pragma: no cover - depends on how PyYAML was built
     _Loader = yaml.SafeLoader
     _Dumper = yaml.SafeDumper
 
-#: The largest YAML file pipetool reads (scenes, layouts, ports): 256 MB. A 100-pipe storey's layout is a
+#: The largest YAML file pipetool reads (scenes, layouts, ports): 256 MiB. A 100-pipe storey's layout is a
 #: few MB; anything near this is a mistake (or /dev/zero), and reading it whole would exhaust memory.
 MAX_YAML_BYTES = 256 * 1024 * 1024
 #: Aliases may add at most this many nodes to a YAML document beyond the nodes it spells out: a
@@ -31,7 +31,7 @@ MAX_ALIAS_NODES = 1_000_000
 
 
 def _mb(n: int) -> str:
-    return f"{n / 1e6:,.0f} MB" if n >= 1e6 else f"{n:,} bytes"
+    return f"{n / 2**20:,.0f} MiB" if n >= 2**20 else f"{n:,} bytes"
 
 
 def read_bytes(path: str | os.PathLike, limit: int = MAX_YAML_BYTES, what: str = "a YAML file") -> bytes:
@@ -126,6 +126,8 @@ def parse_yaml(data: bytes, path: str) -> Any:
         raise InputError(path, f"{where}malformed YAML: {e.problem or e.context}") from None
     except yaml.YAMLError as e:
         raise InputError(path, f"malformed YAML: {e}") from None
+    except ValueError as e:  # e.g. an integer of more than 4,300 digits, which Python refuses to convert
+        raise InputError(path, f"malformed YAML: a value pipetool cannot read ({excerpt(str(e))})") from None
     finally:
         loader.dispose()
 
@@ -138,18 +140,24 @@ _SHORT.maxstring, _SHORT.maxother, _SHORT.maxlong = 60, 60, 40
 def excerpt(value: Any, limit: int = 80) -> str:
     """A bounded repr of a value from a user's file, for error messages: its work and length do not grow with
     the value (a huge or deeply aliased structure prints as a few items and '...')."""
-    text = _SHORT.repr(value)
+    try:
+        text = _SHORT.repr(value)
+    except ValueError:  # an int too long for repr (over 4,300 digits)
+        text = f"<an integer of {value.bit_length():,} bits>" if isinstance(value, int) else "<unprintable>"
     return printable(text if len(text) <= limit else text[:limit - 3] + "...")
 
 
-_CONTROL = re.compile(r"[\x00-\x08\x0b-\x1f\x7f-\x9f\u2028\u2029]")
+# C0 and C1 controls, DEL, line and paragraph separators, and the bidirectional overrides and isolates.
+_CONTROL = re.compile(r"[\x00-\x08\x0b-\x1f\x7f-\x9f\u200e\u200f\u2028-\u202e\u2066-\u2069]")
+_CONTROL_LF = re.compile(r"[\x00-\x08\x0a-\x1f\x7f-\x9f\u200e\u200f\u2028-\u202e\u2066-\u2069]")
 
 
-def printable(text: str) -> str:
-    """`text` with control characters (terminal escape sequences among them) shown as \\xNN escapes, so a
-    name from a file cannot drive the terminal; tabs and newlines are kept."""
-    return _CONTROL.sub(lambda m: f"\\x{ord(m.group()):02x}" if ord(m.group()) < 0x100 else
-                        f"\\u{ord(m.group()):04x}", text)
+def printable(text: str, newlines: bool = False) -> str:
+    """`text` with control characters (terminal escape sequences, newlines, bidirectional overrides) shown as
+    \\xNN or \\uNNNN escapes, so a name from a file can neither drive the terminal nor forge a line of
+    output; tabs are kept, and newlines too with newlines=True (for multi-line output such as CSV)."""
+    return (_CONTROL if newlines else _CONTROL_LF).sub(
+        lambda m: f"\\x{ord(m.group()):02x}" if ord(m.group()) < 0x100 else f"\\u{ord(m.group()):04x}", text)
 
 
 class _FlowList(list):
@@ -181,6 +189,15 @@ def write_atomic(path: str | os.PathLike, data: str | bytes) -> None:
     """Write `data` (text as UTF-8, or bytes) to `path` through a temp file in the same folder, then rename
     over it: a crash never leaves half a file, and an existing file stays whole until the rename."""
     path = Path(path)
+    if path.is_symlink():  # replace what the link points to, not the link
+        path = Path(os.path.realpath(path))
+    try:
+        mode = os.stat(path).st_mode
+    except OSError:
+        mode = None
+    if mode is not None and not stat.S_ISREG(mode):
+        kind = "a folder" if stat.S_ISDIR(mode) else "not a regular file (a device, pipe or socket)"
+        raise OutputError(f"{path}: cannot write: it is {kind}, and pipetool replaces only regular files")
     folder = path.parent if str(path.parent) else Path(".")
     for parent in (folder, *folder.parents):
         if parent.exists():

@@ -92,16 +92,40 @@ def available_memory() -> Optional[int]:
                     avail = int(line.split()[1]) * 1024
     except (OSError, ValueError):
         pass
-    try:
-        with open("/sys/fs/cgroup/memory.max") as f:
-            limit = f.read().strip()
-        if limit != "max":
-            with open("/sys/fs/cgroup/memory.current") as f:
-                left = int(limit) - int(f.read().strip())
-            avail = left if avail is None else min(avail, left)
-    except (OSError, ValueError):
-        pass
+    for left in _cgroup_room():
+        avail = left if avail is None else min(avail, left)
     return avail
+
+
+def _cgroup_room():
+    """Bytes left under each memory limit of this process's cgroups (v2: its own and every ancestor's; v1: the
+    memory controller's)."""
+    try:
+        with open("/proc/self/cgroup") as f:
+            lines = f.read().splitlines()
+    except OSError:
+        return
+    for line in lines:
+        _, controllers, rel = line.split(":", 2)
+        if controllers == "":  # v2
+            parts = [p for p in rel.split("/") if p]
+            dirs = ["/sys/fs/cgroup/" + "/".join(parts[:i]) for i in range(len(parts), -1, -1)]
+            files = [(d.rstrip("/") + "/memory.max", d.rstrip("/") + "/memory.current") for d in dirs]
+        elif "memory" in controllers.split(","):  # v1
+            d = "/sys/fs/cgroup/memory" + rel
+            files = [(d + "/memory.limit_in_bytes", d + "/memory.usage_in_bytes")]
+        else:
+            continue
+        for limit_file, usage_file in files:
+            try:
+                with open(limit_file) as f:
+                    limit = f.read().strip()
+                if limit == "max" or int(limit) >= 2**62:
+                    continue
+                with open(usage_file) as f:
+                    yield int(limit) - int(f.read().strip())
+            except (OSError, ValueError):
+                continue
 
 
 def check_memory(scene: Scene, where: str) -> None:

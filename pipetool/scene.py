@@ -234,6 +234,9 @@ def _check(s: _SceneIn) -> list[str]:
         elif not (math.isfinite(n) and n <= MAX_CELLS):
             problems.append(f"room[{a}]: {_fmt(v)} is more than {MAX_CELLS:,} cells of {_fmt(s.cell)} m")
             room_ok = False
+        elif round(n) < 1:
+            problems.append(f"room[{a}]: {_fmt(v)} is less than one cell of {_fmt(s.cell)} m")
+            room_ok = False
         elif abs(n - round(n)) > 1e-6:
             problems.append(f"room[{a}]: {_fmt(v)} is not a multiple of cell {_fmt(s.cell)}")
             room_ok = False
@@ -304,24 +307,31 @@ def _check(s: _SceneIn) -> list[str]:
 
 def _fit_problem(p: _PipeIn, cell: float, room: XYZ, shape) -> Optional[str]:
     """Why a pipe's body and clearance cannot fit the room at one of its ports, or None. Its cross-section is
-    ceil(diameter / cell) cells plus ceil(clearance / cell) on each side, and at a port on a face it must fit
-    within the room on the two axes along that face (on all three at an interior port), as the router requires.
-    Computed in floats first, so that a diameter of 1e308 is an error, not an overflow."""
+    k = ceil(diameter / cell) cells plus g = ceil(clearance / cell) on each side, (k - 1) // 2 + g cells below
+    the port's cell and k // 2 + g above it, and at a port on a face it must stay inside the room on the two
+    axes along that face (on all three at an interior port), as the router requires. Computed in floats
+    first, so that a diameter of 1e308 is an error, not an overflow."""
     across = p.diameter / cell + 2 * p.clearance / cell
-    if across <= min(shape):
-        return None  # fits everywhere
     k = math.ceil(p.diameter / cell - _EPS) if across <= 2 * max(shape) + 2 else None
-    need = k + 2 * math.ceil(p.clearance / cell - _EPS) if k is not None else None
+    g = math.ceil(p.clearance / cell - _EPS) if k is not None else None
+    head = f"{_fmt(p.diameter)} m with {_fmt(p.clearance)} m clearance does not fit the room at its"
     for key in ("start", "end"):
         pt = getattr(p, key)
+        if any(not -_EPS <= pt[a] <= room[a] + _EPS for a in range(3)):
+            continue  # outside the room: its own error
         faces = port_faces(pt, room)
-        axes = [a for a in range(3) if not (faces and faces[0][0] == a)]
-        short = [a for a in axes if need is None or need > shape[a]]
-        if short:
-            a = short[0]
-            return (f"{_fmt(p.diameter)} m with {_fmt(p.clearance)} m clearance does not fit the room at its "
-                    f"{key} port: it needs {_metres(need * cell if need is not None else p.diameter + 2 * p.clearance)}"
-                    f" across, the room is {_metres(room[a])} along {_AXIS[a]}")
+        ijk = point_cell(pt, cell, shape)
+        for a in (a for a in range(3) if not (faces and faces[0][0] == a)):
+            if k is None or k + 2 * g > shape[a]:
+                need = _metres((k + 2 * g) * cell if k is not None else p.diameter + 2 * p.clearance)
+                return (f"{head} {key} port: it needs {need} across, the room is {_metres(room[a])} along "
+                        f"{_AXIS[a]}")
+            below, above = (k - 1) // 2 + g, k // 2 + g
+            if ijk[a] < below or ijk[a] + above > shape[a] - 1:
+                return (f"{head} {key} port: along {_AXIS[a]} it reaches {_metres((below + 0.5) * cell)} below "
+                        f"and {_metres((above + 0.5) * cell)} above the port's centre line, which is "
+                        f"{_metres((ijk[a] + 0.5) * cell)} and {_metres((shape[a] - ijk[a] - 0.5) * cell)} from "
+                        f"the walls")
     return None
 
 

@@ -34,26 +34,39 @@ class RouteScore:
     problems: tuple[str, ...] = ()
 
 
+def _exists(p: Path) -> bool:
+    try:
+        return p.exists()
+    except OSError:  # a name too long for the file system, say: no such file
+        return False
+
+
 def resolve_scene_path(layout: Layout, layout_path: str) -> Path:
     """The layout's `scene` as given, relative to the working directory, else to the layout's folder."""
     p = Path(layout.scene)
-    if p.is_absolute() or p.exists():
+    if p.is_absolute() or _exists(p):
         return p
     beside = Path(layout_path).parent / p
-    return beside if beside.exists() else p
+    return beside if _exists(beside) else p
 
 
-def score_layout(layout_path: str, scene_path: Optional[str] = None) -> list[RouteScore]:
-    layout = load_layout(layout_path)
+def layout_scene(layout: Layout, layout_path: str, scene_path: Optional[str] = None) -> Scene:
+    """The scene a layout was routed on (`scene_path`, else the one it names), checked against the layout's
+    scene_sha256: the one place score, render and export load it."""
     spath = Path(scene_path) if scene_path else resolve_scene_path(layout, layout_path)
-    if not spath.exists():
-        raise InputError(layout_path, f"scene: {layout.scene} not found (looked in the working directory and "
-                                      f"beside the layout)")
+    if not _exists(spath):
+        raise InputError(layout_path, f"scene: {excerpt(layout.scene)} not found (looked in the working directory "
+                                      f"and beside the layout)")
     scene = load_scene(spath)
     if scene.sha256 != layout.scene_sha256:
         raise InputError(layout_path, f"scene_sha256: {spath} has changed since it was routed "
                                       f"(file {scene.sha256[:12]}, layout {layout.scene_sha256[:12]}); route it again")
-    return score_routes(scene, layout, layout_path)
+    return scene
+
+
+def score_layout(layout_path: str, scene_path: Optional[str] = None) -> list[RouteScore]:
+    layout = load_layout(layout_path)
+    return score_routes(layout_scene(layout, layout_path, scene_path), layout, layout_path)
 
 
 def score_routes(scene: Scene, layout: Layout, layout_path: str = "<layout>") -> list[RouteScore]:

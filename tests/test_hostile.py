@@ -72,7 +72,7 @@ def test_devices_folders_and_huge_files_are_refused(cli, write_yaml, tmp_path):
     with open(big, "wb") as f:
         f.truncate(300 * 1024 * 1024)  # sparse: no disk used
     r = cli("route", big)
-    assert r.stderr == f"Error: {big}: is 315 MB, more than the 268 MB pipetool reads\n" and r.exit_code == 1
+    assert r.stderr == f"Error: {big}: is 300 MiB, more than the 256 MiB pipetool reads\n" and r.exit_code == 1
     # A layout that names /dev/zero as its scene.
     scene = write_yaml(tiny_scene())
     out = tmp_path / "a.layout.yaml"
@@ -124,8 +124,14 @@ def test_memory_estimate_counts_pipes_and_thick_bodies():
     ({"diameter": 50.0}, "diameter", "50 m with 0 m clearance does not fit the room at its start port: it needs "
                                      "50.0 m across, the room is 0.6 m along y"),
     ({"diameter": 0.4, "clearance": 0.1}, "clearance", "0.4 m with 0.1 m clearance does not fit the room at its "
-                                                       "start port: it needs 0.6 m across, the room is 0.5 m along "
-                                                       "z"),
+                                                       "start port: along y it reaches 0.25 m below and 0.35 m "
+                                                       "above the port's centre line, which is 0.15 m and 0.45 m "
+                                                       "from the walls"),
+    # As wide as the room: it fits across, but not centred on the port's cell.
+    ({"diameter": 0.6, "start": [0.0, 0.35, 0.25]}, "diameter", "0.6 m with 0 m clearance does not fit the room at "
+                                                                "its start port: along y it reaches 0.25 m below and "
+                                                                "0.35 m above the port's centre line, which is 0.35 m "
+                                                                "and 0.25 m from the walls"),
 ])
 def test_a_pipe_that_cannot_fit_the_room_is_a_clear_error(cli, write_yaml, pipe, field, message):
     doc = tiny_scene(obstacles=[])
@@ -342,3 +348,69 @@ def test_ifc_inputs_must_be_regular_files(cli, tmp_path):
     assert r.stderr == "Error: /dev/zero: is not a regular file (a device, pipe or socket), expected an IFC file\n"
     r = cli("import", tmp_path, "--storey", "0", "--out", out)
     assert r.stderr == f"Error: {tmp_path}: is a directory, expected an IFC file\n" and r.exit_code == 1
+
+
+def test_outputs_never_replace_devices_fifos_or_links(cli, write_yaml, tmp_path):
+    p = write_yaml(tiny_scene())
+    fifo = tmp_path / "out.yaml"
+    os.mkfifo(fifo)
+    r = cli("route", p, "--out", fifo)
+    assert r.exit_code == 1
+    assert r.stderr == (f"Error: {fifo}: cannot write: it is not a regular file (a device, pipe or socket), and "
+                        f"pipetool replaces only regular files\n")
+    assert os.path.exists(fifo) and not os.path.isfile(fifo)  # still a FIFO
+    target = tmp_path / "real.layout.yaml"
+    target.write_text("old\n")
+    link = tmp_path / "link.layout.yaml"
+    link.symlink_to(target)
+    assert cli("route", p, "--out", link).exit_code == 0
+    assert link.is_symlink() and target.read_text().startswith("format: pipetool/layout-1")
+
+
+def test_numbers_python_cannot_read_and_long_names_are_one_line_errors(cli, write_yaml, tmp_path):
+    doc = tiny_scene()
+    p = write_yaml(yaml.safe_dump(doc).replace("diameter: 0.1", "priority: " + "9" * 5000))
+    r = cli("route", p)
+    assert r.exit_code == 1 and len(r.stderr.splitlines()) == 1
+    assert r.stderr.startswith(f"Error: {p}: malformed YAML: a value pipetool cannot read ('Exceeds the limit")
+    scene = write_yaml(tiny_scene())
+    lay = tmp_path / "a.layout.yaml"
+    assert cli("route", scene, "--out", lay).exit_code == 0
+    doc = yaml.safe_load(lay.read_text())
+    doc["scene"] = "x" * 300
+    lay.write_text(yaml.safe_dump(doc))
+    for cmd in (("score", lay), ("export", lay, "--ifc", tmp_path / "x.ifc"), ("render", lay, "--out",
+                                                                                 tmp_path / "x.png")):
+        r = cli(*cmd)
+        assert r.exit_code == 1, cmd
+        assert re.fullmatch(rf"Error: {re.escape(str(lay))}: scene: 'x+\.\.\.x+' not found \(looked in the working "
+                            rf"directory and beside the layout\)\n", r.stderr), cmd
+        assert len(r.stderr) < len(str(lay)) + 150, cmd
+
+
+def test_newlines_and_bidi_controls_cannot_forge_output_lines(cli, write_yaml, tmp_path):
+    doc = tiny_scene(name="room\u202eevil")
+    doc["pipes"][0]["id"] = "p1\nrouted 9/9 pipe(s) forged"
+    p = write_yaml(doc)
+    r = cli("route", p, "--out", tmp_path / "l.yaml")
+    assert r.exit_code == 0
+    assert not any(line.startswith("routed 9/9") for line in r.stderr.splitlines())
+    assert "room\\u202eevil: pipe p1\\x0arouted 9/9 pipe(s) forged: 13 cells" in r.stderr
+    r = cli("route", f"{tmp_path}/no\nrouted 1/1 pipe(s)")
+    assert r.exit_code == 1 and r.stderr == f"Error: {tmp_path}/no\\nrouted 1/1 pipe(s): no such file\n"
+
+
+def test_a_cell_larger_than_the_room_and_wild_options_are_refused(cli, write_yaml, tmp_path):
+    p = write_yaml(tiny_scene(cell=1e10, obstacles=[], pipes=[]))
+    r = cli("route", p)
+    assert r.exit_code == 1
+    assert r.stderr.splitlines()[0] == f"Error: {p}: room[0]: 1 is less than one cell of 1e+10 m"
+    assert cli("gen", "--n", 1, "--seed", -5, "--out", tmp_path / "s").exit_code == 2
+    assert cli("gen", "--n", 1, "--ducts", 10**13, "--out", tmp_path / "s").exit_code == 2
+    r = cli("train", "--net", "99999999999999", "--out", tmp_path / "m.zip")
+    assert r.exit_code == 2 and r.stderr == ("Error: --net: '99999999999999' is not a list of up to 16 widths from 1 "
+                                             "to 4096 such as 256,256, or 'paper'\n")
+    r = cli("train", "--elbow-reward", "inf", "--out", tmp_path / "m.zip")
+    assert r.exit_code == 2 and r.stderr == "Error: --elbow-reward: inf must be from -1000 to 0 (a penalty)\n"
+    assert cli("train", "--seed", 2**40, "--out", tmp_path / "m.zip").exit_code == 2
+    assert not (tmp_path / "s").exists() and not (tmp_path / "m.zip").exists()
