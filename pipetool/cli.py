@@ -517,7 +517,7 @@ def _floats(text: str, n: int, option: str) -> tuple[float, ...]:
         if len(vals) != n:
             raise ValueError
     except ValueError:
-        raise UsageError(f"{option}: {text!r} is not {n} comma-separated numbers") from None
+        raise UsageError(f"{option}: {excerpt(text)} is not {n} comma-separated numbers") from None
     return vals
 
 
@@ -550,8 +550,8 @@ def import_(
 
     if coords not in (None, "model", "scene"):
         raise UsageError(f"--coords: {coords!r} is not model or scene")
-    if not cell > 0:
-        raise UsageError(f"--cell: {cell:g} must be positive")
+    if not 0.005 <= cell <= 10:
+        raise UsageError(f"--cell: {cell:g} must be from 0.005 to 10 metres")
     reg = _floats(region, 4, "--region") if region else None
     pipes = [parse_pipe_arg(t, n) for n, t in enumerate(pipe)]
     file_coords = None

@@ -55,6 +55,9 @@ def _ifcopenshell():
     return ifcopenshell
 
 
+#: Bounds on --height and --region (metres): beyond them the cell counts overflow long before memory runs out.
+MAX_HEIGHT_M = 1000.0
+MAX_COORD_M = 1e7
 #: The largest IFC file import and export --into open: 2 GiB (the shared office model is 12 MB).
 MAX_IFC_BYTES = 2 * 1024**3
 
@@ -194,12 +197,15 @@ def import_storey(model_path, storey_name: str, *, cell: float = 0.1, region: Op
     shapes = list(_shapes(model, classes, progress))
 
     # The region: given, or the extent of what the storey contains.
-    if height is not None and not (math.isfinite(height) and height > 0):
-        raise InputError("--height", f"{height}: expected a positive number of metres")
+    if height is not None and not (math.isfinite(height) and 0 < height <= MAX_HEIGHT_M):
+        raise InputError("--height", f"{height:g}: expected a positive number of metres, at most {MAX_HEIGHT_M:g}")
     if region is not None:
         x0, y0, x1, y1 = (float(v) for v in region)
         if not all(math.isfinite(v) for v in (x0, y0, x1, y1)) or not (x1 > x0 and y1 > y0):
             raise InputError("--region", f"{region}: expected x0,y0,x1,y1 with x1 > x0 and y1 > y0")
+        if not all(abs(v) <= MAX_COORD_M for v in (x0, y0, x1, y1)):
+            raise InputError("--region", f"{region}: expected coordinates within {MAX_COORD_M:,.0f} m of the "
+                                         f"model's origin")
     else:
         own = [tri for el, tri in shapes if (c := _container(el)) is not None and c.id() == storey.id()]
         if not own:

@@ -414,3 +414,8 @@ def test_a_cell_larger_than_the_room_and_wild_options_are_refused(cli, write_yam
     assert r.exit_code == 2 and r.stderr == "Error: --elbow-reward: inf must be from -1000 to 0 (a penalty)\n"
     assert cli("train", "--seed", 2**40, "--out", tmp_path / "m.zip").exit_code == 2
     assert not (tmp_path / "s").exists() and not (tmp_path / "m.zip").exists()
+
+
+def test_import_options_that_would_overflow_are_refused(cli, tmp_path):
+    r = cli("import", tmp_path / "m.ifc", "--storey", "0", "--out", tmp_path / "s.yaml", "--cell", "1e-300")
+    assert r.exit_code == 2 and r.stderr == "Error: --cell: 1e-300 must be from 0.005 to 10 metres\n"

@@ -222,7 +222,10 @@ def test_import_route_export_round_trip(small, tmp_path, cli, write_yaml):
 
 def test_import_errors(small, cli, tmp_path, write_yaml):
     for args, want in ((["--region", "0,0,inf,4"], "--region"), (["--height", "nan"], "--height: nan"),
-                       (["--region", "0,0,1e6,1e6"], "more than 400,000,000")):
+                       (["--region", "0,0,1e6,1e6"], "more than 400,000,000"),
+                       (["--height", "1e308"], "--height: 1e+308: expected a positive number of metres, at most 1000"),
+                       (["--region", "0,0,1e308,1e308"], "expected coordinates within 10,000,000 m of the model's "
+                                                          "origin")):
         r = cli("import", str(small), "--storey", "Ground", *args, "--out", str(tmp_path / "x.yaml"))
         assert r.exit_code == 1 and want in r.stderr and "Traceback" not in r.stderr, r.stderr
     r = cli("import", str(small), "--storey", "Roof", "--out", str(tmp_path / "x.yaml"))
