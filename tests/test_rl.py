@@ -631,13 +631,15 @@ def test_kill_9_during_training_then_resume(cli, write_yaml, tiny_model, tmp_pat
     shutil.copy(tiny_model[0], out)
     before = out.read_bytes()
     ckpt, log = ckpt_path(out), out.with_suffix(".log.csv")
+    log.write_text("the previous model's log\n")
+    run_log = out.with_name("m.run.log.csv")  # where a run logs until it replaces the model and its log
     args = [sys.executable, "-m", "pipetool", "train", "--out", str(out), "--timesteps", "10000000", "--bc-rooms", "2",
             "--dagger-rounds", "0", "--eval-rooms", "2", "--eval-every", "512"]
     with open(tmp_path / "train.out", "w") as sink:
         proc = subprocess.Popen(args, stdout=sink, stderr=subprocess.STDOUT, cwd=tmp_path)
         try:
             deadline = time.monotonic() + 120
-            while not (ckpt.exists() and log.exists() and "\nppo," in log.read_text()):
+            while not (ckpt.exists() and run_log.exists() and "\nppo," in run_log.read_text()):
                 assert proc.poll() is None, (tmp_path / "train.out").read_text()
                 assert time.monotonic() < deadline, "no checkpoint and PPO evaluation within 120 s"
                 time.sleep(0.05)
@@ -646,13 +648,15 @@ def test_kill_9_during_training_then_resume(cli, write_yaml, tiny_model, tmp_pat
             proc.wait()
     assert proc.returncode == -signal.SIGKILL
     assert out.read_bytes() == before  # the previous model, whole and unchanged
+    assert log.read_text() == "the previous model's log\n"  # and its log
     load_policy(out)
     r = cli("route", write_yaml(tiny_scene()), "--method", "drl", "--model", out, "--out", tmp_path / "l.layout.yaml")
     assert r.exit_code in (0, 3), r.output
     saved = read_checkpoint(ckpt)[0]
-    assert max(row["timesteps"] for row in read_log(log)) > saved["num_timesteps"]  # rows past the checkpoint
+    assert max(row["timesteps"] for row in read_log(run_log)) > saved["num_timesteps"]  # rows past the checkpoint
 
     meta = train(TrainConfig(timesteps=128, eval_every=64, **TINY), out, resume=ckpt, log=lambda line: None)
+    assert not run_log.exists()
     steps = [row["timesteps"] for row in read_log(log)]
     assert steps == sorted(steps) and steps == [row["timesteps"] for row in meta["evaluations"]]
     key = lambda rows: [(row["phase"], row["timesteps"], row["wall_s"]) for row in rows]  # noqa: E731

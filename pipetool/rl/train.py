@@ -470,6 +470,9 @@ def train(cfg: TrainConfig, out: Path, resume: Optional[Path] = None,
     rng = np.random.default_rng(cfg.seed)
     reward = cfg.scaled_reward()
     log_path, ckpt = out.with_suffix(".log.csv"), ckpt_path(out)
+    # While the run lasts its evaluations go to NAME.run.log.csv, so that NAME.log.csv keeps describing the
+    # model beside it (the previous one) until the new model replaces it at the end.
+    run_log = out.with_name(out.stem + ".run.log.csv")
 
     def make(rank: int):
         def f():
@@ -489,7 +492,7 @@ def train(cfg: TrainConfig, out: Path, resume: Optional[Path] = None,
         resumed.apply(model)
         rows, best = list(resumed.rows), resumed.best
         t_start -= resumed.wall_s
-        write_atomic(log_path, _log_text(rows))
+        write_atomic(run_log, _log_text(rows))
         done_steps = int(model.num_timesteps)
         log(f"resumed {resume} at {done_steps:,} steps")
     else:
@@ -502,7 +505,7 @@ def train(cfg: TrainConfig, out: Path, resume: Optional[Path] = None,
         rows.append(row)
         if best is None or _key(row) < _key(best[0]):
             best = (row, policy_np)  # the model is the best evaluation (success, then cost): PPO may also worsen it
-        write_atomic(log_path, _log_text(rows))
+        write_atomic(run_log, _log_text(rows))
         log(f"eval at {steps:,} steps ({row['wall_s']:.0f} s): success {res['success_rate']:.0%}, cost x"
             f"{res['cost_ratio'] or float('nan'):.3f} of A*")
         return row
@@ -575,6 +578,8 @@ def train(cfg: TrainConfig, out: Path, resume: Optional[Path] = None,
         "evaluations": [dict(r) for r in rows],
     }
     write_model(out, chosen, meta)  # only now, and atomically, is the previous model replaced
+    write_atomic(log_path, _log_text(rows))  # and its log
+    run_log.unlink(missing_ok=True)
     meta = read_model_metadata(out)  # as written, and checked as `route` will read it
     write_metadata_copy(sidecar_path(out), meta)
     return meta
