@@ -185,6 +185,23 @@ def _umask() -> int:
     return mask
 
 
+def temp_beside(path: str | os.PathLike, suffix: str = ".tmp") -> tuple[int, str]:
+    """A new temp file (fd, name) in the folder `path` will be written to, creating that folder if needed; an
+    OutputError naming `path` when a parent is a file or the folder is not writable."""
+    path = Path(path)
+    folder = path.parent if str(path.parent) else Path(".")
+    for parent in (folder, *folder.parents):
+        if parent.exists():
+            if not parent.is_dir():
+                raise OutputError(f"{path}: cannot write: {parent} is not a folder")
+            break
+    try:
+        folder.mkdir(parents=True, exist_ok=True)
+        return tempfile.mkstemp(prefix=f".{path.name}.", suffix=suffix, dir=folder)
+    except OSError as e:
+        raise OutputError(f"{path}: cannot write: {e.strerror or e}") from None
+
+
 def write_atomic(path: str | os.PathLike, data: str | bytes) -> None:
     """Write `data` (text as UTF-8, or bytes) to `path` through a temp file in the same folder, then rename
     over it: a crash never leaves half a file, and an existing file stays whole until the rename."""
@@ -198,17 +215,7 @@ def write_atomic(path: str | os.PathLike, data: str | bytes) -> None:
     if mode is not None and not stat.S_ISREG(mode):
         kind = "a folder" if stat.S_ISDIR(mode) else "not a regular file (a device, pipe or socket)"
         raise OutputError(f"{path}: cannot write: it is {kind}, and pipetool replaces only regular files")
-    folder = path.parent if str(path.parent) else Path(".")
-    for parent in (folder, *folder.parents):
-        if parent.exists():
-            if not parent.is_dir():
-                raise OutputError(f"{path}: cannot write: {parent} is not a folder")
-            break
-    try:
-        folder.mkdir(parents=True, exist_ok=True)
-        fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=folder)
-    except OSError as e:
-        raise OutputError(f"{path}: cannot write: {e.strerror}") from None
+    fd, tmp = temp_beside(path)
     try:
         os.fchmod(fd, 0o666 & ~_umask())  # mkstemp makes 0600; give the file the mode open() would
         with os.fdopen(fd, "wb") as f:

@@ -526,7 +526,7 @@ def test_an_unwritable_output_fails_before_any_training(cli, tmp_path, monkeypat
     def refuse(*a, **k):  # a read-only folder, as a user who is not root sees one
         raise PermissionError(13, "Permission denied")
 
-    monkeypatch.setattr("pipetool.rl.train.tempfile.mkstemp", refuse)
+    monkeypatch.setattr("pipetool.fileio.tempfile.mkstemp", refuse)  # the probe is fileio.temp_beside
     with pytest.raises(OutputError) as e:
         train(TrainConfig(), tmp_path / "ro" / "m.zip")
     assert str(e.value) == f"{tmp_path / 'ro' / 'm.zip'}: cannot write: Permission denied"

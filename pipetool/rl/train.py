@@ -6,7 +6,6 @@ import csv
 import os
 import platform
 import statistics
-import tempfile
 import time
 from dataclasses import asdict, dataclass, fields
 from pathlib import Path
@@ -16,7 +15,7 @@ import numpy as np
 
 from ..cost import PRESETS, integer_weights, route_cost
 from ..errors import InputError, OutputError
-from ..fileio import write_atomic
+from ..fileio import temp_beside, write_atomic
 from ..generate import generate_room
 from ..metrics import elbows, install_sum, moves
 from ..scene import FREE
@@ -248,22 +247,12 @@ def check_writable(out: Path) -> None:
     """Fail now, before minutes of training, if `out` (and its checkpoint and log beside it) cannot be written:
     its folder must be a folder, or be creatable, and a file must be creatable there (a probe, deleted)."""
     out = Path(out)
-    folder = out.parent if str(out.parent) else Path(".")
-    for parent in (folder, *folder.parents):
-        if parent.exists():
-            if not parent.is_dir():
-                raise OutputError(f"{out}: cannot write: {parent} is not a folder")
-            break
     for p in (out, out.with_suffix(".log.csv"), ckpt_path(out)):
         if p.is_dir():
             raise OutputError(f"{out}: cannot write: {p} is a folder")
-    try:
-        folder.mkdir(parents=True, exist_ok=True)
-        fd, probe = tempfile.mkstemp(prefix=f".{out.name}.", suffix=".probe.tmp", dir=folder)
-        os.close(fd)
-        os.unlink(probe)
-    except OSError as e:
-        raise OutputError(f"{out}: cannot write: {e.strerror or e}") from None
+    fd, probe = temp_beside(out, ".probe.tmp")
+    os.close(fd)
+    os.unlink(probe)
 
 
 def ckpt_path(out: Path) -> Path:
