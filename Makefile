@@ -99,13 +99,13 @@ $(LAYOUTS)/%/.done: $(SCENES)/.done $$(if $$(findstring drl__,$$*),$$(call DRL_M
 $(RENDERS)/table2.md: $(DONE)
 	@mkdir -p $(RENDERS)
 	$(PIPETOOL) score --csv $(LAYOUT_FILES) > $(RENDERS)/routes.csv.tmp && mv $(RENDERS)/routes.csv.tmp $(RENDERS)/routes.csv
-	$(PY) -m pipetool.report table2 $(LAYOUT_FILES) --out $(RENDERS)/table2
+	$(PIPETOOL) report table2 $(LAYOUT_FILES) --out $(RENDERS)/table2
 
 $(RENDERS)/figure2.png: $(wildcard pipetool/models/*.log.csv pipetool/models/ablations/*.log.csv models/*.log.csv models/ablations/*.log.csv) | $(SETUP)
-	$(PY) -m pipetool.report figure2 --out $@
+	$(PIPETOOL) report figure2 --out $@
 
 $(RENDERS)/figure3.png: $(DONE)
-	$(PY) -m pipetool.report figure3 --layouts $(LAYOUTS) --out $(RENDERS)
+	$(PIPETOOL) report figure3 --layouts $(LAYOUTS) --out $(RENDERS)
 
 ifeq ($(TRAIN),1)
 reproduce: train ablations

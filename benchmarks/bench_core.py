@@ -21,11 +21,11 @@ os.environ.setdefault("NUMBA_NUM_THREADS", "1")
 
 import numpy as np  # noqa: E402
 
-from pipetool.cost import PRESETS, integer_weights  # noqa: E402
+from pipetool.objective import PRESETS, integer_weights  # noqa: E402
 from pipetool.generate import generate_room  # noqa: E402
-from pipetool.grid import blocked_grid, install_field, pipe_ports  # noqa: E402
+from pipetool.problem import SceneProblems  # noqa: E402
 from pipetool.scene import FREE  # noqa: E402
-from pipetool.solvers.exact import find_route  # noqa: E402
+from pipetool.solvers.exact import AStar, Dijkstra  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[1]
 WEIGHTS = PRESETS["length+elbow+install"]
@@ -104,16 +104,15 @@ def bench_rooms(n_rooms: int, n_baseline: int) -> dict:
     rows = []
     for i in range(n_rooms):
         scene = generate_room(SEED, i)
-        blocked = blocked_grid(scene)
-        d = install_field(blocked)
-        start, end = pipe_ports(scene, scene.pipes[0])
-        a = find_route(~blocked, d, start, end, WEIGHTS, "astar")
-        b = find_route(~blocked, d, start, end, WEIGHTS, "dijkstra")
+        problem = SceneProblems(scene).problem(0)
+        usable, d, start, end = problem.usable, problem.d, problem.start, problem.end
+        a = AStar().solve(problem, WEIGHTS)
+        b = Dijkstra().solve(problem, WEIGHTS)
         assert a.cost == b.cost, (i, a.cost, b.cost)
-        row = {"room": i, "cells": int(blocked.size), "cost": a.cost, "astar_s": a.time_s, "dijkstra_s": b.time_s,
+        row = {"room": i, "cells": int(usable.size), "cost": a.cost, "astar_s": a.time_s, "dijkstra_s": b.time_s,
                "astar_expanded": a.expanded, "dijkstra_expanded": b.expanded}
         if i < n_baseline:
-            cost, build, solve = baseline(~blocked, d, start, end, WEIGHTS)
+            cost, build, solve = baseline(usable, d, start, end, WEIGHTS)
             assert cost == a.cost, (i, cost, a.cost)
             row.update(baseline_build_s=build, baseline_solve_s=solve)
         rows.append(row)
@@ -142,10 +141,10 @@ def bench_rooms(n_rooms: int, n_baseline: int) -> dict:
 _SCALE_CHILD = r"""
 import json, os, sys, time
 os.environ.setdefault("NUMBA_NUM_THREADS", "1")
-from pipetool.cost import PRESETS
-from pipetool.grid import blocked_grid, install_field, pipe_ports
+from pipetool.objective import PRESETS
+from pipetool.problem import SceneProblems
 from pipetool.scene import Obstacle, Pipe, Scene
-from pipetool.solvers.exact import find_route, _warm
+from pipetool.solvers.exact import AStar, _warm
 _warm(); import numpy; _warm(numpy.int64)
 side = float(sys.argv[1]); h = 4.0
 obs = []
@@ -168,13 +167,11 @@ def hwm_mib():
             return int(line.split()[1]) / 1024
 rss0 = hwm_mib()
 t0 = time.perf_counter()
-blocked = blocked_grid(scene)
-d = install_field(blocked)
+problem = SceneProblems(scene).problem(0)
 t1 = time.perf_counter()
-start, end = pipe_ports(scene, pipe)
-r = find_route(~blocked, d, start, end, PRESETS["length+elbow+install"], "astar")
+r = AStar().solve(problem, PRESETS["length+elbow+install"])
 t2 = time.perf_counter()
-print(json.dumps({"side_m": side, "cells": int(blocked.size), "grid_s": t1 - t0, "astar_s": r.time_s,
+print(json.dumps({"side_m": side, "cells": int(problem.usable.size), "grid_s": t1 - t0, "astar_s": r.time_s,
                   "total_s": t2 - t0, "expanded": r.expanded, "routed": r.cells is not None,
                   "peak_rss_mib": hwm_mib(), "rss_before_mib": rss0}))
 """

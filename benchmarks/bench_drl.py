@@ -20,15 +20,15 @@ from pathlib import Path
 
 os.environ.setdefault("NUMBA_NUM_THREADS", "1")
 
-from pipetool.cost import PRESETS, route_cost  # noqa: E402
+from pipetool.objective import PRESETS, route_cost  # noqa: E402
 from pipetool.generate import generate_room  # noqa: E402
-from pipetool.metrics import elbows, install_sum, moves  # noqa: E402
-from pipetool.grid import blocked_grid, install_field, pipe_ports  # noqa: E402
+from pipetool.objective import elbows, install_sum, moves  # noqa: E402
 from pipetool.rl.env import PipeRoutingEnv  # noqa: E402
 from pipetool.rl.modelfile import read_model_metadata  # noqa: E402
-from pipetool.rl.policy import load_policy  # noqa: E402
-from pipetool.solvers.drl import SHIPPED_MODELS, drl_route  # noqa: E402
-from pipetool.solvers.exact import find_route  # noqa: E402
+from pipetool.rl.modelfile import load_policy  # noqa: E402
+from pipetool.problem import SceneProblems  # noqa: E402
+from pipetool.rl.solver import SHIPPED_MODELS, LearnedSolver  # noqa: E402
+from pipetool.solvers.exact import AStar  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[1]
 BENCH_SEED = 777  # rooms generate_room(777, i), i >= 1; training draws index 0 only
@@ -36,21 +36,20 @@ BENCH_SEED = 777  # rooms generate_room(777, i), i >= 1; training draws index 0 
 
 def bench_model(preset: str, n_rooms: int) -> dict:
     path = SHIPPED_MODELS / f"drl-{preset}.zip"
-    policy = load_policy(path)
+    solver = LearnedSolver(load_policy(path))
     side = read_model_metadata(path)
     w = PRESETS[preset]
     ok, ratios, times, obs_times, fails = 0, [], [], [], {}
     for i in range(1, n_rooms + 1):
         scene = generate_room(BENCH_SEED, i)
-        blocked = blocked_grid(scene)
-        d = install_field(blocked)
-        start, end = pipe_ports(scene, scene.pipes[0])
-        best = find_route(~blocked, d, start, end, w, "astar")
+        problem = SceneProblems(scene).problem(0)
+        start, end, d = problem.start, problem.end, problem.d
+        best = AStar().solve(problem, w)
         opt = route_cost(w, moves(best.cells), elbows(best.cells, start.heading, end.heading),
                          install_sum(best.cells, d))
-        # As `route --method drl` does for a one-pipe scene (no other ports to reserve): the fields, then the
-        # rollout, both timed; the fields count as observation.
-        r = drl_route(policy, ~blocked, blocked, start, end)
+        # As `route --method drl` does for a one-pipe scene: the fields, then the rollout, both timed; the
+        # fields count as observation.
+        r = solver.solve(problem, w)
         times.append(r.time_s)
         obs_times.append(r.observe_s)
         if r.cells is None:

@@ -22,6 +22,7 @@ _CHILD = r"""
 import json, os, sys, time
 os.environ.setdefault("NUMBA_NUM_THREADS", "1")
 t = time.perf_counter()
+from pipetool.methods import make_solver
 from pipetool.ifc import import_storey, load_ports
 from pipetool.scene import save_scene
 pipes, coords = load_ports(sys.argv[2])
@@ -36,7 +37,7 @@ print(json.dumps({"import_s": s.seconds, "wall_s_with_imports": wall, "peak_rss_
 _ROUTE = r"""
 import json, os, sys, time
 os.environ.setdefault("NUMBA_NUM_THREADS", "1")
-from pipetool.cost import PRESETS
+from pipetool.objective import PRESETS
 from pipetool.router import route_scene
 from pipetool.scene import load_scene
 from pipetool.scoring import score_routes
@@ -45,7 +46,7 @@ import numpy
 _warm(); _warm(numpy.int64)
 scene = load_scene(sys.argv[1])
 t = time.perf_counter()
-lay = route_scene(scene, "astar", PRESETS["length+elbow+install"], sys.argv[1])
+lay = route_scene(scene, make_solver("astar"), PRESETS["length+elbow+install"], sys.argv[1])
 el = time.perf_counter() - t
 scores = score_routes(scene, lay)
 hwm = [int(l.split()[1]) / 1024 for l in open("/proc/self/status") if l.startswith("VmHWM:")][0]

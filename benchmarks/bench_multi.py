@@ -25,9 +25,10 @@ os.environ.setdefault("NUMBA_NUM_THREADS", "1")
 
 import numpy as np  # noqa: E402
 
-from pipetool.cost import PRESETS  # noqa: E402
+from pipetool.methods import make_solver  # noqa: E402
+from pipetool.objective import PRESETS  # noqa: E402
 from pipetool.generate import GenConfig, generate_room  # noqa: E402
-from pipetool.metrics import move_headings  # noqa: E402
+from pipetool.objective import move_headings  # noqa: E402
 from pipetool.router import route_scene  # noqa: E402
 from pipetool.scoring import score_routes  # noqa: E402
 
@@ -54,15 +55,16 @@ def total_cost(layout):
 _FLOOR_CHILD = r"""
 import json, os, sys, time
 os.environ.setdefault("NUMBA_NUM_THREADS", "1")
-from pipetool.cost import PRESETS
+from pipetool.objective import PRESETS
 from pipetool.generate import GenConfig, generate_room
+from pipetool.methods import make_solver
 from pipetool.router import route_scene
 from pipetool.solvers.exact import _warm
 import numpy
 _warm(); _warm(numpy.int64)
 scene = generate_room(int(sys.argv[1]), int(sys.argv[2]), GenConfig(pipes=30, size=(20.0, 20.0, 4.0), drain_slope=None))
 t = time.perf_counter()
-lay = route_scene(scene, "astar", PRESETS["length+elbow+install"], "x")
+lay = route_scene(scene, make_solver("astar"), PRESETS["length+elbow+install"], "x")
 el = time.perf_counter() - t
 hwm = [int(l.split()[1]) / 1024 for l in open("/proc/self/status") if l.startswith("VmHWM:")][0]
 print(json.dumps({"time_s": el, "routed": sum(r.routed for r in lay.routes), "pipes": len(lay.routes),
@@ -73,7 +75,7 @@ print(json.dumps({"time_s": el, "routed": sum(r.routed for r in lay.routes), "pi
 def _timed(scene, i: int):
     """Our layout of a room, and its row: time, all routed, clash-free, drainage never rising."""
     t = time.perf_counter()
-    lay = route_scene(scene, "astar", W, "x")
+    lay = route_scene(scene, make_solver("astar"), W, "x")
     el = time.perf_counter() - t
     routed, valid, dry = check(scene, lay)
     return lay, {"room": i, "time_s": el, "routed": routed, "valid": valid, "drainage_ok": dry}
@@ -111,7 +113,7 @@ def main() -> None:
     for i in range(args.rooms):
         scene = generate_room(SEED, i, cfg)
         ours, row = _timed(scene, i)
-        plain = route_scene(scene, "astar", W, "x", order=range(len(scene.pipes)), negotiation=False)
+        plain = route_scene(scene, make_solver("astar"), W, "x", order=range(len(scene.pipes)), negotiation=False)
         rows.append({**row, "iterations": ours.iterations, "plain_routed": all(r.routed for r in plain.routes),
                      "plain_valid": check(scene, plain)[1], "drainage_pipes": sum(p.system == "drainage"
                                                                                for p in scene.pipes)})
@@ -129,11 +131,11 @@ def main() -> None:
     rng = np.random.default_rng(SEED)
     for i in range(args.order_rooms):
         scene = generate_room(SEED, i, cfg)
-        ours = total_cost(route_scene(scene, "astar", W, "x"))
+        ours = total_cost(route_scene(scene, make_solver("astar"), W, "x"))
         best = None
         for _ in range(20):
             perm = [int(v) for v in rng.permutation(len(scene.pipes))]
-            c = total_cost(route_scene(scene, "astar", W, "x", order=perm, negotiation=False))
+            c = total_cost(route_scene(scene, make_solver("astar"), W, "x", order=perm, negotiation=False))
             if c is not None and (best is None or c < best):
                 best = c
         ratios.append({"room": i, "ours": ours, "best_of_20": best,

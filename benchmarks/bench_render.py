@@ -13,7 +13,8 @@ import time
 from pathlib import Path
 
 import pipetool.render as R
-from pipetool.cost import PRESETS
+from pipetool.methods import make_solver
+from pipetool.objective import PRESETS
 from pipetool.generate import generate_room
 from pipetool.router import route_scene
 
@@ -22,7 +23,7 @@ ROOT = Path(__file__).resolve().parents[1]
 
 def main() -> None:
     scene = generate_room(2024, 0)
-    layouts = [route_scene(scene, m, PRESETS["length+elbow+install"], "x.yaml") for m in ("astar", "dijkstra")]
+    layouts = [route_scene(scene, make_solver(m), PRESETS["length+elbow+install"], "x.yaml") for m in ("astar", "dijkstra")]
     png, glb = [], []
     with tempfile.TemporaryDirectory() as tmp:
         for i in range(6):

@@ -2,23 +2,20 @@
 
 from __future__ import annotations
 
-import csv
 import functools
-import io
-import json
 import statistics
 import sys
-from concurrent.futures import as_completed
 from pathlib import Path
 from typing import Callable, List, Optional
 
 import typer
 
 from . import __version__
-from .cost import DEFAULT_PRESET, PRESETS, parse_weights
 from .errors import OutputError, PipetoolError, UsageError
 from .fileio import excerpt, printable
 from .generate import GenConfig
+from .methods import DEFAULT_METHOD, METHODS, make_solver, method as method_entry
+from .objective import DEFAULT_PRESET, PRESETS, parse_weights
 from .rl.config import TrainConfig
 
 app = typer.Typer(add_completion=False, no_args_is_help=True, pretty_exceptions_enable=False,
@@ -149,41 +146,12 @@ def _plain_name(text: str) -> bool:
             and not any(c in text for c in "/\\\0\t\n") and Path(text).name == text)
 
 
-def _layout_name(scene: Path) -> str:
-    stem = scene.name[:-5] if scene.name.endswith(".yaml") else scene.name[:-4] if scene.name.endswith(".yml") else scene.name
-    return f"{stem}.layout.yaml"
-
-
-def _route_one(scene_path: str, method: str, weights, out: Optional[str], policy=None) -> dict:
-    """Route one scene file and write its layout (atomically). Runs in worker processes too."""
-    from .layout import layout_to_dict, save_layout
-    from .router import route_scene
-    from .scene import load_scene
-    from .fileio import dump_yaml
-
-    try:
-        scene = load_scene(scene_path)
-        layout = route_scene(scene, method, weights, scene_path, policy)
-        text = None
-        if out is None:
-            text = dump_yaml(layout_to_dict(layout))
-        else:
-            save_layout(layout, out)
-    except PipetoolError as e:
-        if _state["debug"]:
-            raise
-        return {"scene": scene_path, "error": str(e), "code": e.exit_code}
-    return {"scene": scene_path, "out": out, "text": text, "name": scene.name, "iterations": layout.iterations,
-            "routes": [(r.pipe, r.status, r.reason, r.metrics.as_dict() if r.metrics else None, r.note)
-                       for r in layout.routes]}
-
-
 @app.command()
 @_guard
 def route(
     scenes: List[Path] = typer.Argument(..., help="Scene files (pipetool/scene-1 YAML)."),
-    method: str = typer.Option("astar", "--method", help="astar or dijkstra (both exact), or drl (a trained "
-                               "policy)."),
+    method: str = typer.Option(DEFAULT_METHOD, "--method", help="; ".join(f"{m.name}: {m.summary}"
+                                                                           for m in METHODS.values()) + "."),
     weights: str = typer.Option(DEFAULT_PRESET, "--weights",
                                 help=f"A preset ({', '.join(PRESETS)}) or length=A,elbow=B,install=C."),
     model: Optional[Path] = typer.Option(None, "--model", help="With --method drl: the model (a pipetool/model-2 "
@@ -194,97 +162,53 @@ def route(
     jobs: int = typer.Option(1, "--jobs", min=1, help="Worker processes for many scenes."),
 ) -> None:
     """Route every pipe of each scene with the exact minimum-cost search. Exit 3 if some pipe failed."""
-    from .solvers.exact import METHODS
+    from .batch import layout_targets, route_files
 
-    if method not in (*METHODS, "drl"):
-        raise UsageError(f"--method: {method!r} is not one of {', '.join(METHODS)}, drl")
-    if model is not None and method != "drl":
+    entry = method_entry(method)
+    if model is not None and entry.exact:
         raise UsageError("--model: only with --method drl")
     w = parse_weights(weights)
-    policy = None
-    if method == "drl":
-        from .rl.policy import load_policy
-        from .solvers.drl import default_model
-
-        mpath = model if model is not None else default_model(w.preset)
-        policy = load_policy(mpath)
-        if policy.preset != w.preset:
-            _err(f"warning: {mpath} was trained for --weights {policy.preset}; its routes are scored with "
-                 f"{weights}, which it did not learn")
-    targets: list[Optional[str]]
-    if out is None:
-        if len(scenes) > 1:
-            raise UsageError("--out: give a folder when routing more than one scene")
-        targets = [None]
-    elif len(scenes) == 1 and not out.is_dir() and out.suffix in (".yaml", ".yml"):
-        targets = [str(out)]
-    else:
-        if out.exists() and not out.is_dir():
-            raise UsageError(f"--out: {out} is a file; give a folder when routing more than one scene")
-        targets = [str(out / _layout_name(s)) for s in scenes]
-        clash = sorted({t for t in targets if targets.count(t) > 1})
-        if clash:
-            raise UsageError(f"--out: several scenes would write {clash[0]}; give scenes distinct file names")
-    jobs = min(jobs, len(scenes))
-    results = []
+    solver = make_solver(entry.name, **({} if entry.exact else {"model": model, "weights": w}))
+    trained = getattr(getattr(solver, "policy", None), "preset", w.preset)
+    if trained != w.preset:
+        _err(f"warning: {solver.model} was trained for --weights {trained}; its routes are scored with "
+             f"{weights}, which it did not learn")
+    targets = layout_targets(scenes, out)
     with _progress(len(scenes), f"route {method}") as bar:
         task = bar.add_task("route", total=len(scenes))
-        if jobs == 1:
-            for s, t in zip(scenes, targets):
-                results.append(_route_one(str(s), method, w, t, policy))
-                bar.advance(task)
-        else:
-            from .workers import worker_pool
-
-            from concurrent.futures.process import BrokenProcessPool
-
-            try:
-                with worker_pool(jobs) as pool:
-                    futures = [pool.submit(_route_one, str(s), method, w, t, policy)
-                               for s, t in zip(scenes, targets)]
-                    for f in as_completed(futures):
-                        results.append(f.result())
-                        bar.advance(task)
-            except BrokenProcessPool:
-                raise PipetoolError(f"a --jobs worker died (killed, or out of memory: try fewer --jobs) after "
-                                    f"{len(results)} of {len(scenes)} scene(s); the layouts written are whole") from None
-    results.sort(key=lambda r: [str(s) for s in scenes].index(r["scene"]))
+        results = route_files([str(s) for s in scenes], solver, w, targets, jobs,
+                              advance=lambda: bar.advance(task), raise_errors=_state["debug"])
     bad_input = False
     times, failed, total = [], 0, 0
     for r in results:
-        if "error" in r:
-            for line in r["error"].splitlines():
+        if r.error is not None:
+            for line in r.error.splitlines():
                 _err(f"Error: {line}")
             bad_input = True
             continue
-        if r["text"] is not None:
-            sys.stdout.write(r["text"])
-        if r["iterations"] is not None:
-            _err(f"{r['scene']}: routing in order left pipes unrouted; negotiation ran {r['iterations']} "
-                 f"iteration(s)")
-        for pipe, status, reason, m, note in r["routes"]:
+        if r.text is not None:
+            sys.stdout.write(r.text)
+        if r.iterations is not None:
+            _err(f"{r.scene}: routing in order left pipes unrouted; negotiation ran {r.iterations} iteration(s)")
+        for pipe, status, reason, m, note in r.routes:
             total += 1
             if status != "routed":
                 failed += 1
-                _err(f"{r['scene']}: pipe {pipe}: failed: {reason}")
+                _err(f"{r.scene}: pipe {pipe}: failed: {reason}")
             else:
                 times.append(m["time_s"])
                 if len(scenes) == 1:
-                    _err(f"{r['name']}: pipe {pipe}: {m['length_cells']} cells, {m['elbows']} elbows, "
+                    _err(f"{r.name}: pipe {pipe}: {m['length_cells']} cells, {m['elbows']} elbows, "
                          f"install {m['install_cells']:.2f}, cost {m['cost']:g} ({m['time_s'] * 1000:.1f} ms)")
                 if note:
-                    _err(f"{r['name']}: pipe {pipe}: {note}")
-    ok_scenes = [r for r in results if "error" not in r]
+                    _err(f"{r.name}: pipe {pipe}: {note}")
+    ok_scenes = [r for r in results if r.error is None]
     if ok_scenes and (len(scenes) > 1 or out is not None):
         where = targets[0] if len(scenes) == 1 else f"{out}/"
         med = f", median {statistics.median(times) * 1000:.1f} ms per route" if times else ""
         _err(f"routed {total - failed}/{total} pipe(s) in {len(ok_scenes)} scene(s){med} -> {where}")
     if bad_input or failed:
         raise typer.Exit(1 if bad_input else EXIT_UNROUTED)
-
-
-def _fmt(v, digits: int = 2) -> str:
-    return "-" if v is None else f"{v:.{digits}f}"
 
 
 @app.command()
@@ -299,7 +223,7 @@ def score(
     per_route: bool = typer.Option(True, "--routes/--no-routes", help="Include the per-route rows (tables, CSV)."),
 ) -> None:
     """Re-validate layouts against their scenes, recompute the metrics, print per-route rows and Table 2."""
-    from .scoring import aggregate, score_layout
+    from .scoring import aggregate, score_layout, scores_csv, scores_json, scores_tables
 
     if as_json and as_csv:
         raise UsageError("--json and --csv: choose one")
@@ -309,58 +233,16 @@ def score(
     for p in layouts:
         scores.extend(score_layout(str(p), str(scene) if scene else None))
     rows = aggregate(scores)
-    keys = ("length_cells", "length_m", "elbows", "install_cells", "install_m", "cost", "time_s")
     if as_json:
-        doc = {"routes": [{"layout": s.layout, "scene": s.scene, "method": s.method, "constraint": s.constraint,
-                           "pipe": s.pipe, "status": s.status, "problems": list(s.problems),
-                           **(s.metrics.as_dict() if s.metrics else {k: None for k in keys})} for s in scores],
-               "aggregate": [r.as_dict() for r in rows]}
-        typer.echo(json.dumps(doc, indent=2))
+        typer.echo(scores_json(scores, rows))
     elif as_csv:
-        buf = io.StringIO()
-        wr = csv.writer(buf, lineterminator="\n")
-        if per_route:
-            wr.writerow(["layout", "scene", "method", "constraint", "pipe", "status", *keys])
-            for s in scores:
-                m = s.metrics.as_dict() if s.metrics else {}
-                wr.writerow([s.layout, s.scene, s.method, s.constraint, s.pipe, s.status,
-                             *(m.get(k, "") for k in keys)])
-        else:
-            fields = list(rows[0].as_dict()) if rows else ["method", "constraint"]
-            wr.writerow(fields)
-            for r in rows:
-                wr.writerow(["" if v is None else (round(v, 6) if isinstance(v, float) else v)
-                             for v in r.as_dict().values()])
-        sys.stdout.write(printable(buf.getvalue(), newlines=True))
+        sys.stdout.write(printable(scores_csv(scores, rows, per_route), newlines=True))
     else:
         from rich.console import Console
-        from rich.table import Table
-        from rich.text import Text
-
-        def row(*cells: str) -> list:  # plain text, never rich markup, control characters escaped
-            return [Text(printable(str(c))) for c in cells]
 
         console = Console(width=max(Console().width, 120))
-        if per_route:
-            t = Table(title="Routes")
-            for c in ("scene", "pipe", "method", "constraint", "status", "length", "elbows", "install", "cost",
-                      "time (ms)"):
-                t.add_column(c, justify="right" if c in ("length", "elbows", "install", "cost", "time (ms)") else "left")
-            for s in scores:
-                m = s.metrics
-                t.add_row(*row(s.scene, s.pipe, s.method, s.constraint, s.status,
-                          str(m.length_cells) if m else "-", str(m.elbows) if m else "-",
-                          _fmt(m.install_cells if m else None), _fmt(m.cost if m else None),
-                          _fmt(m.time_s * 1000 if m else None, 1)))
-            console.print(t)
-        t = Table(title="Table 2: means over routed pipes")
-        for c in ("Algorithm", "Constraint", "Length", "Elbow", "Installation distance", "Cost", "Time (s)",
-                  "Success"):
-            t.add_column(c, justify="left" if c in ("Algorithm", "Constraint") else "right")
-        for r in rows:
-            t.add_row(*row(r.method, r.constraint, _fmt(r.length), _fmt(r.elbows), _fmt(r.install), _fmt(r.cost),
-                           _fmt(r.time_s, 4), f"{r.success_rate:.0%} of {r.routes}"))
-        console.print(t)
+        for table in scores_tables(scores, rows, per_route):
+            console.print(table)
     bad = [s for s in scores if s.status == "invalid"]
     for s in bad:
         for p in s.problems:
@@ -467,9 +349,9 @@ def render(
     """Draw a scene and its pipes: columns, beams and other obstacles by kind, pipes with elbow fittings."""
     from .errors import InputError
     from .fileio import parse_yaml, read_bytes
-    from .layout import load_layout
+    from .layout import check_scene, layout_scene, load_layout
     from .scene import load_scene
-    from .scoring import layout_scene, score_routes
+    from .scoring import score_routes
 
     if out.suffix.lower() not in (".png", ".glb"):
         raise UsageError(f"--out: {out} must end in .png or .glb")
@@ -489,9 +371,7 @@ def render(
         f, lay = layouts[0]
         scene = layout_scene(lay, str(f))
     for f, lay in layouts:
-        if lay.scene_sha256 != scene.sha256:
-            raise InputError(str(f), f"scene_sha256: this layout is of another scene (or of an older version of "
-                                     f"it) than {scene.name}")
+        check_scene(lay, str(f), scene)
         # Draw only what `score` accepts: the same re-validation, so a picture never shows an invalid layout.
         problems = [p for sc in score_routes(scene, lay, str(f)) if sc.status == "invalid" for p in sc.problems]
         if problems:
@@ -591,15 +471,57 @@ def export(
 ) -> None:
     """Write routed pipes to IFC: a segment per straight run, a bend fitting per elbow, grouped by system."""
     from .ifc import export_ifc, read_back
-    from .layout import load_layout
-    from .scoring import layout_scene
+    from .layout import load_layout_with_scene
 
-    lay = load_layout(layout)
-    scene = layout_scene(lay, str(layout))
+    lay, scene = load_layout_with_scene(layout)
     s = export_ifc(scene, lay, ifc, str(into) if into else None)
     back = read_back(ifc)
     _err(f"wrote {ifc} ({back['schema']}): {s.pipes} pipe(s), {back['segments']} segments, {back['bends']} bends, "
          f"{back['length_m']:.2f} m of pipe, {back['systems']} system(s)")
+
+
+report_app = typer.Typer(no_args_is_help=True, help="Regenerate the paper's Table 2 and Figures 2 and 3 from our "
+                                                      "files (make reproduce runs these).")
+app.add_typer(report_app, name="report")
+
+
+@report_app.command("table2")
+@_guard
+def report_table2(
+    layouts: List[Path] = typer.Argument(..., help="Layout files (every method and constraint)."),
+    out: Path = typer.Option(..., "--out", help="Writes OUT.md and OUT.csv."),
+) -> None:
+    """Table 2: our means per method and constraint beside the paper's."""
+    from .report import table2
+
+    sys.stdout.write(table2([str(p) for p in layouts], out))
+
+
+@report_app.command("figure2")
+@_guard
+def report_figure2(
+    out: Path = typer.Option(..., "--out", help="The PNG to write."),
+    models: Optional[Path] = typer.Option(None, "--models", help="Read the training logs from this folder "
+                                          "(default: ./models/ where there, else the shipped ones)."),
+) -> None:
+    """Figure 2: success and cost against training time, for the observation and the reward ablations."""
+    from .report import figure2
+
+    figure2(out, models)
+    _err(f"wrote {out}")
+
+
+@report_app.command("figure3")
+@_guard
+def report_figure3(
+    layouts: Path = typer.Option(..., "--layouts", help="The folder of METHOD__PRESET/ layout folders."),
+    out: Path = typer.Option(..., "--out", help="The folder for figure3.png and the per-method pictures."),
+) -> None:
+    """Figure 3: DRL against A* in a typical room, and one picture per method and constraint."""
+    from .report import figure3
+
+    name = figure3(layouts, out)
+    _err(f"wrote {out}/figure3.png and one PNG per method and constraint of {name}")
 
 
 def run() -> None:

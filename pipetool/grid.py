@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from typing import Optional
+from typing import Optional, Sequence
 
 from .jit import numba
 import numpy as np
@@ -17,12 +17,19 @@ _EPS = 1e-9
 STEP = np.array([[1, 0, 0], [-1, 0, 0], [0, 1, 0], [0, -1, 0], [0, 0, 1], [0, 0, -1]], dtype=np.int64)
 
 
-def blocked_grid(scene: Scene) -> np.ndarray:
-    """(nx, ny, nz) bool: True where a cell centre lies inside (inclusive) any obstacle box."""
+#: d(c) is capped here: beyond 64 cells (6.4 m at 0.1 m) a pipe is "not near any support", whatever the room.
+MAX_INSTALL = 64
+
+
+def blocked_grid(scene: Scene, kinds: Optional[Sequence[str]] = None) -> np.ndarray:
+    """(nx, ny, nz) bool: True where a cell centre lies inside (inclusive) any obstacle box (of one of `kinds`,
+    when given)."""
     shape = scene.shape
     blocked = np.zeros(shape, dtype=np.bool_)
     c = scene.cell
     for o in scene.obstacles:
+        if kinds is not None and o.kind not in kinds:
+            continue
         lo = [max(int(math.ceil(o.min[a] / c - 0.5 - _EPS)), 0) for a in range(3)]
         hi = [min(int(math.floor(o.max[a] / c - 0.5 + _EPS)), shape[a] - 1) for a in range(3)]
         if all(lo[a] <= hi[a] for a in range(3)):
@@ -66,14 +73,56 @@ def free_runs(blocked: np.ndarray) -> np.ndarray:
     return out
 
 
-def install_field(blocked: np.ndarray) -> np.ndarray:
-    """(nx, ny, nz) int32 d(c): free cells between c and the nearest blocked cell or room face along the six
-    axis directions, 0 when touching. 0 on blocked cells, where it is never used."""
-    d = free_run(blocked, 0)
-    buf = np.empty_like(d)
-    for h in range(1, 6):
-        np.minimum(d, free_run(blocked, h, buf), out=d)
+@numba.njit(cache=True)
+def _support_sweep(blocked, support, out, reverse, face_ok, cap):
+    # As _sweep, but a run counts only when the blocked cell (or the face) that ends it is a support; else
+    # cap. Takes the minimum with what `out` holds already.
+    a, b, n = blocked.shape
+    for i in range(a):
+        for j in range(b):
+            run = 0
+            ok = face_ok
+            for t in range(n):
+                k = n - 1 - t if reverse else t
+                if blocked[i, j, k]:
+                    run = 0
+                    ok = support[i, j, k]
+                    out[i, j, k] = 0
+                else:
+                    v = run if ok and run < cap else cap
+                    if v < out[i, j, k]:
+                        out[i, j, k] = v
+                    run += 1
+
+
+def support_faces(supports: Sequence[str]) -> tuple[bool, ...]:
+    """For each heading (HEADINGS), whether the room face a walk along it reaches is a support: the four side
+    faces with `wall`, the ceiling (+z) and the floor (-z) by name."""
+    wall = "wall" in supports
+    return (wall, wall, wall, wall, "ceiling" in supports, "floor" in supports)
+
+
+def install_field(blocked: np.ndarray, support: Optional[np.ndarray] = None,
+                  faces: Sequence[bool] = (True,) * 6) -> np.ndarray:
+    """(nx, ny, nz) int32 d(c), the installation distance: along each of the six axis directions, the free
+    cells between c and the first blocked cell or room face, counted only where that cell is a support
+    (`support`, bool like blocked; default: every blocked cell) or that face is (`faces[h]` for the face a walk
+    along heading h reaches); the least of these, capped at MAX_INSTALL, and MAX_INSTALL when no direction
+    reaches a support. 0 next to a support, and on blocked cells, where it is never used."""
+    blocked = np.ascontiguousarray(blocked, dtype=np.bool_)
+    support = blocked if support is None else np.ascontiguousarray(support & blocked, dtype=np.bool_)
+    d = np.full(blocked.shape, MAX_INSTALL, dtype=np.int32)
+    for h in range(6):
+        axis = h // 2
+        _support_sweep(np.moveaxis(blocked, axis, -1), np.moveaxis(support, axis, -1), np.moveaxis(d, axis, -1),
+                       h % 2 == 0, bool(faces[h]), MAX_INSTALL)
     return d
+
+
+def scene_supports(scene: Scene) -> tuple[np.ndarray, tuple[bool, ...]]:
+    """The scene's supports as install_field takes them: the cells of obstacles of a support kind, and the
+    faces."""
+    return blocked_grid(scene, scene.supports), support_faces(scene.supports)
 
 
 @dataclass(frozen=True)

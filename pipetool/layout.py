@@ -3,20 +3,20 @@
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from pathlib import Path
 from typing import Annotated, Any, Literal, Optional
 
 import numpy as np
 from pydantic import BaseModel, ConfigDict, Field, ValidationError
 
 from . import __version__
-from .cost import Weights, check_weights
 from .errors import InputError, PipetoolError
 from .fileio import dump_yaml, excerpt, flow, parse_yaml, read_bytes, write_atomic
-from .metrics import Metrics
-from .scene import pydantic_problems
+from .methods import METHOD_NAMES
+from .objective import Metrics, Weights, check_weights
+from .scene import SUPPORT_KINDS, Scene, load_scene, pydantic_problems
 
 LAYOUT_FORMAT = "pipetool/layout-1"
-LAYOUT_METHODS = ("dijkstra", "astar", "drl")
 
 
 @dataclass(frozen=True)
@@ -47,6 +47,8 @@ class Layout:
     pipetool_version: str = __version__
     iterations: Optional[int] = None
     """Negotiated rip-up-and-reroute iterations, when routing in order left a pipe unrouted."""
+    supports: Optional[tuple[str, ...]] = None
+    """The scene's supports it was routed with (None in layouts written before supports existed)."""
 
     @property
     def failed(self) -> list[Route]:
@@ -91,8 +93,9 @@ class _LayoutIn(BaseModel):
     format: str
     scene: str
     scene_sha256: str
-    method: Literal[LAYOUT_METHODS]  # type: ignore[valid-type]
+    method: Literal[METHOD_NAMES]  # type: ignore[valid-type]
     weights: _WeightsIn
+    supports: Optional[list[Literal[SUPPORT_KINDS]]] = None  # type: ignore[valid-type]
     pipetool_version: str
     negotiation_iterations: Optional[int] = None
     routes: list[_RouteIn]
@@ -113,6 +116,7 @@ def layout_to_dict(layout: Layout) -> dict:
         routes.append(d)
     return {"format": LAYOUT_FORMAT, "scene": layout.scene, "scene_sha256": layout.scene_sha256,
             "method": layout.method, "weights": layout.weights.as_dict(),
+            **({"supports": flow(layout.supports)} if layout.supports is not None else {}),
             "pipetool_version": layout.pipetool_version,
             **({"negotiation_iterations": layout.iterations} if layout.iterations is not None else {}),
             "routes": routes}
@@ -158,4 +162,50 @@ def load_layout(path) -> Layout:
         for r in m.routes)
     return Layout(scene=m.scene, scene_sha256=m.scene_sha256, method=m.method,
                   weights=Weights(**m.weights.model_dump()), routes=routes, pipetool_version=m.pipetool_version,
-                  iterations=m.negotiation_iterations)
+                  iterations=m.negotiation_iterations, supports=tuple(m.supports) if m.supports is not None else None)
+
+
+def _exists(p: Path) -> bool:
+    try:
+        return p.exists()
+    except OSError:  # a name too long for the file system, say: no such file
+        return False
+
+
+def resolve_scene_path(layout: Layout, layout_path: str) -> Path:
+    """The layout's `scene` as given, relative to the working directory, else to the layout's folder."""
+    p = Path(layout.scene)
+    if p.is_absolute() or _exists(p):
+        return p
+    beside = Path(layout_path).parent / p
+    return beside if _exists(beside) else p
+
+
+def check_scene(layout: Layout, layout_path: str, scene: Scene, scene_path: Optional[str] = None) -> None:
+    """Refuse a layout that was not routed on this version of this scene (its scene_sha256, which covers the
+    supports too), or with other supports than the scene's."""
+    if scene.sha256 != layout.scene_sha256:
+        raise InputError(layout_path, f"scene_sha256: {scene_path or scene.name} has changed since it was routed "
+                                      f"(file {(scene.sha256 or '')[:12]}, layout {layout.scene_sha256[:12]}); "
+                                      f"route it again")
+    if layout.supports is not None and tuple(layout.supports) != tuple(scene.supports):
+        raise InputError(layout_path, f"supports: routed with {', '.join(layout.supports)}, the scene now has "
+                                      f"{', '.join(scene.supports)}; route it again")
+
+
+def layout_scene(layout: Layout, layout_path: str, scene_path: Optional[str] = None) -> Scene:
+    """The scene a layout was routed on (`scene_path`, else the one it names), checked with check_scene: the
+    one place score, render and export load it."""
+    spath = Path(scene_path) if scene_path else resolve_scene_path(layout, layout_path)
+    if not _exists(spath):
+        raise InputError(layout_path, f"scene: {excerpt(layout.scene)} not found (looked in the working directory "
+                                      f"and beside the layout)")
+    scene = load_scene(spath)
+    check_scene(layout, layout_path, scene, str(spath))
+    return scene
+
+
+def load_layout_with_scene(path, scene_path: Optional[str] = None) -> tuple[Layout, Scene]:
+    """A layout file and the scene it was routed on, checked against each other."""
+    layout = load_layout(path)
+    return layout, layout_scene(layout, str(path), scene_path)

@@ -12,7 +12,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from typing import Sequence
+from typing import Optional, Sequence
 
 import numpy as np
 
@@ -75,29 +75,47 @@ def forbidden_cells(static: np.ndarray, fp: Footprint, ports: tuple[Port, Port],
     """Centreline cells a pipe with footprint fp may not use: where its body (widened by its clearance) would
     meet an obstacle, leave the room, or come within the larger clearance of a placed pipe's body. The body
     may pass through the wall a face port is on, along the port's axis, as a pipe through a wall does."""
+    return with_placed(forbidden_alone(static, fp, ports)[0], fp, placed)
+
+
+def forbidden_alone(static: np.ndarray, fp: Footprint, ports: tuple[Port, Port],
+                    support: Optional[np.ndarray] = None, faces: Sequence[bool] = (True,) * 6
+                    ) -> tuple[np.ndarray, np.ndarray]:
+    """(forbidden, support): forbidden_cells with no placed pipes, and where the pipe's body (widened by its
+    clearance) would touch a support, the obstacle cells `support` (default: every obstacle) or a room face
+    that is one (`faces`, per heading, as grid.support_faces): the grid the installation distance walks on."""
+    support = static if support is None else support
     pad = fp.lo + fp.hi + fp.gap + 1
     if fp.k == 1 and fp.gap == 0:
-        out = static.copy()
-    else:
-        # Obstacles, and the room's outside as a solid shell, grown by the body and its clearance.
-        shape = tuple(n + 2 * pad for n in static.shape)
-        solid = np.ones(shape, dtype=bool)
-        inner = tuple(slice(pad, pad + n) for n in static.shape)
-        solid[inner] = static
-        grown = grow(solid, fp.hi + fp.gap, fp.lo + fp.gap)[inner]
-        obstacles = grow(np.pad(static, pad), fp.hi + fp.gap, fp.lo + fp.gap)[inner]
-        out = grown
-        for port in ports:  # let the body pass through the port's own wall near the port
-            if port.face is None:
-                continue
-            axis, side = port.face
-            reach = fp.lo + fp.hi + fp.gap
-            idx = [slice(max(0, port.ijk[a] - reach), port.ijk[a] + reach + 1) for a in range(3)]
-            idx[axis] = slice(0, reach + 1) if side == 0 else slice(static.shape[axis] - reach - 1, None)
-            near = tuple(idx)
-            # Near the port, only what the wall itself does not cause: obstacles and the other faces.
-            out[near] = obstacles[near] | _other_faces(static.shape, fp, axis)[near]
-    return with_placed(out, fp, placed)
+        return static.copy(), support & static
+    # Obstacles, and the room's outside as a solid shell, grown by the body and its clearance.
+    shape = tuple(n + 2 * pad for n in static.shape)
+    inner = tuple(slice(pad, pad + n) for n in static.shape)
+    solid = np.ones(shape, dtype=bool)
+    solid[inner] = static
+    neg, pos = fp.hi + fp.gap, fp.lo + fp.gap
+    grown = grow(solid, neg, pos)[inner]
+    solid_sup = np.zeros(shape, dtype=bool)
+    solid_sup[inner] = support & static
+    for h in range(6):  # the shell beyond each face that is a support: heading h reaches face (h // 2, h even)
+        if faces[h]:
+            idx = [slice(None)] * 3
+            idx[h // 2] = slice(pad + static.shape[h // 2], None) if h % 2 == 0 else slice(0, pad)
+            solid_sup[tuple(idx)] = True
+    grown_sup = grow(solid_sup, neg, pos)[inner]
+    obstacles = grow(np.pad(static, pad), neg, pos)[inner]
+    out = grown
+    for port in ports:  # let the body pass through the port's own wall near the port
+        if port.face is None:
+            continue
+        axis, side = port.face
+        reach = fp.lo + fp.hi + fp.gap
+        idx = [slice(max(0, port.ijk[a] - reach), port.ijk[a] + reach + 1) for a in range(3)]
+        idx[axis] = slice(0, reach + 1) if side == 0 else slice(static.shape[axis] - reach - 1, None)
+        near = tuple(idx)
+        # Near the port, only what the wall itself does not cause: obstacles and the other faces.
+        out[near] = obstacles[near] | _other_faces(static.shape, fp, axis)[near]
+    return out, grown_sup & out
 
 
 def with_placed(alone: np.ndarray, fp: Footprint, placed: Sequence[tuple[np.ndarray, Footprint]]) -> np.ndarray:
@@ -170,3 +188,12 @@ def routing_order(pipes: Sequence[Pipe]) -> list[int]:
     then file order."""
     return sorted(range(len(pipes)), key=lambda i: (pipes[i].system != "drainage", -pipes[i].diameter,
                                                     -pipes[i].priority, i))
+
+
+def usable_cells(blocked: np.ndarray, ports, n: int) -> np.ndarray:
+    """Cells pipe n may occupy: not blocked, and not a port cell of another pipe (those are reserved)."""
+    usable = ~blocked
+    for m, (a, b) in enumerate(ports):
+        if m != n:
+            usable[a.ijk] = usable[b.ijk] = False
+    return usable

@@ -1,27 +1,29 @@
-"""The paper's Table 2 and Figures 2 and 3, regenerated from our files (`make reproduce` runs these).
+"""The paper's Table 2 and Figures 2 and 3, regenerated from our files (`make reproduce` runs these):
 
-    python -m pipetool.report table2 LAYOUT... --out renders/table2
-    python -m pipetool.report figure2 --out renders/figure2.png
-    python -m pipetool.report figure3 --layouts layouts --out renders
+    pipetool report table2 LAYOUT... --out renders/table2
+    pipetool report figure2 --out renders/figure2.png
+    pipetool report figure3 --layouts layouts --out renders
 """
 
 from __future__ import annotations
 
-import argparse
 import csv
 import io
 import os
 import platform
 import statistics
-import sys
 from pathlib import Path
 from typing import Optional
 
+from .errors import InputError
 from .fileio import write_atomic
+from .methods import METHOD_NAMES, METHODS
+from .objective import PRESETS
 from .paper import CONSTRAINT_LABELS, MACHINE, TABLE2
 
-ROOT = Path(__file__).resolve().parents[1]
-METHOD_NAMES = {"dijkstra": "Dijkstra", "astar": "A*", "drl": "DRL"}
+
+def _label(method: str) -> str:
+    return METHODS[method].label if method in METHODS else method
 
 
 def machine_line() -> str:
@@ -57,7 +59,7 @@ def table2(layouts: list[str], out: Path) -> str:
         paper = TABLE2.get((r.method, r.constraint), (None,) * 4)
         w.writerow([r.method, r.constraint, r.routes, round(r.success_rate, 4), *(
             "" if v is None else round(v, 6) for v in (r.length, r.elbows, r.install, r.time_s, *paper))])
-        md.append(f"| {METHOD_NAMES.get(r.method, r.method)} | {CONSTRAINT_LABELS.get(r.constraint, r.constraint)} "
+        md.append(f"| {_label(r.method)} | {CONSTRAINT_LABELS.get(r.constraint, r.constraint)} "
                   f"| {r.success_rate:.0%} | {fmt(r.length)} | {fmt(r.elbows)} | {fmt(r.install)} | "
                   f"{fmt(r.time_s, 4)} | {fmt(paper[0])} | {fmt(paper[1])} | {fmt(paper[2])} | {fmt(paper[3], 3)} |")
     n_rooms = len({s.scene for s in scores})
@@ -85,7 +87,7 @@ FIGURE2_RUNS = {
                    ("elbow -20", "ablations/elbow-20.log.csv")],
 }
 """Evaluation logs, relative to a models folder: ./models/ in the working directory where `pipetool train`
-wrote one, else the shipped pipetool/models/ (pipetool.solvers.drl.model_file)."""
+wrote one, else the shipped pipetool/models/ (pipetool.rl.solver.model_file)."""
 
 
 def figure2(out: Path, models: Optional[Path] = None) -> None:
@@ -93,7 +95,7 @@ def figure2(out: Path, models: Optional[Path] = None) -> None:
     the reward ablations: the analogue of the paper's Figure 2. `models`: read every log from that folder."""
     import matplotlib
 
-    from .solvers.drl import model_file
+    from .rl.solver import model_file
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
@@ -145,32 +147,32 @@ def typical_room(layout_dir: Path, preset: str = "length+elbow+install") -> str:
         if a.routed and b.routed:
             ratios[p.name[: -len(".layout.yaml")]] = b.metrics.cost / a.metrics.cost
     if not ratios:
-        raise SystemExit(f"figure3: no routed astar and drl layouts under {layout_dir}")
+        raise InputError(str(layout_dir), f"no routed astar__{preset} and drl__{preset} layouts of the same scenes "
+                                          f"(run `make reproduce`, or route them)")
     differ = {k: v for k, v in ratios.items() if v > 1.0 + 1e-9}
     ratios = differ or ratios
     med = statistics.median(ratios.values())
     return min(sorted(ratios), key=lambda k: (abs(ratios[k] - med), k))
 
 
-def figure3(layout_dir: Path, out_dir: Path, presets=("length", "length+elbow", "length+elbow+install"),
-            methods=("dijkstra", "astar", "drl"), size=(1280, 960)) -> str:
-    """renders/figure3.png (DRL against A* in a typical room) and one PNG per method and constraint."""
-    from .layout import load_layout
+def figure3(layout_dir: Path, out_dir: Path, presets=tuple(PRESETS), methods=METHOD_NAMES,
+            size=(1280, 960)) -> str:
+    """renders/figure3.png (DRL against A* in a typical room) and one PNG per method and constraint. Returns
+    the room's name."""
+    from .layout import layout_scene, load_layout
     from .render import build_model, choose_pose, render_image, render_png, save_png
-    from .scene import load_scene
-    from .scoring import resolve_scene_path
 
     name = typical_room(layout_dir)
     main = "length+elbow+install"
     lay = {(m, w): load_layout(layout_dir / f"{m}__{w}" / f"{name}.layout.yaml") for m in methods for w in presets}
     first = layout_dir / f"astar__{main}" / f"{name}.layout.yaml"
-    scene = load_scene(resolve_scene_path(lay["astar", main], str(first)))
+    scene = layout_scene(lay["astar", main], str(first))
     # As the paper's: two panels, (a) DRL and (b) A*, from one camera.
     both, _ = build_model(scene, [lay["drl", main], lay["astar", main]], ["DRL", "A*"])
     pose = choose_pose(both, scene.room, "iso", size)
     panels = []
     for tag, m in (("(a) DRL", "drl"), ("(b) A*", "astar")):
-        model, legend = build_model(scene, [lay[m, main]], [METHOD_NAMES[m]])
+        model, legend = build_model(scene, [lay[m, main]], [_label(m)])
         c = lay[m, main].routes[0].metrics
         panels.append(render_image(model, legend, scene.room, size, "iso",
                                    f"{tag}: {c.length_cells} cells, {c.elbows} elbows, cost {c.cost:g}", pose))
@@ -181,32 +183,6 @@ def figure3(layout_dir: Path, out_dir: Path, presets=("length", "length+elbow", 
         fig.paste(img, (k * size[0], 0))
     save_png(fig, out_dir / "figure3.png")
     for (m, w), layout in lay.items():
-        model, legend = build_model(scene, [layout], [f"{METHOD_NAMES[m]} ({w})"])
+        model, legend = build_model(scene, [layout], [f"{_label(m)} ({w})"])
         render_png(model, legend, scene.room, out_dir / f"{name}_{m}_{w}.png", size, "iso", f"{name}: {m}, {w}")
     return name
-
-
-def main(argv=None) -> None:
-    ap = argparse.ArgumentParser(prog="python -m pipetool.report")
-    sub = ap.add_subparsers(dest="cmd", required=True)
-    t = sub.add_parser("table2")
-    t.add_argument("layouts", nargs="+")
-    t.add_argument("--out", type=Path, required=True)
-    f2 = sub.add_parser("figure2")
-    f2.add_argument("--out", type=Path, required=True)
-    f3 = sub.add_parser("figure3")
-    f3.add_argument("--layouts", type=Path, required=True)
-    f3.add_argument("--out", type=Path, required=True)
-    a = ap.parse_args(argv)
-    if a.cmd == "table2":
-        sys.stdout.write(table2(a.layouts, a.out))
-    elif a.cmd == "figure2":
-        figure2(a.out)
-        print(f"wrote {a.out}")
-    else:
-        name = figure3(a.layouts, a.out)
-        print(f"wrote {a.out}/figure3.png and one PNG per method and constraint of {name}")
-
-
-if __name__ == "__main__":
-    main()

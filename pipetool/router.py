@@ -8,19 +8,19 @@ not depend on the order the routes are listed in.
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import replace
 from typing import Optional, Sequence
 
 import numpy as np
 
-from .cost import Weights, integer_weights
 from .errors import ResourceError
-from .grid import Port, blocked_grid, install_field, pipe_ports, route_polyline
+from .grid import route_polyline
 from .layout import Layout, Route
-from .metrics import level_runs, route_metrics
-from .occupancy import Footprint, footprint, forbidden_cells, meets, routing_order, with_placed, zone_count
+from .objective import Weights, int_route_cost, integer_weights, level_runs, route_metrics
+from .occupancy import Footprint, footprint, meets, routing_order, usable_cells, with_placed, zone_count
+from .problem import SceneProblems
 from .scene import Scene
-from .solvers.exact import METHODS, find_route, slope_heuristic
+from .solvers import Solver
 
 #: Rip-up for cost tries at most this many pipes, a deterministic budget (no wall clock).
 MAX_RIPUPS = 10
@@ -28,42 +28,11 @@ MAX_RIPUPS = 10
 MAX_BLOCKERS = 3
 
 
-@dataclass
-class _Prep:
-    """What every pass needs per pipe: ports, footprint, the cells it may use alone (obstacles and other
-    pipes' ports) and its installation distances (to structure)."""
-
-    scene: Scene
-    static: np.ndarray
-    ports: list[tuple[Port, Port]]
-    fps: list[Footprint]
-    alone: list[np.ndarray]
-    hard: list[np.ndarray]
-    d: list[np.ndarray]
-    no_up: list[bool]
-    max_run: list[Optional[int]]
-    slope_h: dict = field(default_factory=dict)
-
-
-def _prepare(scene: Scene) -> _Prep:
-    static = blocked_grid(scene)
-    ports = [pipe_ports(scene, p) for p in scene.pipes]
-    fps = [footprint(p, scene.cell) for p in scene.pipes]
-    alone = [forbidden_cells(static, fps[n], ports[n], []) for n in range(len(ports))]
-    return _Prep(scene, static, ports, fps, alone, [usable_cells(a, ports, n) for n, a in enumerate(alone)],
-                 [install_field(a) for a in alone], [p.system == "drainage" for p in scene.pipes],
-                 [p.max_run for p in scene.pipes])
-
-
-def _find(prep: _Prep, n: int, usable: np.ndarray, weights: Weights, method: str, **kw):
-    """The exact route of pipe n through `usable`, with its drainage rules."""
-    def slope_h(bound: int):  # the pipe's lone grid's cost-to-go: admissible on every grid searched later
-        if n not in prep.slope_h:
-            prep.slope_h[n] = slope_heuristic(prep.hard[n], prep.d[n], prep.ports[n][1], weights, bound)
-        return prep.slope_h[n]
-
-    return find_route(usable, prep.d[n], *prep.ports[n], weights, method, no_up=prep.no_up[n],
-                      max_run=prep.max_run[n], slope_h=slope_h, **kw)
+def _find(prep: SceneProblems, n: int, usable: np.ndarray, weights: Weights, solver: Solver, **kw):
+    """Pipe n's route through `usable` (its own grid, restricted), with its drainage rules."""
+    base = prep.problem(n)
+    problem = base if usable is prep.hard[n] else replace(base, usable=usable)
+    return solver.solve(problem, weights, **kw)
 
 
 #: Peak memory of routing, per grid cell (measured with `ru_maxrss` on 3.6 M-cell rooms: 120 B for one pipe,
@@ -138,33 +107,22 @@ def check_memory(scene: Scene, where: str) -> None:
                             f"available; use a coarser cell or a smaller room (an import's --cell or --region)")
 
 
-def structure_distances(scene: Scene, n: int) -> np.ndarray:
-    """Pipe n's installation-distance field: to the obstacles and room faces, grown for its body and
-    clearance, as the router charges it."""
-    p = scene.pipes[n]
-    return install_field(forbidden_cells(blocked_grid(scene), footprint(p, scene.cell), pipe_ports(scene, p), []))
-
-
-def route_scene(scene: Scene, method: str, weights: Weights, scene_path: str, policy=None,
+def route_scene(scene: Scene, solver: Solver, weights: Weights, scene_path: str,
                 order: Optional[Sequence[int]] = None, negotiation: bool = True) -> Layout:
     """A layout with one route per pipe, listed in routing order (occupancy.routing_order: drainage, then
     larger diameters, then higher priority, then file order). A pipe that cannot be routed is marked failed
-    with the reason; the others are still routed. method "drl" needs `policy`
-    (pipetool.rl.policy.NumpyPolicy) and routes in order only.
+    with the reason; the others are still routed. `solver` (pipetool.solvers.Solver; methods.make_solver) routes
+    each pipe; one that is not exact (the learned router) routes in order only.
 
-    For the exact methods with several pipes: each pipe is first routed alone, which bounds its cost from
+    With an exact solver and several pipes: each pipe is first routed alone, which bounds its cost from
     below; in order, a pipe whose lone route is still free keeps it. When the order leaves pipes out,
     negotiation reroutes them (`negotiate`). Then rip-up for cost: the pipe furthest above its bound takes its
     lone route and the pipes in its way are rerouted around it, kept when the total cost falls.
     `order` (pipe indices) with negotiation=False gives plain sequential routing, for comparisons."""
-    if method not in METHODS and method != "drl":
-        raise ValueError(f"unknown method {method!r}")
-    if method == "drl" and policy is None:
-        raise ValueError("method drl needs a policy")
     check_memory(scene, scene_path)
-    prep = _prepare(scene)
+    prep = SceneProblems(scene)
     seq = routing_order(scene.pipes) if order is None else [int(n) for n in order]
-    coordinate = negotiation and method in METHODS and len(scene.pipes) > 1
+    coordinate = negotiation and solver.exact and len(scene.pipes) > 1
     spent = {n: 0.0 for n in seq}
     paths: dict[int, Optional[np.ndarray]] = {n: None for n in seq}
     reasons: dict[int, str] = {}
@@ -174,7 +132,7 @@ def route_scene(scene: Scene, method: str, weights: Weights, scene_path: str, po
         if reason:
             reasons[n] = reason
         elif coordinate:
-            solo[n] = _find(prep, n, prep.hard[n], weights, method)
+            solo[n] = _find(prep, n, prep.hard[n], weights, solver)
             spent[n] += solo[n].time_s
     placed: list[tuple[np.ndarray, Footprint]] = []
     by_order = []
@@ -182,27 +140,21 @@ def route_scene(scene: Scene, method: str, weights: Weights, scene_path: str, po
         if n in reasons:
             continue
         start, end = prep.ports[n]
-        blocked = with_placed(prep.alone[n], prep.fps[n], placed)
-        usable = usable_cells(blocked, prep.ports, n)
-        reason = _port_problem(prep, n, placed, usable)
+        problem = prep.problem(n, placed)
+        reason = _port_problem(prep, n, placed, problem.usable)
         if reason:
             reasons[n] = reason
             by_order += [n] if "before it" in reason else []
             continue
         lone = solo.get(n)
-        if lone is not None and (lone.cells is None or usable[tuple(lone.cells.T)].all()):
+        if lone is not None and (lone.cells is None or problem.usable[tuple(lone.cells.T)].all()):
             res = lone  # unreachable even alone, or its lone route is still free: optimal either way
-        elif method == "drl":
-            from .solvers.drl import drl_route
-
-            res = drl_route(policy, usable, blocked, start, end, no_up=prep.no_up[n], max_run=prep.max_run[n])
-            spent[n] += res.time_s
-            if res.cells is None:
-                reasons[n] = f"the policy did not reach the end: {res.reason}"
-                continue
         else:
-            res = _find(prep, n, usable, weights, method)
+            res = solver.solve(problem, weights)
             spent[n] += res.time_s
+        if res.cells is None and res.reason:
+            reasons[n] = res.reason  # the solver knows why (the learned router: trapped, or its step limit)
+            continue
         if res.cells is None:
             reason = f"no route from start cell {list(start.ijk)} to end cell {list(end.ijk)} through free cells"
             if (lone.cells is not None) if lone is not None else bool(placed):
@@ -215,12 +167,12 @@ def route_scene(scene: Scene, method: str, weights: Weights, scene_path: str, po
     iterations = None
     if coordinate and by_order:
         iterations, paths, failed = negotiate(prep, seq, [n for n in seq if n not in reasons or n in by_order],
-                                              paths, weights, method, spent)
+                                              paths, weights, solver, spent)
         for n in by_order:
             reasons.pop(n, None)
         reasons.update(failed)
     if coordinate:
-        _ripup(prep, seq, paths, solo, weights, method, spent)
+        _ripup(prep, seq, paths, solo, weights, solver, spent)
     routes = []
     for n in seq:
         pipe, (start, end) = scene.pipes[n], prep.ports[n]
@@ -232,8 +184,8 @@ def route_scene(scene: Scene, method: str, weights: Weights, scene_path: str, po
         routes.append(Route(pipe=pipe.id, status="routed", cells=c, metrics=metrics,
                             points=tuple(route_polyline(c, start, end, scene.cell, scene.room)),
                             note=slope_note(pipe, c, scene.cell)))
-    return Layout(scene=scene_path, scene_sha256=scene.sha256 or "", method=method, weights=weights,
-                  routes=tuple(routes), iterations=iterations)
+    return Layout(scene=scene_path, scene_sha256=scene.sha256 or "", method=solver.name, weights=weights,
+                  routes=tuple(routes), iterations=iterations, supports=scene.supports)
 
 
 def _drainage_terms(pipe) -> str:
@@ -259,7 +211,7 @@ def slope_note(pipe, cells: np.ndarray, cell: float) -> Optional[str]:
     return text
 
 
-def _port_problem(prep: _Prep, n: int, placed, usable: Optional[np.ndarray] = None) -> Optional[str]:
+def _port_problem(prep: SceneProblems, n: int, placed, usable: Optional[np.ndarray] = None) -> Optional[str]:
     """Why pipe n cannot even start: drainage whose end is higher, or no room for its body at a port."""
     pipe, (start, end) = prep.scene.pipes[n], prep.ports[n]
     if prep.no_up[n] and end.ijk[2] > start.ijk[2]:
@@ -272,15 +224,12 @@ def _port_problem(prep: _Prep, n: int, placed, usable: Optional[np.ndarray] = No
     return None
 
 
-def _int_cost(prep: _Prep, n: int, cells: np.ndarray, weights: Weights) -> int:
-    from .metrics import elbows, install_sum, moves
-
-    wl, we, wi, _ = integer_weights(weights)
+def _int_cost(prep: SceneProblems, n: int, cells: np.ndarray, weights: Weights) -> int:
     start, end = prep.ports[n]
-    return wl * moves(cells) + we * elbows(cells, start.heading, end.heading) + wi * install_sum(cells, prep.d[n])
+    return int_route_cost(weights, cells, start, end, prep.d[n])
 
 
-def _ripup(prep: _Prep, seq, paths, solo, weights: Weights, method: str, spent) -> None:
+def _ripup(prep: SceneProblems, seq, paths, solo, weights: Weights, solver: Solver, spent) -> None:
     """Rip-up for cost, in place. A pipe above its lone-route bound takes its lone route, and the pipes it would
     meet are rerouted in routing order around everything else; the change is kept when the total cost falls.
     Pipes are tried by excess over their bound, largest first, in rounds until a round changes nothing, at
@@ -316,7 +265,7 @@ def _ripup(prep: _Prep, seq, paths, solo, weights: Weights, method: str, spent) 
                         - sum(solo[o].cost if o in solo and solo[o].cells is not None else 0 for o in later))
                 if m in solo and solo[m].cells is not None and room < solo[m].cost:
                     break
-                res = _find(prep, m, usable, weights, method, limit=room)
+                res = _find(prep, m, usable, weights, solver, limit=room)
                 spent[m] += res.time_s
                 if res.cells is None:
                     break
@@ -331,7 +280,7 @@ def _ripup(prep: _Prep, seq, paths, solo, weights: Weights, method: str, spent) 
             return
 
 
-def negotiate(prep: _Prep, seq, pending, paths, weights: Weights, method: str, spent,
+def negotiate(prep: SceneProblems, seq, pending, paths, weights: Weights, solver: Solver, spent,
               max_iterations: int = 40) -> tuple[int, dict, dict[int, str]]:
     """Negotiated rip-up and reroute, after PathFinder. Starting from the routes laid in order, the pending
     pipes that are unrouted or in conflict are routed again with the others as soft obstacles, whose cost
@@ -350,7 +299,7 @@ def negotiate(prep: _Prep, seq, pending, paths, weights: Weights, method: str, s
             occ = zone_count([(paths[m], prep.fps[m]) for m in order if m != n and paths[m] is not None],
                              prep.fps[n], shape)
             extra = np.rint(wl * (20 * present * occ + 5 * history)).astype(np.int64)
-            res = _find(prep, n, prep.hard[n], weights, method, extra=extra)
+            res = _find(prep, n, prep.hard[n], weights, solver, extra=extra)
             spent[n] += res.time_s
             paths[n] = res.cells
         conflicts = _conflicts(order, paths, prep.fps, shape)
@@ -390,27 +339,3 @@ def _conflicts(order, paths, fps, shape) -> dict[int, set[int]]:
                 out.setdefault(n, set()).add(m)
                 out.setdefault(m, set()).add(n)
     return out
-
-
-def forbidden_before(scene: Scene, layout: Layout, upto: int) -> np.ndarray:
-    """The cells route `upto` of the layout could not use: the obstacles and the routes before it, dilated
-    for its pipe exactly as route_scene did."""
-    index = {p.id: i for i, p in enumerate(scene.pipes)}
-    n = index[layout.routes[upto].pipe]
-    placed = []
-    for r in layout.routes[:upto]:
-        if r.routed and len(r.cells) and r.pipe in index:
-            c = np.asarray(r.cells)
-            inside = ((c >= 0) & (c < np.array(scene.shape))).all(axis=1)
-            placed.append((c[inside], footprint(scene.pipes[index[r.pipe]], scene.cell)))
-    return forbidden_cells(blocked_grid(scene), footprint(scene.pipes[n], scene.cell),
-                           pipe_ports(scene, scene.pipes[n]), placed)
-
-
-def usable_cells(blocked: np.ndarray, ports, n: int) -> np.ndarray:
-    """Cells pipe n may occupy: not blocked, and not a port cell of another pipe (those are reserved)."""
-    usable = ~blocked
-    for m, (a, b) in enumerate(ports):
-        if m != n:
-            usable[a.ijk] = usable[b.ijk] = False
-    return usable

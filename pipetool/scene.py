@@ -14,6 +14,11 @@ from .fileio import dump_yaml, excerpt, flow, parse_yaml, read_bytes, write_atom
 
 SCENE_FORMAT = "pipetool/scene-1"
 OBSTACLE_KINDS = ("column", "beam", "wall", "slab", "duct", "pipe", "equipment", "other")
+SUPPORT_FACES = ("floor", "ceiling")
+SUPPORT_KINDS = OBSTACLE_KINDS + SUPPORT_FACES
+"""What a pipe may be fixed to: an obstacle kind, or a room face (`wall` also means the four side faces)."""
+DEFAULT_SUPPORTS = ("column", "beam", "wall")
+"""The paper's: "the closest distance from the agent's position to a column, beam, or wall"."""
 SYSTEMS = ("drainage", "water", "heating", "gas", "sprinkler", "cable", "other")
 
 #: Heading names; index h is axis h // 2, positive when h is even. `FREE` means "any heading".
@@ -70,6 +75,8 @@ class Scene:
     obstacles: tuple[Obstacle, ...] = ()
     pipes: tuple[Pipe, ...] = ()
     cell: float = 0.1
+    supports: tuple[str, ...] = DEFAULT_SUPPORTS
+    """What pipes may be fixed to (SUPPORT_KINDS); the installation distance counts cells to these only."""
     sha256: Optional[str] = field(default=None, compare=False)
     ifc: Optional[dict] = field(default=None, compare=False)
     """For a scene imported from IFC: the model file, storey, schema and how scene coordinates map back:
@@ -128,6 +135,7 @@ class _SceneIn(_Strict):
     ifc: Optional[_IfcIn] = None
     cell: float = 0.1
     room: tuple[float, float, float]
+    supports: Optional[list[str]] = None
     obstacles: list[_ObstacleIn] = []
     pipes: list[_PipeIn] = []
 
@@ -242,6 +250,7 @@ def _check(s: _SceneIn) -> list[str]:
             room_ok = False
     if not room_ok:
         return problems
+    problems += _support_problems(s.supports)
     room = s.room
     shape = tuple(int(round(v / s.cell)) for v in room)
     if shape[0] * shape[1] * shape[2] > MAX_CELLS:
@@ -305,6 +314,22 @@ def _check(s: _SceneIn) -> list[str]:
     return problems
 
 
+def _support_problems(supports: Optional[list[str]]) -> list[str]:
+    if supports is None:
+        return []
+    if not supports:
+        return [f"supports: an empty list; name what pipes may be fixed to, from {', '.join(SUPPORT_KINDS)} "
+                f"(default {', '.join(DEFAULT_SUPPORTS)})"]
+    problems, seen = [], {}
+    for i, k in enumerate(supports):
+        if k not in SUPPORT_KINDS:
+            problems.append(f"supports[{i}]: {excerpt(k)} is not one of {', '.join(SUPPORT_KINDS)}")
+        elif k in seen:
+            problems.append(f"supports[{i}]: {excerpt(k)} is listed already at supports[{seen[k]}]")
+        seen.setdefault(k, i)
+    return problems
+
+
 def _fit_problem(p: _PipeIn, cell: float, room: XYZ, shape) -> Optional[str]:
     """Why a pipe's body and clearance cannot fit the room at one of its ports, or None. Its cross-section is
     k = ceil(diameter / cell) cells plus g = ceil(clearance / cell) on each side, (k - 1) // 2 + g cells below
@@ -349,8 +374,9 @@ def _to_scene(s: _SceneIn, sha: Optional[str]) -> Scene:
     pipes = tuple(Pipe(id=p.id, start=tuple(p.start), end=tuple(p.end), diameter=p.diameter,  # type: ignore
                        start_dir=p.start_dir, end_dir=p.end_dir, clearance=p.clearance, system=p.system,
                        priority=p.priority, min_slope=p.min_slope) for p in s.pipes)
+    supports = DEFAULT_SUPPORTS if s.supports is None else tuple(s.supports)
     return Scene(name=s.name, room=tuple(s.room), obstacles=obstacles, pipes=pipes, cell=s.cell,  # type: ignore
-                 sha256=sha, ifc=s.ifc.model_dump(by_alias=True) if s.ifc else None)
+                 supports=supports, sha256=sha, ifc=s.ifc.model_dump(by_alias=True) if s.ifc else None)
 
 
 def scene_from_dict(doc: Any, path: str = "<scene>", sha: Optional[str] = None) -> Scene:
@@ -381,7 +407,8 @@ def _num(v: float) -> float:
 
 def scene_to_dict(scene: Scene) -> dict:
     doc: dict[str, Any] = {"format": SCENE_FORMAT, "name": scene.name, "cell": _num(scene.cell),
-                           "room": flow(_num(v) for v in scene.room), "obstacles": [], "pipes": []}
+                           "room": flow(_num(v) for v in scene.room), "supports": flow(scene.supports),
+                           "obstacles": [], "pipes": []}
     if scene.ifc:
         ifc = {k: v for k, v in scene.ifc.items() if v is not None}
         ifc["origin"] = flow(_num(v) for v in ifc["origin"])

@@ -4,19 +4,17 @@ from __future__ import annotations
 
 import statistics
 from dataclasses import dataclass
-from pathlib import Path
 from typing import Optional
 
 import numpy as np
 
-from .cost import PRESETS
-from .errors import InputError
 from .fileio import excerpt
-from .grid import pipe_ports
-from .layout import Layout, load_layout
-from .metrics import Metrics, level_runs, move_headings, route_metrics, route_problems
-from .router import forbidden_before, structure_distances, usable_cells
-from .scene import Scene, load_scene
+from .layout import Layout, layout_scene, load_layout
+from .methods import METHOD_NAMES
+from .objective import PRESETS, Metrics, level_runs, move_headings, route_metrics, route_problems
+from .occupancy import footprint
+from .problem import SceneProblems
+from .scene import Scene
 
 _METRIC_TOL = 1e-6
 
@@ -34,36 +32,6 @@ class RouteScore:
     problems: tuple[str, ...] = ()
 
 
-def _exists(p: Path) -> bool:
-    try:
-        return p.exists()
-    except OSError:  # a name too long for the file system, say: no such file
-        return False
-
-
-def resolve_scene_path(layout: Layout, layout_path: str) -> Path:
-    """The layout's `scene` as given, relative to the working directory, else to the layout's folder."""
-    p = Path(layout.scene)
-    if p.is_absolute() or _exists(p):
-        return p
-    beside = Path(layout_path).parent / p
-    return beside if _exists(beside) else p
-
-
-def layout_scene(layout: Layout, layout_path: str, scene_path: Optional[str] = None) -> Scene:
-    """The scene a layout was routed on (`scene_path`, else the one it names), checked against the layout's
-    scene_sha256: the one place score, render and export load it."""
-    spath = Path(scene_path) if scene_path else resolve_scene_path(layout, layout_path)
-    if not _exists(spath):
-        raise InputError(layout_path, f"scene: {excerpt(layout.scene)} not found (looked in the working directory "
-                                      f"and beside the layout)")
-    scene = load_scene(spath)
-    if scene.sha256 != layout.scene_sha256:
-        raise InputError(layout_path, f"scene_sha256: {spath} has changed since it was routed "
-                                      f"(file {scene.sha256[:12]}, layout {layout.scene_sha256[:12]}); route it again")
-    return scene
-
-
 def score_layout(layout_path: str, scene_path: Optional[str] = None) -> list[RouteScore]:
     layout = load_layout(layout_path)
     return score_routes(layout_scene(layout, layout_path, scene_path), layout, layout_path)
@@ -71,10 +39,10 @@ def score_layout(layout_path: str, scene_path: Optional[str] = None) -> list[Rou
 
 def score_routes(scene: Scene, layout: Layout, layout_path: str = "<layout>") -> list[RouteScore]:
     ids = [p.id for p in scene.pipes]
-    ports_by_id = {p.id: pipe_ports(scene, p) for p in scene.pipes}
-    # Ports in layout order, so that usable_cells reserves every other pipe's ports as the router did.
+    problems_of = SceneProblems(scene)
+    index = {p.id: n for n, p in enumerate(scene.pipes)}
+    ports_by_id = {p.id: problems_of.ports[n] for n, p in enumerate(scene.pipes)}
     order = [r.pipe for r in layout.routes if r.pipe in ports_by_id]
-    ports = [ports_by_id[i] for i in order] + [ports_by_id[i] for i in ids if i not in order]
     constraint = layout.weights.preset or ",".join(f"{k}={v:g}" for k, v in layout.weights.as_dict().items())
     out = []
     for n, r in enumerate(layout.routes):
@@ -86,10 +54,10 @@ def score_routes(scene: Scene, layout: Layout, layout_path: str = "<layout>") ->
         if not r.routed:
             out.append(RouteScore(**base, status="failed", metrics=None, problems=(r.reason or "failed",)))
             continue
-        blocked = forbidden_before(scene, layout, n)
-        start, end = ports_by_id[r.pipe]
-        problems = [f"routes[{n}].{p}" for p in route_problems(r.cells, start, end,
-                                                                   usable_cells(blocked, ports, order.index(r.pipe)))]
+        # The pipe's problem as the router saw it: the routes listed before it placed.
+        problem = problems_of.problem(index[r.pipe], _placed_before(scene, layout, n, index))
+        start, end = problem.start, problem.end
+        problems = [f"routes[{n}].{p}" for p in route_problems(r.cells, start, end, problem.usable)]
         pipe = next(p for p in scene.pipes if p.id == r.pipe)
         if pipe.system == "drainage" and not problems:
             rises = np.flatnonzero(move_headings(r.cells) == 4)
@@ -101,8 +69,7 @@ def score_routes(scene: Scene, layout: Layout, layout_path: str = "<layout>") ->
         if problems:
             out.append(RouteScore(**base, status="invalid", metrics=None, problems=tuple(problems)))
             continue
-        d = structure_distances(scene, ids.index(r.pipe))
-        m = route_metrics(r.cells, start, end, d, layout.weights, scene.cell, r.metrics.time_s if r.metrics else 0.0)
+        m = route_metrics(r.cells, start, end, problem.d, layout.weights, scene.cell, r.metrics.time_s if r.metrics else 0.0)
         if r.metrics is not None:
             for key, v in m.as_dict().items():
                 if abs(getattr(r.metrics, key) - v) > _METRIC_TOL * max(1.0, abs(v)):
@@ -118,12 +85,23 @@ def score_routes(scene: Scene, layout: Layout, layout_path: str = "<layout>") ->
     return out
 
 
+def _placed_before(scene: Scene, layout: Layout, upto: int, index: dict[str, int]) -> list:
+    """(cells, footprint) of the routed pipes listed before route `upto`, their cells clipped to the grid."""
+    placed = []
+    for r in layout.routes[:upto]:
+        if r.routed and len(r.cells) and r.pipe in index:
+            c = np.asarray(r.cells)
+            inside = ((c >= 0) & (c < np.array(scene.shape))).all(axis=1)
+            placed.append((c[inside], footprint(scene.pipes[index[r.pipe]], scene.cell)))
+    return placed
+
+
 def _pair_problems(scene: Scene, layout: Layout, scores: list[RouteScore]) -> None:
     """Name each pair of routed pipes that clash (their bodies meet) or come within the larger of their
     clearances, on the later route of the pair."""
     from dataclasses import replace
 
-    from .occupancy import body, footprint, grow
+    from .occupancy import body, grow
 
     pipes = {p.id: p for p in scene.pipes}
     laid = [(n, r) for n, r in enumerate(layout.routes) if r.routed and r.pipe in pipes and len(r.cells)
@@ -166,7 +144,7 @@ def aggregate(scores: list[RouteScore]) -> list[Aggregate]:
     groups: dict[tuple[str, str], list[RouteScore]] = {}
     for s in scores:
         groups.setdefault((s.method, s.constraint), []).append(s)
-    methods = ("dijkstra", "astar", "drl")
+    methods = METHOD_NAMES
     presets = list(PRESETS)
 
     def order(key: tuple[str, str]):
@@ -187,3 +165,76 @@ def aggregate(scores: list[RouteScore]) -> list[Aggregate]:
                               time_s=mean("time_s"),
                               time_median_s=statistics.median(m.time_s for m in ok) if ok else None))
     return rows
+
+
+# --- score's outputs ------------------------------------------------------------------------------------
+
+_METRIC_KEYS = ("length_cells", "length_m", "elbows", "install_cells", "install_m", "cost", "time_s")
+
+
+def scores_json(scores: list[RouteScore], rows: list[Aggregate]) -> str:
+    """`score --json`: every route with its problems and metrics, and the aggregate rows."""
+    import json
+
+    doc = {"routes": [{"layout": s.layout, "scene": s.scene, "method": s.method, "constraint": s.constraint,
+                       "pipe": s.pipe, "status": s.status, "problems": list(s.problems),
+                       **(s.metrics.as_dict() if s.metrics else {k: None for k in _METRIC_KEYS})} for s in scores],
+           "aggregate": [r.as_dict() for r in rows]}
+    return json.dumps(doc, indent=2)
+
+
+def scores_csv(scores: list[RouteScore], rows: list[Aggregate], per_route: bool = True) -> str:
+    """`score --csv`: the per-route rows, or (per_route False) the aggregate rows."""
+    import csv
+    import io
+
+    buf = io.StringIO()
+    wr = csv.writer(buf, lineterminator="\n")
+    if per_route:
+        wr.writerow(["layout", "scene", "method", "constraint", "pipe", "status", *_METRIC_KEYS])
+        for s in scores:
+            m = s.metrics.as_dict() if s.metrics else {}
+            wr.writerow([s.layout, s.scene, s.method, s.constraint, s.pipe, s.status, *(m.get(k, "") for k in _METRIC_KEYS)])
+    else:
+        fields = list(rows[0].as_dict()) if rows else ["method", "constraint"]
+        wr.writerow(fields)
+        for r in rows:
+            wr.writerow(["" if v is None else (round(v, 6) if isinstance(v, float) else v) for v in r.as_dict().values()])
+    return buf.getvalue()
+
+
+def _fmt(v, digits: int = 2) -> str:
+    return "-" if v is None else f"{v:.{digits}f}"
+
+
+def scores_tables(scores: list[RouteScore], rows: list[Aggregate], per_route: bool = True) -> list:
+    """`score`'s rich tables: the routes (with per_route), then Table 2's means. Cells are plain text, never
+    rich markup, with control characters escaped (names come from files)."""
+    from rich.table import Table
+    from rich.text import Text
+
+    from .fileio import printable
+
+    def row(*cells) -> list:
+        return [Text(printable(str(c))) for c in cells]
+
+    tables = []
+    if per_route:
+        t = Table(title="Routes")
+        for c in ("scene", "pipe", "method", "constraint", "status", "length", "elbows", "install", "cost",
+                  "time (ms)"):
+            t.add_column(c, justify="right" if c in ("length", "elbows", "install", "cost", "time (ms)") else "left")
+        for s in scores:
+            m = s.metrics
+            t.add_row(*row(s.scene, s.pipe, s.method, s.constraint, s.status, str(m.length_cells) if m else "-",
+                           str(m.elbows) if m else "-", _fmt(m.install_cells if m else None),
+                           _fmt(m.cost if m else None), _fmt(m.time_s * 1000 if m else None, 1)))
+        tables.append(t)
+    t = Table(title="Table 2: means over routed pipes")
+    for c in ("Algorithm", "Constraint", "Length", "Elbow", "Installation distance", "Cost", "Time (s)", "Success"):
+        t.add_column(c, justify="left" if c in ("Algorithm", "Constraint") else "right")
+    for r in rows:
+        t.add_row(*row(r.method, r.constraint, _fmt(r.length), _fmt(r.elbows), _fmt(r.install), _fmt(r.cost),
+                       _fmt(r.time_s, 4), f"{r.success_rate:.0%} of {r.routes}"))
+    tables.append(t)
+    return tables

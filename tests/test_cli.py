@@ -188,7 +188,7 @@ def test_existing_output_is_replaced_whole(cli, write_yaml, tmp_path):
 def test_usage_errors_exit_2(cli, write_yaml, tmp_path):
     p = write_yaml(tiny_scene())
     r = cli("route", p, "--method", "bfs")
-    assert r.exit_code == 2 and r.stderr == "Error: --method: 'bfs' is not one of astar, dijkstra, drl\n"
+    assert r.exit_code == 2 and r.stderr == "Error: --method: 'bfs' is not one of dijkstra, astar, drl\n"
     r = cli("route", p, "--weights", "heavy")
     assert r.exit_code == 2
     assert r.stderr == ("Error: --weights: 'heavy' is not a preset (length, length+elbow, length+elbow+install) "

@@ -8,7 +8,7 @@ from hypothesis import strategies as st
 from hypothesis.extra.numpy import arrays
 
 from pipetool.grid import STEP, Port, blocked_grid, free_runs, install_field, pipe_ports, route_polyline
-from pipetool.metrics import elbows, move_headings, route_problems
+from pipetool.objective import elbows, move_headings, route_problems
 from pipetool.scene import FREE, Obstacle, Scene, scene_from_dict
 
 from conftest import tiny_scene

@@ -328,7 +328,7 @@ def test_render_refuses_a_layout_that_score_rejects(cli, write_yaml, tmp_path):
 
 
 def test_a_model_of_another_preset_warns(cli, write_yaml, tmp_path):
-    from pipetool.solvers.drl import SHIPPED_MODELS
+    from pipetool.rl.solver import SHIPPED_MODELS
 
     p = write_yaml(tiny_scene())
     r = cli("route", p, "--method", "drl", "--weights", "length", "--out", tmp_path / "a.yaml")

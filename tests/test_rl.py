@@ -22,7 +22,8 @@ from hypothesis import strategies as st
 gym = pytest.importorskip("gymnasium")
 
 from pipetool.grid import STEP  # noqa: E402
-from pipetool.rl.config import RewardConfig, TrainConfig  # noqa: E402
+from pipetool.objective import PRESETS, Reward, Weights  # noqa: E402
+from pipetool.rl.config import TrainConfig  # noqa: E402
 from pipetool.rl.env import ENV_ID, PipeRoutingEnv, RoutingTask  # noqa: E402
 from pipetool.rl.features import GROUP_SIZES, obs_size  # noqa: E402
 from pipetool.scene import scene_from_dict  # noqa: E402
@@ -126,14 +127,63 @@ def test_reward_terms_on_a_hand_made_room():
     # A first move sideways: an elbow (-5), further (-1), into a cell touching two faces (d = 0).
     env = corridor_env("length+elbow+install")
     assert env.step(2)[1] == pytest.approx(-0.5 - 1 - 5)
-    env = corridor_env("length")  # elbow and installation terms off
-    assert env.step(2)[1] == pytest.approx(-0.5 - 1)
-    env = PipeRoutingEnv(reward=RewardConfig.for_preset("length+elbow", elbow=-20.0))
+    env = corridor_env("length")  # weights (1, 0, 0): elbow and installation terms off
+    assert env.step(2)[1] == pytest.approx(-1.0 - 1)
+    env = PipeRoutingEnv(reward=TrainConfig(preset="length+elbow", elbow_reward=-20.0).reward())
     env.reset(seed=0, options={"task": RoutingTask.for_pipe(corridor(), 0)})
     assert env.step(2)[1] == pytest.approx(-0.5 - 1 - 20)
     env = corridor_env("length+elbow+install")
     _, r, term, _, info = env.step(1)  # -x leaves the room: masked, so a collision
-    assert term and info["reason"] == "collision" and r == RewardConfig().fail
+    assert term and info["reason"] == "collision" and r == Reward(PRESETS["length+elbow+install"]).fail
+
+
+@pytest.mark.parametrize("weights", [*PRESETS.values(), Weights(1.25, 3.0, 0.4), Weights(0.1, 0.0, 2.5)],
+                         ids=[*PRESETS, "custom-a", "custom-b"])
+def test_episode_rewards_sum_to_minus_the_route_cost(weights):
+    """The reward is derived from the weights: over random masked episodes in generated rooms (with supports
+    other than the default, so that d varies), the per-step rewards sum to -REWARD_SCALE x the objective's
+    cost of the route laid, plus the success bonus (or the failure penalty), plus the closer/further terms,
+    which telescope to the change in Manhattan distance to the end."""
+    from dataclasses import replace
+
+    from pipetool.generate import generate_room
+    from pipetool.objective import REWARD_SCALE, elbows, install_sum, moves
+
+    reward = Reward(weights)
+    rng = random.Random(7)
+    successes = 0
+    for seed in range(12):
+        scene = generate_room(seed, 5)
+        if seed % 2:
+            scene = replace(scene, supports=("column", "floor"))
+        env = PipeRoutingEnv(reward=reward, max_steps=400)
+        env.reset(seed=seed, options={"task": RoutingTask.for_pipe(scene, 0)})
+        task = env.task
+        total, info = 0.0, {}
+        for _ in range(400):
+            mask = env.action_masks()
+            # Mostly towards the end, so that many episodes succeed; random otherwise.
+            ok = np.flatnonzero(mask)
+            good = [m for m in ok if abs(np.array(task.end.ijk) - (np.array(task.cell) + STEP[m])).sum()
+                    < abs(np.array(task.end.ijk) - np.array(task.cell)).sum()]
+            m = rng.choice(good) if good and rng.random() < 0.8 else rng.choice(list(ok))
+            _, r, term, trunc, info = env.step(int(m))
+            total += r
+            if term or trunc:
+                break
+        cells = np.array(task.cells)
+        start, here = np.array(task.start.ijk), np.array(task.cell)
+        end = np.array(task.end.ijk)
+        closer = abs(end - start).sum() - abs(end - here).sum()
+        w = weights
+        # The objective's cost of the cells laid so far (the end heading's elbow only once the end is reached).
+        end_heading = task.end.heading if info.get("is_success") else 6
+        cost = (w.length * moves(cells) + w.elbow * elbows(cells, task.start.heading, end_heading)
+                + w.install * install_sum(cells, task.d))
+        bonus = reward.success if info.get("is_success") else reward.fail if term else 0.0
+        successes += bool(info.get("is_success"))
+        assert total == pytest.approx(-REWARD_SCALE * cost + bonus + closer * reward.closer, rel=1e-9, abs=1e-9)
+    assert successes >= 4
 
 
 @pytest.fixture(scope="module")
@@ -149,7 +199,7 @@ def tiny_model(tmp_path_factory):
 
 def test_training_smoke_saves_and_reloads(tiny_model, tmp_path):
     from pipetool.rl.modelfile import MODEL_META, read_model_metadata
-    from pipetool.rl.policy import load_policy
+    from pipetool.rl.modelfile import load_policy
 
     out, meta = tiny_model
     assert out.exists() and out.with_suffix(".yaml").exists() and out.with_suffix(".log.csv").exists()
@@ -236,7 +286,7 @@ def test_final_elbow_into_the_end():
     # 5 x 5 x 1 cells: start on x=0 heading +x, end on y=Y, to be entered along +y.
     doc = tiny_scene(room=[0.5, 0.5, 0.1], obstacles=[],
                      pipes=[{"id": "p1", "start": [0.0, 0.05, 0.05], "end": [0.45, 0.5, 0.05]}])
-    from pipetool.metrics import elbows
+    from pipetool.objective import elbows
 
     for moves, want_elbows, last in (([0] * 4 + [2] * 4, 1, 100.5), ([2] * 4 + [0] * 4, 3, 95.5)):
         env = PipeRoutingEnv()
@@ -330,7 +380,7 @@ def test_a_pickled_model_is_refused_without_running_it(cli, write_yaml, tmp_path
     import json
 
     from pipetool.errors import InputError
-    from pipetool.rl.policy import load_policy
+    from pipetool.rl.modelfile import load_policy
 
     canary, marker = tmp_path / "canary", tmp_path / "pwned"
     evil = sb3_style_zip(tmp_path / "evil.zip", marker)
@@ -411,7 +461,7 @@ MALFORMED = {
 @pytest.mark.parametrize("case", list(MALFORMED))
 def test_malformed_models_are_one_line_errors(tiny_model, tmp_path, case):
     from pipetool.errors import InputError
-    from pipetool.rl.policy import load_policy
+    from pipetool.rl.modelfile import load_policy
 
     change, message = MALFORMED[case]
     marker = tmp_path / "pwned"
@@ -425,7 +475,7 @@ def test_malformed_models_are_one_line_errors(tiny_model, tmp_path, case):
 
 def test_metadata_is_read_with_the_safe_yaml_loader(tiny_model, tmp_path):
     from pipetool.errors import InputError
-    from pipetool.rl.policy import load_policy
+    from pipetool.rl.modelfile import load_policy
 
     marker = tmp_path / "pwned"
     bad = tmp_path / "bad.zip"
@@ -441,7 +491,7 @@ def test_a_zip_bomb_is_refused_unread(tmp_path):
     """300 MB of zeros compress to 300 kB; the declared size is checked before anything is inflated."""
     from pipetool.errors import InputError
     from pipetool.rl.modelfile import MAX_MODEL_BYTES
-    from pipetool.rl.policy import load_policy
+    from pipetool.rl.modelfile import load_policy
 
     bomb = tmp_path / "bomb.zip"
     with zipfile.ZipFile(bomb, "w", zipfile.ZIP_DEFLATED, compresslevel=1) as z:
@@ -460,13 +510,12 @@ def test_a_zip_bomb_is_refused_unread(tmp_path):
 def test_loading_and_routing_import_neither_torch_nor_sb3():
     code = ("import sys\n"
             "from pipetool.generate import generate_room\n"
-            "from pipetool.grid import blocked_grid, pipe_ports\n"
-            "from pipetool.rl.policy import load_policy\n"
-            "from pipetool.solvers.drl import default_model, drl_route\n"
-            "p = load_policy(default_model('length+elbow+install'))\n"
+            "from pipetool.objective import PRESETS\n"
+            "from pipetool.problem import SceneProblems\n"
+            "from pipetool.rl.solver import LearnedSolver\n"
+            "solver = LearnedSolver.load(weights=PRESETS['length+elbow+install'])\n"
             "s = generate_room(1, 1)\n"
-            "b = blocked_grid(s)\n"
-            "assert drl_route(p, ~b, b, *pipe_ports(s, s.pipes[0])).cells is not None\n"
+            "assert solver.solve(SceneProblems(s).problem(0), PRESETS['length+elbow+install']).cells is not None\n"
             "print(','.join(m for m in ('torch', 'stable_baselines3', 'sb3_contrib') if m in sys.modules))\n")
     r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, cwd=ROOT / "tests")
     assert r.returncode == 0, r.stderr
@@ -475,8 +524,8 @@ def test_loading_and_routing_import_neither_torch_nor_sb3():
 
 def test_shipped_models_are_data_only_and_packaged(tmp_path, monkeypatch):
     from pipetool.rl.modelfile import MODEL_META, read_model_metadata
-    from pipetool.rl.policy import load_policy
-    from pipetool.solvers.drl import SHIPPED_MODELS, default_model
+    from pipetool.rl.modelfile import load_policy
+    from pipetool.rl.solver import SHIPPED_MODELS, default_model
 
     assert SHIPPED_MODELS == SHIPPED_DIR
     monkeypatch.chdir(tmp_path)
@@ -624,7 +673,7 @@ def test_kill_9_during_training_then_resume(cli, write_yaml, tiny_model, tmp_pat
     import shutil
 
     from pipetool.rl.modelfile import read_checkpoint
-    from pipetool.rl.policy import load_policy
+    from pipetool.rl.modelfile import load_policy
     from pipetool.rl.train import ckpt_path, read_log, train
 
     out = tmp_path / "m.zip"

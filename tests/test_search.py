@@ -9,10 +9,10 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from pipetool.cost import PRESETS, Weights, integer_weights
+from pipetool.objective import PRESETS, Weights, integer_weights
 from pipetool.generate import GenConfig, generate_room
 from pipetool.grid import STEP, Port, blocked_grid, install_field, pipe_ports
-from pipetool.metrics import elbows, install_sum, move_headings, moves, route_problems
+from pipetool.objective import elbows, install_sum, move_headings, moves, route_problems
 from pipetool.scene import FREE
 from pipetool.solvers.exact import elbow_table, find_route
 
@@ -81,7 +81,7 @@ def test_matches_brute_force_on_tiny_grids(shape):
         for w in weights:
             want, fewest = brute_force(~blocked, d, start, end, w)
             for method in ("astar", "dijkstra"):
-                got = find_route(~blocked, d, start, end, w, method)
+                got = find_route(~blocked, d, start, end, w, method == "astar")
                 assert got.cost == want, (shape, w, method, start, end)
                 if want is not None:
                     checked += 1
@@ -102,8 +102,8 @@ def test_astar_equals_dijkstra_on_generated_rooms(seed, preset, clutter):
     blocked = blocked_grid(scene)
     d = install_field(blocked)
     start, end = pipe_ports(scene, scene.pipes[0])
-    a = find_route(~blocked, d, start, end, PRESETS[preset], "astar")
-    b = find_route(~blocked, d, start, end, PRESETS[preset], "dijkstra")
+    a = find_route(~blocked, d, start, end, PRESETS[preset], True)
+    b = find_route(~blocked, d, start, end, PRESETS[preset], False)
     assert a.cost == b.cost and a.cost is not None
     assert a.expanded <= b.expanded
     for r in (a, b):
@@ -115,7 +115,7 @@ def test_unreachable_end():
     blocked[2] = True
     d = install_field(blocked)
     for method in ("astar", "dijkstra"):
-        r = find_route(~blocked, d, Port((0, 1, 1), 0), Port((4, 1, 1), 0), PRESETS["length"], method)
+        r = find_route(~blocked, d, Port((0, 1, 1), 0), Port((4, 1, 1), 0), PRESETS["length"], method == "astar")
         assert r.cells is None and r.cost is None
 
 
@@ -135,7 +135,7 @@ def test_heap_and_bucket_queues_agree(monkeypatch):
             bits = exact._bucket_bits(wl, we, wi, int(d.max()), elbow_table())
             assert (bits > 0) == (mode == "buckets")
             for method in ("astar", "dijkstra"):
-                runs[mode, i, method] = find_route(~blocked, d, start, end, PRESETS["length+elbow+install"], method)
+                runs[mode, i, method] = find_route(~blocked, d, start, end, PRESETS["length+elbow+install"], method == "astar")
     for (mode, i, method), r in runs.items():
         assert r.cost == runs["buckets", i, method].cost == runs["heap", i, "dijkstra"].cost
 
@@ -182,7 +182,7 @@ def test_reverse_cost_field_is_the_exact_cost_to_go():
             if c == end.ijk:
                 continue
             ctg = min(R[c + (m ^ 1,)] + we * (m != h) for m in range(6) if m != (h ^ 1) and R[c + (m ^ 1,)] >= 0)
-            want = find_route(~blocked, d, Port(c, h), end, w, "astar").cost
+            want = find_route(~blocked, d, Port(c, h), end, w, True).cost
             # The field charges the cells from c back to before the end; A* charges c itself to the end.
             assert ctg + wi * int(d[end.ijk]) == want
 
@@ -190,7 +190,7 @@ def test_reverse_cost_field_is_the_exact_cost_to_go():
 def _brute_slope(free, d, start, end, w, max_run):
     """Least cost over every simple path that never rises and runs at most max_run cells level between moves
     down."""
-    from pipetool.cost import integer_weights
+    from pipetool.objective import integer_weights
 
     wl, we, wi, _ = integer_weights(w)
     steps = [(1, 0, 0), (-1, 0, 0), (0, 1, 0), (0, -1, 0), (0, 0, 1), (0, 0, -1)]
@@ -218,7 +218,7 @@ def _brute_slope(free, d, start, end, w, max_run):
 def test_min_slope_search_matches_brute_force():
     """The run-limited drainage search (labels with a level-run counter) against enumeration of every simple
     path, with both queues' methods, random grids, headings, weights and run limits."""
-    from pipetool.router import level_runs
+    from pipetool.objective import level_runs
 
     rng = np.random.default_rng(3)
     shape = (4, 3, 4)
@@ -235,7 +235,7 @@ def test_min_slope_search_matches_brute_force():
         start, end = Port(s, FREE if hs == 4 else hs), Port(e, he)
         want = _brute_slope(free, d, start, end, w, max_run)
         for method in ("astar", "dijkstra"):
-            r = find_route(free, d, start, end, w, method, no_up=True, max_run=max_run)
+            r = find_route(free, d, start, end, w, method == "astar", no_up=True, max_run=max_run)
             assert r.cost == want, (t, method)
             if r.cells is not None:
                 assert 4 not in move_headings(r.cells) and max(level_runs(r.cells)) <= max_run

@@ -2,45 +2,16 @@
 
 from __future__ import annotations
 
-from dataclasses import asdict, dataclass, replace
+from dataclasses import dataclass, replace
 from typing import Optional
 
-from ..cost import PRESETS
+from ..objective import PRESETS, REWARD_SCALE, Reward, Weights
 
 TRAIN_INDEX = 0
 """Training rooms are generate_room(seed, TRAIN_INDEX) with random seeds; evaluation and benchmark rooms use
 other indices, so no model ever trains on them."""
 EVAL_SEED = 4242
 """Evaluation rooms during training: generate_room(EVAL_SEED, i) for i >= 1."""
-
-
-@dataclass(frozen=True)
-class RewardConfig:
-    """The paper's reward (section 3.2.2); a term set to 0 is off."""
-
-    success: float = 100.0
-    """On reaching the end."""
-    closer: float = 1.0
-    """When a move brings the pipe closer to the end (Manhattan distance)."""
-    further: float = -1.0
-    """When a move takes it further."""
-    step: float = -0.5
-    """Every move (the length constraint)."""
-    elbow: float = -5.0
-    """Every change of heading, including the one entering the end against its required heading."""
-    install: float = -0.15
-    """Times the installation distance d of the cell entered."""
-    fail: float = -100.0
-    """Ours: when the pipe is trapped with no allowed move, or an unmasked action collides."""
-
-    @classmethod
-    def for_preset(cls, preset: str, **override) -> "RewardConfig":
-        """The paper's three constraint settings, matching the cost presets: which terms are on."""
-        if preset not in PRESETS:
-            raise ValueError(f"unknown preset {preset!r}")
-        w = PRESETS[preset]
-        base = cls(elbow=cls.elbow if w.elbow else 0.0, install=cls.install if w.install else 0.0)
-        return replace(base, **override)
 
 
 @dataclass(frozen=True)
@@ -76,7 +47,8 @@ class TrainConfig:
     """Share of random moves while the policy drives, so that it also sees how to recover."""
     bc_epochs: int = 6
     elbow_reward: Optional[float] = None
-    """Override the elbow reward (the paper's -20 variant); None keeps the preset's."""
+    """Override the elbow reward (the paper's -20 variant): the reward is derived from the weights, so this
+    trains on the preset's weights with w_elbow = -elbow_reward / REWARD_SCALE; None keeps the preset's."""
     drop: tuple[str, ...] = ()
     """Observation groups left out (the paper's ablation drops 'angle')."""
     eval_every: int = 25_000
@@ -95,12 +67,15 @@ class TrainConfig:
     critic_warmup_rooms: int = 100
     """Before PPO, fit the value head (trunk frozen) to the warm-started policy's returns on these rooms."""
 
-    def reward(self) -> RewardConfig:
-        over = {} if self.elbow_reward is None else {"elbow": self.elbow_reward}
-        return RewardConfig.for_preset(self.preset, **over)
+    def weights(self) -> Weights:
+        """The weights the reward is derived from: the preset's, with the elbow override."""
+        w = PRESETS[self.preset]
+        return w if self.elbow_reward is None else replace(w, elbow=-self.elbow_reward / REWARD_SCALE)
 
-    def scaled_reward(self) -> RewardConfig:
-        r = self.reward()
-        return RewardConfig(**{k: v * self.reward_scale for k, v in asdict(r).items()})
+    def reward(self) -> Reward:
+        return Reward(self.weights())
+
+    def scaled_reward(self) -> Reward:
+        return self.reward().scaled(self.reward_scale)
 
 

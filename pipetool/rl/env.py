@@ -8,32 +8,31 @@ import gymnasium as gym
 import numpy as np
 
 from ..generate import GenConfig, generate_room
-from ..grid import Port, blocked_grid, free_runs, pipe_ports
-from ..router import usable_cells
+from ..grid import free_runs
+from ..objective import PRESETS, Reward
+from ..problem import PipeProblem, SceneProblems
 from ..scene import FREE, Scene, load_scene
 from ..solvers.exact import elbow_table
-from .config import TRAIN_INDEX, RewardConfig
+from .config import TRAIN_INDEX
 from .features import STEPS, action_mask, group_mask, obs_size, observe, prefix_counts
 
 ENV_ID = "pipetool/PipeRouting-v0"
 
 
 class RoutingTask:
-    """One pipe on one grid: static fields computed once, then the pipe's progress, one move at a time.
+    """One PipeProblem as the learned router sees it: static fields computed once, then the pipe's progress,
+    one move at a time. The installation distances are the problem's (the objective's d, to the structure);
+    the distance features see the problem's `blocked` grid, placed pipes included."""
 
-    usable: (nx, ny, nz) bool cells the pipe may enter; blocked: the obstacles, for the distance features and
-    the installation distances.
-    """
-
-    def __init__(self, usable: np.ndarray, blocked: np.ndarray, start: Port, end: Port,
-                 drop: Sequence[str] = (), no_up: bool = False, max_run: Optional[int] = None):
-        self.no_up = bool(no_up)  # drainage: never along +z
-        self.max_run = max_run  # drainage with a minimum slope: horizontal moves between two moves down
-        self.base_occ = np.ascontiguousarray(~usable, dtype=np.uint8)
-        self.runs = free_runs(blocked)
-        self.d = self.runs.min(axis=0)  # = grid.install_field(blocked), from the runs already at hand
-        self.px, self.py, self.pz = prefix_counts(blocked)
-        self.start, self.end = start, end
+    def __init__(self, problem: PipeProblem, drop: Sequence[str] = ()):
+        self.problem = problem
+        self.no_up = problem.no_up  # drainage: never along +z
+        self.max_run = problem.max_run  # drainage with a minimum slope: horizontal moves between two moves down
+        self.base_occ = np.ascontiguousarray(~problem.usable, dtype=np.uint8)
+        self.runs = free_runs(problem.blocked)
+        self.d = problem.d
+        self.px, self.py, self.pz = prefix_counts(problem.blocked)
+        self.start, self.end = problem.start, problem.end
         self.groups = group_mask(tuple(drop))
         self.table = elbow_table()
         self.obs = np.zeros(obs_size(tuple(drop)), dtype=np.float32)
@@ -84,15 +83,9 @@ class RoutingTask:
         return turn, dist1 - dist0, reached
 
     @classmethod
-    def for_pipe(cls, scene: Scene, index: int, drop: Sequence[str] = (),
-                 blocked: Optional[np.ndarray] = None) -> "RoutingTask":
-        """The task of pipe `index`, with `blocked` (default: the scene's obstacles) as obstacles."""
-        blocked = blocked_grid(scene) if blocked is None else blocked
-        ports = [pipe_ports(scene, p) for p in scene.pipes]
-        usable = usable_cells(blocked, ports, index)
-        start, end = ports[index]
-        pipe = scene.pipes[index]
-        return cls(usable, blocked, start, end, drop, no_up=pipe.system == "drainage", max_run=pipe.max_run)
+    def for_pipe(cls, scene: Scene, index: int, drop: Sequence[str] = ()) -> "RoutingTask":
+        """The task of pipe `index` of a scene, alone (the other pipes' ports reserved)."""
+        return cls(SceneProblems(scene).problem(index), drop)
 
 
 class PipeRoutingEnv(gym.Env):
@@ -113,9 +106,10 @@ class PipeRoutingEnv(gym.Env):
     n = 98 with all groups; `drop=` removes groups.
 
     ## Rewards
-    RewardConfig: +100 on reaching the end, +1 closer / -1 further, -0.5 per step, -5 per elbow, -0.15 x the
-    installation distance of the cell entered; terms off by preset. -100 when trapped or on an unmasked
-    collision.
+    objective.Reward, from the weights of the preset: each move is charged -(its share of the route cost):
+    w_length, w_elbow per elbow, w_install x d of the cell entered (and of the start cell on the first move);
+    +1 closer / -1 further (Manhattan distance to the end), +100 on reaching the end, -100 when trapped or on
+    an unmasked collision. An episode that reaches the end sums to -cost + 100 + the Manhattan distance.
 
     ## Termination
     Terminated on reaching the end, when trapped, or on a collision; truncated after `max_steps` moves
@@ -124,11 +118,11 @@ class PipeRoutingEnv(gym.Env):
 
     metadata = {"render_modes": []}
 
-    def __init__(self, preset: str = "length+elbow+install", reward: Optional[RewardConfig] = None,
+    def __init__(self, preset: str = "length+elbow+install", reward: Optional[Reward] = None,
                  scenes: Optional[Sequence[str]] = None, gen: GenConfig = GenConfig(), drop: Sequence[str] = (),
                  max_steps: Optional[int] = None):
         super().__init__()
-        self.reward_cfg = reward or RewardConfig.for_preset(preset)
+        self.reward_cfg = reward or Reward(PRESETS[preset])
         self.scenes = list(scenes) if scenes else None
         self.gen = gen
         self.drop = tuple(drop)
@@ -169,10 +163,10 @@ class PipeRoutingEnv(gym.Env):
         m = int(action)
         if not self._mask[m]:
             return task.observe().copy(), cfg.fail, True, False, {"is_success": False, "reason": "collision"}
+        first = float(task.d[task.start.ijk]) if len(task.cells) == 1 else 0.0  # the objective counts the start cell
         turns, closer, reached = task.move(m)
         self.steps += 1
-        r = cfg.step + cfg.elbow * turns + cfg.install * float(task.d[task.cell])
-        r += cfg.closer if closer < 0 else cfg.further
+        r = cfg.move(turns, float(task.d[task.cell]) + first, closer < 0)
         obs = task.observe().copy()
         self._mask = task.action_mask().copy()
         if reached:

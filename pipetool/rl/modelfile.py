@@ -263,7 +263,7 @@ def write_model(path, policy, meta: dict) -> None:
 
 def _config_fields(path: str, meta: dict, where: str) -> tuple[str, tuple[int, ...], tuple[str, ...]]:
     """preset, net and drop from metadata's config, checked."""
-    from ..cost import PRESETS
+    from ..objective import PRESETS
     from .features import GROUPS
 
     cfg = meta.get("config")
@@ -358,3 +358,28 @@ def read_checkpoint(path) -> tuple[dict, dict[str, np.ndarray]]:
                 raise InputError(p, f"{CKPT_META}: arrays.{name}: expected shape and dtype")
             arrays[name] = ar.array(name, tuple(spec["shape"]), spec["dtype"])
         return meta, arrays
+
+
+def load_policy(path) -> NumpyPolicy:
+    """Load a model written by `pipetool train` (pipetool/model-2: one zip of metadata and .npy weights,
+    see pipetool.rl.modelfile); a bad file is an InputError. Data only: nothing in the file is unpickled or
+    run, and neither torch nor stable-baselines3 is imported."""
+    path = Path(path)
+    if not path.exists():
+        raise InputError(str(path), "no such model file (train one with `pipetool train`, or leave out --model "
+                                    "to use the shipped one)")
+    _, policy = read_model(path)
+    _warm_kernels(policy)
+    return policy
+
+
+def _warm_kernels(policy: NumpyPolicy) -> None:
+    """Load the observation kernels (numba) once, so that no route's time includes it."""
+    from ..grid import Port
+    from ..problem import PipeProblem
+    from .env import RoutingTask
+    from .policy import greedy_route
+
+    usable = np.ones((3, 1, 1), dtype=bool)
+    greedy_route(policy, RoutingTask(PipeProblem.on_grid(usable, Port((0, 0, 0), 0), Port((2, 0, 0), 0)),
+                                     policy.drop))

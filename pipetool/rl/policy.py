@@ -9,7 +9,6 @@ from typing import Optional
 
 import numpy as np
 
-from ..errors import InputError
 
 
 @dataclass(frozen=True)
@@ -53,30 +52,6 @@ def sidecar_path(model_path: Path) -> Path:
     """NAME.yaml beside NAME.zip: a copy of the metadata inside the model, for people (and diffs); pipetool
     never reads it."""
     return model_path.with_suffix(".yaml")
-
-
-def load_policy(path) -> NumpyPolicy:
-    """Load a model written by `pipetool train` (pipetool/model-2: one zip of metadata and .npy weights,
-    see pipetool.rl.modelfile); a bad file is an InputError. Data only: nothing in the file is unpickled or
-    run, and neither torch nor stable-baselines3 is imported."""
-    from .modelfile import read_model
-
-    path = Path(path)
-    if not path.exists():
-        raise InputError(str(path), "no such model file (train one with `pipetool train`, or leave out --model "
-                                    "to use the shipped one)")
-    _, policy = read_model(path)
-    _warm_kernels(policy)
-    return policy
-
-
-def _warm_kernels(policy: NumpyPolicy) -> None:
-    """Load the observation kernels (numba) once, so that no route's time includes it."""
-    from ..grid import Port
-    from .env import RoutingTask
-
-    usable = np.ones((3, 1, 1), dtype=bool)
-    greedy_route(policy, RoutingTask(usable, ~usable, Port((0, 0, 0), 0), Port((2, 0, 0), 0), policy.drop))
 
 
 @dataclass(frozen=True)

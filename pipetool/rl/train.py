@@ -13,13 +13,12 @@ from typing import Callable, Optional
 
 import numpy as np
 
-from ..cost import PRESETS, integer_weights, route_cost
 from ..errors import InputError, OutputError
 from ..fileio import temp_beside, write_atomic
 from ..generate import generate_room
-from ..metrics import elbows, install_sum, moves
+from ..objective import PRESETS, elbows, install_sum, integer_weights, moves, route_cost
 from ..scene import FREE
-from ..solvers.exact import find_route, reverse_cost_field
+from ..solvers.exact import AStar, reverse_cost_field
 from .config import EVAL_SEED, TRAIN_INDEX, TrainConfig
 from .env import PipeRoutingEnv, RoutingTask
 from .features import obs_size
@@ -43,7 +42,7 @@ class EvalSet:
         for i in range(first, first + n):
             scene = generate_room(seed, i)
             task = RoutingTask.for_pipe(scene, 0, drop)
-            res = find_route(task.base_occ == 0, task.d, task.start, task.end, w, "astar")
+            res = AStar().solve(task.problem, w)
             tasks.append(task)
             opt.append(route_cost(w, moves(res.cells), elbows(res.cells, task.start.heading, task.end.heading),
                                   install_sum(res.cells, task.d)))
@@ -96,13 +95,13 @@ def _collect(args) -> tuple[np.ndarray, np.ndarray, np.ndarray, int, int]:
     """
     seeds, cfg, policy, eps = args
     rng = np.random.default_rng(seeds[0])
-    w = PRESETS[cfg.preset]
+    w = cfg.weights()  # the expert minimizes the cost the reward is derived from
     _, we, _, _ = integer_weights(w)
     obs, masks, acts = [], [], []
     reached = 0
     for seed in seeds:
         task = RoutingTask.for_pipe(generate_room(int(seed), TRAIN_INDEX), 0, cfg.drop)
-        R = reverse_cost_field(task.base_occ == 0, task.d, task.end, w)
+        R = reverse_cost_field(task.problem.usable, task.d, task.end, w)
         task.reset()
         s, e = task.start.ijk, task.end.ijk
         limit = 4 * sum(abs(a - b) for a, b in zip(s, e)) + 64

@@ -6,19 +6,18 @@ import functools
 import itertools
 import time
 from dataclasses import dataclass
-from typing import Callable, Optional
+from typing import Callable, ClassVar, Optional
 
 from ..jit import numba
 import numpy as np
 
-from ..cost import Weights, integer_weights
 from ..errors import UsageError
 from ..grid import Port
-from ..metrics import level_runs
+from ..objective import Weights, integer_weights, level_runs
+from ..problem import PipeProblem, RouteResult
 from ..scene import FREE
 from .search import MAX_BUCKET_BITS, forward_cost_to_go, search, slope_search
 
-METHODS = ("astar", "dijkstra")
 _NO_LIMIT = np.int64(1) << np.int64(62)
 _NO_EXTRA = np.zeros((1, 1, 1), dtype=np.int64)
 
@@ -92,17 +91,6 @@ def elbow_table() -> np.ndarray:
                 if need == (0, 0, 0) and not (h != FREE and r != FREE and h == (r ^ 1)):
                     table[code, h, r] = int(h != FREE and r != FREE and h != r)
     return table
-
-
-@dataclass(frozen=True)
-class SearchResult:
-    """cells: (n, 3) int ijk from start to end, or None when the end cannot be reached."""
-
-    cells: Optional[np.ndarray]
-    cost: Optional[int]
-    """Exact cost in the integer unit of cost.integer_weights (None when unreachable)."""
-    expanded: int
-    time_s: float
 
 
 def _bucket_bits(wl: int, we: int, wi: int, dmax: int, table: np.ndarray, extra_max: int = 0) -> int:
@@ -181,10 +169,11 @@ def _cells(path: np.ndarray, ny2: int, nz2: int) -> np.ndarray:
 
 
 def find_route(free: np.ndarray, d: np.ndarray, start: Port, end: Port, weights: Weights,
-               method: str = "astar", no_up: bool = False, extra: Optional[np.ndarray] = None,
+               heuristic: bool = True, no_up: bool = False, extra: Optional[np.ndarray] = None,
                limit: Optional[int] = None, max_run: Optional[int] = None,
-               slope_h: Optional[Callable[[int], np.ndarray]] = None) -> SearchResult:
-    """Minimum-cost route between two ports.
+               slope_h: Optional[Callable[[int], np.ndarray]] = None) -> RouteResult:
+    """Minimum-cost route between two ports, on arrays (the solvers below wrap it for a PipeProblem):
+    A* with `heuristic`, else Dijkstra.
 
     free: (nx, ny, nz) bool, cells the route may use (both ports included). d: (nx, ny, nz) int installation
     distances. The route never re-enters its start cell, makes no U-turn and ends when it reaches the end cell.
@@ -194,8 +183,6 @@ def find_route(free: np.ndarray, d: np.ndarray, start: Port, end: Port, weights:
     moves down, from the start and into the end. slope_h(bound), called only when the run limit binds, returns
     that search's heuristic (`slope_heuristic`), computed once on a grid this one only restricts.
     """
-    if method not in METHODS:
-        raise ValueError(f"unknown method {method!r}")
     wl, we, wi, _ = integer_weights(weights)
     table = elbow_table()
     shape = tuple(n + 2 for n in free.shape)
@@ -223,7 +210,7 @@ def find_route(free: np.ndarray, d: np.ndarray, start: Port, end: Port, weights:
     klimit = _NO_LIMIT if limit is None else np.int64(limit - wi * int(d[start.ijk]))
     bits = _bucket_bits(wl, we, wi, dmax, table, xmax)
     banned = 4 if no_up or max_run is not None else -1
-    cost, path, expanded = search(enter.ravel(), shape, s, start.heading, e, end.heading, wl, we, method == "astar",
+    cost, path, expanded = search(enter.ravel(), shape, s, start.heading, e, end.heading, wl, we, bool(heuristic),
                                   table, bits, dist, par, el, True, klimit, banned)
     runs = level_runs(_cells(path, ny2, nz2)) if max_run is not None and cost >= 0 else [0]
     if max(runs) > (max_run or 0):
@@ -244,10 +231,41 @@ def find_route(free: np.ndarray, d: np.ndarray, start: Port, end: Port, weights:
         expanded += more
     elapsed = time.perf_counter() - t0
     if cost < 0:
-        return SearchResult(None, None, int(expanded), elapsed)
+        return RouteResult(None, None, elapsed, int(expanded))
     cells = _cells(path, ny2, nz2)
     # The search charges each cell it enters; the objective also counts the start cell's d.
-    return SearchResult(cells, int(cost) + wi * int(d[start.ijk]), int(expanded), elapsed)
+    return RouteResult(cells, int(cost) + wi * int(d[start.ijk]), elapsed, int(expanded))
+
+
+@dataclass(frozen=True)
+class AStar:
+    """The exact router: A* on (cell, heading) with an admissible, consistent heuristic (Manhattan moves and
+    the fewest elbows in empty space). Returns the proven minimum-cost route."""
+
+    name: ClassVar[str] = "astar"
+    exact: ClassVar[bool] = True
+    heuristic: ClassVar[bool] = True
+
+    def solve(self, problem: PipeProblem, weights: Weights, *, extra: Optional[np.ndarray] = None,
+              limit: Optional[int] = None) -> RouteResult:
+        slope_h = None
+        if problem.max_run is not None:
+            def slope_h(bound: int) -> np.ndarray:  # once per pipe and weights, on its grid with nothing placed
+                key = ("slope_h", weights)
+                if key not in problem.memo:
+                    problem.memo[key] = slope_heuristic(problem.lone, problem.d, problem.end, weights, bound)
+                return problem.memo[key]
+        return find_route(problem.usable, problem.d, problem.start, problem.end, weights, self.heuristic,
+                          no_up=problem.no_up, extra=extra, limit=limit, max_run=problem.max_run, slope_h=slope_h)
+
+
+@dataclass(frozen=True)
+class Dijkstra(AStar):
+    """A* with a zero heuristic: settles every state cheaper than the optimum; among optimal routes it keeps
+    the one with the fewest elbows."""
+
+    name: ClassVar[str] = "dijkstra"
+    heuristic: ClassVar[bool] = False
 
 
 def reverse_cost_field(free: np.ndarray, d: np.ndarray, end: Port, weights: Weights,

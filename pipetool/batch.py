@@ -1,0 +1,112 @@
+"""Routing many scene files: one layout each, written atomically, in this process or in `--jobs` worker
+processes (workers.worker_pool)."""
+
+from __future__ import annotations
+
+from concurrent.futures import as_completed
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Callable, Optional, Sequence
+
+from .errors import PipetoolError, UsageError
+from .objective import Weights
+from .solvers import Solver
+
+
+@dataclass(frozen=True)
+class SceneResult:
+    """One scene's outcome: its layout's routes, or the error that stopped it (then nothing was written)."""
+
+    scene: str
+    out: Optional[str] = None
+    text: Optional[str] = None
+    """The layout as YAML, when it went to standard output instead of a file."""
+    name: Optional[str] = None
+    iterations: Optional[int] = None
+    routes: tuple = ()
+    """(pipe id, status, reason, metrics as a dict or None, note) per route, in routing order."""
+    error: Optional[str] = None
+    code: int = 0
+
+
+def layout_name(scene: Path) -> str:
+    """x.yaml (or x.yml) -> x.layout.yaml."""
+    name = scene.name
+    stem = name[:-5] if name.endswith(".yaml") else name[:-4] if name.endswith(".yml") else name
+    return f"{stem}.layout.yaml"
+
+
+def layout_targets(scenes: Sequence[Path], out: Optional[Path]) -> list[Optional[str]]:
+    """Where each scene's layout goes: standard output (None) for one scene without --out, the file --out for
+    one scene, else OUT/x.layout.yaml."""
+    if out is None:
+        if len(scenes) > 1:
+            raise UsageError("--out: give a folder when routing more than one scene")
+        return [None]
+    if len(scenes) == 1 and not out.is_dir() and out.suffix in (".yaml", ".yml"):
+        return [str(out)]
+    if out.exists() and not out.is_dir():
+        raise UsageError(f"--out: {out} is a file; give a folder when routing more than one scene")
+    targets = [str(out / layout_name(s)) for s in scenes]
+    clash = sorted({t for t in targets if targets.count(t) > 1})
+    if clash:
+        raise UsageError(f"--out: several scenes would write {clash[0]}; give scenes distinct file names")
+    return targets  # type: ignore[return-value]
+
+
+def route_file(scene_path: str, solver: Solver, weights: Weights, out: Optional[str],
+               raise_errors: bool = False) -> SceneResult:
+    """Route one scene file and write its layout atomically to `out` (None: return it as text). A bad file is
+    a SceneResult with its error, unless raise_errors. Runs in worker processes too."""
+    from .fileio import dump_yaml
+    from .layout import layout_to_dict, save_layout
+    from .router import route_scene
+    from .scene import load_scene
+
+    try:
+        scene = load_scene(scene_path)
+        layout = route_scene(scene, solver, weights, scene_path)
+        text = None
+        if out is None:
+            text = dump_yaml(layout_to_dict(layout))
+        else:
+            save_layout(layout, out)
+    except PipetoolError as e:
+        if raise_errors:
+            raise
+        return SceneResult(scene_path, error=str(e), code=e.exit_code)
+    return SceneResult(scene_path, out, text, scene.name, layout.iterations,
+                       tuple((r.pipe, r.status, r.reason, r.metrics.as_dict() if r.metrics else None, r.note)
+                             for r in layout.routes))
+
+
+def route_files(scenes: Sequence[str], solver: Solver, weights: Weights, targets: Sequence[Optional[str]],
+                jobs: int = 1, advance: Optional[Callable[[], None]] = None,
+                raise_errors: bool = False) -> list[SceneResult]:
+    """Route each scene to its target, with `jobs` worker processes for more than one; results in the scenes'
+    order. `advance` is called as each scene finishes."""
+    jobs = max(1, min(jobs, len(scenes)))
+    results: list[SceneResult] = []
+    if jobs == 1:
+        for s, t in zip(scenes, targets):
+            results.append(route_file(str(s), solver, weights, t, raise_errors))
+            if advance:
+                advance()
+        return results
+    from concurrent.futures.process import BrokenProcessPool
+
+    from .workers import worker_pool
+
+    try:
+        with worker_pool(jobs) as pool:
+            futures = [pool.submit(route_file, str(s), solver, weights, t, raise_errors)
+                       for s, t in zip(scenes, targets)]
+            for f in as_completed(futures):
+                results.append(f.result())
+                if advance:
+                    advance()
+    except BrokenProcessPool:
+        raise PipetoolError(f"a --jobs worker died (killed, or out of memory: try fewer --jobs) after "
+                            f"{len(results)} of {len(scenes)} scene(s); the layouts written are whole") from None
+    order = {str(s): i for i, s in enumerate(scenes)}
+    return sorted(results, key=lambda r: order[r.scene])

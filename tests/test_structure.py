@@ -1,0 +1,122 @@
+"""The shape of the code: imports run one way (no cycles, counting imports inside functions too), and only the
+CLI talks to the terminal or exits."""
+
+from __future__ import annotations
+
+import ast
+from pathlib import Path
+
+PKG = Path(__file__).resolve().parents[1] / "pipetool"
+
+
+def _module_name(path: Path) -> str:
+    parts = list(path.relative_to(PKG.parent).with_suffix("").parts)
+    if parts[-1] == "__init__":
+        parts = parts[:-1]
+    return ".".join(parts)
+
+
+def _modules() -> dict[str, Path]:
+    return {_module_name(p): p for p in PKG.rglob("*.py")}
+
+
+def _resolve(mod: str, is_pkg: bool, level: int, target: str | None) -> str:
+    base = mod.split(".") if is_pkg else mod.split(".")[:-1]
+    base = base[:len(base) - (level - 1)] if level > 1 else base
+    return ".".join(base + ([target] if target else []))
+
+
+def import_graph() -> dict[str, set[str]]:
+    mods = _modules()
+    graph: dict[str, set[str]] = {m: set() for m in mods}
+    for mod, path in mods.items():
+        is_pkg = path.name == "__init__.py"
+        for node in ast.walk(ast.parse(path.read_text())):
+            names: list[str] = []
+            if isinstance(node, ast.Import):
+                names = [a.name for a in node.names]
+            elif isinstance(node, ast.ImportFrom):
+                base = _resolve(mod, is_pkg, node.level, node.module) if node.level else (node.module or "")
+                names = [base] + [f"{base}.{a.name}" for a in node.names]
+            for name in names:
+                # the deepest pipetool module the name refers to
+                while name and name not in mods:
+                    name = name.rpartition(".")[0]
+                if name.startswith("pipetool") and name != mod:
+                    # importing a.b.c also imports a.b's and a's __init__, which are leaves here
+                    graph[mod].add(name)
+    return graph
+
+
+def _cycle(graph: dict[str, set[str]]) -> list[str] | None:
+    state: dict[str, int] = {}
+    stack: list[str] = []
+
+    def visit(n: str) -> list[str] | None:
+        state[n] = 1
+        stack.append(n)
+        for m in sorted(graph[n]):
+            if state.get(m) == 1:
+                return stack[stack.index(m):] + [m]
+            if m not in state:
+                found = visit(m)
+                if found:
+                    return found
+        stack.pop()
+        state[n] = 2
+        return None
+
+    for n in sorted(graph):
+        if n not in state:
+            found = visit(n)
+            if found:
+                return found
+    return None
+
+
+def test_the_import_graph_has_no_cycle():
+    graph = import_graph()
+    assert "pipetool.router" in graph["pipetool.batch"]  # the graph sees imports inside functions
+    assert _cycle(graph) is None, " -> ".join(_cycle(graph))
+
+
+def test_the_cycle_finder_finds_one():
+    assert _cycle({"a": {"b"}, "b": {"c"}, "c": {"a"}}) == ["a", "b", "c", "a"]
+
+
+def test_the_scorer_and_the_environment_never_import_the_router():
+    graph = import_graph()
+    for mod in ("pipetool.scoring", "pipetool.rl.env", "pipetool.problem", "pipetool.objective"):
+        assert "pipetool.router" not in graph[mod], mod
+
+
+def test_only_the_cli_prints_or_exits():
+    offenders = []
+    for mod, path in _modules().items():
+        if mod in ("pipetool.cli", "pipetool.__main__"):
+            continue
+        for node in ast.walk(ast.parse(path.read_text())):
+            if isinstance(node, ast.Call) and isinstance(node.func, ast.Name) and node.func.id in ("print", "exit"):
+                offenders.append(f"{mod}:{node.lineno} {node.func.id}()")
+            if isinstance(node, ast.Raise) and node.exc is not None:
+                exc = node.exc.func if isinstance(node.exc, ast.Call) else node.exc
+                name = exc.attr if isinstance(exc, ast.Attribute) else getattr(exc, "id", "")
+                if name in ("SystemExit", "Exit"):
+                    offenders.append(f"{mod}:{node.lineno} raise {name}")
+            if isinstance(node, ast.Attribute) and node.attr == "exit" and getattr(node.value, "id", "") == "sys":
+                offenders.append(f"{mod}:{node.lineno} sys.exit")
+    assert offenders == []
+
+
+def test_method_names_live_in_one_registry():
+    """No module but the registry spells out the list of methods."""
+    from pipetool.methods import METHOD_NAMES
+
+    for mod, path in _modules().items():
+        if mod == "pipetool.methods":
+            continue
+        text = path.read_text()
+        for a in METHOD_NAMES:
+            for b in METHOD_NAMES:
+                if a != b:
+                    assert f'("{a}", "{b}"' not in text, f"{mod} lists the methods"
