@@ -20,9 +20,8 @@ from pathlib import Path
 
 os.environ.setdefault("NUMBA_NUM_THREADS", "1")
 
-from pipetool.objective import PRESETS, route_cost  # noqa: E402
+from pipetool.objective import PRESETS, cost_of  # noqa: E402
 from pipetool.generate import generate_room  # noqa: E402
-from pipetool.objective import elbows, install_sum, moves  # noqa: E402
 from pipetool.rl.env import PipeRoutingEnv  # noqa: E402
 from pipetool.rl.modelfile import read_model_metadata  # noqa: E402
 from pipetool.rl.modelfile import load_policy  # noqa: E402
@@ -45,8 +44,7 @@ def bench_model(preset: str, n_rooms: int) -> dict:
         problem = SceneProblems(scene).problem(0)
         start, end, d = problem.start, problem.end, problem.d
         best = AStar().solve(problem, w)
-        opt = route_cost(w, moves(best.cells), elbows(best.cells, start.heading, end.heading),
-                         install_sum(best.cells, d))
+        opt = cost_of(w, best.cells, start, end, d)
         # As `route --method drl` does for a one-pipe scene: the fields, then the rollout, both timed; the
         # fields count as observation.
         r = solver.solve(problem, w)
@@ -57,7 +55,7 @@ def bench_model(preset: str, n_rooms: int) -> dict:
             fails[key] = fails.get(key, 0) + 1
             continue
         ok += 1
-        c = route_cost(w, moves(r.cells), elbows(r.cells, start.heading, end.heading), install_sum(r.cells, d))
+        c = cost_of(w, r.cells, start, end, d)
         ratios.append(c / opt)
     return {"preset": preset, "rooms": n_rooms, "success_rate": ok / n_rooms,
             "cost_ratio_mean": statistics.fmean(ratios) if ratios else None,

@@ -22,7 +22,6 @@ _CHILD = r"""
 import json, os, sys, time
 os.environ.setdefault("NUMBA_NUM_THREADS", "1")
 t = time.perf_counter()
-from pipetool.methods import make_solver
 from pipetool.ifc import import_storey, load_ports
 from pipetool.scene import save_scene
 pipes, coords = load_ports(sys.argv[2])
@@ -37,6 +36,7 @@ print(json.dumps({"import_s": s.seconds, "wall_s_with_imports": wall, "peak_rss_
 _ROUTE = r"""
 import json, os, sys, time
 os.environ.setdefault("NUMBA_NUM_THREADS", "1")
+from pipetool.methods import make_solver
 from pipetool.objective import PRESETS
 from pipetool.router import route_scene
 from pipetool.scene import load_scene

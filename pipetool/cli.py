@@ -16,6 +16,7 @@ from .fileio import excerpt, printable
 from .generate import GenConfig
 from .methods import DEFAULT_METHOD, METHODS, make_solver, method as method_entry
 from .objective import DEFAULT_PRESET, PRESETS, parse_weights
+from .scene import DEFAULT_CELL
 from .rl.config import TrainConfig
 
 app = typer.Typer(add_completion=False, no_args_is_help=True, pretty_exceptions_enable=False,
@@ -407,7 +408,7 @@ def import_(
     model: Path = typer.Argument(..., help="An IFC model (IFC2X3 or IFC4)."),
     storey: str = typer.Option(..., "--storey", help="The name of the building storey to import."),
     out: Path = typer.Option(..., "--out", help="The scene file to write (YAML)."),
-    cell: float = typer.Option(0.1, "--cell", help="Grid pitch in metres."),
+    cell: float = typer.Option(DEFAULT_CELL, "--cell", help="Grid pitch in metres."),
     region: Optional[str] = typer.Option(None, "--region", help="x0,y0,x1,y1 in metres, model coordinates "
                                                                "(default: the storey's extent)."),
     height: Optional[float] = typer.Option(None, "--height", help="Height of the routing space in metres "

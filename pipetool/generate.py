@@ -8,9 +8,9 @@ from typing import Optional
 import numpy as np
 
 from .errors import UsageError
-from .scene import Obstacle, Pipe, Scene, point_cell
+from .scene import DEFAULT_CELL, Obstacle, Pipe, Scene, point_cell
 
-CELL = 0.1
+CELL = DEFAULT_CELL
 MAX_ATTEMPTS = 50
 #: With --pipes K > 1: systems drawn from this list (so about a quarter drainage) and diameters in metres.
 MIXED_SYSTEMS = ("drainage", "water", "heating", "sprinkler", "drainage", "gas", "cable", "water")

@@ -9,9 +9,8 @@ from typing import Optional, Sequence
 from .jit import numba
 import numpy as np
 
-from .scene import FREE, HEADINGS, Pipe, Scene, face_heading, point_cell, port_faces
+from .scene import EPS as _EPS, FREE, HEADINGS, Pipe, Scene, face_heading, point_cell, port_faces
 
-_EPS = 1e-9
 
 #: STEP[h] is the (di, dj, dk) of heading h.
 STEP = np.array([[1, 0, 0], [-1, 0, 0], [0, 1, 0], [0, -1, 0], [0, 0, 1], [0, 0, -1]], dtype=np.int64)
@@ -117,6 +116,20 @@ def install_field(blocked: np.ndarray, support: Optional[np.ndarray] = None,
         _support_sweep(np.moveaxis(blocked, axis, -1), np.moveaxis(support, axis, -1), np.moveaxis(d, axis, -1),
                        h % 2 == 0, bool(faces[h]), MAX_INSTALL)
     return d
+
+
+def support_runs(blocked: np.ndarray, support: Optional[np.ndarray] = None,
+                 faces: Sequence[bool] = (True,) * 6) -> np.ndarray:
+    """(6, nx, ny, nz) int32: install_field's candidate along each heading, capped at MAX_INSTALL (also where
+    the walk along it ends at no support); install_field is their minimum."""
+    blocked = np.ascontiguousarray(blocked, dtype=np.bool_)
+    support = blocked if support is None else np.ascontiguousarray(support & blocked, dtype=np.bool_)
+    out = np.full((6, *blocked.shape), MAX_INSTALL, dtype=np.int32)
+    for h in range(6):
+        axis = h // 2
+        _support_sweep(np.moveaxis(blocked, axis, -1), np.moveaxis(support, axis, -1),
+                       np.moveaxis(out[h], axis, -1), h % 2 == 0, bool(faces[h]), MAX_INSTALL)
+    return out
 
 
 def scene_supports(scene: Scene) -> tuple[np.ndarray, tuple[bool, ...]]:

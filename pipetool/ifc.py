@@ -28,7 +28,7 @@ import numpy as np
 
 from .errors import InputError
 from .fileio import excerpt, parse_yaml, read_bytes, write_atomic
-from .scene import MAX_CELLS, Obstacle, Scene, scene_from_dict, scene_to_dict
+from .scene import DEFAULT_CELL, MAX_CELLS, Obstacle, Scene, scene_from_dict, scene_to_dict
 
 #: The IFC classes imported as obstacles by default (subclasses included); a schema lacking one skips it.
 DEFAULT_CLASSES = ("IfcColumn", "IfcBeam", "IfcWall", "IfcSlab", "IfcMember", "IfcStair", "IfcStairFlight",
@@ -37,6 +37,9 @@ DEFAULT_CLASSES = ("IfcColumn", "IfcBeam", "IfcWall", "IfcSlab", "IfcMember", "I
 _KIND = {"IfcColumn": "column", "IfcBeam": "beam", "IfcWall": "wall", "IfcWallStandardCase": "wall",
          "IfcSlab": "slab", "IfcDuctSegment": "duct", "IfcDuctFitting": "duct", "IfcPipeSegment": "pipe",
          "IfcPipeFitting": "pipe", "IfcFlowSegment": "pipe", "IfcFlowFitting": "pipe"}
+IMPORT_SUPPORTS = ("column", "beam", "wall", "slab", "ceiling")
+"""What an imported storey's pipes may be fixed to: in a real storey they hang from the slab above (the
+routing space's ceiling is its underside), besides running along walls, columns and beams."""
 _SYSTEM_TYPE = {"drainage": "DRAINAGE", "water": "DOMESTICCOLDWATER", "heating": "HEATING", "gas": "GAS",
                 "sprinkler": "FIREPROTECTION", "cable": "ELECTRICAL", "other": "NOTDEFINED"}
 _EPS = 1e-6
@@ -167,7 +170,7 @@ def load_ports(path) -> tuple[list[dict], Optional[str]]:
     return doc["pipes"], coords
 
 
-def import_storey(model_path, storey_name: str, *, cell: float = 0.1, region: Optional[Sequence[float]] = None,
+def import_storey(model_path, storey_name: str, *, cell: float = DEFAULT_CELL, region: Optional[Sequence[float]] = None,
                   height: Optional[float] = None, classes: Sequence[str] = DEFAULT_CLASSES,
                   pipes: Sequence[dict] = (), coords: str = "scene", name: Optional[str] = None,
                   progress: Optional[Callable[[int, int], None]] = None,
@@ -294,7 +297,7 @@ def import_storey(model_path, storey_name: str, *, cell: float = 0.1, region: Op
     meta = {"file": os.path.basename(path), "storey": storey_name, "schema": model.schema, "unit_scale": scale,
             "origin": [round(float(v), 6) for v in origin], "boxes": len(obstacles), "voxel_error": 0}
     scene = Scene(name=name or f"{Path(path).stem} {storey_name}", room=room, obstacles=tuple(obstacles), cell=cell,
-                  ifc=meta)
+                  supports=IMPORT_SUPPORTS, ifc=meta)
     # The merge must be exact: rasterize the boxes back the way every command will, and compare.
     summary.voxel_error = meta["voxel_error"] = int((blocked_grid(scene) != union).sum())
     # The pipes, validated against the finished room (ports in blocked cells, outside the room, ...).

@@ -185,10 +185,14 @@ def check_scene(layout: Layout, layout_path: str, scene: Scene, scene_path: Opti
     """Refuse a layout that was not routed on this version of this scene (its scene_sha256, which covers the
     supports too), or with other supports than the scene's."""
     if scene.sha256 != layout.scene_sha256:
-        raise InputError(layout_path, f"scene_sha256: {scene_path or scene.name} has changed since it was routed "
-                                      f"(file {(scene.sha256 or '')[:12]}, layout {layout.scene_sha256[:12]}); "
-                                      f"route it again")
-    if layout.supports is not None and tuple(layout.supports) != tuple(scene.supports):
+        raise InputError(layout_path, f"scene_sha256: {scene_path or scene.name} is another scene than the one this "
+                                      f"layout was routed on, or has changed since (file {(scene.sha256 or '')[:12]}, "
+                                      f"layout {layout.scene_sha256[:12]}); route it again")
+    if layout.supports is None:
+        raise InputError(layout_path, "supports: missing: this layout was routed before pipetool measured the "
+                                      "installation distance to the scene's supports, so its metrics no longer "
+                                      "hold; route it again")
+    if tuple(layout.supports) != tuple(scene.supports):
         raise InputError(layout_path, f"supports: routed with {', '.join(layout.supports)}, the scene now has "
                                       f"{', '.join(scene.supports)}; route it again")
 

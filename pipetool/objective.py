@@ -169,6 +169,11 @@ def int_route_cost(weights: Weights, cells: np.ndarray, start: "Port", end: "Por
     return wl * moves(cells) + we * elbows(cells, start.heading, end.heading) + wi * install_sum(cells, d)
 
 
+def cost_of(weights: Weights, cells: np.ndarray, start: "Port", end: "Port", d: np.ndarray) -> float:
+    """A route's cost in cost units (int_route_cost, exact, then rounded once)."""
+    return float(int_route_cost(weights, cells, start, end, d) * integer_weights(weights)[3])
+
+
 def route_metrics(cells: np.ndarray, start: Port, end: Port, d: np.ndarray, weights: Weights, cell: float,
                   time_s: float) -> Metrics:
     n = moves(cells)

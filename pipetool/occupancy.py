@@ -17,9 +17,8 @@ from typing import Optional, Sequence
 import numpy as np
 
 from .grid import Port
-from .scene import Pipe
+from .scene import EPS as _EPS, Pipe
 
-_EPS = 1e-9
 
 
 @dataclass(frozen=True)

@@ -52,11 +52,20 @@ class PipeProblem:
     is computed on, so that it stays admissible on every grid of the pipe."""
     memo: dict = field(default_factory=dict, repr=False)
     """Shared by the problems of one pipe: what solvers compute once per pipe (the drainage heuristic)."""
+    structure: Optional[np.ndarray] = field(default=None, repr=False)
+    """The grid d walks on: the obstacles and the room's faces grown for the body, no pipes (default:
+    blocked)."""
+    support: Optional[np.ndarray] = field(default=None, repr=False)
+    """Of the structure's cells, those whose body contact is with a support (default: all of them)."""
+    faces: tuple[bool, ...] = (True,) * 6
+    """For each heading, whether the room face a walk along it reaches is a support (grid.support_faces)."""
 
     def __post_init__(self) -> None:
         for name in ("usable", "blocked", "d"):
             object.__setattr__(self, name, _frozen(getattr(self, name)))
         object.__setattr__(self, "lone", self.usable if self.lone is None else _frozen(self.lone))
+        object.__setattr__(self, "structure", self.blocked if self.structure is None else _frozen(self.structure))
+        object.__setattr__(self, "support", self.structure if self.support is None else _frozen(self.support))
 
     @property
     def shape(self) -> tuple[int, int, int]:
@@ -101,11 +110,14 @@ class SceneProblems:
         support, faces = scene_supports(scene)
         self.ports: list[tuple[Port, Port]] = [pipe_ports(scene, p) for p in scene.pipes]
         self.fps: list[Footprint] = [footprint(p, scene.cell) for p in scene.pipes]
+        self.faces = faces
         self.alone: list[np.ndarray] = []
+        self.support: list[np.ndarray] = []
         self.d: list[np.ndarray] = []
         for n in range(len(scene.pipes)):
             forbidden, sup = forbidden_alone(self.static, self.fps[n], self.ports[n], support, faces)
             self.alone.append(forbidden)
+            self.support.append(sup)
             self.d.append(install_field(forbidden, sup, faces))
         self.hard = [usable_cells(a, self.ports, n) for n, a in enumerate(self.alone)]
         self.no_up = [p.system == "drainage" for p in scene.pipes]
@@ -125,4 +137,5 @@ class SceneProblems:
         usable = usable_cells(blocked, self.ports, n) if placed else self.hard[n]
         start, end = self.ports[n]
         return PipeProblem(self.scene.pipes[n].id, usable, blocked, self.d[n], start, end, self.fps[n],
-                           self.no_up[n], self.max_run[n], self.hard[n], self._memo[n])
+                           self.no_up[n], self.max_run[n], self.hard[n], self._memo[n], self.alone[n],
+                           self.support[n], self.faces)

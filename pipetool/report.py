@@ -159,7 +159,7 @@ def figure3(layout_dir: Path, out_dir: Path, presets=tuple(PRESETS), methods=MET
             size=(1280, 960)) -> str:
     """renders/figure3.png (DRL against A* in a typical room) and one PNG per method and constraint. Returns
     the room's name."""
-    from .layout import layout_scene, load_layout
+    from .layout import check_scene, layout_scene, load_layout
     from .render import build_model, choose_pose, render_image, render_png, save_png
 
     name = typical_room(layout_dir)
@@ -167,6 +167,8 @@ def figure3(layout_dir: Path, out_dir: Path, presets=tuple(PRESETS), methods=MET
     lay = {(m, w): load_layout(layout_dir / f"{m}__{w}" / f"{name}.layout.yaml") for m in methods for w in presets}
     first = layout_dir / f"astar__{main}" / f"{name}.layout.yaml"
     scene = layout_scene(lay["astar", main], str(first))
+    for (m, w), layout in lay.items():
+        check_scene(layout, str(layout_dir / f"{m}__{w}" / f"{name}.layout.yaml"), scene)
     # As the paper's: two panels, (a) DRL and (b) A*, from one camera.
     both, _ = build_model(scene, [lay["drl", main], lay["astar", main]], ["DRL", "A*"])
     pose = choose_pose(both, scene.room, "iso", size)

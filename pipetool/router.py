@@ -1,8 +1,8 @@
 """Route every pipe of a scene: in the coordination order, each routed pipe an obstacle for the next; then,
 for the exact methods, negotiation when that order leaves pipes out, and rip-up for cost.
 
-A pipe is fixed to structure, not to other pipes, so its installation distances count the obstacles and the
-room's faces only. Each pipe's cost is then a function of its own route, and the layout's total cost does
+A pipe is fixed to structure, not to other pipes, so its installation distances count the scene's supports
+only. Each pipe's cost is then a function of its own route, and the layout's total cost does
 not depend on the order the routes are listed in.
 """
 
@@ -36,9 +36,10 @@ def _find(prep: SceneProblems, n: int, usable: np.ndarray, weights: Weights, sol
 
 
 #: Peak memory of routing, per grid cell (measured with `ru_maxrss` on 3.6 M-cell rooms: 120 B for one pipe,
-#: about 9 B more for each further pipe, more for thick pipes' dilations), with some margin.
+#: about 9 B more for each further pipe, more for thick pipes' dilations), with some margin; plus 1 B per pipe
+#: for its support mask (SceneProblems.support), added since.
 BYTES_PER_CELL = 130
-BYTES_PER_CELL_PER_PIPE = 12
+BYTES_PER_CELL_PER_PIPE = 13
 BYTES_PER_CELL_THICK = 40
 
 

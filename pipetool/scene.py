@@ -24,8 +24,12 @@ SYSTEMS = ("drainage", "water", "heating", "gas", "sprinkler", "cable", "other")
 #: Heading names; index h is axis h // 2, positive when h is even. `FREE` means "any heading".
 HEADINGS = ("+x", "-x", "+y", "-y", "+z", "-z")
 FREE = 6
+DEFAULT_CELL = 0.1
+"""The paper's grid pitch, metres."""
 MAX_CELLS = 400_000_000  # a 4 GiB bitmap; beyond that the search arrays cannot fit in memory
-_EPS = 1e-9
+EPS = 1e-9
+"""Tolerance for metres compared with cell boundaries and faces."""
+_EPS = EPS
 MIN_SLOPE = 1e-4
 """The smallest min_slope (0.01 %): a fall of one cell per 10,000 cells of run."""
 
@@ -74,7 +78,7 @@ class Scene:
     room: XYZ
     obstacles: tuple[Obstacle, ...] = ()
     pipes: tuple[Pipe, ...] = ()
-    cell: float = 0.1
+    cell: float = DEFAULT_CELL
     supports: tuple[str, ...] = DEFAULT_SUPPORTS
     """What pipes may be fixed to (SUPPORT_KINDS); the installation distance counts cells to these only."""
     sha256: Optional[str] = field(default=None, compare=False)
@@ -133,7 +137,7 @@ class _SceneIn(_Strict):
     format: str
     name: str
     ifc: Optional[_IfcIn] = None
-    cell: float = 0.1
+    cell: float = DEFAULT_CELL
     room: tuple[float, float, float]
     supports: Optional[list[str]] = None
     obstacles: list[_ObstacleIn] = []
@@ -231,6 +235,7 @@ def _check(s: _SceneIn) -> list[str]:
     problems: list[str] = []
     if s.format != SCENE_FORMAT:
         problems.append(f"format: {excerpt(s.format)} is not supported (expected {SCENE_FORMAT!r})")
+    problems += _support_problems(s.supports)
     if not (s.cell > 0 and math.isfinite(s.cell)):
         return problems + [f"cell: {excerpt(s.cell)} must be a positive number of metres"]
     room_ok = True
@@ -250,7 +255,6 @@ def _check(s: _SceneIn) -> list[str]:
             room_ok = False
     if not room_ok:
         return problems
-    problems += _support_problems(s.supports)
     room = s.room
     shape = tuple(int(round(v / s.cell)) for v in room)
     if shape[0] * shape[1] * shape[2] > MAX_CELLS:
@@ -383,6 +387,9 @@ def scene_from_dict(doc: Any, path: str = "<scene>", sha: Optional[str] = None) 
     """Validate a parsed scene document; every problem is reported at once, with its field path."""
     if not isinstance(doc, dict):
         raise InputError(path, f"expected a mapping with format: {SCENE_FORMAT}, got {type(doc).__name__}")
+    if "supports" in doc and doc["supports"] is None:
+        raise InputError(path, f"supports: empty; leave the key out for the default ({', '.join(DEFAULT_SUPPORTS)}) "
+                               f"or list what pipes may be fixed to")
     if "format" in doc and doc["format"] != SCENE_FORMAT:
         raise InputError(path, f"format: {excerpt(doc['format'])} is not supported (expected {SCENE_FORMAT!r})")
     try:

@@ -104,7 +104,7 @@ def test_changed_scene_is_refused(cli, write_yaml, tmp_path):
     p.write_text(p.read_text().replace("name: tiny", "name: tiny2"))
     r = cli("score", out)
     assert r.exit_code == 1
-    assert r.stderr.startswith(f"Error: {out}: scene_sha256: {p} has changed since it was routed (file ")
+    assert r.stderr.startswith(f"Error: {out}: scene_sha256: {p} is another scene than the one this layout was routed on, or has changed since (file ")
     assert r.stderr.endswith("); route it again\n")
 
 
@@ -234,6 +234,12 @@ def test_readme_commands_are_documented():
     readme = (Path(__file__).parents[1] / "README.md").read_text()
     for cmd in ("pipetool gen", "pipetool route", "pipetool score", "make test", "make reproduce", "make bench"):
         assert cmd in readme, cmd
+    from pipetool.cli import app, report_app
+
+    for c in app.registered_commands:  # every command, and every report, has its row in the README
+        assert f"`pipetool {c.name or c.callback.__name__}" in readme, c.name
+    for c in report_app.registered_commands:
+        assert f"report {c.name}" in readme, c.name
 
 
 def test_bad_layout_files_are_one_line_errors(cli, write_yaml, tmp_path):
@@ -265,3 +271,17 @@ def test_bad_layout_files_are_one_line_errors(cli, write_yaml, tmp_path):
     empty.write_text("")
     r = cli("score", empty)
     assert r.exit_code == 1 and r.stderr == f"Error: {empty}: expected a mapping with format: pipetool/layout-1\n"
+
+
+def test_report_is_a_pipetool_command(cli, write_yaml, tmp_path):
+    """`pipetool report` replaced `python -m pipetool.report`: its errors are the usual one line."""
+    r = cli("report", "figure3", "--layouts", tmp_path, "--out", tmp_path / "r")
+    assert r.exit_code == 1 and r.stderr == (
+        f"Error: {tmp_path}: no routed astar__length+elbow+install and drl__length+elbow+install layouts of the "
+        f"same scenes (run `make reproduce`, or route them)\n")
+    p = write_yaml(tiny_scene())
+    out = tmp_path / "l.layout.yaml"
+    assert cli("route", p, "--out", out).exit_code == 0
+    r = cli("report", "table2", out, "--out", tmp_path / "t2")
+    assert r.exit_code == 0 and "| A* | 1, 2, 3 | 100% |" in (tmp_path / "t2.md").read_text()
+    assert (tmp_path / "t2.csv").read_text().startswith("algorithm,constraint,routes,success")

@@ -88,7 +88,7 @@ def test_render_errors(cli, routed, write_yaml, tmp_path):
     assert r.exit_code == 2
     other = write_yaml(tiny_scene(name="other", room=[1.2, 0.6, 0.5]), "other.yaml")
     r = cli("render", other, a, "--out", tmp_path / "x.png")
-    assert r.exit_code == 1 and r.stderr.startswith(f"Error: {a}: scene_sha256: other has changed since it was routed (file ")
+    assert r.exit_code == 1 and r.stderr.startswith(f"Error: {a}: scene_sha256: other is another scene than the one this layout was routed on, or has changed since (file ")
 
 
 def test_missing_osmesa_is_a_clear_error(cli, routed, tmp_path, monkeypatch):

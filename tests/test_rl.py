@@ -440,10 +440,10 @@ MALFORMED = {
                        "pipetool-model.yaml: format: 'pipetool/model-9' is not 'pipetool/model-2' (the only model "
                        "format this pipetool reads): retrain it with `pipetool train`"),
     "net against shapes": (lambda e, m: _meta_edit(config={"preset": "length", "net": [128, 256], "drop": []})(e),
-                           "entry `layer0.weight.npy`: shape (256, 98), expected (128, 98): retrain it with "
+                           "entry `layer0.weight.npy`: shape (256, 104), expected (128, 104): retrain it with "
                            "`pipetool train`"),
     "observation size": (lambda e, m: _meta_edit(observation_size=78)(e),
-                         "model expects 78 observation features, this pipetool computes 98 (drop=[]): retrain it "
+                         "model expects 78 observation features, this pipetool computes 104 (drop=[]): retrain it "
                          "with `pipetool train`"),
     "extra entry": (lambda e, m: e.__setitem__("notes.txt", b"hi"),
                     "unexpected entry `notes.txt`; expected a model (pipetool/model-2 zip: pipetool-model.yaml and "

@@ -48,9 +48,35 @@ def test_defaults_and_extra_obstacle_keys():
     (dict(room=[1.0, -0.6, 0.5]), "room[1]: -0.6 must be positive"),
     (dict(room=[1.05, 0.6, 0.5]), "room[0]: 1.05 is not a multiple of cell 0.1"),
     (dict(cell=0), "cell: 0.0 must be a positive number of metres"),
+    (dict(supports=["column", "roof"]), "supports[1]: 'roof' is not one of column, beam, wall, slab, duct, pipe, "
+                                       "equipment, other, floor, ceiling"),
+    (dict(supports=[]), "supports: an empty list; name what pipes may be fixed to, from column, beam, wall, slab, "
+                        "duct, pipe, equipment, other, floor, ceiling (default column, beam, wall)"),
+    (dict(supports=["beam", "wall", "beam"]), "supports[2]: 'beam' is listed already at supports[0]"),
+    (dict(supports="wall"), "supports: input should be a valid list, got 'wall'"),
 ])
 def test_bad_top_level(change, expected):
     assert problems(tiny_scene(**change)) == [expected]
+
+
+def test_supports_problems_come_with_the_others():
+    assert problems(tiny_scene(room=[1.0, -0.6, 0.5], supports=["roof"])) == [
+        "supports[0]: 'roof' is not one of column, beam, wall, slab, duct, pipe, equipment, other, floor, ceiling",
+        "room[1]: -0.6 must be positive"]
+    assert problems(tiny_scene(supports=None)) == [
+        "supports: empty; leave the key out for the default (column, beam, wall) or list what pipes may be fixed to"]
+
+
+def test_supports_default_to_the_papers_and_are_written_out(tmp_path):
+    from pipetool.scene import DEFAULT_SUPPORTS, load_scene, save_scene
+
+    old = scene_from_dict(tiny_scene())  # a file from before supports existed
+    assert old.supports == DEFAULT_SUPPORTS == ("column", "beam", "wall")
+    s = scene_from_dict(tiny_scene(supports=["slab", "ceiling"]))
+    assert s.supports == ("slab", "ceiling")
+    save_scene(s, tmp_path / "s.yaml")
+    assert "supports: [slab, ceiling]\n" in (tmp_path / "s.yaml").read_text()
+    assert load_scene(tmp_path / "s.yaml").supports == ("slab", "ceiling")
 
 
 def test_missing_keys_are_all_reported():

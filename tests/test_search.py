@@ -239,3 +239,20 @@ def test_min_slope_search_matches_brute_force():
             assert r.cost == want, (t, method)
             if r.cells is not None:
                 assert 4 not in move_headings(r.cells) and max(level_runs(r.cells)) <= max_run
+
+
+def test_no_route_pays_for_loading_a_kernel():
+    """A PipeProblem's arrays are read-only, a numba type of their own: start-up loads those specializations
+    too, so a timed route never compiles or loads one (its time_s would include it)."""
+    from pipetool.generate import generate_room
+    from pipetool.problem import SceneProblems
+    from pipetool.solvers import exact
+    from pipetool.solvers.exact import AStar, Dijkstra
+
+    problem = SceneProblems(generate_room(0, 4)).problem(0)
+    exact._warm()
+    exact._warm(np.int64)
+    before = {k: len(k.signatures) for k in (exact._enter_costs, exact.search)}
+    for solver in (AStar(), Dijkstra()):
+        assert solver.solve(problem, PRESETS["length+elbow+install"]).cells is not None
+    assert {k: len(k.signatures) for k in before} == before

@@ -120,3 +120,43 @@ def test_method_names_live_in_one_registry():
             for b in METHOD_NAMES:
                 if a != b:
                     assert f'("{a}", "{b}"' not in text, f"{mod} lists the methods"
+
+
+def test_every_registered_method_is_a_solver_of_one_problem():
+    """One interface: each method of the registry routes the same PipeProblem and returns a RouteResult whose
+    cost is the objective's for its cells; only the exact ones say they are exact."""
+    from pipetool.generate import generate_room
+    from pipetool.methods import METHODS, make_solver
+    from pipetool.objective import PRESETS, int_route_cost
+    from pipetool.problem import RouteResult, SceneProblems
+
+    w = PRESETS["length+elbow+install"]
+    problem = SceneProblems(generate_room(3, 9)).problem(0)
+    costs = {}
+    for name, entry in METHODS.items():
+        solver = make_solver(name, **({} if entry.exact else {"weights": w}))
+        assert solver.name == name and solver.exact == entry.exact
+        r = solver.solve(problem, w)
+        assert isinstance(r, RouteResult) and r.cells is not None
+        assert r.cost == int_route_cost(w, r.cells, problem.start, problem.end, problem.d)
+        costs[name] = r.cost
+    assert costs["astar"] == costs["dijkstra"] <= costs["drl"]
+
+
+def test_the_learned_router_sees_the_structure_d_not_the_pipes_before_it():
+    from pipetool.generate import GenConfig, generate_room
+    from pipetool.methods import make_solver
+    from pipetool.objective import PRESETS
+    from pipetool.occupancy import routing_order
+    from pipetool.problem import SceneProblems
+    from pipetool.rl.env import RoutingTask
+
+    scene = generate_room(5, 2, GenConfig(pipes=3))
+    problems = SceneProblems(scene)
+    first, second = routing_order(scene.pipes)[:2]
+    laid = make_solver("astar").solve(problems.problem(first), PRESETS["length"]).cells
+    placed = problems.problem(second, [(laid, problems.fps[first])])
+    alone = problems.problem(second)
+    assert (placed.usable != alone.usable).any()  # the first pipe is in the way ...
+    task = RoutingTask(placed)
+    assert (task.d == alone.d).all() and (task.d == problems.d[second]).all()  # ... but not in d

@@ -30,19 +30,22 @@ config:
   reward_scale: 0.01
   critic_warmup_rooms: 100
 reward:
+  weights:
+    length: 0.5
+    elbow: 5.0
+    install: 0.15
+  scale: 1.0
   success: 100.0
   closer: 1.0
   further: -1.0
-  step: -0.5
-  elbow: -5.0
-  install: -0.15
   fail: -100.0
 reward_scale: 0.01
 timesteps: 301056
-selected_at_timesteps: 250000
-wall_time_s: 298.8
-ppo_steps_per_s: 2590.8
-time_to_95_success_s: 58.2
+selected_at_timesteps: 0
+selected_at_wall_s: 133.4
+wall_time_s: 214.5
+ppo_steps_per_s: 3791.7
+time_to_95_success_s: 76.1
 machine:
   platform: Linux-6.18.44-fc-v1607-x86_64-with-glibc2.36
   python: 3.11.7
@@ -50,200 +53,199 @@ machine:
   torch: 2.13.0+cpu
   torch_threads: 1
 final_eval:
-  phase: ppo
-  timesteps: 250000
-  wall_s: 279.0
+  phase: dagger3
+  timesteps: 0
+  wall_s: 133.4
   success_rate: 1.0
-  cost_ratio: 1.0380034647922027
-  length: 101.36
-  elbows: 5.18
-  install: 0.1716787839546954
-  route_ms_median: 5.921359999774722
-  observe_ms_median: 0.731285495476186
+  cost_ratio: 1.042664241495936
+  length: 94.44
+  elbows: 7.48
+  install: 0.5559600772117531
+  route_ms_median: 1.9363279998287908
+  observe_ms_median: 0.4140504970564507
 last_eval:
   phase: final
   timesteps: 301056
-  wall_s: 298.8
+  wall_s: 214.5
   success_rate: 1.0
-  cost_ratio: 1.0538275501669312
-  length: 102.0
-  elbows: 5.12
-  install: 0.31114838300837827
-  route_ms_median: 5.924195500028873
-  observe_ms_median: 0.7510365007874498
+  cost_ratio: 1.0917981310011506
+  length: 98.08
+  elbows: 7.86
+  install: 0.5909529428105732
+  route_ms_median: 1.994180499423237
+  observe_ms_median: 0.3768265014514327
+checkpoint: drl-length+elbow+install.ckpt.zip
 log: drl-length+elbow+install.log.csv
 evaluations:
 - phase: bc
   timesteps: 0
-  wall_s: 58.2
-  success_rate: 0.96
-  cost_ratio: 1.3508
-  length: 96.4167
-  elbows: 5.8125
-  install: 1.6908
-  route_ms_median: 5.4776
-  observe_ms_median: 0.6861
+  wall_s: 48.6
+  success_rate: 0.88
+  cost_ratio: 1.9365500295853117
+  length: 138.0
+  elbows: 7.409090909090909
+  install: 3.0939834206347814
+  route_ms_median: 4.603815000336908
+  observe_ms_median: 0.9279944961235742
 - phase: dagger1
   timesteps: 0
-  wall_s: 94.5
+  wall_s: 76.1
   success_rate: 1.0
-  cost_ratio: 1.0735
-  length: 101.2
-  elbows: 5.82
-  install: 0.2068
-  route_ms_median: 5.697
-  observe_ms_median: 0.7117
+  cost_ratio: 1.1651843027500117
+  length: 97.92
+  elbows: 7.64
+  install: 1.144290175144341
+  route_ms_median: 1.9918134994441061
+  observe_ms_median: 0.43272899984003743
 - phase: dagger2
   timesteps: 0
-  wall_s: 135.2
+  wall_s: 104.6
   success_rate: 1.0
-  cost_ratio: 1.0616
-  length: 97.6
-  elbows: 5.54
-  install: 0.3892
-  route_ms_median: 5.8002
-  observe_ms_median: 0.7198
+  cost_ratio: 1.0584315992128588
+  length: 95.8
+  elbows: 7.82
+  install: 0.5021447148887642
+  route_ms_median: 2.1569729997281684
+  observe_ms_median: 0.5040145060775103
 - phase: dagger3
   timesteps: 0
-  wall_s: 179.6
+  wall_s: 133.4
   success_rate: 1.0
-  cost_ratio: 1.044
-  length: 98.56
-  elbows: 5.52
-  install: 0.2166
-  route_ms_median: 5.5693
-  observe_ms_median: 0.693
+  cost_ratio: 1.042664241495936
+  length: 94.44
+  elbows: 7.48
+  install: 0.5559600772117531
+  route_ms_median: 1.9363279998287908
+  observe_ms_median: 0.4140504970564507
 - phase: ppo
   timesteps: 25000
-  wall_s: 192.3
+  wall_s: 141.5
   success_rate: 1.0
-  cost_ratio: 1.0612
-  length: 97.72
-  elbows: 5.56
-  install: 0.436
-  route_ms_median: 5.6013
-  observe_ms_median: 0.7048
+  cost_ratio: 1.0710564048094466
+  length: 96.52
+  elbows: 8.02
+  install: 0.5179083715459929
+  route_ms_median: 1.9735960004254594
+  observe_ms_median: 0.36950999310647603
 - phase: ppo
   timesteps: 50000
-  wall_s: 201.9
+  wall_s: 147.6
   success_rate: 1.0
-  cost_ratio: 1.0498
-  length: 100.96
-  elbows: 5.3
-  install: 0.2725
-  route_ms_median: 5.9256
-  observe_ms_median: 0.7282
+  cost_ratio: 1.1560426470801395
+  length: 97.24
+  elbows: 8.32
+  install: 0.8394296458405881
+  route_ms_median: 1.8443680000927998
+  observe_ms_median: 0.3675705083878711
 - phase: ppo
   timesteps: 75000
-  wall_s: 211.5
+  wall_s: 153.9
   success_rate: 1.0
-  cost_ratio: 1.0403
-  length: 102.08
-  elbows: 5.26
-  install: 0.151
-  route_ms_median: 6.0046
-  observe_ms_median: 0.7299
+  cost_ratio: 1.0862684358408377
+  length: 94.68
+  elbows: 7.1
+  install: 0.9543515909983387
+  route_ms_median: 1.9064405005337903
+  observe_ms_median: 0.4068675061716931
 - phase: ppo
   timesteps: 100000
-  wall_s: 221.2
+  wall_s: 160.5
   success_rate: 1.0
-  cost_ratio: 1.07
-  length: 102.04
-  elbows: 5.28
-  install: 0.3239
-  route_ms_median: 5.8047
-  observe_ms_median: 0.7224
+  cost_ratio: 1.0728270653418948
+  length: 94.32
+  elbows: 7.1
+  install: 0.8658611536861671
+  route_ms_median: 1.9683509999595117
+  observe_ms_median: 0.3689565055537969
 - phase: ppo
   timesteps: 125000
-  wall_s: 231.0
+  wall_s: 167.1
   success_rate: 1.0
-  cost_ratio: 1.0506
-  length: 101.84
-  elbows: 5.04
-  install: 0.2978
-  route_ms_median: 5.9319
-  observe_ms_median: 0.7293
+  cost_ratio: 1.058276136309975
+  length: 94.8
+  elbows: 7.3
+  install: 0.6915985835615281
+  route_ms_median: 1.9522410002537072
+  observe_ms_median: 0.3454340039752424
 - phase: ppo
   timesteps: 150000
-  wall_s: 240.5
+  wall_s: 173.3
   success_rate: 1.0
-  cost_ratio: 1.0766
-  length: 104.88
-  elbows: 5.3
-  install: 0.2328
-  route_ms_median: 6.1911
-  observe_ms_median: 0.7851
+  cost_ratio: 1.0786933717355485
+  length: 95.4
+  elbows: 7.62
+  install: 0.6616953116634755
+  route_ms_median: 2.049214499493246
+  observe_ms_median: 0.3669399975478882
 - phase: ppo
   timesteps: 175000
-  wall_s: 250.1
+  wall_s: 179.9
   success_rate: 1.0
-  cost_ratio: 1.0539
-  length: 104.12
-  elbows: 5.1
-  install: 0.2011
-  route_ms_median: 6.1754
-  observe_ms_median: 0.7695
+  cost_ratio: 1.07524865006461
+  length: 96.4
+  elbows: 7.64
+  install: 0.624783682889234
+  route_ms_median: 2.004015999773401
+  observe_ms_median: 0.39680600093561225
 - phase: ppo
   timesteps: 200000
-  wall_s: 259.7
+  wall_s: 186.6
   success_rate: 1.0
-  cost_ratio: 1.0796
-  length: 105.76
-  elbows: 5.2
-  install: 0.2082
-  route_ms_median: 6.3404
-  observe_ms_median: 0.7907
+  cost_ratio: 1.1090258510644282
+  length: 95.52
+  elbows: 7.58
+  install: 0.8568403955185958
+  route_ms_median: 2.0222040002408903
+  observe_ms_median: 0.423241499447613
 - phase: ppo
   timesteps: 225000
-  wall_s: 269.2
+  wall_s: 193.3
   success_rate: 1.0
-  cost_ratio: 1.0577
-  length: 104.04
-  elbows: 5.16
-  install: 0.2372
-  route_ms_median: 6.1353
-  observe_ms_median: 0.7591
+  cost_ratio: 1.1311956839886232
+  length: 96.76
+  elbows: 7.86
+  install: 0.8615713619620503
+  route_ms_median: 2.1996200002831756
+  observe_ms_median: 0.4836719936065492
 - phase: ppo
   timesteps: 250000
-  wall_s: 279.0
+  wall_s: 200.3
   success_rate: 1.0
-  cost_ratio: 1.038
-  length: 101.36
-  elbows: 5.18
-  install: 0.1717
-  route_ms_median: 5.9214
-  observe_ms_median: 0.7313
+  cost_ratio: 1.102133725709985
+  length: 97.28
+  elbows: 8.08
+  install: 0.6368205204485028
+  route_ms_median: 2.0456844995351275
+  observe_ms_median: 0.44896550116391154
 - phase: ppo
   timesteps: 275000
-  wall_s: 288.5
+  wall_s: 207.2
   success_rate: 1.0
-  cost_ratio: 1.0523
-  length: 102.76
-  elbows: 5.02
-  install: 0.2863
-  route_ms_median: 6.2337
-  observe_ms_median: 0.7696
+  cost_ratio: 1.1235305570948444
+  length: 95.04
+  elbows: 7.48
+  install: 1.1103331435057564
+  route_ms_median: 2.253634999760834
+  observe_ms_median: 0.47572400399076287
 - phase: ppo
   timesteps: 300000
-  wall_s: 298.0
+  wall_s: 213.9
   success_rate: 1.0
-  cost_ratio: 1.0575
-  length: 102.76
-  elbows: 5.12
-  install: 0.3032
-  route_ms_median: 6.0308
-  observe_ms_median: 0.7329
+  cost_ratio: 1.1112943233931418
+  length: 97.6
+  elbows: 7.86
+  install: 0.7723679181627686
+  route_ms_median: 2.036282499830122
+  observe_ms_median: 0.3905400035364437
 - phase: final
   timesteps: 301056
-  wall_s: 298.8
+  wall_s: 214.5
   success_rate: 1.0
-  cost_ratio: 1.0538
-  length: 102.0
-  elbows: 5.12
-  install: 0.3111
-  route_ms_median: 5.9242
-  observe_ms_median: 0.751
-converted_from: 'pipetool/model-1 (a stable-baselines3 MaskablePPO zip and its sidecar .yaml): the inference weights of its
-  policy.pth, read with torch.load(weights_only=True); not retrained'
-observation_size: 98
+  cost_ratio: 1.0917981310011506
+  length: 98.08
+  elbows: 7.86
+  install: 0.5909529428105732
+  route_ms_median: 1.994180499423237
+  observe_ms_median: 0.3768265014514327
+observation_size: 104
 actions: 6

@@ -8,7 +8,7 @@ import gymnasium as gym
 import numpy as np
 
 from ..generate import GenConfig, generate_room
-from ..grid import free_runs
+from ..grid import free_runs, support_runs
 from ..objective import PRESETS, Reward
 from ..problem import PipeProblem, SceneProblems
 from ..scene import FREE, Scene, load_scene
@@ -31,6 +31,7 @@ class RoutingTask:
         self.base_occ = np.ascontiguousarray(~problem.usable, dtype=np.uint8)
         self.runs = free_runs(problem.blocked)
         self.d = problem.d
+        self.sruns = support_runs(problem.structure, problem.support, problem.faces)
         self.px, self.py, self.pz = prefix_counts(problem.blocked)
         self.start, self.end = problem.start, problem.end
         self.groups = group_mask(tuple(drop))
@@ -51,7 +52,7 @@ class RoutingTask:
 
     def observe(self) -> np.ndarray:
         (ci, cj, ck), (ei, ej, ek) = self.cell, self.end.ijk
-        observe(self.occ, self.runs, self.d, self.px, self.py, self.pz, ci, cj, ck, self.heading, ei, ej, ek,
+        observe(self.occ, self.runs, self.d, self.sruns, self.px, self.py, self.pz, ci, cj, ck, self.heading, ei, ej, ek,
                 self.end.heading, self.table, self.groups, self.obs)
         return self.obs
 
@@ -102,8 +103,8 @@ class PipeRoutingEnv(gym.Env):
     its required heading, so a masked agent never collides.
 
     ## Observation
-    `Box(-1, 1, (n,), float32)`: the groups of pipetool.rl.features (Table 1 of the paper plus two of ours),
-    n = 98 with all groups; `drop=` removes groups.
+    `Box(-1, 1, (n,), float32)`: the groups of pipetool.rl.features (Table 1 of the paper plus three of ours),
+    n = 104 with all groups; `drop=` removes groups.
 
     ## Rewards
     objective.Reward, from the weights of the preset: each move is charged -(its share of the route cost):

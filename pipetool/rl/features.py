@@ -11,24 +11,26 @@ clipped, never by the room's size.
 | angle | 20 | along the 20 diagonal directions, free cells before the first obstacle, wall or pipe cell / 8 (clipped) |
 | cross | 24 | along the six axis directions, at 1, 2, 3 and 4 cells: 1 where blocked (obstacle, wall or the pipe itself) |
 | distance | 6 | free cells to the nearest obstacle or wall in the six directions / 32 (clipped) |
-| install | 6 | installation distance d of each of the six neighbours / 16 (clipped), 1 where it cannot be entered |
+| install | 6 | installation distance d of each of the six neighbours, log(1 + d) / log(65), 1 where it cannot be entered |
 | lookahead | 6 | for each move, the fewest elbows still needed after it / 4 |
+| support | 6 | along the six axis directions, free cells to the first obstacle or face if it is a support, log(1 + n) / log(65); 1 where that is no support (d is their minimum) |
 
 The paper's Table 1 names the first six groups (its "relative coordinate" is `target`, "pipeline direction"
-is `heading`); `install` and `lookahead` are ours, and every group can be dropped (the paper's ablation drops
-`angle`).
+is `heading`); `install`, `lookahead` and `support` are ours, and every group can be dropped (the paper's
+ablation drops `angle`). `install` and `support` see the objective's d: to the scene's supports only.
 """
 
 from __future__ import annotations
 
-import numba
+from ..jit import numba
 import numpy as np
 
-GROUPS = ("target", "heading", "box_edges", "angle", "cross", "distance", "install", "lookahead")
+GROUPS = ("target", "heading", "box_edges", "angle", "cross", "distance", "install", "lookahead", "support")
 GROUP_SIZES = {"target": 10, "heading": 14, "box_edges": 12, "angle": 20, "cross": 24, "distance": 6,
-               "install": 6, "lookahead": 6}
-FREE = 6
-STEPS = np.array([[1, 0, 0], [-1, 0, 0], [0, 1, 0], [0, -1, 0], [0, 0, 1], [0, 0, -1]], dtype=np.int64)
+               "install": 6, "lookahead": 6, "support": 6}
+_LOG_CAP = np.log1p(64.0)  # grid.MAX_INSTALL
+from ..grid import STEP as STEPS
+from ..scene import FREE
 DIAGONALS = np.array([v for v in np.ndindex(3, 3, 3) if sum(c != 1 for c in v) >= 2], dtype=np.int64) - 1
 
 
@@ -95,10 +97,11 @@ def _edge_free(prefix, axis, a0, a1, u, v):
 
 
 @numba.njit(cache=True)
-def observe(occ, runs, d, px, py, pz, ci, cj, ck, h, ei, ej, ek, hr, table, groups, out):
+def observe(occ, runs, d, sruns, px, py, pz, ci, cj, ck, h, ei, ej, ek, hr, table, groups, out):
     """Write the observation of state (cell ci,cj,ck, heading h) towards the end (ei,ej,ek, heading hr) into
-    out (float32). runs: (6, nx, ny, nz) free runs; d: installation distances; px/py/pz: prefix counts of
-    obstacles along x, y, z (moved to the front axis). groups: bitmask of the observed groups."""
+    out (float32). runs: (6, nx, ny, nz) free runs; d: installation distances; sruns: (6, nx, ny, nz) d's
+    candidate per direction (grid.support_runs); px/py/pz: prefix counts of obstacles along x, y, z (moved to
+    the front axis). groups: bitmask of the observed groups."""
     n = 0
     dx = ei - ci
     dy = ej - cj
@@ -155,12 +158,16 @@ def observe(occ, runs, d, px, py, pz, ci, cj, ck, h, ei, ej, ek, hr, table, grou
             i = ci + STEPS[m, 0]
             j = cj + STEPS[m, 1]
             k = ck + STEPS[m, 2]
-            out[n] = 1.0 if _blocked(occ, i, j, k) else min(d[i, j, k], 16) / 16.0
+            out[n] = 1.0 if _blocked(occ, i, j, k) else np.log1p(min(d[i, j, k], 64)) / _LOG_CAP
             n += 1
     if groups & 128:  # lookahead
         for m in range(6):
             out[n] = _elbows_needed(table, ci + STEPS[m, 0], cj + STEPS[m, 1], ck + STEPS[m, 2], m,
                                     ei, ej, ek, hr) / 4.0
+            n += 1
+    if groups & 256:  # support
+        for m in range(6):
+            out[n] = np.log1p(min(sruns[m, ci, cj, ck], 64)) / _LOG_CAP
             n += 1
     return n
 

@@ -16,7 +16,7 @@ import numpy as np
 from ..errors import InputError, OutputError
 from ..fileio import temp_beside, write_atomic
 from ..generate import generate_room
-from ..objective import PRESETS, elbows, install_sum, integer_weights, moves, route_cost
+from ..objective import PRESETS, cost_of, elbows, install_sum, integer_weights, moves
 from ..scene import FREE
 from ..solvers.exact import AStar, reverse_cost_field
 from .config import EVAL_SEED, TRAIN_INDEX, TrainConfig
@@ -44,8 +44,7 @@ class EvalSet:
             task = RoutingTask.for_pipe(scene, 0, drop)
             res = AStar().solve(task.problem, w)
             tasks.append(task)
-            opt.append(route_cost(w, moves(res.cells), elbows(res.cells, task.start.heading, task.end.heading),
-                                  install_sum(res.cells, task.d)))
+            opt.append(cost_of(w, res.cells, task.start, task.end, task.d))
         return cls(tasks, opt, preset)
 
     def evaluate(self, policy: NumpyPolicy) -> dict:
@@ -59,7 +58,7 @@ class EvalSet:
                 continue
             ok += 1
             m, e, s = moves(r.cells), elbows(r.cells, task.start.heading, task.end.heading), install_sum(r.cells, task.d)
-            ratios.append(route_cost(w, m, e, s) / best)
+            ratios.append(cost_of(w, r.cells, task.start, task.end, task.d) / best)
             lengths.append(m)
             elb.append(e)
             inst.append(s / len(r.cells))
@@ -81,7 +80,8 @@ def _expert_move(R: np.ndarray, task: RoutingTask, mask: np.ndarray, we: int) ->
         if r < 0:
             continue
         v = r + (we if h != FREE and m != h else 0)
-        if best is None or v < best:
+        # Among moves of equal cost-to-go, keep the heading: a label the policy can see the reason for.
+        if best is None or v < best or (v == best and m == h):
             best, arg = v, m
     return arg
 

@@ -107,9 +107,11 @@ def _warm(dtype: type = np.int32) -> None:
     route; each dtype is a separate specialization."""
     enter = np.full((5, 3, 3), -1, dtype=np.int32)
     for dd in (np.int32, np.int64):
-        _enter_costs(np.ones((3, 1, 1), dtype=bool), np.zeros((3, 1, 1), dtype=dd), np.zeros((3, 1, 1), np.int64),
-                     True, 1, 1, enter)
-        _enter_costs(np.ones((3, 1, 1), dtype=bool), np.zeros((3, 1, 1), dtype=dd), _NO_EXTRA, False, 1, 1, enter)
+        for frozen in (False, True):  # a PipeProblem's arrays are read-only: a separate numba type
+            free, d = np.ones((3, 1, 1), dtype=bool), np.zeros((3, 1, 1), dtype=dd)
+            free.flags.writeable = d.flags.writeable = not frozen
+            _enter_costs(free, d, np.zeros((3, 1, 1), np.int64), True, 1, 1, enter)
+            _enter_costs(free, d, _NO_EXTRA, False, 1, 1, enter)
     n = enter.size * 6
     search(enter.ravel(), enter.shape, 1 * 9 + 4, 0, 3 * 9 + 4, 0, 1, 1, True, elbow_table(), 3,
            np.zeros(n, dtype=dtype), np.empty(n, dtype=np.int8), np.zeros(n, dtype=np.int32), True,
@@ -271,7 +273,7 @@ class Dijkstra(AStar):
 def reverse_cost_field(free: np.ndarray, d: np.ndarray, end: Port, weights: Weights,
                        limit: Optional[int] = None) -> np.ndarray:
     """(nx, ny, nz, 6) int64: R[c, m] = the cost of the cheapest route from the end backwards that arrives in
-    cell c moving along heading m, in the integer unit of cost.integer_weights; -1 where not reached.
+    cell c moving along heading m, in the integer unit of objective.integer_weights; -1 where not reached.
 
     Forward, a pipe in cell c with heading h whose next move is m still pays R[c, m ^ 1] + w_elbow * [m != h]
     - w_install * d(c) + w_install * d(end): this is the exact router's cost-to-go, which labels states for

@@ -1,6 +1,6 @@
 """Exact minimum-cost search on the (cell, heading) state space: Dijkstra is A* with a zero heuristic.
 
-Costs are exact integers (see cost.integer_weights). The queue is a bucket queue (Dial) over f-values when
+Costs are exact integers (see objective.integer_weights). The queue is a bucket queue (Dial) over f-values when
 the spread of f between pushes is small, which it is for every preset, else a binary heap. Within one
 f-value the most recent state comes first, which breaks A*'s ties towards the goal. Among routes of equal
 cost the search keeps the predecessor with fewer elbows: exactly for Dijkstra, which settles every state of
@@ -12,8 +12,10 @@ from __future__ import annotations
 from ..jit import numba
 import numpy as np
 
-FREE = 6
+from ..scene import FREE
+
 FROM_START = 6
+"""par[] of a state entered straight from the start cell (no predecessor heading)."""
 MAX_BUCKET_BITS = 22
 
 

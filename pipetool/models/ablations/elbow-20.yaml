@@ -30,20 +30,22 @@ config:
   reward_scale: 0.01
   critic_warmup_rooms: 100
 reward:
+  weights:
+    length: 0.5
+    elbow: 20.0
+    install: 0.15
+  scale: 1.0
   success: 100.0
   closer: 1.0
   further: -1.0
-  step: -0.5
-  elbow: -20.0
-  install: -0.15
   fail: -100.0
 reward_scale: 0.01
 timesteps: 301056
-selected_at_timesteps: 0
-selected_at_wall_s: 264.4
-wall_time_s: 382.7
-ppo_steps_per_s: 2610.9
-time_to_95_success_s: 90.9
+selected_at_timesteps: 75000
+selected_at_wall_s: 160.1
+wall_time_s: 222.0
+ppo_steps_per_s: 3716.4
+time_to_95_success_s: 79.3
 machine:
   platform: Linux-6.18.44-fc-v1607-x86_64-with-glibc2.36
   python: 3.11.7
@@ -51,200 +53,199 @@ machine:
   torch: 2.13.0+cpu
   torch_threads: 1
 final_eval:
-  phase: dagger3
-  timesteps: 0
-  wall_s: 264.4
+  phase: ppo
+  timesteps: 75000
+  wall_s: 160.1
   success_rate: 1.0
-  cost_ratio: 1.0440310667439623
-  length: 98.56
-  elbows: 5.52
-  install: 0.216585429409117
-  route_ms_median: 5.573732999891945
-  observe_ms_median: 0.7110004958121863
+  cost_ratio: 1.2735603277692948
+  length: 94.24
+  elbows: 4.24
+  install: 3.3644239066099484
+  route_ms_median: 1.8769100006466033
+  observe_ms_median: 0.33822900059021777
 last_eval:
   phase: final
   timesteps: 301056
-  wall_s: 382.7
+  wall_s: 222.0
   success_rate: 1.0
-  cost_ratio: 1.0571738417776098
-  length: 105.0
-  elbows: 4.74
-  install: 0.38251120192453614
-  route_ms_median: 6.176053000217507
-  observe_ms_median: 0.7857265009079129
+  cost_ratio: 1.335582717778406
+  length: 86.72
+  elbows: 4.0
+  install: 4.1629725557790165
+  route_ms_median: 1.7825970007834258
+  observe_ms_median: 0.34409400450385874
+checkpoint: elbow-20.ckpt.zip
 log: elbow-20.log.csv
 evaluations:
 - phase: bc
   timesteps: 0
-  wall_s: 90.9
-  success_rate: 0.96
-  cost_ratio: 1.3508
-  length: 96.4167
-  elbows: 5.8125
-  install: 1.6908
-  route_ms_median: 5.577
-  observe_ms_median: 0.6801
+  wall_s: 51.7
+  success_rate: 0.94
+  cost_ratio: 2.101046144389524
+  length: 98.53191489361703
+  elbows: 4.48936170212766
+  install: 8.090527140800155
+  route_ms_median: 2.418423999188235
+  observe_ms_median: 0.4573659971356392
 - phase: dagger1
   timesteps: 0
-  wall_s: 145.1
+  wall_s: 79.3
   success_rate: 1.0
-  cost_ratio: 1.0735
-  length: 101.2
-  elbows: 5.82
-  install: 0.2068
-  route_ms_median: 5.8836
-  observe_ms_median: 0.7381
+  cost_ratio: 1.650305737236755
+  length: 97.36
+  elbows: 4.36
+  install: 4.985372384847063
+  route_ms_median: 2.3023860003377195
+  observe_ms_median: 0.5236690021774848
 - phase: dagger2
   timesteps: 0
-  wall_s: 201.8
+  wall_s: 108.7
   success_rate: 1.0
-  cost_ratio: 1.0616
-  length: 97.6
-  elbows: 5.54
-  install: 0.3892
-  route_ms_median: 5.8493
-  observe_ms_median: 0.7142
+  cost_ratio: 1.4687451043969617
+  length: 93.28
+  elbows: 3.88
+  install: 4.522415374723977
+  route_ms_median: 1.9856099988828646
+  observe_ms_median: 0.4174934983893763
 - phase: dagger3
   timesteps: 0
-  wall_s: 264.4
+  wall_s: 139.0
   success_rate: 1.0
-  cost_ratio: 1.044
-  length: 98.56
-  elbows: 5.52
-  install: 0.2166
-  route_ms_median: 5.5737
-  observe_ms_median: 0.711
+  cost_ratio: 1.2742617910328127
+  length: 96.64
+  elbows: 4.66
+  install: 2.984975512408198
+  route_ms_median: 1.8880729994634748
+  observe_ms_median: 0.3866840024784324
 - phase: ppo
   timesteps: 25000
-  wall_s: 277.0
+  wall_s: 147.2
   success_rate: 1.0
-  cost_ratio: 1.0473
-  length: 100.8
-  elbows: 5.26
-  install: 0.2591
-  route_ms_median: 5.8668
-  observe_ms_median: 0.7458
+  cost_ratio: 1.2829915454268173
+  length: 97.6
+  elbows: 4.34
+  install: 3.1481912519566215
+  route_ms_median: 1.7996450005739462
+  observe_ms_median: 0.33654950311756693
 - phase: ppo
   timesteps: 50000
-  wall_s: 286.5
+  wall_s: 153.8
   success_rate: 1.0
-  cost_ratio: 1.0448
-  length: 103.0
-  elbows: 5.12
-  install: 0.1833
-  route_ms_median: 5.9798
-  observe_ms_median: 0.744
+  cost_ratio: 1.3269547086435218
+  length: 92.16
+  elbows: 4.12
+  install: 3.8453862205255054
+  route_ms_median: 1.8106989991792943
+  observe_ms_median: 0.335930501933035
 - phase: ppo
   timesteps: 75000
-  wall_s: 296.0
+  wall_s: 160.1
   success_rate: 1.0
-  cost_ratio: 1.0628
-  length: 104.76
-  elbows: 5.06
-  install: 0.2217
-  route_ms_median: 6.1199
-  observe_ms_median: 0.7589
+  cost_ratio: 1.2735603277692948
+  length: 94.24
+  elbows: 4.24
+  install: 3.3644239066099484
+  route_ms_median: 1.8769100006466033
+  observe_ms_median: 0.33822900059021777
 - phase: ppo
   timesteps: 100000
-  wall_s: 305.5
+  wall_s: 166.6
   success_rate: 1.0
-  cost_ratio: 1.0604
-  length: 104.56
-  elbows: 4.92
-  install: 0.3162
-  route_ms_median: 6.117
-  observe_ms_median: 0.7549
+  cost_ratio: 1.3444785906769803
+  length: 94.44
+  elbows: 4.22
+  install: 3.8038185331482457
+  route_ms_median: 1.8249814993396285
+  observe_ms_median: 0.32496399126102915
 - phase: ppo
   timesteps: 125000
-  wall_s: 315.3
+  wall_s: 173.1
   success_rate: 1.0
-  cost_ratio: 1.0864
-  length: 103.96
-  elbows: 5.12
-  install: 0.384
-  route_ms_median: 6.1611
-  observe_ms_median: 0.7517
+  cost_ratio: 1.2889472159342006
+  length: 93.0
+  elbows: 4.38
+  install: 3.468720904572663
+  route_ms_median: 2.398733000518405
+  observe_ms_median: 0.4719940043287352
 - phase: ppo
   timesteps: 150000
-  wall_s: 324.8
+  wall_s: 179.9
   success_rate: 1.0
-  cost_ratio: 1.0791
-  length: 104.72
-  elbows: 4.96
-  install: 0.3317
-  route_ms_median: 5.9876
-  observe_ms_median: 0.7498
+  cost_ratio: 1.327000037076044
+  length: 91.36
+  elbows: 4.12
+  install: 3.8545630545638336
+  route_ms_median: 1.8617665000419947
+  observe_ms_median: 0.345303000358399
 - phase: ppo
   timesteps: 175000
-  wall_s: 334.4
+  wall_s: 186.4
   success_rate: 1.0
-  cost_ratio: 1.0801
-  length: 103.2
-  elbows: 4.9
-  install: 0.4276
-  route_ms_median: 5.9079
-  observe_ms_median: 0.732
+  cost_ratio: 1.343274417784213
+  length: 89.32
+  elbows: 4.42
+  install: 3.9096315835127933
+  route_ms_median: 1.8779194988383097
+  observe_ms_median: 0.35614250191429164
 - phase: ppo
   timesteps: 200000
-  wall_s: 343.8
+  wall_s: 192.9
   success_rate: 1.0
-  cost_ratio: 1.063
-  length: 104.4
-  elbows: 4.86
-  install: 0.3386
-  route_ms_median: 5.9665
-  observe_ms_median: 0.7467
+  cost_ratio: 1.3887480454765369
+  length: 89.0
+  elbows: 3.88
+  install: 4.445694261166899
+  route_ms_median: 1.9153200000801007
+  observe_ms_median: 0.35066350665147183
 - phase: ppo
   timesteps: 225000
-  wall_s: 353.3
+  wall_s: 199.8
   success_rate: 1.0
-  cost_ratio: 1.078
-  length: 105.32
-  elbows: 4.78
-  install: 0.4493
-  route_ms_median: 6.169
-  observe_ms_median: 0.7557
+  cost_ratio: 1.3207612874032009
+  length: 90.4
+  elbows: 4.04
+  install: 3.8510821272385116
+  route_ms_median: 1.8160404997615842
+  observe_ms_median: 0.35520598885341315
 - phase: ppo
   timesteps: 250000
-  wall_s: 363.0
+  wall_s: 207.0
   success_rate: 1.0
-  cost_ratio: 1.0566
-  length: 105.0
-  elbows: 4.82
-  install: 0.3496
-  route_ms_median: 6.1318
-  observe_ms_median: 0.7472
+  cost_ratio: 1.354236156845963
+  length: 89.08
+  elbows: 4.06
+  install: 4.130722083958553
+  route_ms_median: 2.6026605009974446
+  observe_ms_median: 0.5601420025413972
 - phase: ppo
   timesteps: 275000
-  wall_s: 372.5
+  wall_s: 214.6
   success_rate: 1.0
-  cost_ratio: 1.0709
-  length: 106.32
-  elbows: 4.82
-  install: 0.3746
-  route_ms_median: 6.2059
-  observe_ms_median: 0.7628
+  cost_ratio: 1.3547794199773213
+  length: 90.36
+  elbows: 3.94
+  install: 4.071108739878714
+  route_ms_median: 2.9326514995773323
+  observe_ms_median: 0.5926460080445395
 - phase: ppo
   timesteps: 300000
-  wall_s: 381.9
+  wall_s: 221.5
   success_rate: 1.0
-  cost_ratio: 1.058
-  length: 105.0
-  elbows: 4.72
-  install: 0.3898
-  route_ms_median: 6.2415
-  observe_ms_median: 0.7707
+  cost_ratio: 1.352645763855363
+  length: 86.72
+  elbows: 3.96
+  install: 4.303828281058138
+  route_ms_median: 1.8889675002355943
+  observe_ms_median: 0.38049850354582304
 - phase: final
   timesteps: 301056
-  wall_s: 382.7
+  wall_s: 222.0
   success_rate: 1.0
-  cost_ratio: 1.0572
-  length: 105.0
-  elbows: 4.74
-  install: 0.3825
-  route_ms_median: 6.1761
-  observe_ms_median: 0.7857
-converted_from: 'pipetool/model-1 (a stable-baselines3 MaskablePPO zip and its sidecar .yaml): the inference weights of its
-  policy.pth, read with torch.load(weights_only=True); not retrained'
-observation_size: 98
+  cost_ratio: 1.335582717778406
+  length: 86.72
+  elbows: 4.0
+  install: 4.1629725557790165
+  route_ms_median: 1.7825970007834258
+  observe_ms_median: 0.34409400450385874
+observation_size: 104
 actions: 6
