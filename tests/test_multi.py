@@ -198,19 +198,22 @@ def test_ripup_lowers_the_total_and_stays_above_the_lone_bounds():
     from pipetool.solvers.exact import AStar
 
     w = PRESETS["length+elbow+install"]
-    lower = 0
-    for seed in (3, 4, 21):
+    lower = compared = 0
+    for seed in range(14, 24):
         scene = generate_room(seed, 0, GenConfig(pipes=4, size=(5.0, 5.0, 3.0)))
         ours = route_scene(scene, make_solver("astar"), w, "x")
         plain = route_scene(scene, make_solver("astar"), w, "x", order=routing_order(scene.pipes), negotiation=False)
-        assert all(r.routed for r in ours.routes) and ours.iterations is None
+        if ours.iterations is not None or not all(r.routed for r in plain.routes):
+            continue  # order alone left a pipe out: negotiation's case, not rip-up's
+        assert all(r.routed for r in ours.routes)
         total = sum(r.metrics.cost for r in ours.routes)
         prep = SceneProblems(scene)
         bound = sum(AStar().solve(prep.problem(n), w).cost for n in range(len(scene.pipes))) * float(
             integer_weights(w)[3])
-        assert bound - 1e-6 <= total
+        assert bound - 1e-6 <= total <= sum(r.metrics.cost for r in plain.routes) + 1e-6
         lower += total < sum(r.metrics.cost for r in plain.routes) - 1e-6
-    assert lower == 3
+        compared += 1
+    assert compared >= 6 and lower >= 3
 
 
 def slope_room(end_z: float, min_slope=0.02) -> dict:

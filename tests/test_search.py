@@ -256,3 +256,45 @@ def test_no_route_pays_for_loading_a_kernel():
     for solver in (AStar(), Dijkstra()):
         assert solver.solve(problem, PRESETS["length+elbow+install"]).cells is not None
     assert {k: len(k.signatures) for k in before} == before
+
+
+@settings(max_examples=15, deadline=None)
+@given(st.integers(0, 10**6))
+def test_cell_cost_to_go_is_a_consistent_lower_bound(seed):
+    """A*'s cell field: exact (against scipy's Dijkstra on the cell graph) where it settled, a lower bound
+    everywhere, and consistent on every edge, so that A* with it stays exact."""
+    from scipy.sparse import coo_matrix
+    from scipy.sparse.csgraph import dijkstra
+
+    from pipetool.generate import generate_room
+    from pipetool.problem import SceneProblems
+    from pipetool.solvers import exact
+    from pipetool.solvers.search import cell_cost_to_go
+
+    rng = np.random.default_rng(seed)
+    p = SceneProblems(generate_room(int(rng.integers(1000)), 11, GenConfig(size=(4.0, 3.0, 2.8)))).problem(0)
+    wl, we, wi, _ = integer_weights(PRESETS["length+elbow+install"])
+    shape = tuple(n + 2 for n in p.usable.shape)
+    enter = np.empty(shape, dtype=np.int32)
+    dmax, _ = exact._enter_costs(p.usable, p.d, exact._NO_EXTRA, False, wl, wi, enter)
+    _, ny2, nz2 = shape
+    flat = lambda ijk: ((ijk[0] + 1) * ny2 + ijk[1] + 1) * nz2 + ijk[2] + 1  # noqa: E731
+    s, e = flat(p.start.ijk), flat(p.end.ijk)
+    h = np.empty(enter.size, dtype=np.int64)
+    cell_cost_to_go(enter.ravel(), shape, e, s, max(int(wl + wi * dmax + 1).bit_length(), 1), h)
+    ent = enter.ravel().astype(np.int64)
+    free = np.flatnonzero(ent >= 0)
+    offs = np.array([ny2 * nz2, -ny2 * nz2, nz2, -nz2, 1, -1])
+    rows, cols, w = [], [], []
+    for o in offs:  # backwards: from u to its neighbour v, paying enter[u]
+        v = free + o
+        ok = ent[v] >= 0
+        rows.append(free[ok]), cols.append(v[ok]), w.append(ent[free[ok]])
+        assert (h[v[ok]] <= ent[free[ok]] + h[free[ok]]).all()  # consistent on every edge
+    g = coo_matrix((np.concatenate(w), (np.concatenate(rows), np.concatenate(cols))), shape=(ent.size,) * 2).tocsr()
+    exact_h = dijkstra(g, indices=e)
+    reach = np.isfinite(exact_h[free])
+    assert (h[free][reach] <= exact_h[free][reach] + 1e-9).all()  # a lower bound
+    settled = h[free] < h[s]
+    assert np.allclose(h[free][settled & reach], exact_h[free][settled & reach])  # exact where settled
+    assert h[s] == exact_h[s]

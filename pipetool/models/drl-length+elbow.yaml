@@ -17,8 +17,8 @@ config:
   clip_range: 0.1
   ent_coef: 0.0
   bc_rooms: 600
-  dagger_rounds: 3
-  dagger_rooms: 300
+  dagger_rounds: 6
+  dagger_rooms: 400
   dagger_eps: 0.1
   bc_epochs: 6
   elbow_reward: null
@@ -41,11 +41,11 @@ reward:
   fail: -100.0
 reward_scale: 0.01
 timesteps: 301056
-selected_at_timesteps: 75000
-selected_at_wall_s: 121.4
-wall_time_s: 189.5
-ppo_steps_per_s: 3388.0
-time_to_95_success_s: 34.6
+selected_at_timesteps: 0
+selected_at_wall_s: 273.0
+wall_time_s: 407.1
+ppo_steps_per_s: 3138.6
+time_to_95_success_s: 42.2
 machine:
   platform: Linux-6.18.44-fc-v1607-x86_64-with-glibc2.36
   python: 3.11.7
@@ -53,199 +53,229 @@ machine:
   torch: 2.13.0+cpu
   torch_threads: 1
 final_eval:
-  phase: ppo
-  timesteps: 75000
-  wall_s: 121.4
+  phase: dagger5
+  timesteps: 0
+  wall_s: 273.0
   success_rate: 1.0
-  cost_ratio: 1.0017142857142858
+  cost_ratio: 1.00140350877193
   length: 85.48
   elbows: 2.22
-  install: 11.415732730547266
-  route_ms_median: 1.9079625008089351
-  observe_ms_median: 0.3557765039658989
+  install: 11.302385724453334
+  route_ms_median: 2.232467999419896
+  observe_ms_median: 0.46901700443413574
 last_eval:
   phase: final
   timesteps: 301056
-  wall_s: 189.4
+  wall_s: 407.0
   success_rate: 1.0
-  cost_ratio: 1.0068197074010328
+  cost_ratio: 1.0031177944862155
   length: 85.52
-  elbows: 2.3
-  install: 11.523615879671508
-  route_ms_median: 1.7877974996736157
-  observe_ms_median: 0.33613100640650373
+  elbows: 2.24
+  install: 11.493888302295272
+  route_ms_median: 2.2720149991073413
+  observe_ms_median: 0.4485554973143735
 checkpoint: drl-length+elbow.ckpt.zip
 log: drl-length+elbow.log.csv
 evaluations:
 - phase: bc
   timesteps: 0
-  wall_s: 34.6
+  wall_s: 42.2
   success_rate: 1.0
   cost_ratio: 1.128633499238732
   length: 90.24
   elbows: 3.42
   install: 10.96397764342965
-  route_ms_median: 2.2212214998944546
-  observe_ms_median: 0.491513999804738
+  route_ms_median: 3.0673435003336635
+  observe_ms_median: 0.6641515001319931
 - phase: dagger1
   timesteps: 0
-  wall_s: 55.0
+  wall_s: 69.5
   success_rate: 1.0
-  cost_ratio: 1.176765218957766
-  length: 90.68
-  elbows: 4.3
-  install: 10.984272416980357
-  route_ms_median: 1.9852670002364903
-  observe_ms_median: 0.4082609966644668
+  cost_ratio: 1.0267936567046547
+  length: 86.52
+  elbows: 2.5
+  install: 11.119784898615364
+  route_ms_median: 1.892831999612099
+  observe_ms_median: 0.3801609918809845
 - phase: dagger2
   timesteps: 0
-  wall_s: 76.1
+  wall_s: 99.9
   success_rate: 1.0
-  cost_ratio: 1.0102147495737905
-  length: 85.84
-  elbows: 2.32
-  install: 11.224429329955836
-  route_ms_median: 1.9881524995071231
-  observe_ms_median: 0.3675734997159452
+  cost_ratio: 1.0071194653299917
+  length: 85.76
+  elbows: 2.28
+  install: 11.257242955186575
+  route_ms_median: 1.8711924994931906
+  observe_ms_median: 0.40700599674892146
 - phase: dagger3
   timesteps: 0
-  wall_s: 99.1
+  wall_s: 162.8
+  success_rate: 1.0
+  cost_ratio: 1.009185006541511
+  length: 85.68
+  elbows: 2.32
+  install: 11.240487355372206
+  route_ms_median: 5.5243250008061295
+  observe_ms_median: 0.5166025030121091
+- phase: dagger4
+  timesteps: 0
+  wall_s: 235.3
+  success_rate: 1.0
+  cost_ratio: 1.0066272284484796
+  length: 85.64
+  elbows: 2.28
+  install: 11.245903613348576
+  route_ms_median: 1.9342169998708414
+  observe_ms_median: 0.42901599499600707
+- phase: dagger5
+  timesteps: 0
+  wall_s: 273.0
+  success_rate: 1.0
+  cost_ratio: 1.00140350877193
+  length: 85.48
+  elbows: 2.22
+  install: 11.302385724453334
+  route_ms_median: 2.232467999419896
+  observe_ms_median: 0.46901700443413574
+- phase: dagger6
+  timesteps: 0
+  wall_s: 309.5
+  success_rate: 1.0
+  cost_ratio: 1.0046272284484798
+  length: 85.56
+  elbows: 2.26
+  install: 11.284018565477261
+  route_ms_median: 1.892164999844681
+  observe_ms_median: 0.38150499585754005
+- phase: ppo
+  timesteps: 25000
+  wall_s: 319.2
+  success_rate: 1.0
+  cost_ratio: 1.0102606516290726
+  length: 86.32
+  elbows: 2.26
+  install: 11.29409201880966
+  route_ms_median: 1.794488500308944
+  observe_ms_median: 0.3766344952964573
+- phase: ppo
+  timesteps: 50000
+  wall_s: 328.1
+  success_rate: 1.0
+  cost_ratio: 1.0153246241115503
+  length: 86.36
+  elbows: 2.32
+  install: 11.2873844633353
+  route_ms_median: 2.4077845000647358
+  observe_ms_median: 0.45772049725201214
+- phase: ppo
+  timesteps: 75000
+  wall_s: 335.3
+  success_rate: 1.0
+  cost_ratio: 1.0046272284484798
+  length: 85.56
+  elbows: 2.26
+  install: 11.38106785169908
+  route_ms_median: 1.8523030003052554
+  observe_ms_median: 0.3726379982254002
+- phase: ppo
+  timesteps: 100000
+  wall_s: 342.3
+  success_rate: 1.0
+  cost_ratio: 1.0046272284484798
+  length: 85.56
+  elbows: 2.26
+  install: 11.373728402157797
+  route_ms_median: 1.8483730000298237
+  observe_ms_median: 0.3498370006127516
+- phase: ppo
+  timesteps: 125000
+  wall_s: 349.4
+  success_rate: 1.0
+  cost_ratio: 1.009338613798798
+  length: 85.6
+  elbows: 2.32
+  install: 11.324466419355334
+  route_ms_median: 1.784160499482823
+  observe_ms_median: 0.3586919983717962
+- phase: ppo
+  timesteps: 150000
+  wall_s: 357.4
+  success_rate: 1.0
+  cost_ratio: 1.006350442734194
+  length: 85.56
+  elbows: 2.28
+  install: 11.272920537189982
+  route_ms_median: 1.7864149995148182
+  observe_ms_median: 0.3556059946276946
+- phase: ppo
+  timesteps: 175000
+  wall_s: 366.8
   success_rate: 1.0
   cost_ratio: 1.0031177944862155
   length: 85.52
   elbows: 2.24
-  install: 11.294108597769128
-  route_ms_median: 1.9665110003188602
-  observe_ms_median: 0.39153799752966734
+  install: 11.369139535367093
+  route_ms_median: 2.45791850011301
+  observe_ms_median: 0.46756200936215464
 - phase: ppo
-  timesteps: 25000
-  wall_s: 107.5
+  timesteps: 200000
+  wall_s: 374.8
   success_rate: 1.0
-  cost_ratio: 1.0057968190917546
-  length: 85.56
-  elbows: 2.28
-  install: 11.321677693251353
-  route_ms_median: 1.8628159996296745
-  observe_ms_median: 0.3466014932200778
+  cost_ratio: 1.0031177944862155
+  length: 85.52
+  elbows: 2.24
+  install: 11.375708878432787
+  route_ms_median: 3.149982499962789
+  observe_ms_median: 0.6551095029863063
 - phase: ppo
-  timesteps: 50000
-  wall_s: 114.5
+  timesteps: 225000
+  wall_s: 383.0
   success_rate: 1.0
-  cost_ratio: 1.0057968190917546
-  length: 85.56
-  elbows: 2.28
-  install: 11.422574067292425
-  route_ms_median: 1.736449999953038
-  observe_ms_median: 0.3398240041860845
+  cost_ratio: 1.0031177944862155
+  length: 85.52
+  elbows: 2.24
+  install: 11.399787238698384
+  route_ms_median: 2.102322499922593
+  observe_ms_median: 0.44295850329945097
 - phase: ppo
-  timesteps: 75000
-  wall_s: 121.4
+  timesteps: 250000
+  wall_s: 391.1
+  success_rate: 1.0
+  cost_ratio: 1.0031177944862155
+  length: 85.52
+  elbows: 2.24
+  install: 11.418342858930293
+  route_ms_median: 2.6212330003545503
+  observe_ms_median: 0.5225849963608198
+- phase: ppo
+  timesteps: 275000
+  wall_s: 398.7
+  success_rate: 1.0
+  cost_ratio: 1.00140350877193
+  length: 85.48
+  elbows: 2.22
+  install: 11.414842680005181
+  route_ms_median: 1.9620875000327942
+  observe_ms_median: 0.39604599896847503
+- phase: ppo
+  timesteps: 300000
+  wall_s: 406.4
   success_rate: 1.0
   cost_ratio: 1.0017142857142858
   length: 85.48
   elbows: 2.22
-  install: 11.415732730547266
-  route_ms_median: 1.9079625008089351
-  observe_ms_median: 0.3557765039658989
-- phase: ppo
-  timesteps: 100000
-  wall_s: 128.4
-  success_rate: 1.0
-  cost_ratio: 1.0032237196765499
-  length: 85.52
-  elbows: 2.24
-  install: 11.358612263579467
-  route_ms_median: 1.971158999367617
-  observe_ms_median: 0.3804334983215085
-- phase: ppo
-  timesteps: 125000
-  wall_s: 135.9
-  success_rate: 1.0
-  cost_ratio: 1.0032237196765499
-  length: 85.52
-  elbows: 2.24
-  install: 11.464954300005859
-  route_ms_median: 3.0875669999659294
-  observe_ms_median: 0.6481569989773561
-- phase: ppo
-  timesteps: 150000
-  wall_s: 143.9
-  success_rate: 1.0
-  cost_ratio: 1.0058743220861883
-  length: 85.56
-  elbows: 2.28
-  install: 11.639444693243476
-  route_ms_median: 2.0011460001114756
-  observe_ms_median: 0.3998154988948954
-- phase: ppo
-  timesteps: 175000
-  wall_s: 151.2
-  success_rate: 1.0
-  cost_ratio: 1.0061152859416103
-  length: 85.6
-  elbows: 2.28
-  install: 11.692509979341414
-  route_ms_median: 2.4336369997399743
-  observe_ms_median: 0.518344500051171
-- phase: ppo
-  timesteps: 200000
-  wall_s: 159.4
-  success_rate: 1.0
-  cost_ratio: 1.0086730788701024
-  length: 85.6
-  elbows: 2.3
-  install: 11.70498466585995
-  route_ms_median: 1.9666904991026968
-  observe_ms_median: 0.3814710025835666
-- phase: ppo
-  timesteps: 225000
-  wall_s: 166.6
-  success_rate: 1.0
-  cost_ratio: 1.00857917383821
-  length: 85.56
-  elbows: 2.32
-  install: 11.438825748755917
-  route_ms_median: 3.3849290002763155
-  observe_ms_median: 0.6226644964044681
-- phase: ppo
-  timesteps: 250000
-  wall_s: 173.9
-  success_rate: 1.0
-  cost_ratio: 1.0068648881239242
-  length: 85.52
-  elbows: 2.3
-  install: 11.324502766201775
-  route_ms_median: 2.4395230002483004
-  observe_ms_median: 0.49814700105343945
-- phase: ppo
-  timesteps: 275000
-  wall_s: 180.7
-  success_rate: 1.0
-  cost_ratio: 1.0043648881239242
-  length: 85.52
-  elbows: 2.26
-  install: 11.683929838674633
-  route_ms_median: 1.8727900005615084
-  observe_ms_median: 0.3579914982765331
-- phase: ppo
-  timesteps: 300000
-  wall_s: 189.0
-  success_rate: 1.0
-  cost_ratio: 1.0029642857142858
-  length: 85.48
-  elbows: 2.24
-  install: 11.498043227366948
-  route_ms_median: 1.9440670002950355
-  observe_ms_median: 0.3601950002121157
+  install: 11.494231965057923
+  route_ms_median: 1.9339685004524654
+  observe_ms_median: 0.3757049944397295
 - phase: final
   timesteps: 301056
-  wall_s: 189.4
+  wall_s: 407.0
   success_rate: 1.0
-  cost_ratio: 1.0068197074010328
+  cost_ratio: 1.0031177944862155
   length: 85.52
-  elbows: 2.3
-  install: 11.523615879671508
-  route_ms_median: 1.7877974996736157
-  observe_ms_median: 0.33613100640650373
+  elbows: 2.24
+  install: 11.493888302295272
+  route_ms_median: 2.2720149991073413
+  observe_ms_median: 0.4485554973143735
 observation_size: 104
 actions: 6

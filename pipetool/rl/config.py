@@ -39,10 +39,11 @@ class TrainConfig:
     ent_coef: float = 0.0
     bc_rooms: int = 600
     """Warm start: rooms whose A*-optimal routes are cloned before PPO; 0 trains PPO from scratch."""
-    dagger_rounds: int = 3
+    dagger_rounds: int = 6
     """Then rounds of DAgger: the policy drives, the exact router labels the states it visits."""
-    dagger_rooms: int = 300
-    """Rooms per DAgger round."""
+    dagger_rooms: int = 400
+    """Rooms per DAgger round. With the installation term on, 6 x 400 instead of 3 x 300 took the shipped
+    model from 1.115 to 1.080 x A* (mean; medians 1.038 and 1.020) on bench-drl's 200 rooms."""
     dagger_eps: float = 0.1
     """Share of random moves while the policy drives, so that it also sees how to recover."""
     bc_epochs: int = 6

@@ -16,10 +16,11 @@ from ..grid import Port
 from ..objective import Weights, integer_weights, level_runs
 from ..problem import PipeProblem, RouteResult
 from ..scene import FREE
-from .search import MAX_BUCKET_BITS, forward_cost_to_go, search, slope_search
+from .search import MAX_BUCKET_BITS, cell_cost_to_go, forward_cost_to_go, search, slope_search
 
 _NO_LIMIT = np.int64(1) << np.int64(62)
 _NO_EXTRA = np.zeros((1, 1, 1), dtype=np.int64)
+_NO_HCELL = np.zeros(1, dtype=np.int64)
 
 
 @numba.njit(cache=True)
@@ -93,10 +94,13 @@ def elbow_table() -> np.ndarray:
     return table
 
 
-def _bucket_bits(wl: int, we: int, wi: int, dmax: int, table: np.ndarray, extra_max: int = 0) -> int:
-    # Largest possible rise of f over one push: an edge's cost plus the heuristic's rise over one move.
+def _bucket_bits(wl: int, we: int, wi: int, dmax: int, table: np.ndarray, extra_max: int = 0,
+                 cell_h: bool = False) -> int:
+    # Largest possible rise of f over one push: an edge's cost plus the heuristic's rise over one move (with
+    # cell_h the cell field's part rises by at most one entering cost).
     emax = int(table[table < 99].max())
-    spread = (wl + we + wi * dmax + extra_max) + (wl + we * emax) + 1
+    rise = (wl + wi * dmax + extra_max if cell_h else wl) + we * emax
+    spread = (wl + we + wi * dmax + extra_max) + rise + 1
     bits = max(int(spread).bit_length(), 1)
     return bits if bits <= MAX_BUCKET_BITS else 0
 
@@ -113,9 +117,12 @@ def _warm(dtype: type = np.int32) -> None:
             _enter_costs(free, d, np.zeros((3, 1, 1), np.int64), True, 1, 1, enter)
             _enter_costs(free, d, _NO_EXTRA, False, 1, 1, enter)
     n = enter.size * 6
-    search(enter.ravel(), enter.shape, 1 * 9 + 4, 0, 3 * 9 + 4, 0, 1, 1, True, elbow_table(), 3,
-           np.zeros(n, dtype=dtype), np.empty(n, dtype=np.int8), np.zeros(n, dtype=np.int32), True,
-           _NO_LIMIT, -1)
+    for hcell in (_NO_HCELL, np.zeros(enter.size, dtype=dtype)):
+        search(enter.ravel(), enter.shape, 1 * 9 + 4, 0, 3 * 9 + 4, 0, 1, 1, True, elbow_table(), 3,
+               np.zeros(n, dtype=dtype), np.empty(n, dtype=np.int8), np.zeros(n, dtype=np.int32), True,
+               _NO_LIMIT, -1, hcell)
+    enter[1:4, 1, 1] = 1
+    cell_cost_to_go(enter.ravel(), enter.shape, 3 * 9 + 4, 1 * 9 + 4, 2, np.zeros(enter.size, dtype=dtype))
 
 
 def _cost_to_go(enter, shape, e, end_heading, wl, we, table, bits, dtype, max_enter, bound=None) -> np.ndarray:
@@ -126,7 +133,7 @@ def _cost_to_go(enter, shape, e, end_heading, wl, we, table, bits, dtype, max_en
     rdist = np.zeros(nstate, dtype=dtype)
     limit = _NO_LIMIT if bound is None else np.int64(bound + max_enter)
     search(enter.ravel(), shape, e, FREE if end_heading == FREE else end_heading ^ 1, -1, FREE, wl, we, False, table,
-           bits, rdist, np.empty(nstate, dtype=np.int8), np.zeros(nstate, dtype=np.int32), False, limit, 5)
+           bits, rdist, np.empty(nstate, dtype=np.int8), np.zeros(nstate, dtype=np.int32), False, limit, 5, _NO_HCELL)
     out = np.empty(nstate, dtype=dtype)
     # Unknown backward costs exceed the limit, so the forward ones from there exceed limit + 1 - max_enter + e(end).
     cap = -1 if bound is None else int(limit) + 1 - max_enter + int(enter.ravel()[e])
@@ -210,10 +217,17 @@ def find_route(free: np.ndarray, d: np.ndarray, start: Port, end: Port, weights:
     par = np.empty(nstate, dtype=np.int8)
     el = np.zeros(nstate, dtype=np.int32)
     klimit = _NO_LIMIT if limit is None else np.int64(limit - wi * int(d[start.ijk]))
-    bits = _bucket_bits(wl, we, wi, dmax, table, xmax)
+    # With installation costs (or negotiation's) the elbow heuristic misses most of the cost still to come:
+    # A* then also takes the cell-level cost-to-go, a backward Dijkstra over cells (no headings) to the start.
+    cell_h = bool(heuristic) and (wi * dmax + xmax) > 0
+    hcell = _NO_HCELL
+    if cell_h:
+        hcell = np.empty(int(np.prod(shape)), dtype=dtype)
+        cell_cost_to_go(enter.ravel(), shape, e, s, max(int(wl + wi * dmax + xmax + 1).bit_length(), 1), hcell)
+    bits = _bucket_bits(wl, we, wi, dmax, table, xmax, cell_h)
     banned = 4 if no_up or max_run is not None else -1
     cost, path, expanded = search(enter.ravel(), shape, s, start.heading, e, end.heading, wl, we, bool(heuristic),
-                                  table, bits, dist, par, el, True, klimit, banned)
+                                  table, bits, dist, par, el, True, klimit, banned, hcell)
     runs = level_runs(_cells(path, ny2, nz2)) if max_run is not None and cost >= 0 else [0]
     if max(runs) > (max_run or 0):
         tw = time.perf_counter()
@@ -293,7 +307,7 @@ def reverse_cost_field(free: np.ndarray, d: np.ndarray, end: Port, weights: Weig
     dmax = int(d[free].max()) if free.any() else 0
     search(enter.ravel(), shape, s, h0, -1, FREE, wl, we, False, table, _bucket_bits(wl, we, wi, dmax, table),
            dist, np.empty(n, dtype=np.int8), np.zeros(n, dtype=np.int32), False,
-           _NO_LIMIT if limit is None else np.int64(limit), -1)
+           _NO_LIMIT if limit is None else np.int64(limit), -1, _NO_HCELL)
     closed = dist < 0
     out = np.where(closed, -1 - dist, -1).reshape(*shape, 6)[1:-1, 1:-1, 1:-1]
     return np.ascontiguousarray(out)

@@ -5,6 +5,10 @@ the spread of f between pushes is small, which it is for every preset, else a bi
 f-value the most recent state comes first, which breaks A*'s ties towards the goal. Among routes of equal
 cost the search keeps the predecessor with fewer elbows: exactly for Dijkstra, which settles every state of
 the optimal cost before it stops, and as a best effort for A*, which stops at the first goal.
+
+A*'s heuristic is w_length x Manhattan plus w_elbow x the fewest elbows still needed in empty space; with
+installation (or negotiation) costs the first part becomes the larger of that and `cell_cost_to_go`, the
+exact least sum of entering costs over cells, headings ignored.
 """
 
 from __future__ import annotations
@@ -20,24 +24,31 @@ MAX_BUCKET_BITS = 22
 
 
 @numba.njit(cache=True)
-def _h(cell, hd, ny2, nz2, ei, ej, ek, hr, wl, we, table, use_h):
+def _h(cell, hd, ny2, nz2, ei, ej, ek, hr, wl, we, table, use_h, hc):
     if not use_h:
         return 0
     i = cell // (ny2 * nz2)
     r = cell - i * ny2 * nz2
     j = r // nz2
-    return _hijk(i, j, r - j * nz2, hd, ei, ej, ek, hr, wl, we, table)
+    return _hijk(i, j, r - j * nz2, hd, ei, ej, ek, hr, wl, we, table, hc)
 
 
 @numba.njit(cache=True, inline="always")
-def _hijk(i, j, k, hd, ei, ej, ek, hr, wl, we, table):
+def _hijk(i, j, k, hd, ei, ej, ek, hr, wl, we, table, hc):
+    """The moves still needed, w_length x Manhattan, or the cell field's bound on all entering costs still to
+    pay (hc, -1 when none), whichever is larger; plus w_elbow x the fewest elbows still needed. Each part is a
+    consistent lower bound on its own share of every route's cost (entering costs, elbows), so their sum is
+    one on the whole."""
     dx = ei - i
     dy = ej - j
     dz = ek - k
     sx = (dx > 0) - (dx < 0)
     sy = (dy > 0) - (dy < 0)
     sz = (dz > 0) - (dz < 0)
-    return wl * (abs(dx) + abs(dy) + abs(dz)) + we * table[(sx + 1) * 9 + (sy + 1) * 3 + (sz + 1), hd, hr]
+    a = wl * (abs(dx) + abs(dy) + abs(dz))
+    if hc > a:
+        a = hc
+    return a + we * table[(sx + 1) * 9 + (sy + 1) * 3 + (sz + 1), hd, hr]
 
 
 @numba.njit(cache=True)
@@ -86,8 +97,98 @@ def _heap_pop(hf, hg, hs, n):
 
 
 @numba.njit(cache=True)
+def cell_cost_to_go(enter, shape, end, start, bucket_bits, out):
+    """A* heuristic term for the installation weight: out[c] (flat, over the grid with its border) = the least
+    sum of entering costs from cell c to the end, ignoring headings and elbows (a relaxation of the route
+    problem, so admissible and consistent), by a Dijkstra backwards from the end, stopped once the start cell
+    is settled at cost H. Cells not settled by then cost at least H, and get H: the field stays a consistent
+    lower bound. enter as for `search`; a bucket queue of 2^bucket_bits buckets (bucket_bits > 0: every
+    entering cost is under it). Returns the cells settled."""
+    nx2, ny2, nz2 = shape
+    n = nx2 * ny2 * nz2
+    off = np.array([ny2 * nz2, -ny2 * nz2, nz2, -nz2, 1, -1], dtype=np.int64)
+    big = np.int64(1) << np.int64(62)
+    for c in range(n):
+        out[c] = -1  # not reached
+    nbuck = 1 << bucket_bits
+    mask = nbuck - 1
+    head = np.full(nbuck, -1, dtype=np.int64)
+    cap = 1024
+    pool_s = np.empty(cap, dtype=np.int64)
+    pool_n = np.empty(cap, dtype=np.int64)
+    pool_g = np.empty(cap, dtype=np.int64)
+    pcount = 0
+    free_node = -1
+    closed = np.zeros(n, dtype=np.bool_)
+    out[end] = 0
+    pool_s[0] = end
+    pool_g[0] = 0
+    pool_n[0] = -1
+    head[0] = 0
+    pcount = 1
+    live = 1
+    cur = np.int64(0)
+    settled = 0
+    stop = big
+    while live > 0:
+        node = head[cur & mask]
+        if node == -1:
+            cur += 1
+            continue
+        head[cur & mask] = pool_n[node]
+        u = pool_s[node]
+        g = pool_g[node]
+        pool_n[node] = free_node
+        free_node = node
+        live -= 1
+        if closed[u] or g != out[u]:
+            continue
+        closed[u] = True
+        settled += 1
+        if u == start:
+            stop = g
+            break
+        g2 = g + np.int64(enter[u])  # a forward move from a neighbour into u pays entering u
+        for m in range(6):
+            v = u + off[m]
+            if enter[v] < 0 or closed[v]:
+                continue
+            if out[v] >= 0 and out[v] <= g2:
+                continue
+            out[v] = g2
+            if free_node != -1:
+                node = free_node
+                free_node = pool_n[node]
+            else:
+                if pcount == cap:
+                    cap *= 2
+                    a = np.empty(cap, dtype=np.int64)
+                    b = np.empty(cap, dtype=np.int64)
+                    c3 = np.empty(cap, dtype=np.int64)
+                    a[:pcount] = pool_s[:pcount]
+                    b[:pcount] = pool_n[:pcount]
+                    c3[:pcount] = pool_g[:pcount]
+                    pool_s = a
+                    pool_n = b
+                    pool_g = c3
+                node = pcount
+                pcount += 1
+            pool_s[node] = v
+            pool_g[node] = g2
+            pool_n[node] = head[g2 & mask]
+            head[g2 & mask] = node
+            live += 1
+    if stop == big:
+        stop = cur  # the start is unreachable: every cell left costs at least what was reached
+    for c in range(n):
+        if not closed[c]:
+            out[c] = stop
+    return settled
+
+
+@numba.njit(cache=True)
 def search(enter, shape, start, h0, end, hr, wl, we, use_h, table, bucket_bits, dist, par, el, tiebreak, limit,
-           banned):
+           banned, hcell):
     """enter: flat (nx+2)(ny+2)(nz+2) int32, the cost of moving into a cell (w_length + w_install * d), -1 where
     blocked, with a blocked one-cell border. start/end: flat indices; h0: start heading or FREE; hr: required
     end heading or FREE. dist (6 * cells, any int dtype, zeros), par (int8) and el (int32, zeros) are work
@@ -97,7 +198,8 @@ def search(enter, shape, start, h0, end, hr, wl, we, use_h, table, bucket_bits, 
     cost nothing.
     end = -1 searches the whole grid (a cost field); the search stops once f exceeds `limit`. banned is a
     heading no move may take, or -1: +z (4) for drainage, which never rises along its flow, and -z (5) for a
-    drainage cost field searched backwards from its end."""
+    drainage cost field searched backwards from its end. hcell (flat, per cell; size 1: none), a bound on the
+    entering costs still to pay (`cell_cost_to_go`), tightens A*'s heuristic (see _hijk)."""
     nx2, ny2, nz2 = shape
     nstate = nx2 * ny2 * nz2 * 6
     goal = nstate
@@ -129,6 +231,7 @@ def search(enter, shape, start, h0, end, hr, wl, we, use_h, table, bucket_bits, 
     goal_h = -1
     goal_e = 0
     expanded = 0
+    use_hc = use_h and hcell.size > 1
 
     # Seeds: the first move out of the start cell. The start cell is never re-entered.
     for m in range(6):
@@ -144,7 +247,7 @@ def search(enter, shape, start, h0, end, hr, wl, we, use_h, table, bucket_bits, 
         dist[s] = g + 1
         par[s] = FROM_START
         el[s] = 1 if turn else 0
-        f = g + _h(nb, m, ny2, nz2, ei, ej, ek, hr, wl, we, table, use_h)
+        f = g + _h(nb, m, ny2, nz2, ei, ej, ek, hr, wl, we, table, use_h, hcell[nb] if use_hc else -1)
         if f < cur_f:
             cur_f = f
         if use_buckets:
@@ -241,7 +344,8 @@ def search(enter, shape, start, h0, end, hr, wl, we, use_h, table, bucket_bits, 
                     el[s2] = el[s] + (m != hd)
                 f = g2
                 if use_h:
-                    f += _hijk(ci + di[m], cj + dj[m], ck + dk[m], m, ei, ej, ek, hr, wl, we, table)
+                    f += _hijk(ci + di[m], cj + dj[m], ck + dk[m], m, ei, ej, ek, hr, wl, we, table,
+                               hcell[nb] if use_hc else -1)
             if use_buckets:
                 if free_node != -1:
                     node = free_node
