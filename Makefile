@@ -72,7 +72,7 @@ compare-training: $(STAMP)  ## warm start against PPO from scratch, and (256, 25
 train: $(STAMP)  ## retrain the three shipped models (pipetool/models/drl-PRESET.zip), about 20 minutes
 	$(foreach w,$(PRESETS),$(PIPETOOL) train --weights $(w) --out pipetool/models/drl-$(w).zip &&) true
 
-ablations: $(STAMP)  ## retrain Figure 2's ablations (no angle feature; elbow reward -20), about 12 minutes
+ablations: $(STAMP)  ## retrain Figure 2's ablations (no angle feature; elbow reward -20), about 14 minutes
 	$(PIPETOOL) train --drop angle --out pipetool/models/ablations/no-angle.zip
 	$(PIPETOOL) train --elbow-reward -20 --out pipetool/models/ablations/elbow-20.zip
 

@@ -17,8 +17,8 @@ config:
   clip_range: 0.1
   ent_coef: 0.0
   bc_rooms: 600
-  dagger_rounds: 3
-  dagger_rooms: 300
+  dagger_rounds: 6
+  dagger_rooms: 400
   dagger_eps: 0.1
   bc_epochs: 6
   elbow_reward: null
@@ -42,11 +42,11 @@ reward:
   fail: -100.0
 reward_scale: 0.01
 timesteps: 301056
-selected_at_timesteps: 50000
-selected_at_wall_s: 161.7
-wall_time_s: 229.4
-ppo_steps_per_s: 3685.9
-time_to_95_success_s: 48.0
+selected_at_timesteps: 0
+selected_at_wall_s: 315.4
+wall_time_s: 403.9
+ppo_steps_per_s: 3474.5
+time_to_95_success_s: 47.7
 machine:
   platform: Linux-6.18.44-fc-v1607-x86_64-with-glibc2.36
   python: 3.11.7
@@ -54,199 +54,229 @@ machine:
   torch: 2.13.0+cpu
   torch_threads: 1
 final_eval:
-  phase: ppo
-  timesteps: 50000
-  wall_s: 161.7
+  phase: dagger6
+  timesteps: 0
+  wall_s: 315.4
   success_rate: 1.0
-  cost_ratio: 1.0624971781111259
-  length: 96.6
-  elbows: 7.6
-  install: 0.5693442572107655
-  route_ms_median: 1.9534424991434207
-  observe_ms_median: 0.3707964951900067
+  cost_ratio: 1.0564433208338615
+  length: 95.88
+  elbows: 7.68
+  install: 0.5914356182869926
+  route_ms_median: 2.9848529993614648
+  observe_ms_median: 0.5636704954667948
 last_eval:
   phase: final
   timesteps: 301056
-  wall_s: 229.4
+  wall_s: 403.8
   success_rate: 1.0
-  cost_ratio: 1.0727179194758483
-  length: 97.8
-  elbows: 7.92
-  install: 0.4425976219299986
-  route_ms_median: 1.8791574993883842
-  observe_ms_median: 0.34714199318841565
+  cost_ratio: 1.0914957355765087
+  length: 96.8
+  elbows: 8.4
+  install: 0.5930504768569419
+  route_ms_median: 1.9301740003356826
+  observe_ms_median: 0.3726940003616619
 checkpoint: no-angle.ckpt.zip
 log: no-angle.log.csv
 evaluations:
 - phase: bc
   timesteps: 0
-  wall_s: 48.0
+  wall_s: 47.7
   success_rate: 0.98
   cost_ratio: 1.6419021399338696
   length: 123.12244897959184
   elbows: 7.081632653061225
   install: 2.661697916032345
-  route_ms_median: 2.3990054996829713
-  observe_ms_median: 0.45455350391421234
+  route_ms_median: 2.3052980004649726
+  observe_ms_median: 0.4417655036377255
 - phase: dagger1
   timesteps: 0
-  wall_s: 84.8
+  wall_s: 85.2
   success_rate: 1.0
-  cost_ratio: 1.1523446591907283
-  length: 98.44
-  elbows: 7.16
-  install: 1.1408810496302204
-  route_ms_median: 2.0491044997470453
-  observe_ms_median: 0.44343700574245304
+  cost_ratio: 1.1969658487893757
+  length: 98.88
+  elbows: 7.34
+  install: 1.3514978125072474
+  route_ms_median: 3.553364500476164
+  observe_ms_median: 0.6571450057890615
 - phase: dagger2
   timesteps: 0
-  wall_s: 114.3
+  wall_s: 130.0
   success_rate: 1.0
-  cost_ratio: 1.0943395808057397
-  length: 96.48
-  elbows: 7.3
-  install: 0.8432968989673714
-  route_ms_median: 1.9159654993927688
-  observe_ms_median: 0.37041649648017483
+  cost_ratio: 1.0751587027394165
+  length: 96.12
+  elbows: 7.54
+  install: 0.6848058549896854
+  route_ms_median: 3.35820700001932
+  observe_ms_median: 0.7370229986918275
 - phase: dagger3
   timesteps: 0
-  wall_s: 146.0
+  wall_s: 173.0
   success_rate: 1.0
-  cost_ratio: 1.0643800690530802
-  length: 95.44
-  elbows: 7.28
-  install: 0.6725575807977131
-  route_ms_median: 1.8144705009035533
-  observe_ms_median: 0.3696069916259148
+  cost_ratio: 1.0661623637476194
+  length: 97.68
+  elbows: 7.68
+  install: 0.476008178877938
+  route_ms_median: 2.059228500002064
+  observe_ms_median: 0.38854599642945686
+- phase: dagger4
+  timesteps: 0
+  wall_s: 219.4
+  success_rate: 1.0
+  cost_ratio: 1.0837326261308968
+  length: 99.2
+  elbows: 7.46
+  install: 0.7501906197411959
+  route_ms_median: 2.9147219993319595
+  observe_ms_median: 0.7583304977742955
+- phase: dagger5
+  timesteps: 0
+  wall_s: 267.6
+  success_rate: 1.0
+  cost_ratio: 1.0763301488582957
+  length: 99.16
+  elbows: 7.84
+  install: 0.5225438491675475
+  route_ms_median: 1.9903415004591807
+  observe_ms_median: 0.42457350173208397
+- phase: dagger6
+  timesteps: 0
+  wall_s: 315.4
+  success_rate: 1.0
+  cost_ratio: 1.0564433208338615
+  length: 95.88
+  elbows: 7.68
+  install: 0.5914356182869926
+  route_ms_median: 2.9848529993614648
+  observe_ms_median: 0.5636704954667948
 - phase: ppo
   timesteps: 25000
-  wall_s: 154.7
+  wall_s: 324.2
   success_rate: 1.0
-  cost_ratio: 1.0659181001531506
-  length: 96.4
-  elbows: 7.78
-  install: 0.541269833770725
-  route_ms_median: 1.9470080005703494
-  observe_ms_median: 0.39304050096689025
+  cost_ratio: 1.0659109262484403
+  length: 98.24
+  elbows: 7.58
+  install: 0.6204265363411593
+  route_ms_median: 2.52518900015275
+  observe_ms_median: 0.4671539963965188
 - phase: ppo
   timesteps: 50000
-  wall_s: 161.7
+  wall_s: 331.7
   success_rate: 1.0
-  cost_ratio: 1.0624971781111259
-  length: 96.6
-  elbows: 7.6
-  install: 0.5693442572107655
-  route_ms_median: 1.9534424991434207
-  observe_ms_median: 0.3707964951900067
+  cost_ratio: 1.0623137921765329
+  length: 97.68
+  elbows: 7.92
+  install: 0.44694992962048163
+  route_ms_median: 2.0693449996542768
+  observe_ms_median: 0.4212969970467384
 - phase: ppo
   timesteps: 75000
-  wall_s: 168.3
+  wall_s: 339.6
   success_rate: 1.0
-  cost_ratio: 1.0732124821712943
-  length: 96.88
-  elbows: 7.4
-  install: 0.6198745152588814
-  route_ms_median: 2.033431499512517
-  observe_ms_median: 0.3831470012300997
+  cost_ratio: 1.066877501886664
+  length: 95.56
+  elbows: 7.36
+  install: 0.7956881996473523
+  route_ms_median: 2.3456139997506398
+  observe_ms_median: 0.4532784960247227
 - phase: ppo
   timesteps: 100000
-  wall_s: 175.9
+  wall_s: 346.5
   success_rate: 1.0
-  cost_ratio: 1.0713336940253724
-  length: 97.0
-  elbows: 7.62
-  install: 0.5719936945936518
-  route_ms_median: 1.9908314989152132
-  observe_ms_median: 0.370607002878387
+  cost_ratio: 1.0661220371710165
+  length: 96.28
+  elbows: 7.6
+  install: 0.7387840964305731
+  route_ms_median: 1.819765000618645
+  observe_ms_median: 0.3532165010255994
 - phase: ppo
   timesteps: 125000
-  wall_s: 182.7
+  wall_s: 355.5
   success_rate: 1.0
-  cost_ratio: 1.0709471813015967
-  length: 98.04
-  elbows: 8.22
-  install: 0.3823923069997418
-  route_ms_median: 2.017236000938283
-  observe_ms_median: 0.39796249802748207
+  cost_ratio: 1.072840822419475
+  length: 96.6
+  elbows: 7.86
+  install: 0.6394517305843863
+  route_ms_median: 3.0946819997552666
+  observe_ms_median: 0.5680209987986018
 - phase: ppo
   timesteps: 150000
-  wall_s: 189.4
+  wall_s: 363.0
   success_rate: 1.0
-  cost_ratio: 1.1489550533254091
-  length: 102.88
-  elbows: 9.02
-  install: 0.4633070104922834
-  route_ms_median: 1.951059500242991
-  observe_ms_median: 0.3769944996747654
+  cost_ratio: 1.072461521823087
+  length: 96.16
+  elbows: 7.74
+  install: 0.6722699585144706
+  route_ms_median: 2.9224435002106475
+  observe_ms_median: 0.5767449983977713
 - phase: ppo
   timesteps: 175000
-  wall_s: 196.4
+  wall_s: 370.8
   success_rate: 1.0
-  cost_ratio: 1.0859636894906115
-  length: 97.96
-  elbows: 7.9
-  install: 0.5440071137386953
-  route_ms_median: 1.9266360004621674
-  observe_ms_median: 0.40268200064019766
+  cost_ratio: 1.0798722163262446
+  length: 97.28
+  elbows: 7.98
+  install: 0.6196029169324069
+  route_ms_median: 2.015089000451553
+  observe_ms_median: 0.42568149910948705
 - phase: ppo
   timesteps: 200000
-  wall_s: 203.0
+  wall_s: 377.3
   success_rate: 1.0
-  cost_ratio: 1.0846593352650011
-  length: 97.08
-  elbows: 8.04
-  install: 0.53480789165378
-  route_ms_median: 2.163645999644359
-  observe_ms_median: 0.41262749982706737
+  cost_ratio: 1.0839020143052247
+  length: 95.48
+  elbows: 7.62
+  install: 0.8727720862980561
+  route_ms_median: 1.8995339996763505
+  observe_ms_median: 0.35190849666832946
 - phase: ppo
   timesteps: 225000
-  wall_s: 209.7
+  wall_s: 383.8
   success_rate: 1.0
-  cost_ratio: 1.0762337682748337
-  length: 95.96
-  elbows: 7.72
-  install: 0.576378557649004
-  route_ms_median: 2.0380390005811932
-  observe_ms_median: 0.38706749182892963
+  cost_ratio: 1.0898689384367897
+  length: 98.6
+  elbows: 8.06
+  install: 0.614884839683494
+  route_ms_median: 2.046328500000527
+  observe_ms_median: 0.3471369991530082
 - phase: ppo
   timesteps: 250000
-  wall_s: 216.3
+  wall_s: 390.1
   success_rate: 1.0
-  cost_ratio: 1.0663644035460966
-  length: 96.6
-  elbows: 7.74
-  install: 0.4987606043398888
-  route_ms_median: 1.875227000709856
-  observe_ms_median: 0.35733700133278035
+  cost_ratio: 1.0764201000687612
+  length: 97.96
+  elbows: 8.44
+  install: 0.33661338537452695
+  route_ms_median: 1.904398999613477
+  observe_ms_median: 0.35283649867778877
 - phase: ppo
   timesteps: 275000
-  wall_s: 222.7
+  wall_s: 396.2
   success_rate: 1.0
-  cost_ratio: 1.092467462958773
-  length: 99.4
-  elbows: 8.3
-  install: 0.39048361362522777
-  route_ms_median: 2.117862500199408
-  observe_ms_median: 0.37493450963665964
+  cost_ratio: 1.0573930013380788
+  length: 94.64
+  elbows: 7.88
+  install: 0.5547197616243098
+  route_ms_median: 1.9313574994157534
+  observe_ms_median: 0.3555484936441644
 - phase: ppo
   timesteps: 300000
-  wall_s: 228.9
+  wall_s: 403.3
   success_rate: 1.0
-  cost_ratio: 1.0721512637283126
-  length: 97.88
-  elbows: 7.92
-  install: 0.44734541257752125
-  route_ms_median: 1.9411684997976408
-  observe_ms_median: 0.35023450072912965
+  cost_ratio: 1.070979182734118
+  length: 95.32
+  elbows: 8.04
+  install: 0.6037504829857631
+  route_ms_median: 2.0368525001686066
+  observe_ms_median: 0.3813795010501053
 - phase: final
   timesteps: 301056
-  wall_s: 229.4
+  wall_s: 403.8
   success_rate: 1.0
-  cost_ratio: 1.0727179194758483
-  length: 97.8
-  elbows: 7.92
-  install: 0.4425976219299986
-  route_ms_median: 1.8791574993883842
-  observe_ms_median: 0.34714199318841565
+  cost_ratio: 1.0914957355765087
+  length: 96.8
+  elbows: 8.4
+  install: 0.5930504768569419
+  route_ms_median: 1.9301740003356826
+  observe_ms_median: 0.3726940003616619
 observation_size: 84
 actions: 6
