@@ -2,6 +2,7 @@ format: pipetool/scene-1
 name: room_0003
 cell: 0.1
 room: [5.6, 9.2, 3.7]
+supports: [column, beam, wall]
 obstacles:
 - kind: column
   min: [0.0, 0.0, 0.0]

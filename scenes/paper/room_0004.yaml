@@ -2,6 +2,7 @@ format: pipetool/scene-1
 name: room_0004
 cell: 0.1
 room: [5.9, 8.6, 3.6]
+supports: [column, beam, wall]
 obstacles:
 - kind: column
   min: [0.0, 0.0, 0.0]

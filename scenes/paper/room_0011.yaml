@@ -2,6 +2,7 @@ format: pipetool/scene-1
 name: room_0011
 cell: 0.1
 room: [10.0, 7.7, 3.7]
+supports: [column, beam, wall]
 obstacles:
 - kind: column
   min: [0.0, 0.0, 0.0]

@@ -2,6 +2,7 @@ format: pipetool/scene-1
 name: room_0018
 cell: 0.1
 room: [9.2, 6.5, 3.0]
+supports: [column, beam, wall]
 obstacles:
 - kind: column
   min: [0.0, 0.0, 0.0]

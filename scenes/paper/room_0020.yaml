@@ -2,6 +2,7 @@ format: pipetool/scene-1
 name: room_0020
 cell: 0.1
 room: [7.0, 9.1, 4.0]
+supports: [column, beam, wall]
 obstacles:
 - kind: column
   min: [0.0, 0.0, 0.0]

@@ -2,6 +2,7 @@ format: pipetool/scene-1
 name: room_0021
 cell: 0.1
 room: [9.8, 7.2, 3.4]
+supports: [column, beam, wall]
 obstacles:
 - kind: column
   min: [0.0, 0.0, 0.0]

@@ -2,6 +2,7 @@ format: pipetool/scene-1
 name: room_0022
 cell: 0.1
 room: [9.9, 6.1, 3.4]
+supports: [column, beam, wall]
 obstacles:
 - kind: column
   min: [0.0, 0.0, 0.0]

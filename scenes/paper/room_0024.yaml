@@ -2,6 +2,7 @@ format: pipetool/scene-1
 name: room_0024
 cell: 0.1
 room: [5.6, 9.8, 3.5]
+supports: [column, beam, wall]
 obstacles:
 - kind: column
   min: [0.0, 0.0, 0.0]

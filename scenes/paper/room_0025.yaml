@@ -2,6 +2,7 @@ format: pipetool/scene-1
 name: room_0025
 cell: 0.1
 room: [7.8, 8.1, 2.9]
+supports: [column, beam, wall]
 obstacles:
 - kind: column
   min: [0.0, 0.0, 0.0]

@@ -2,6 +2,7 @@ format: pipetool/scene-1
 name: room_0026
 cell: 0.1
 room: [9.3, 6.5, 2.8]
+supports: [column, beam, wall]
 obstacles:
 - kind: column
   min: [0.0, 0.0, 0.0]

@@ -2,6 +2,7 @@ format: pipetool/scene-1
 name: room_0027
 cell: 0.1
 room: [7.3, 8.0, 3.5]
+supports: [column, beam, wall]
 obstacles:
 - kind: column
   min: [0.0, 0.0, 0.0]

@@ -2,6 +2,7 @@ format: pipetool/scene-1
 name: room_0030
 cell: 0.1
 room: [9.3, 5.2, 3.1]
+supports: [column, beam, wall]
 obstacles:
 - kind: column
   min: [0.0, 0.0, 0.0]

@@ -2,6 +2,7 @@ format: pipetool/scene-1
 name: room_0031
 cell: 0.1
 room: [7.5, 7.0, 3.6]
+supports: [column, beam, wall]
 obstacles:
 - kind: column
   min: [0.0, 0.0, 0.0]

@@ -2,6 +2,7 @@ format: pipetool/scene-1
 name: room_0032
 cell: 0.1
 room: [6.1, 7.4, 3.4]
+supports: [column, beam, wall]
 obstacles:
 - kind: column
   min: [0.0, 0.0, 0.0]

@@ -2,6 +2,7 @@ format: pipetool/scene-1
 name: room_0034
 cell: 0.1
 room: [6.8, 6.5, 3.9]
+supports: [column, beam, wall]
 obstacles:
 - kind: column
   min: [0.0, 0.0, 0.0]

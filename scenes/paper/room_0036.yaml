@@ -2,6 +2,7 @@ format: pipetool/scene-1
 name: room_0036
 cell: 0.1
 room: [5.9, 9.3, 4.0]
+supports: [column, beam, wall]
 obstacles:
 - kind: column
   min: [0.0, 0.0, 0.0]

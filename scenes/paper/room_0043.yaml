@@ -2,6 +2,7 @@ format: pipetool/scene-1
 name: room_0043
 cell: 0.1
 room: [9.6, 9.8, 4.0]
+supports: [column, beam, wall]
 obstacles:
 - kind: column
   min: [0.0, 0.0, 0.0]

@@ -2,6 +2,7 @@ format: pipetool/scene-1
 name: room_0048
 cell: 0.1
 room: [7.1, 8.4, 3.9]
+supports: [column, beam, wall]
 obstacles:
 - kind: column
   min: [0.0, 0.0, 0.0]

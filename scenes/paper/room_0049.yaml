@@ -2,6 +2,7 @@ format: pipetool/scene-1
 name: room_0049
 cell: 0.1
 room: [5.1, 7.7, 3.1]
+supports: [column, beam, wall]
 obstacles:
 - kind: column
   min: [0.0, 0.0, 0.0]

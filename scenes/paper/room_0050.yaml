@@ -2,6 +2,7 @@ format: pipetool/scene-1
 name: room_0050
 cell: 0.1
 room: [6.9, 6.0, 3.2]
+supports: [column, beam, wall]
 obstacles:
 - kind: column
   min: [0.0, 0.0, 0.0]

@@ -2,6 +2,7 @@ format: pipetool/scene-1
 name: room_0051
 cell: 0.1
 room: [8.3, 6.1, 3.0]
+supports: [column, beam, wall]
 obstacles:
 - kind: column
   min: [0.0, 0.0, 0.0]

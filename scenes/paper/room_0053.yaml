@@ -2,6 +2,7 @@ format: pipetool/scene-1
 name: room_0053
 cell: 0.1
 room: [8.2, 6.3, 3.4]
+supports: [column, beam, wall]
 obstacles:
 - kind: column
   min: [0.0, 0.0, 0.0]

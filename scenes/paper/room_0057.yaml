@@ -2,6 +2,7 @@ format: pipetool/scene-1
 name: room_0057
 cell: 0.1
 room: [5.1, 8.9, 2.9]
+supports: [column, beam, wall]
 obstacles:
 - kind: column
   min: [0.0, 0.0, 0.0]

@@ -2,6 +2,7 @@ format: pipetool/scene-1
 name: room_0058
 cell: 0.1
 room: [8.9, 9.6, 3.0]
+supports: [column, beam, wall]
 obstacles:
 - kind: column
   min: [0.0, 0.0, 0.0]

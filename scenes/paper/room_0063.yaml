@@ -2,6 +2,7 @@ format: pipetool/scene-1
 name: room_0063
 cell: 0.1
 room: [5.6, 6.5, 3.3]
+supports: [column, beam, wall]
 obstacles:
 - kind: column
   min: [0.0, 0.0, 0.0]

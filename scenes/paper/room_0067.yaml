@@ -2,6 +2,7 @@ format: pipetool/scene-1
 name: room_0067
 cell: 0.1
 room: [6.4, 7.3, 3.6]
+supports: [column, beam, wall]
 obstacles:
 - kind: column
   min: [0.0, 0.0, 0.0]

@@ -2,6 +2,7 @@ format: pipetool/scene-1
 name: room_0069
 cell: 0.1
 room: [8.4, 6.6, 2.8]
+supports: [column, beam, wall]
 obstacles:
 - kind: column
   min: [0.0, 0.0, 0.0]

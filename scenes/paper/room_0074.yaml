@@ -2,6 +2,7 @@ format: pipetool/scene-1
 name: room_0074
 cell: 0.1
 room: [9.5, 6.4, 2.8]
+supports: [column, beam, wall]
 obstacles:
 - kind: column
   min: [0.0, 0.0, 0.0]

@@ -2,6 +2,7 @@ format: pipetool/scene-1
 name: room_0077
 cell: 0.1
 room: [6.9, 5.0, 3.0]
+supports: [column, beam, wall]
 obstacles:
 - kind: column
   min: [0.0, 0.0, 0.0]

@@ -2,6 +2,7 @@ format: pipetool/scene-1
 name: room_0078
 cell: 0.1
 room: [7.0, 6.3, 3.8]
+supports: [column, beam, wall]
 obstacles:
 - kind: column
   min: [0.0, 0.0, 0.0]

@@ -2,6 +2,7 @@ format: pipetool/scene-1
 name: room_0081
 cell: 0.1
 room: [5.4, 9.7, 3.5]
+supports: [column, beam, wall]
 obstacles:
 - kind: column
   min: [0.0, 0.0, 0.0]

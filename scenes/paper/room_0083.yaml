@@ -2,6 +2,7 @@ format: pipetool/scene-1
 name: room_0083
 cell: 0.1
 room: [6.9, 6.4, 3.1]
+supports: [column, beam, wall]
 obstacles:
 - kind: column
   min: [0.0, 0.0, 0.0]

@@ -2,6 +2,7 @@ format: pipetool/scene-1
 name: room_0087
 cell: 0.1
 room: [7.3, 5.5, 2.8]
+supports: [column, beam, wall]
 obstacles:
 - kind: column
   min: [0.0, 0.0, 0.0]

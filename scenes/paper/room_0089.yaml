@@ -2,6 +2,7 @@ format: pipetool/scene-1
 name: room_0089
 cell: 0.1
 room: [9.6, 9.6, 3.8]
+supports: [column, beam, wall]
 obstacles:
 - kind: column
   min: [0.0, 0.0, 0.0]

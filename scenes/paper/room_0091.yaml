@@ -2,6 +2,7 @@ format: pipetool/scene-1
 name: room_0091
 cell: 0.1
 room: [8.1, 9.9, 2.8]
+supports: [column, beam, wall]
 obstacles:
 - kind: column
   min: [0.0, 0.0, 0.0]

@@ -2,6 +2,7 @@ format: pipetool/scene-1
 name: room_0093
 cell: 0.1
 room: [8.3, 8.2, 3.2]
+supports: [column, beam, wall]
 obstacles:
 - kind: column
   min: [0.0, 0.0, 0.0]

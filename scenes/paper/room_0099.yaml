@@ -2,6 +2,7 @@ format: pipetool/scene-1
 name: room_0099
 cell: 0.1
 room: [9.7, 7.4, 3.3]
+supports: [column, beam, wall]
 obstacles:
 - kind: column
   min: [0.0, 0.0, 0.0]
