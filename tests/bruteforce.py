@@ -74,7 +74,11 @@ def optimal_routes(usable: np.ndarray, d: np.ndarray, start, end, weights, max_n
         nodes[0] += 1
         if nodes[0] > max_nodes:
             raise RuntimeError("too many routes to enumerate")
-        for h, step in enumerate(AXES):
+        # Moves towards the end first, straight on first among those: a good route is found early, so the
+        # bound prunes more (the order changes nothing else: every route is still enumerated or pruned).
+        order = sorted(range(6), key=lambda h: (sum(abs(cell[a] + AXES[h][a] - e[a]) for a in range(3)), h != heading))
+        for h in order:
+            step = AXES[h]
             if heading != FREE and h == (heading ^ 1):
                 continue
             nb = (cell[0] + step[0], cell[1] + step[1], cell[2] + step[2])

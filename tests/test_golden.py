@@ -66,7 +66,11 @@ def test_random_tiny_scenes_match_brute_force(seed):
         return  # a port drawn inside an obstacle
     problems = SceneProblems(scene)
     d = problems.d[0]
-    want = optimal_routes(problems.hard[0], install_distance(scene), *problems.ports[0], PRESETS["length+elbow+install"])
+    try:
+        want = optimal_routes(problems.hard[0], install_distance(scene), *problems.ports[0],
+                              PRESETS["length+elbow+install"])
+    except RuntimeError:  # more routes than brute force can enumerate here: no verdict either way
+        return
     r = make_solver("astar").solve(problems.problem(0), PRESETS["length+elbow+install"])
     if want is None:
         assert r.cells is None

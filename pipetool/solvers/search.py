@@ -162,15 +162,9 @@ def cell_cost_to_go(enter, shape, end, start, bucket_bits, out):
             else:
                 if pcount == cap:
                     cap *= 2
-                    a = np.empty(cap, dtype=np.int64)
-                    b = np.empty(cap, dtype=np.int64)
-                    c3 = np.empty(cap, dtype=np.int64)
-                    a[:pcount] = pool_s[:pcount]
-                    b[:pcount] = pool_n[:pcount]
-                    c3[:pcount] = pool_g[:pcount]
-                    pool_s = a
-                    pool_n = b
-                    pool_g = c3
+                    pool_s = _grow(pool_s, cap)
+                    pool_n = _grow(pool_n, cap)
+                    pool_g = _grow(pool_g, cap)
                 node = pcount
                 pcount += 1
             pool_s[node] = v
