@@ -5,6 +5,7 @@ path entry (which does not activate this environment's editable install of pipet
 
 from __future__ import annotations
 
+import shutil
 import subprocess
 import sys
 import sysconfig
@@ -21,8 +22,16 @@ ROOT = Path(__file__).resolve().parents[1]
 @pytest.fixture(scope="module")
 def installed(tmp_path_factory) -> Path:
     d = tmp_path_factory.mktemp("wheel")
+    # Built from a copy of the sources: setuptools builds in ./build, and two test workers building in the
+    # checkout at once (xdist may give this module's tests to both) would collide there.
+    src = d / "src"
+    shutil.copytree(ROOT, src, ignore=shutil.ignore_patterns(".venv", ".git", "build", "*.egg-info", "layouts",
+                                                             "scenes", "renders", "demo", "__pycache__", "*.ckpt.zip",
+                                                             ".hypothesis", ".pytest_cache", "models"))
+    shutil.copytree(ROOT / "pipetool" / "models", src / "pipetool" / "models",
+                    ignore=shutil.ignore_patterns("*.ckpt.zip", "*.run.log.csv"))
     r = subprocess.run([sys.executable, "-m", "pip", "wheel", "--no-deps", "--no-build-isolation", "--no-index",
-                        "-q", "-w", str(d / "dist"), str(ROOT)], capture_output=True, text=True, timeout=300)
+                        "-q", "-w", str(d / "dist"), str(src)], capture_output=True, text=True, timeout=300)
     assert r.returncode == 0, r.stderr[-3000:]
     wheel = next((d / "dist").glob("pipetool-*.whl"))
     venv = d / "venv"
