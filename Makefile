@@ -38,7 +38,15 @@ $(STAMP): pyproject.toml
 
 setup: $(STAMP)  ## create .venv and install pipetool with its dependencies
 
-test: $(STAMP)  ## run the test suite
+# The Khronos glTF validator (npm), which the tests run on every GLB we write; skipped with a note without npm.
+GLTF_VALIDATOR := build/node/node_modules/gltf-validator/package.json
+$(GLTF_VALIDATOR):
+	@command -v npm >/dev/null || { echo "note: npm not found; the glTF validator tests will be skipped" >&2; exit 0; }
+	@mkdir -p build/node
+	npm install --silent --no-audit --no-fund --prefix build/node gltf-validator@2.0.0-dev.3.10 || \
+	  echo "note: could not install gltf-validator with npm; the glTF validator tests will be skipped" >&2
+
+test: $(STAMP) $(GLTF_VALIDATOR)  ## run the test suite
 	$(PY) -m pytest -n $(TEST_JOBS)
 
 bench: $(STAMP)  ## benchmarks: A*/Dijkstra medians on 100 rooms, a scipy baseline, scaling, start-up; rendering

@@ -264,5 +264,47 @@ def render_png(model, legend: Sequence[Legend], room, out: Path, size=(1280, 960
     save_png(render_image(model, legend, room, size, view, title), out)
 
 
+#: glTF is Y-up; our scenes are Z-up (metres either way). A root node turns one into the other: -90 degrees
+#: about x, so that (x, y, z) is shown at (x, z, -y).
+Z_UP_TO_Y_UP = [-0.7071067811865476, 0.0, 0.0, 0.7071067811865476]
+_ARRAY_BUFFER, _ELEMENT_ARRAY_BUFFER = 34962, 34963
+
+
+def glb_bytes(model) -> bytes:
+    """The model as GLB (trimesh's export), made Y-up with a root node and with every vertex and index
+    bufferView's `target` set, which glTF viewers and the Khronos validator expect."""
+    import json
+    import struct
+
+    data = model.export(file_type="glb")
+    magic, version, _ = struct.unpack_from("<III", data, 0)
+    n, kind = struct.unpack_from("<II", data, 12)
+    doc = json.loads(data[20:20 + n])
+    rest = data[20 + n:]  # the BIN chunk, as it is
+    uses: dict[int, set[int]] = {}
+    for mesh in doc.get("meshes", []):
+        for prim in mesh.get("primitives", []):
+            for acc in prim.get("attributes", {}).values():
+                uses.setdefault(acc, set()).add(_ARRAY_BUFFER)
+            if "indices" in prim:
+                uses.setdefault(prim["indices"], set()).add(_ELEMENT_ARRAY_BUFFER)
+    targets: dict[int, set[int]] = {}
+    for acc, kinds in uses.items():
+        view = doc["accessors"][acc].get("bufferView")
+        if view is not None:
+            targets.setdefault(view, set()).update(kinds)
+    for view, kinds in targets.items():
+        if len(kinds) == 1:  # a view holding both kinds (trimesh never writes one) keeps no target
+            doc["bufferViews"][view]["target"] = kinds.pop()
+    scene = doc["scenes"][doc.get("scene", 0)]
+    doc.setdefault("nodes", []).append({"name": "pipetool (Z-up to Y-up)", "rotation": Z_UP_TO_Y_UP,
+                                        "children": scene.get("nodes", [])})
+    scene["nodes"] = [len(doc["nodes"]) - 1]
+    text = json.dumps(doc, separators=(",", ":")).encode()
+    text += b" " * (-len(text) % 4)
+    body = struct.pack("<II", len(text), kind) + text + rest
+    return struct.pack("<III", magic, version, 12 + len(body)) + body
+
+
 def save_glb(model, out: Path) -> None:
-    write_atomic(out, model.export(file_type="glb"))
+    write_atomic(out, glb_bytes(model))
