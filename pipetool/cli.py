@@ -406,8 +406,11 @@ def _floats(text: str, n: int, option: str) -> tuple[float, ...]:
 @_guard
 def import_(
     model: Path = typer.Argument(..., help="An IFC model (IFC2X3 or IFC4)."),
-    storey: str = typer.Option(..., "--storey", help="The name of the building storey to import."),
-    out: Path = typer.Option(..., "--out", help="The scene file to write (YAML)."),
+    storey: Optional[str] = typer.Option(None, "--storey", help="The building storey to import: its Name, its "
+                                         "GlobalId, or its 0-based index in elevation order (see --list)."),
+    out: Optional[Path] = typer.Option(None, "--out", help="The scene file to write (YAML)."),
+    list_: bool = typer.Option(False, "--list", help="Print the model's storeys (index, name, GlobalId, elevation, "
+                               "elements by class) and exit."),
     cell: float = typer.Option(DEFAULT_CELL, "--cell", help="Grid pitch in metres."),
     region: Optional[str] = typer.Option(None, "--region", help="x0,y0,x1,y1 in metres, model coordinates "
                                                                "(default: the storey's extent)."),
@@ -426,7 +429,14 @@ def import_(
                                                                   "pipes)."),
 ) -> None:
     """Import one storey of an IFC model as a scene: its elements voxelized and merged into boxes."""
-    from .ifc import DEFAULT_CLASSES, import_storey, load_ports, parse_pipe_arg
+    from .ifc import DEFAULT_CLASSES, import_storey, load_ports, model_storeys, parse_pipe_arg
+
+    if list_:
+        for info in model_storeys(model):
+            typer.echo(printable(info.line()))
+        return
+    if storey is None or out is None:
+        raise UsageError(f"{'--storey' if storey is None else '--out'}: required (or --list to see the storeys)")
     from .scene import save_scene
 
     if coords not in (None, "model", "scene"):

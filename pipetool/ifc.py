@@ -105,6 +105,72 @@ def _storey_z(model, storey, scale: float) -> float:
     return float(storey.Elevation or 0.0) * scale
 
 
+@dataclass(frozen=True)
+class StoreyInfo:
+    index: int
+    """0-based, in elevation order (then file order)."""
+    name: Optional[str]
+    global_id: str
+    elevation_m: float
+    elements: dict
+    """Elements the storey contains, by IFC class."""
+
+    def line(self) -> str:
+        counts = ", ".join(f"{n} {c}" for c, n in sorted(self.elements.items(), key=lambda kv: (-kv[1], kv[0])))
+        name = repr(self.name) if self.name else "(no name)"
+        return f"{self.index}: {name}, GlobalId {self.global_id}, elevation {self.elevation_m:.3f} m: {counts or 'no elements'}"
+
+
+def list_storeys(model, scale: float) -> list[StoreyInfo]:
+    """The model's storeys in elevation order, with what each contains."""
+    storeys = sorted(enumerate(model.by_type("IfcBuildingStorey")), key=lambda t: (_storey_z(model, t[1], scale), t[0]))
+    out = []
+    for i, (_, s) in enumerate(storeys):
+        counts: dict[str, int] = {}
+        for rel in getattr(s, "ContainsElements", None) or ():
+            for el in rel.RelatedElements:
+                counts[el.is_a()] = counts.get(el.is_a(), 0) + 1
+        out.append(StoreyInfo(i, s.Name, s.GlobalId, round(_storey_z(model, s, scale), 6), counts))
+    return out
+
+
+def model_storeys(model_path) -> list[StoreyInfo]:
+    """list_storeys of a model file."""
+    import ifcopenshell.util.unit
+
+    model = open_model(str(model_path))
+    return list_storeys(model, float(ifcopenshell.util.unit.calculate_unit_scale(model)))
+
+
+def find_storey(model, scale: float, key: str, path: str):
+    """The storey `key` names: its Name, else its GlobalId, else its 0-based index in elevation order; an
+    InputError listing the storeys otherwise."""
+    storeys = sorted(enumerate(model.by_type("IfcBuildingStorey")), key=lambda t: (_storey_z(model, t[1], scale), t[0]))
+    for match in ([s for _, s in storeys if s.Name == key], [s for _, s in storeys if s.GlobalId == key]):
+        if match:
+            return match[0]
+    if key.strip().isdigit() and int(key) < len(storeys):
+        return storeys[int(key)][1]
+    rows = [f"  {info.line()}" for info in list_storeys(model, scale)] or ["  (the model has no storeys)"]
+    raise InputError(path, [f"--storey: no storey with the name, GlobalId or index {key!r}; the model has:", *rows])
+
+
+def check_classes(model, classes: Sequence[str], path: str) -> None:
+    """Every name must be an IFC class of the model's schema (a misspelling would import nothing)."""
+    import ifcopenshell.ifcopenshell_wrapper as w
+
+    schema = w.schema_by_name(model.schema)
+    bad = []
+    for c in classes:
+        try:
+            schema.declaration_by_name(c)
+        except RuntimeError:
+            bad.append(c)
+    if bad:
+        raise InputError(path, f"--classes: {', '.join(repr(c) for c in bad)} is not an IFC class of the model's "
+                               f"schema {model.schema} (for example IfcColumn, IfcBeam, IfcWall, IfcSlab)")
+
+
 def _shapes(model, classes: Sequence[str], progress: Optional[Callable[[int, int], None]] = None):
     """(element, (m, 3, 3) triangles in metres, world coordinates) for every element of the classes."""
     import ifcopenshell.geom
@@ -189,11 +255,10 @@ def import_storey(model_path, storey_name: str, *, cell: float = DEFAULT_CELL, r
 
     scale = float(ifcopenshell.util.unit.calculate_unit_scale(model))
     storeys = model.by_type("IfcBuildingStorey")
-    match = [s for s in storeys if s.Name == storey_name]
-    if not match:
-        names = ", ".join(repr(s.Name) for s in storeys) or "none"
-        raise InputError(path, f"--storey: no storey named {storey_name!r} (the model has {names})")
-    storey = match[0]
+    if classes is not DEFAULT_CLASSES:
+        check_classes(model, classes, path)
+    storey = find_storey(model, scale, storey_name, path)
+    storey_name = storey.Name or storey.GlobalId
     z0 = _storey_z(model, storey, scale)
     above = sorted(z for z in (_storey_z(model, s, scale) for s in storeys) if z > z0 + 0.5)
     summary = ImportSummary()
@@ -512,7 +577,7 @@ def export_ifc(scene: Scene, layout, out_path, into: Optional[str] = None) -> Ex
         if abs(scale - float(meta["unit_scale"])) > 1e-12:
             raise InputError(into, f"--into: its length unit ({scale:g} m) is not the one the scene was imported "
                                    f"from ({meta['unit_scale']:g} m)")
-        storeys = [s for s in model.by_type("IfcBuildingStorey") if s.Name == storey_name]
+        storeys = [s for s in model.by_type("IfcBuildingStorey") if storey_name in (s.Name, s.GlobalId)]
         if not storeys:
             raise InputError(into, f"--into: no storey named {storey_name!r}, which the scene was imported from")
         storey, context = storeys[0], _body_context(model)

@@ -230,13 +230,50 @@ def test_import_errors(small, cli, tmp_path, write_yaml):
         r = cli("import", str(small), "--storey", "Ground", *args, "--out", str(tmp_path / "x.yaml"))
         assert r.exit_code == 1 and want in r.stderr and "Traceback" not in r.stderr, r.stderr
     r = cli("import", str(small), "--storey", "Roof", "--out", str(tmp_path / "x.yaml"))
-    assert r.exit_code == 1 and "--storey: no storey named 'Roof' (the model has 'Ground', 'First')" in r.stderr
+    lines = r.stderr.splitlines()
+    assert r.exit_code == 1 and lines[0] == (f"Error: {small}: --storey: no storey with the name, GlobalId or index "
+                                             f"'Roof'; the model has:")
+    assert lines[1].startswith(f"Error: {small}:   0: 'Ground', GlobalId ") and "elevation 0.000 m: " in lines[1]
+    assert lines[2].startswith(f"Error: {small}:   1: 'First', GlobalId ") and "elevation 3.000 m" in lines[2]
+    r = cli("import", str(small), "--storey", "Ground", "--classes", "IfcColumn,IfcBeem", "--out", str(tmp_path / "x.yaml"))
+    assert r.exit_code == 1 and r.stderr == (f"Error: {small}: --classes: 'IfcBeem' is not an IFC class of the model's "
+                                             f"schema IFC4 (for example IfcColumn, IfcBeam, IfcWall, IfcSlab)\n")
+    r = cli("import", str(small), "--out", str(tmp_path / "x.yaml"))
+    assert r.exit_code == 2 and r.stderr == "Error: --storey: required (or --list to see the storeys)\n"
     bad = write_yaml("not ifc", "bad.ifc")
     r = cli("import", str(bad), "--storey", "Ground", "--out", str(tmp_path / "x.yaml"))
     assert r.exit_code == 1 and "not a readable IFC file" in r.stderr
     r = cli("import", str(small), "--storey", "Ground", "--pipe", "a=1,2:3,4,5", "--out", str(tmp_path / "x.yaml"))
     assert r.exit_code == 1 and "--pipe[0]: 'a=1,2:3,4,5': expected id=x,y,z:x,y,z" in r.stderr
     assert not (tmp_path / "x.yaml").exists()
+
+
+def test_storeys_by_name_global_id_or_index_and_list(small, cli, tmp_path):
+    """--list prints the storeys in elevation order; --storey takes a Name, a GlobalId or that index, and a
+    storey without a name can be imported by the other two."""
+    import ifcopenshell as ios
+
+    r = cli("import", str(small), "--list")
+    lines = r.stdout.splitlines()
+    assert r.exit_code == 0 and len(lines) == 2
+    assert lines[0].startswith("0: 'Ground', GlobalId ") and lines[0].endswith(
+        "elevation 0.000 m: 2 IfcColumn, 1 IfcBeam, 1 IfcWall")
+    assert lines[1].startswith("1: 'First', GlobalId ") and "elevation 3.000 m" in lines[1]
+    f = ios.open(str(small))
+    ground = next(s for s in f.by_type("IfcBuildingStorey") if s.Name == "Ground")
+    gid = ground.GlobalId
+    ground.Name = None  # an unnamed storey, as some exporters write
+    unnamed = tmp_path / "unnamed.ifc"
+    f.write(str(unnamed))
+    r = cli("import", str(unnamed), "--list")
+    assert r.stdout.splitlines()[0].startswith(f"0: (no name), GlobalId {gid}, ")
+    scenes = []
+    for key in (gid, "0"):
+        out = tmp_path / f"{key}.yaml"
+        r = cli("import", str(unnamed), "--storey", key, "--out", str(out))
+        assert r.exit_code == 0, r.stderr
+        scenes.append(out.read_text())
+    assert scenes[0] == scenes[1] and f"storey: {gid}\n" in scenes[0]  # the same storey either way, by its GlobalId
 
 
 def test_export_into_needs_an_imported_scene(cli, tmp_path, write_yaml, small):
