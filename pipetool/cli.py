@@ -465,7 +465,8 @@ def import_(
     save_scene(scene, out)
     by_class = ", ".join(f"{n} {c}" for c, n in summary.elements.most_common())
     nx, ny, nz = summary.shape
-    _err(f"elements: {by_class or 'none'} ({summary.skipped} outside the routing space)")
+    _err(f"elements: {by_class or 'none'} ({summary.outside} outside the routing space, {summary.thin} inside it "
+         f"but thinner than a cell: no cell centre in them)")
     _err(f"grid {nx} x {ny} x {nz} = {nx * ny * nz / 1e6:.1f} M cells of {cell:g} m; {summary.boxes} boxes, voxel "
          f"error {summary.voxel_error}; {summary.seconds:.1f} s, peak memory {summary.peak_mib:.0f} MiB")
     _err(f"wrote {out} ({len(scene.pipes)} pipe(s))")

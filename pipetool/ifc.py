@@ -88,7 +88,10 @@ def open_model(path):
 class ImportSummary:
     elements: Counter = field(default_factory=Counter)
     """Elements voxelized, by IFC class (those with cells in the routing space)."""
-    skipped: int = 0
+    outside: int = 0
+    """Elements of the imported classes outside the routing space."""
+    thin: int = 0
+    """Elements inside it that cover no cell centre: thinner than a cell there."""
     """Elements of the classes with no geometry inside the routing space."""
     shape: tuple[int, int, int] = (0, 0, 0)
     boxes: int = 0
@@ -325,14 +328,14 @@ def import_storey(model_path, storey_name: str, *, cell: float = DEFAULT_CELL, r
         p = tri.reshape(-1, 3)
         lo, hi = p.min(axis=0), p.max(axis=0)
         if (lo >= hi_corner).any() or (hi <= origin).any():
-            summary.skipped += 1
+            summary.outside += 1
             continue
         # Voxelize within the element's own bounds only.
         a = np.clip(np.floor((lo - origin) / cell).astype(int) - 1, 0, shape)
         b = np.clip(np.ceil((hi - origin) / cell).astype(int) + 1, 0, shape)
         sub = voxelize(tri, tuple(int(v) for v in b - a), origin + a * cell, cell)
         if not sub.any():
-            summary.skipped += 1
+            summary.thin += 1
             continue
         union[a[0]:b[0], a[1]:b[1], a[2]:b[2]] |= sub
         cls = el.is_a()

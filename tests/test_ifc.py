@@ -58,7 +58,8 @@ def placed(f, el, xyz, angle=0.0):
 
 def small_model(path: Path) -> Path:
     """IFC4 in millimetres: a storey at 0 and one at 3 m whose slab (3.0-3.2 m) closes the space; a beam
-    along x, a wall at 45 degrees and two columns sharing their type's representation (mapped items)."""
+    along x, a wall at 45 degrees, two columns sharing their type's representation (mapped items) and a 2 cm
+    plate that covers no cell centre."""
     f = run(None, "project.create_file", version="IFC4")
     project = run(f, "root.create_entity", ifc_class="IfcProject", name="test")
     length = run(f, "unit.add_si_unit", unit_type="LENGTHUNIT", prefix="MILLI")
@@ -109,7 +110,11 @@ def small_model(path: Path) -> Path:
         run(f, "type.assign_type", related_objects=[col], relating_type=ctype)
         placed(f, col, (*xy, 0.0))
         cols.append(col)
-    run(f, "spatial.assign_container", products=[beam, wall, *cols], relating_structure=ground)
+    plate = run(f, "root.create_entity", ifc_class="IfcMember", name="2 cm plate")  # between cell centres
+    rep = run(f, "geometry.add_wall_representation", context=body, length=1.0, height=1.0, thickness=0.02)
+    run(f, "geometry.assign_representation", product=plate, representation=rep)
+    placed(f, plate, (2.0, 1.51, 0.0))
+    run(f, "spatial.assign_container", products=[beam, wall, *cols, plate], relating_structure=ground)
     f.write(str(path))
     return path
 
@@ -131,6 +136,7 @@ def test_small_model_imports_exactly(small):
     assert scene.room[2] == pytest.approx(3.0)
     assert dict(summary.elements) == {"IfcBeam": 1, "IfcWall": 1, "IfcColumn": 2}
     assert summary.voxel_error == 0 and summary.boxes == len(scene.obstacles)
+    assert (summary.outside, summary.thin) == (1, 1)  # the slab above; the plate thinner than a cell
     b = blocked_grid(scene)
     origin = np.array(scene.ifc["origin"])
 
@@ -257,7 +263,7 @@ def test_storeys_by_name_global_id_or_index_and_list(small, cli, tmp_path):
     lines = r.stdout.splitlines()
     assert r.exit_code == 0 and len(lines) == 2
     assert lines[0].startswith("0: 'Ground', GlobalId ") and lines[0].endswith(
-        "elevation 0.000 m: 2 IfcColumn, 1 IfcBeam, 1 IfcWall")
+        "elevation 0.000 m: 2 IfcColumn, 1 IfcBeam, 1 IfcMember, 1 IfcWall")
     assert lines[1].startswith("1: 'First', GlobalId ") and "elevation 3.000 m" in lines[1]
     f = ios.open(str(small))
     ground = next(s for s in f.by_type("IfcBuildingStorey") if s.Name == "Ground")
