@@ -473,7 +473,9 @@ class _Writer:
             rep_type = "SweptSolid"
         else:
             solid = f.createIfcCsgSolid(f.createIfcSphere(self._origin3d(), r))
-            rep_type = "CSG"
+            # 'SolidModel', not 'CSG': IFC2X3's IfcShapeRepresentationTypes allows only IfcBooleanResult items
+            # under 'CSG', and an IfcCsgSolid is a solid model in both schemas.
+            rep_type = "SolidModel"
         shape = f.createIfcProductDefinitionShape(None, None, [
             f.createIfcShapeRepresentation(self.context, "Body", rep_type, [solid])])
         if self.old:

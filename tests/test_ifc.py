@@ -22,7 +22,8 @@ REAL = Path(__file__).resolve().parents[2] / "shared" / "data" / "ifc" / "hhs-of
 
 
 def schema_problems(path) -> list[str]:
-    """ifcopenshell.validate's findings (schema types, cardinalities, inverses) for a file."""
+    """ifcopenshell.validate's findings for a file: schema types, cardinalities, inverses, and the schema's
+    EXPRESS rules (WHERE rules and functions such as IfcShapeRepresentationTypes)."""
     import logging
 
     import ifcopenshell.validate
@@ -40,7 +41,7 @@ def schema_problems(path) -> list[str]:
     log.propagate = False
     keep = Keep()
     log.addHandler(keep)
-    ifcopenshell.validate.validate(ifcopenshell.open(str(path)), log, express_rules=False)
+    ifcopenshell.validate.validate(ifcopenshell.open(str(path)), log, express_rules=True)
     return keep.lines
 
 
