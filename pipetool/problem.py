@@ -67,10 +67,6 @@ class PipeProblem:
         object.__setattr__(self, "structure", self.blocked if self.structure is None else _frozen(self.structure))
         object.__setattr__(self, "support", self.structure if self.support is None else _frozen(self.support))
 
-    @property
-    def shape(self) -> tuple[int, int, int]:
-        return self.usable.shape  # type: ignore[return-value]
-
     @classmethod
     def on_grid(cls, usable: np.ndarray, start: Port, end: Port, d: Optional[np.ndarray] = None,
                 blocked: Optional[np.ndarray] = None, **kw) -> "PipeProblem":
@@ -123,9 +119,6 @@ class SceneProblems:
         self.no_up = [p.system == "drainage" for p in scene.pipes]
         self.max_run = [p.max_run for p in scene.pipes]
         self._memo: list[dict] = [{} for _ in scene.pipes]
-
-    def __len__(self) -> int:
-        return len(self.scene.pipes)
 
     def blocked(self, n: int, placed: Sequence[tuple[np.ndarray, Footprint]] = ()) -> np.ndarray:
         """Cells pipe n's centreline may not use with `placed` (cells, footprint) routed: grown for its body."""
