@@ -480,16 +480,23 @@ def export(
     into: Optional[Path] = typer.Option(None, "--into", help="Add the pipes to a copy of this model (the one the "
                                                              "scene was imported from), in its coordinates and "
                                                              "units; it is never modified."),
+    bend_radius: float = typer.Option(1.5, "--bend-radius", min=1.0,
+                                      help="The elbows' centreline radius in pipe diameters (1 is a short-radius "
+                                           "elbow); less where the runs beside a bend are shorter."),
 ) -> None:
-    """Write routed pipes to IFC: a segment per straight run, a bend fitting per elbow, grouped by system."""
+    """Write routed pipes to IFC: segments trimmed to meet swept elbows, grouped by system, with property sets."""
     from .ifc import export_ifc, read_back
     from .layout import load_layout_with_scene
 
     lay, scene = load_layout_with_scene(layout)
-    s = export_ifc(scene, lay, ifc, str(into) if into else None)
+    s = export_ifc(scene, lay, ifc, str(into) if into else None, bend_radius)
     back = read_back(ifc)
-    _err(f"wrote {ifc} ({back['schema']}): {s.pipes} pipe(s), {back['segments']} segments, {back['bends']} bends, "
-         f"{back['length_m']:.2f} m of pipe, {back['systems']} system(s)")
+    tight = f" and {s.tight} tight corner(s) where the runs are too short for an elbow" if s.tight else ""
+    _err(f"wrote {ifc} ({back['schema']}): {s.pipes} pipe(s), {back['segments']} segments, {back['swept']} elbows"
+         f"{tight}, {back['length_m']:.2f} m of pipe, {back['systems']} system(s)")
+    if s.angle_unit_added:
+        _err(f"note: {into} states no plane-angle unit; the copy states radians, IFC's default, which its angles "
+             f"and the elbows' are in")
 
 
 report_app = typer.Typer(no_args_is_help=True, help="Regenerate the paper's Table 2 and Figures 2 and 3 from our "

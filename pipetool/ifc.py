@@ -6,11 +6,13 @@ triangles by cell centre and merges each element's cells greedily into boxes: an
 boxes block exactly the voxelized cells. The scene keeps each box's IFC GlobalId and class, and how to go
 back: model = (scene + origin) / unit_scale.
 
-Export writes one pipe segment per straight run (a circular profile extruded along it) and one bend fitting
-(a sphere of the pipe's diameter) at each bend, connected in order through ports, grouped per system and
-contained in the storey. IFC2X3 has no IfcPipeSegment, IfcPipeFitting or IfcDistributionSystem
-occurrences: there they are IfcFlowSegment and IfcFlowFitting typed by IfcPipeSegmentType and
-IfcPipeFittingType, and IfcSystem.
+Export writes each route as pieces connected in order through placed ports: a pipe segment per straight
+run (a circular profile extruded along it), trimmed to meet a swept elbow (the profile revolved about the
+bend's centre, BEND_RADIUS diameters by default) at each bend, or a tight corner (a sphere) where the runs
+are too short for one. Every piece carries pipetool's pipe id, system and nominal diameter, and the
+standard common psets where the schema has them; pieces are grouped per system and contained in the
+storey. IFC2X3 has no IfcPipeSegment, IfcPipeFitting or IfcDistributionSystem occurrences: there they are
+IfcFlowSegment and IfcFlowFitting typed by IfcPipeSegmentType and IfcPipeFittingType, and IfcSystem.
 """
 
 from __future__ import annotations
@@ -133,7 +135,8 @@ def list_storeys(model, scale: float) -> list[StoreyInfo]:
         for rel in getattr(s, "ContainsElements", None) or ():
             for el in rel.RelatedElements:
                 counts[el.is_a()] = counts.get(el.is_a(), 0) + 1
-        out.append(StoreyInfo(i, s.Name, s.GlobalId, round(_storey_z(model, s, scale), 6), counts))
+        # + 0.0: a storey a hair below 0 (SketchUp writes -1.8e-12 mm) is at 0.000 m, not -0.000 m.
+        out.append(StoreyInfo(i, s.Name, s.GlobalId, round(_storey_z(model, s, scale), 6) + 0.0, counts))
     return out
 
 
@@ -327,7 +330,8 @@ def import_storey(model_path, storey_name: str, *, cell: float = DEFAULT_CELL, r
     for el, tri in shapes:
         p = tri.reshape(-1, 3)
         lo, hi = p.min(axis=0), p.max(axis=0)
-        if (lo >= hi_corner).any() or (hi <= origin).any():
+        # Touching a face of the space (to float noise: a storey at -1.8e-12 mm over its floor slab) is outside.
+        if (lo >= hi_corner - _EPS).any() or (hi <= origin + _EPS).any():
             summary.outside += 1
             continue
         # Voxelize within the element's own bounds only.
@@ -363,7 +367,7 @@ def import_storey(model_path, storey_name: str, *, cell: float = DEFAULT_CELL, r
             d[key] = [round(_snap(x, r, cell), 6) for x, r in zip(xyz, room)]
         pipe_docs.append(d)
     meta = {"file": os.path.basename(path), "storey": storey_name, "schema": model.schema, "unit_scale": scale,
-            "origin": [round(float(v), 6) for v in origin], "boxes": len(obstacles), "voxel_error": 0}
+            "origin": [round(float(v), 6) + 0.0 for v in origin], "boxes": len(obstacles), "voxel_error": 0}
     scene = Scene(name=name or f"{Path(path).stem} {storey_name}", room=room, obstacles=tuple(obstacles), cell=cell,
                   supports=IMPORT_SUPPORTS, ifc=meta)
     # The merge must be exact: rasterize the boxes back the way every command will, and compare.
@@ -408,33 +412,111 @@ def _peak_mib() -> float:
 @dataclass
 class ExportSummary:
     segments: int = 0
-    bends: int = 0
-    length_m: float = 0.0
+    bends: int = 0  # swept elbows
+    tight: int = 0  # tight corners: bends whose runs are too short for an elbow of MIN_BEND_RADIUS
+    length_m: float = 0.0  # the routes' length: the segments plus each elbow's legs
     systems: int = 0
     pipes: int = 0
     schema: str = ""
+    angle_unit_added: bool = False  # the --into model had no plane-angle unit; the copy states radians
 
 
-def _runs(points: np.ndarray) -> list[tuple[np.ndarray, np.ndarray]]:
-    """The straight runs of a polyline of bend points: (start, end) per consecutive pair."""
-    return [(points[i], points[i + 1]) for i in range(len(points) - 1)
-            if np.linalg.norm(points[i + 1] - points[i]) > _EPS]
+#: The default bend radius of an elbow's centreline, in pipe diameters (a long-radius elbow).
+BEND_RADIUS = 1.5
+#: The tightest swept elbow, in diameters (a short-radius elbow). Where the runs either side of a bend are
+#: too short for it, the bend is written as a tight corner: a sphere at the corner, the runs meeting in it.
+MIN_BEND_RADIUS = 1.0
+
+
+@dataclass(frozen=True)
+class Piece:
+    """One piece of an exported pipe, in scene metres.
+
+    A segment runs `length` from `at` along `axis`. A swept bend starts at `at`, heading along `axis`, and
+    turns by `angle` (radians) about a centre `radius` away in direction `toward`. A tight corner (radius 0)
+    is a sphere at the corner point `at`, where the runs either side meet."""
+
+    kind: str  # "segment" or "bend"
+    at: np.ndarray
+    axis: np.ndarray
+    length: float = 0.0
+    toward: Optional[np.ndarray] = None
+    radius: float = 0.0
+    angle: float = 0.0
+
+    @property
+    def legs(self) -> float:
+        """The route length a bend stands for: from the end of one run to the start of the next, measured along
+        the runs to the corner (2 R tan(angle / 2)); 0 for a tight corner, whose runs reach the corner."""
+        return 2.0 * self.radius * math.tan(self.angle / 2) if self.radius else 0.0
+
+
+def pipe_pieces(points, diameter: float, bend_radius: float = BEND_RADIUS) -> list[Piece]:
+    """A route's bend points as pieces in flow order: segments trimmed to meet swept elbows of `bend_radius`
+    diameters. A bend gets less where a run is too short for the elbows at its ends (an inner run is shared
+    half and half, an end run is the bend's alone); under MIN_BEND_RADIUS it becomes a tight corner. The
+    segments' lengths and the bends' `legs` add up to the route's length."""
+    pts = np.asarray(points, dtype=np.float64)
+    runs = [(a, b) for a, b in zip(pts[:-1], pts[1:]) if np.linalg.norm(b - a) > _EPS]
+    if not runs:
+        return []
+    dirs = [(b - a) / np.linalg.norm(b - a) for a, b in runs]
+    lengths = [float(np.linalg.norm(b - a)) for a, b in runs]
+    last = len(runs) - 1
+    turns = []  # per bend between run i and i + 1: (angle, trim), trim = R tan(angle / 2)
+    for i in range(last):
+        u, v = dirs[i], dirs[i + 1]
+        angle = math.acos(max(-1.0, min(1.0, float(u @ v))))
+        if angle < 1e-9 or math.pi - angle < 1e-6:  # straight on (no bend) or a reversal (no elbow fits)
+            turns.append((angle, 0.0, 0.0))
+            continue
+        room = min(lengths[i] * (1.0 if i == 0 else 0.5), lengths[i + 1] * (1.0 if i + 1 == last else 0.5))
+        tan = math.tan(angle / 2)
+        radius = min(bend_radius * diameter, room / tan)
+        if radius < MIN_BEND_RADIUS * diameter - 1e-9:
+            radius = 0.0
+        turns.append((angle, radius, radius * tan))
+    pieces: list[Piece] = []
+    for i, ((a, b), u, length) in enumerate(zip(runs, dirs, lengths)):
+        head = turns[i - 1][2] if i else 0.0
+        tail = turns[i][2] if i < last else 0.0
+        if length - head - tail > _EPS:
+            pieces.append(Piece("segment", a + u * head, u, length=length - head - tail))
+        if i < last:
+            angle, radius, trim = turns[i]
+            if angle < 1e-9:
+                continue
+            v = dirs[i + 1]
+            if radius:
+                n = v - u * float(u @ v)
+                pieces.append(Piece("bend", b - u * trim, u, toward=n / np.linalg.norm(n), radius=radius,
+                                    angle=angle))
+            else:
+                pieces.append(Piece("bend", b, v, angle=angle))
+    return pieces
+
+
+def _point(at) -> list[float]:
+    return [float(v) for v in at]
 
 
 class _Writer:
-    """Creates the entities of the pipes in one model, for its schema and length unit."""
+    """Creates the entities of the pipes in one model, for its schema and units."""
 
-    def __init__(self, model, storey, context, to_model: Callable[[np.ndarray], np.ndarray], unit: float):
+    def __init__(self, model, storey, context, to_model: Callable[[np.ndarray], np.ndarray], unit: float,
+                 angle_unit: float):
         import ifcopenshell.guid
 
         self.f, self.storey, self.context, self.to_model = model, storey, context, to_model
         self.unit = unit  # model length units per metre
+        self.angle_unit = angle_unit  # radians per model plane-angle unit
         self.guid = ifcopenshell.guid.new
         self.old = model.schema == "IFC2X3"
         oh = model.by_type("IfcOwnerHistory")
         self.oh = oh[0] if oh else None
-        self.types: dict[str, object] = {}
-        self.typed: dict[str, list] = {}
+        self.types: dict[tuple[str, float], object] = {}
+        self.typed: dict[tuple[str, float], list] = {}
+        self.bend_psets: dict[tuple[float, float], tuple[object, list]] = {}
         self.products: list = []
         if self.oh is None and self.old:  # IFC2X3 requires an owner history on every rooted entity
             self.oh = _owner_history(model)
@@ -442,60 +524,100 @@ class _Writer:
     def _root(self, cls: str, **kw):
         return self.f.create_entity(cls, GlobalId=self.guid(), OwnerHistory=self.oh, **kw)
 
-    def _placement(self, at: np.ndarray, axis: np.ndarray):
+    def _axes(self, at, axis, ref=None):
         f = self.f
-        ref = np.array([1.0, 0, 0]) if abs(axis[0]) < 0.9 else np.array([0, 1.0, 0])
-        ref = ref - axis * float(ref @ axis)
-        ref /= np.linalg.norm(ref)
-        a2p = f.createIfcAxis2Placement3D(f.createIfcCartesianPoint([float(v) for v in at]),
-                                          f.createIfcDirection([float(v) for v in axis]),
-                                          f.createIfcDirection([float(v) for v in ref]))
-        return f.createIfcLocalPlacement(None, a2p)
+        if ref is None:
+            ref = np.array([1.0, 0, 0]) if abs(axis[0]) < 0.9 else np.array([0, 1.0, 0])
+            ref = ref - axis * float(ref @ axis)
+            ref /= np.linalg.norm(ref)
+        return f.createIfcAxis2Placement3D(f.createIfcCartesianPoint(_point(at)), f.createIfcDirection(_point(axis)),
+                                           f.createIfcDirection(_point(ref)))
 
     def _origin3d(self):
         return self.f.createIfcAxis2Placement3D(self.f.createIfcCartesianPoint([0.0, 0.0, 0.0]), None, None)
 
-    def _type(self, kind: str):
-        if kind not in self.types:
-            cls, pre = ("IfcPipeSegmentType", "RIGIDSEGMENT") if kind == "segment" else ("IfcPipeFittingType", "BEND")
-            self.types[kind] = self._root(cls, Name=f"pipetool {kind}", PredefinedType=pre)
-        return self.types[kind]
-
-    def piece(self, kind: str, name: str, at: np.ndarray, axis: np.ndarray, radius: float, depth: float):
+    def _circle(self, r: float):
         f = self.f
-        r = radius * self.unit
-        if kind == "segment":
-            profile = f.createIfcCircleProfileDef("AREA", None,
-                                                  f.createIfcAxis2Placement2D(f.createIfcCartesianPoint([0.0, 0.0]),
-                                                                              None), r)
-            solid = f.createIfcExtrudedAreaSolid(profile, self._origin3d(), f.createIfcDirection([0.0, 0.0, 1.0]),
-                                                 depth * self.unit)
-            rep_type = "SweptSolid"
-        else:
+        return f.createIfcCircleProfileDef("AREA", None, f.createIfcAxis2Placement2D(
+            f.createIfcCartesianPoint([0.0, 0.0]), None), r)
+
+    def pset(self, name: str, props: dict[str, tuple[str, object]], objects=None):
+        """A property set of single values {name: (IFC measure type, value)}, defining `objects` if given."""
+        f = self.f
+        values = [f.createIfcPropertySingleValue(k, None, f.create_entity(t, v), None) for k, (t, v) in props.items()]
+        pset = self._root("IfcPropertySet", Name=name, HasProperties=values)
+        if objects:
+            self._root("IfcRelDefinesByProperties", RelatedObjects=list(objects), RelatingPropertyDefinition=pset)
+        return pset
+
+    def _type(self, kind: str, diameter: float):
+        key = (kind, round(diameter, 9))
+        if key not in self.types:
+            size = f"{diameter * 1000:g} mm"
+            nominal = {"NominalDiameter": ("IfcPositiveLengthMeasure", diameter * self.unit)}
+            if kind == "segment":
+                t = self._root("IfcPipeSegmentType", Name=f"pipetool segment {size}", PredefinedType="RIGIDSEGMENT")
+                t.HasPropertySets = [self.pset("Pset_PipeSegmentTypeCommon", nominal)]
+            else:
+                t = self._root("IfcPipeFittingType", Name=f"pipetool bend {size}", PredefinedType="BEND")
+                if self.old:  # IFC4's Pset_PipeFittingTypeCommon has no NominalDiameter; its ports carry it
+                    t.HasPropertySets = [self.pset("Pset_PipeFittingTypeCommon", nominal)]
+            self.types[key] = t
+        return key
+
+    def piece(self, p: Piece, name: str, diameter: float, system: str):
+        """The element for one piece, typed by its kind and diameter, with a port at each end (placed there)."""
+        f, u = self.f, self.unit
+        r = diameter / 2 * u
+        end = np.zeros(3)  # the far port, in the piece's own coordinates
+        if p.kind == "segment":
+            solid = f.createIfcExtrudedAreaSolid(self._circle(r), self._origin3d(),
+                                                 f.createIfcDirection([0.0, 0.0, 1.0]), p.length * u)
+            rep_type, ref = "SweptSolid", None
+            end = np.array([0.0, 0.0, p.length * u])
+        elif p.radius:  # an elbow: the pipe's circle revolved about an axis through the bend's centre
+            big = p.radius * u
+            axis = f.createIfcAxis1Placement(f.createIfcCartesianPoint([big, 0.0, 0.0]),
+                                             f.createIfcDirection([0.0, 1.0, 0.0]))
+            solid = f.createIfcRevolvedAreaSolid(self._circle(r), self._origin3d(), axis, p.angle / self.angle_unit)
+            rep_type, ref = "SweptSolid", p.toward
+            end = np.array([big * (1 - math.cos(p.angle)), 0.0, big * math.sin(p.angle)])
+        else:  # a tight corner
             solid = f.createIfcCsgSolid(f.createIfcSphere(self._origin3d(), r))
             # 'SolidModel', not 'CSG': IFC2X3's IfcShapeRepresentationTypes allows only IfcBooleanResult items
             # under 'CSG', and an IfcCsgSolid is a solid model in both schemas.
-            rep_type = "SolidModel"
+            rep_type, ref = "SolidModel", None
         shape = f.createIfcProductDefinitionShape(None, None, [
             f.createIfcShapeRepresentation(self.context, "Body", rep_type, [solid])])
+        place = f.createIfcLocalPlacement(None, self._axes(self.to_model(p.at), p.axis, ref))
+        seg = p.kind == "segment"
         if self.old:
-            cls = "IfcFlowSegment" if kind == "segment" else "IfcFlowFitting"
-            el = self._root(cls, Name=name, ObjectPlacement=self._placement(self.to_model(at), axis),
+            el = self._root("IfcFlowSegment" if seg else "IfcFlowFitting", Name=name, ObjectPlacement=place,
                             Representation=shape)
         else:
-            cls = "IfcPipeSegment" if kind == "segment" else "IfcPipeFitting"
-            el = self._root(cls, Name=name, ObjectPlacement=self._placement(self.to_model(at), axis),
-                            Representation=shape, PredefinedType="RIGIDSEGMENT" if kind == "segment" else "BEND")
-        self._type(kind)
-        self.typed.setdefault(kind, []).append(el)
+            el = self._root("IfcPipeSegment" if seg else "IfcPipeFitting", Name=name, ObjectPlacement=place,
+                            Representation=shape, PredefinedType="RIGIDSEGMENT" if seg else "BEND")
+        self.typed.setdefault(self._type(p.kind, diameter), []).append(el)
         ports = []
-        for flow in ("SINK", "SOURCE"):
-            port = self._root("IfcDistributionPort", Name=f"{name} {flow.lower()}", FlowDirection=flow)
+        for flow, at in (("SINK", np.zeros(3)), ("SOURCE", end)):
+            port_place = f.createIfcLocalPlacement(place, f.createIfcAxis2Placement3D(
+                f.createIfcCartesianPoint(_point(at)), None, None))
+            kw = {} if self.old else {"PredefinedType": "PIPE", "SystemType": _SYSTEM_TYPE.get(system, "NOTDEFINED")}
+            port = self._root("IfcDistributionPort", Name=f"{name} {flow.lower()}", FlowDirection=flow,
+                              ObjectPlacement=port_place, **kw)
             if self.old:
                 self._root("IfcRelConnectsPortToElement", RelatingPort=port, RelatedElement=el)
             ports.append(port)
         if not self.old:
             self._root("IfcRelNests", RelatingObject=el, RelatedObjects=ports)
+            if p.kind == "bend":
+                bend = {"BendAngle": ("IfcPositivePlaneAngleMeasure", p.angle / self.angle_unit)}
+                if p.radius:
+                    bend["BendRadius"] = ("IfcPositiveLengthMeasure", p.radius * u)
+                key = (round(p.angle, 9), round(p.radius, 9))
+                if key not in self.bend_psets:
+                    self.bend_psets[key] = (self.pset("Pset_PipeFittingTypeBend", bend), [])
+                self.bend_psets[key][1].append(el)
         self.products.append(el)
         return el, ports
 
@@ -509,10 +631,16 @@ class _Writer:
             group = self._root("IfcDistributionSystem", Name=name, ObjectType=system,
                                PredefinedType=_SYSTEM_TYPE.get(system, "NOTDEFINED"))
         self._root("IfcRelAssignsToGroup", RelatedObjects=list(members), RelatingGroup=group)
+        building = next((r.RelatingObject for r in self.storey.Decomposes or ()
+                         if r.RelatingObject.is_a("IfcBuilding")), None)
+        if building is not None:  # the building the system serves, as BIM tools group systems by it
+            self._root("IfcRelServicesBuildings", RelatingSystem=group, RelatedBuildings=[building])
 
-    def contain(self) -> None:
-        for kind, els in self.typed.items():  # one typing relation per type, as both schemas require
-            self._root("IfcRelDefinesByType", RelatedObjects=els, RelatingType=self.types[kind])
+    def finish(self) -> None:
+        for key, els in self.typed.items():  # one typing relation per type, as both schemas require
+            self._root("IfcRelDefinesByType", RelatedObjects=els, RelatingType=self.types[key])
+        for pset, els in self.bend_psets.values():
+            self._root("IfcRelDefinesByProperties", RelatedObjects=els, RelatingPropertyDefinition=pset)
         if self.products:
             self._root("IfcRelContainedInSpatialStructure", RelatedElements=self.products,
                        RelatingStructure=self.storey)
@@ -538,7 +666,8 @@ def _new_model(storey_name: str):
     f = ifcopenshell.api.run("project.create_file", version="IFC4")
     project = ifcopenshell.api.run("root.create_entity", f, ifc_class="IfcProject", name="pipetool")
     length = ifcopenshell.api.run("unit.add_si_unit", f, unit_type="LENGTHUNIT")
-    ifcopenshell.api.run("unit.assign_unit", f, units=[length])
+    angle = ifcopenshell.api.run("unit.add_si_unit", f, unit_type="PLANEANGLEUNIT")
+    ifcopenshell.api.run("unit.assign_unit", f, units=[length, angle])
     model_ctx = ifcopenshell.api.run("context.add_context", f, context_type="Model")
     body = ifcopenshell.api.run("context.add_context", f, context_type="Model", context_identifier="Body",
                                 target_view="MODEL_VIEW", parent=model_ctx)
@@ -562,10 +691,17 @@ def _body_context(model):
     return ctxs[0] if ctxs else None
 
 
-def export_ifc(scene: Scene, layout, out_path, into: Optional[str] = None) -> ExportSummary:
-    """Write the layout's routed pipes to out_path: a new IFC4 model in metres, or with `into` a copy of that
-    model (never modified) with the pipes added in its storey, coordinates and units."""
+def export_ifc(scene: Scene, layout, out_path, into: Optional[str] = None,
+               bend_radius: float = BEND_RADIUS) -> ExportSummary:
+    """Write the layout's routed pipes to out_path: a new IFC4 model in metres and radians, or with `into` a copy
+    of that model (never modified) with the pipes added in its storey, coordinates and units. Elbows have a
+    centreline radius of `bend_radius` diameters where the runs allow (pipe_pieces)."""
     ifcopenshell = _ifcopenshell()
+    import ifcopenshell.util.unit
+
+    if not (math.isfinite(bend_radius) and bend_radius >= MIN_BEND_RADIUS):
+        raise InputError(str(out_path), f"bend radius: expected at least {MIN_BEND_RADIUS:g} pipe diameters "
+                                        f"(a short-radius elbow), got {bend_radius:g}")
     meta = scene.ifc or {}
     origin = np.array(meta.get("origin", (0.0, 0.0, 0.0)), dtype=np.float64)
     storey_name = meta.get("storey", "Storey")
@@ -576,8 +712,6 @@ def export_ifc(scene: Scene, layout, out_path, into: Optional[str] = None) -> Ex
         if not meta:
             raise InputError(into, f"--into: the scene {scene.name!r} was not imported from IFC, so its place in "
                                    f"the model is unknown (import it with pipetool import)")
-        import ifcopenshell.util.unit
-
         scale = float(ifcopenshell.util.unit.calculate_unit_scale(model))
         if abs(scale - float(meta["unit_scale"])) > 1e-12:
             raise InputError(into, f"--into: its length unit ({scale:g} m) is not the one the scene was imported "
@@ -589,43 +723,52 @@ def export_ifc(scene: Scene, layout, out_path, into: Optional[str] = None) -> Ex
     else:
         model, storey, context = _new_model(storey_name)
         scale = 1.0
-    unit = 1.0 / scale
-    w = _Writer(model, storey, context, lambda p: (np.asarray(p) + origin) * unit, unit)
-    pipes = {p.id: p for p in scene.pipes}
     out = ExportSummary(schema=model.schema)
+    if ifcopenshell.util.unit.get_project_unit(model, "PLANEANGLEUNIT") is None:
+        # IFC's default is radians, which our angles are in; stated, so that no reader has to guess (without
+        # it, IfcOpenShell turns revolved solids the other way).
+        units = model.by_type("IfcProject")[0].UnitsInContext if model.by_type("IfcProject") else None
+        if units is not None:
+            units.Units = tuple(units.Units) + (model.create_entity("IfcSIUnit", UnitType="PLANEANGLEUNIT",
+                                                                    Name="RADIAN"),)
+            out.angle_unit_added = True
+    angle_unit = float(ifcopenshell.util.unit.calculate_unit_scale(model, "PLANEANGLEUNIT")) or 1.0
+    unit = 1.0 / scale
+    w = _Writer(model, storey, context, lambda p: (np.asarray(p) + origin) * unit, unit, angle_unit)
+    pipes = {p.id: p for p in scene.pipes}
     by_system: dict[str, list] = {}
     for r in layout.routes:
         if not r.routed or r.pipe not in pipes:
             continue
         pipe = pipes[r.pipe]
-        pts = np.asarray(r.points, dtype=np.float64)
-        runs = _runs(pts)
-        prev = None
-        members = []
-        for n, (a, b) in enumerate(runs):
-            if n:  # a bend where this run meets the last
-                axis = (b - a) / np.linalg.norm(b - a)
-                el, ports = w.piece("bend", f"{pipe.id} bend {n}", a, axis, pipe.diameter / 2, 0.0)
-                w.connect(prev, ports)
-                prev = ports
-                members.append(el)
-                out.bends += 1
-            length = float(np.linalg.norm(b - a))
-            el, ports = w.piece("segment", f"{pipe.id} segment {n + 1}", a, (b - a) / length, pipe.diameter / 2,
-                                length)
+        prev, members, ports_all, counts = None, [], [], Counter()
+        for p in pipe_pieces(r.points, pipe.diameter, bend_radius):
+            counts[p.kind] += 1
+            el, ports = w.piece(p, f"{pipe.id} {p.kind} {counts[p.kind]}", pipe.diameter, pipe.system)
             if prev is not None:
                 w.connect(prev, ports)
             prev = ports
             members.append(el)
-            out.segments += 1
-            out.length_m += length
+            ports_all.extend(ports)
+            if p.kind == "segment":
+                out.segments += 1
+                out.length_m += p.length
+            else:
+                out.bends += p.radius > 0
+                out.tight += p.radius == 0
+                out.length_m += p.legs
+        nominal = ("IfcPositiveLengthMeasure", pipe.diameter * unit)
+        w.pset("Pipetool_Pipe", {"PipeId": ("IfcIdentifier", pipe.id), "System": ("IfcLabel", pipe.system),
+                                 "NominalDiameter": nominal}, members)
+        if not w.old:  # IFC4 ports carry the pipe's size, as fittings' common psets have none
+            w.pset("Pset_DistributionPortTypePipe", {"NominalDiameter": nominal}, ports_all)
         by_system.setdefault(pipe.system, []).extend(members)
         out.pipes += 1
     for system, members in sorted(by_system.items()):
         if members:
             w.system(f"pipetool {system}", system, members)
     out.systems = sum(1 for m in by_system.values() if m)
-    w.contain()
+    w.finish()
     _write_model(model, out_path)
     return out
 
@@ -637,29 +780,37 @@ def _write_model(model, path) -> None:
 
 
 def read_back(path) -> dict:
-    """What an exported file holds, read with ifcopenshell: pipe segments, bends, their total run length in
-    metres, and systems (the round-trip check)."""
+    """What an exported file holds, read from its geometry with ifcopenshell: pipe segments, bends (swept
+    elbows and tight corners), the pipes' length in metres (the segments' extrusions plus each elbow's legs,
+    2 R tan(angle / 2) from its revolved solid), systems and port connections (the round-trip check)."""
     model = open_model(path)
     import ifcopenshell.util.unit
 
     scale = float(ifcopenshell.util.unit.calculate_unit_scale(model))
+    angle_unit = float(ifcopenshell.util.unit.calculate_unit_scale(model, "PLANEANGLEUNIT")) or 1.0
     old = model.schema == "IFC2X3"
 
-    def ours(el, name):  # typed by pipetool's own type: a model given to --into may hold pipes already
-        return any(r.RelatingType.Name == name for r in (el.IsDefinedBy if old else el.IsTypedBy) or ()
-                   if r.is_a("IfcRelDefinesByType"))
+    def ours(el, name):  # typed by pipetool's own types: a model given to --into may hold pipes already
+        return any((r.RelatingType.Name or "").startswith(name) for r in (el.IsDefinedBy if old else el.IsTypedBy)
+                   or () if r.is_a("IfcRelDefinesByType"))
+
+    def items(el):
+        return [i for rep in (el.Representation.Representations if el.Representation else ()) for i in rep.Items]
 
     segs = [e for e in model.by_type("IfcFlowSegment" if old else "IfcPipeSegment") if ours(e, "pipetool segment")]
     bends = [e for e in model.by_type("IfcFlowFitting" if old else "IfcPipeFitting") if ours(e, "pipetool bend")]
     systems = [g for g in model.by_type("IfcSystem") if (g.Name or "").startswith("pipetool ")]
-    length = 0.0
+    length, swept = 0.0, 0
     for s in segs:
-        for rep in (s.Representation.Representations if s.Representation else ()):
-            for item in rep.Items:
-                if item.is_a("IfcExtrudedAreaSolid"):
-                    length += float(item.Depth) * scale
+        length += sum(float(i.Depth) * scale for i in items(s) if i.is_a("IfcExtrudedAreaSolid"))
+    for b in bends:
+        for i in items(b):
+            if i.is_a("IfcRevolvedAreaSolid"):
+                radius = math.hypot(*[float(v) for v in i.Axis.Location.Coordinates[:2]]) * scale
+                length += 2 * radius * math.tan(float(i.Angle) * angle_unit / 2)
+                swept += 1
     names = {e.Name for e in segs + bends}
     connections = sum(1 for r in model.by_type("IfcRelConnectsPorts")
                       if (r.RelatingPort.Name or "").rsplit(" ", 1)[0] in names)
-    return {"schema": model.schema, "segments": len(segs), "bends": len(bends), "length_m": length,
-            "systems": len(systems), "connections": connections}
+    return {"schema": model.schema, "segments": len(segs), "bends": len(bends), "swept": swept,
+            "length_m": length, "systems": len(systems), "connections": connections}

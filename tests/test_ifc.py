@@ -14,7 +14,7 @@ import ifcopenshell.api  # noqa: E402
 from ifcopenshell import geom  # noqa: E402
 
 from pipetool.grid import blocked_grid  # noqa: E402
-from pipetool.ifc import import_storey, read_back  # noqa: E402
+from pipetool.ifc import BEND_RADIUS, MIN_BEND_RADIUS, import_storey, pipe_pieces, read_back  # noqa: E402
 from pipetool.layout import load_layout  # noqa: E402
 from pipetool.scene import load_scene  # noqa: E402
 
@@ -57,11 +57,33 @@ def placed(f, el, xyz, angle=0.0):
     run(f, "geometry.edit_object_placement", product=el, matrix=m)
 
 
-def small_model(path: Path) -> Path:
-    """IFC4 in millimetres: a storey at 0 and one at 3 m whose slab (3.0-3.2 m) closes the space; a beam
-    along x, a wall at 45 degrees, two columns sharing their type's representation (mapped items) and a 2 cm
-    plate that covers no cell centre."""
-    f = run(None, "project.create_file", version="IFC4")
+def centre(f):
+    """A profile's position at its origin (optional in IFC4, required in IFC2X3)."""
+    return f.createIfcAxis2Placement2D(f.createIfcCartesianPoint([0.0, 0.0]), None)
+
+
+def small_model(path: Path, schema: str = "IFC4") -> Path:
+    """IFC4 (or IFC2X3) in millimetres: a storey at 0 and one at 3 m whose slab (3.0-3.2 m) closes the space;
+    a beam along x, a wall at 45 degrees, two columns sharing their type's representation (mapped items) and
+    a 2 cm plate that covers no cell centre."""
+    import ifcopenshell.api.owner.settings as owner
+
+    f = run(None, "project.create_file", version=schema)
+    saved = owner.get_user, owner.get_application
+    if schema == "IFC2X3":  # every rooted entity needs an owner history there
+        org = f.createIfcOrganization(Name="test")
+        user = f.createIfcPersonAndOrganization(f.createIfcPerson(FamilyName="test"), org)
+        app = f.createIfcApplication(org, "1", "test", "test")
+        owner.get_user, owner.get_application = (lambda _f: user), (lambda _f: app)
+    try:
+        _small_model(f)
+    finally:
+        owner.get_user, owner.get_application = saved
+    f.write(str(path))
+    return path
+
+
+def _small_model(f) -> None:
     project = run(f, "root.create_entity", ifc_class="IfcProject", name="test")
     length = run(f, "unit.add_si_unit", unit_type="LENGTHUNIT", prefix="MILLI")
     run(f, "unit.assign_unit", units=[length])
@@ -88,7 +110,7 @@ def small_model(path: Path) -> Path:
     run(f, "spatial.assign_container", products=[slab], relating_structure=first)
 
     beam = run(f, "root.create_entity", ifc_class="IfcBeam", name="beam")
-    profile = f.createIfcRectangleProfileDef("AREA", None, None, 400.0, 200.0)  # 0.4 m deep (z), 0.2 m wide
+    profile = f.createIfcRectangleProfileDef("AREA", None, centre(f), 400.0, 200.0)  # 0.4 m deep (z), 0.2 m wide
     rep = run(f, "geometry.add_profile_representation", context=body, profile=profile, depth=6.0)
     run(f, "geometry.assign_representation", product=beam, representation=rep)
     m = np.eye(4)
@@ -102,7 +124,7 @@ def small_model(path: Path) -> Path:
     placed(f, wall, (3.5, 0.5, 0.0), angle=math.pi / 4)
 
     ctype = run(f, "root.create_entity", ifc_class="IfcColumnType", name="C30")
-    profile = f.createIfcRectangleProfileDef("AREA", None, None, 300.0, 300.0)
+    profile = f.createIfcRectangleProfileDef("AREA", None, centre(f), 300.0, 300.0)
     rep = run(f, "geometry.add_profile_representation", context=body, profile=profile, depth=3.0)
     run(f, "geometry.assign_representation", product=ctype, representation=rep)
     cols = []
@@ -116,8 +138,6 @@ def small_model(path: Path) -> Path:
     run(f, "geometry.assign_representation", product=plate, representation=rep)
     placed(f, plate, (2.0, 1.51, 0.0))
     run(f, "spatial.assign_container", products=[beam, wall, *cols, plate], relating_structure=ground)
-    f.write(str(path))
-    return path
 
 
 @pytest.fixture(scope="module")
@@ -168,13 +188,48 @@ def test_small_model_imports_exactly(small):
     assert {o.extra["global_id"] for o in walls} == {f.by_type("IfcWall")[0].GlobalId}
 
 
-def test_import_route_export_round_trip(small, tmp_path, cli, write_yaml):
+@pytest.fixture(scope="module")
+def small2x3(tmp_path_factory) -> Path:
+    return small_model(tmp_path_factory.mktemp("ifc2x3") / "small2x3.ifc", "IFC2X3")
+
+
+def world(placement) -> np.ndarray:
+    import ifcopenshell.util.placement
+
+    return np.asarray(ifcopenshell.util.placement.get_local_placement(placement), dtype=np.float64)
+
+
+def pset(el, name: str) -> dict:
+    import ifcopenshell.util.element
+
+    return ifcopenshell.util.element.get_psets(el).get(name, {})
+
+
+def ids_failures(ids_path: Path, model_path: Path) -> list[str]:
+    """ifctester's verdict: the specifications of an IDS file that a model fails, with their failures."""
+    import ifctester.ids
+
+    ids = ifctester.ids.open(str(ids_path))
+    ids.validate(ifcopenshell.open(str(model_path)))
+    return [f"{s.name}: {[str(r) for r in s.requirements if getattr(r, 'failures', None)][:3]}"
+            for s in ids.specifications if not s.status]
+
+
+IDS = Path(__file__).parent / "data"
+
+
+@pytest.mark.parametrize("schema", ["IFC4", "IFC2X3"])
+def test_import_route_export_round_trip(schema, small, small2x3, tmp_path, cli, write_yaml):
+    """Import, route and export, alone and into the model: 0 validator issues with EXPRESS rules, the IDS
+    passes, the read-back length is the routes', the pieces chain port to port and the elbows sit on their
+    arcs."""
+    model = small if schema == "IFC4" else small2x3
     ports = write_yaml({"coords": "model", "pipes": [
         {"id": "a", "start": [0.0, 3500.0, 2500.0], "end": [6000.0, 500.0, 2500.0], "diameter": 0.1},
         {"id": "b", "start": [2500.0, 0.0, 1500.0], "end": [2000.0, 4000.0, 500.0], "diameter": 0.1,
          "system": "drainage"}]}, "ports.yaml")
     scene_path = tmp_path / "s.yaml"
-    r = cli("import", str(small), "--storey", "Ground", "--region", "0,0,6,4", "--ports", str(ports),
+    r = cli("import", str(model), "--storey", "Ground", "--region", "0,0,6,4", "--ports", str(ports),
             "--out", str(scene_path))
     assert r.exit_code == 0, r.stderr
     assert "1 IfcBeam" in r.stderr and "voxel error 0" in r.stderr and "peak memory" in r.stderr
@@ -186,41 +241,84 @@ def test_import_route_export_round_trip(small, tmp_path, cli, write_yaml):
     want_runs = sum(len(r.points) - 1 for r in lay.routes)
     want_bends = sum(len(r.points) - 2 for r in lay.routes)
     want_len = sum(float(np.linalg.norm(np.diff(np.array(r.points), axis=0), axis=1).sum()) for r in lay.routes)
-    before = hashlib.sha256(small.read_bytes()).hexdigest()
-    for into in (None, small):
+    before = hashlib.sha256(model.read_bytes()).hexdigest()
+    for into in ((None, model) if schema == "IFC4" else (model,)):
         out = tmp_path / ("into.ifc" if into else "alone.ifc")
         args = ["export", str(lay_path), "--ifc", str(out)] + (["--into", str(into)] if into else [])
         r = cli(*args)
         assert r.exit_code == 0, r.stderr
         back = read_back(out)
-        assert (back["segments"], back["bends"]) == (want_runs, want_bends)
-        assert back["length_m"] == pytest.approx(want_len, abs=1e-6)
-        assert back["systems"] == 2 and back["connections"] == want_runs + want_bends - len(lay.routes)
-        assert back["schema"] == "IFC4"
+        assert back["bends"] == want_bends and 0 < back["segments"] <= want_runs
+        assert back["swept"] > 0  # elbows wherever the runs beside a bend are long enough
+        assert back["length_m"] == pytest.approx(want_len, abs=1e-6)  # segments plus each elbow's legs
+        assert back["systems"] == 2 and back["connections"] == back["segments"] + back["bends"] - len(lay.routes)
+        assert back["schema"] == schema
         assert schema_problems(out) == []
-    assert hashlib.sha256(small.read_bytes()).hexdigest() == before  # the input is never modified
+        assert ids_failures(IDS / f"pipes-{schema.lower()}.ids", out) == []
+        assert f"{back['swept']} elbows" in r.stderr and f"{want_len:.2f} m of pipe" in r.stderr
+        assert ("states no plane-angle unit" in r.stderr) == (into is not None)  # the test models state none
+    assert hashlib.sha256(model.read_bytes()).hexdigest() == before  # the input is never modified
     # --into keeps the model's elements and puts the pipes in its storey, in its millimetres.
     f = ifcopenshell.open(str(tmp_path / "into.ifc"))
     assert len(f.by_type("IfcColumn")) == 2
-    segs = f.by_type("IfcPipeSegment")
+    segs = f.by_type("IfcPipeSegment" if schema == "IFC4" else "IfcFlowSegment")
+    fittings = f.by_type("IfcPipeFitting" if schema == "IFC4" else "IfcFlowFitting")
     assert {s.ContainedInStructure[0].RelatingStructure.Name for s in segs} == {"Ground"}
     depths = [s.Representation.Representations[0].Items[0].Depth for s in segs]
-    assert sum(depths) == pytest.approx(want_len * 1000, abs=1e-3)  # millimetres, as the model
+    legs = [2 * i.Axis.Location.Coordinates[0] * math.tan(i.Angle / 2) for b in fittings
+            for i in b.Representation.Representations[0].Items if i.is_a("IfcRevolvedAreaSolid")]
+    assert sum(depths) + sum(legs) == pytest.approx(want_len * 1000, abs=1e-3)  # millimetres and radians
+    # Property sets on every piece: pipetool's pipe id and system, the nominal diameter in the model's unit.
+    for el in list(segs) + list(fittings):
+        own = pset(el, "Pipetool_Pipe")
+        assert own["PipeId"] == el.Name.split()[0] and own["NominalDiameter"] == pytest.approx(100.0)
+        assert own["System"] == {"a": "other", "b": "drainage"}[own["PipeId"]]
+    for s in segs:
+        assert pset(s, "Pset_PipeSegmentTypeCommon")["NominalDiameter"] == pytest.approx(100.0)
+    for b in fittings:
+        solid = b.Representation.Representations[0].Items[0]
+        if schema == "IFC4":
+            bend = pset(b, "Pset_PipeFittingTypeBend")
+            assert bend["BendAngle"] == pytest.approx(math.pi / 2)
+            if solid.is_a("IfcRevolvedAreaSolid"):  # 1.5 x the diameter, or down to 1 x where the runs are short
+                assert 100.0 - 1e-6 <= bend["BendRadius"] <= 150.0 + 1e-6
+                assert bend["BendRadius"] == pytest.approx(solid.Axis.Location.Coordinates[0])
+    # Connected ports coincide: the pieces meet end to end.
+    names = {e.Name for e in list(segs) + list(fittings)}
+    pairs = [c for c in f.by_type("IfcRelConnectsPorts") if c.RelatingPort.Name.rsplit(" ", 1)[0] in names]
+    assert pairs
+    for c in pairs:
+        a, b = (world(p.ObjectPlacement)[:3, 3] for p in (c.RelatingPort, c.RelatedPort))
+        assert np.abs(a - b).max() < 1e-6, (c.RelatingPort.Name, c.RelatedPort.Name, a, b)
     # The geometry sits where the routes are: ifcopenshell triangulates every piece, and in world metres their
     # extent is the routes' extent, widened by at most the pipe radius (not at all along a pipe's own axis
-    # where it ends on a face).
+    # where it ends on a face). Every vertex of an elbow lies on its torus: the pipe radius from its arc.
     settings = geom.settings()
     settings.set("use-world-coords", True)
-    pieces = list(segs) + list(f.by_type("IfcPipeFitting"))
+    pieces = list(segs) + list(fittings)
+    by_id = {e.id(): e for e in pieces}
     it = geom.iterator(settings, f, 1, include=pieces)
     assert it.initialize()
-    verts, shapes = [], 0
+    verts, shapes, on_arcs = [], 0, 0
     while True:
-        verts.append(np.asarray(it.get().geometry.verts).reshape(-1, 3))
+        shape = it.get()
+        v = np.asarray(shape.geometry.verts).reshape(-1, 3)
+        verts.append(v)
         shapes += 1
+        el = by_id[shape.id]
+        solid = el.Representation.Representations[0].Items[0]
+        if solid.is_a("IfcRevolvedAreaSolid"):
+            m = np.linalg.inv(world(el.ObjectPlacement))
+            local = (m[:3, :3] @ (v * 1000).T).T + m[:3, 3]  # millimetres, in the elbow's frame
+            big = solid.Axis.Location.Coordinates[0]
+            rho = np.hypot(local[:, 0] - big, local[:, 2])
+            assert np.abs(np.hypot(rho - big, local[:, 1]) - 50.0).max() < 1.0
+            phi = np.arctan2(local[:, 2], big - local[:, 0])
+            assert phi.min() > -1e-3 and phi.max() < solid.Angle + 1e-3
+            on_arcs += 1
         if not it.next():
             break
-    assert shapes == len(pieces)
+    assert shapes == len(pieces) and on_arcs == back["swept"]
     got = np.concatenate(verts)
     pts = np.concatenate([np.asarray(r.points) for r in lay.routes]) + np.array(scene.ifc["origin"])
     lo, hi = got.min(axis=0) - pts.min(axis=0), got.max(axis=0) - pts.max(axis=0)
@@ -317,7 +415,95 @@ def test_real_office_storey(tmp_path, cli):
     assert r.exit_code == 0, r.stderr
     back = read_back(out)
     lay = load_layout(lay_path)
-    assert back["schema"] == "IFC2X3" and back["segments"] == sum(len(r.points) - 1 for r in lay.routes)
-    assert back["bends"] == sum(len(r.points) - 2 for r in lay.routes)
+    assert back["schema"] == "IFC2X3" and 0 < back["segments"] <= sum(len(r.points) - 1 for r in lay.routes)
+    assert back["bends"] == sum(len(r.points) - 2 for r in lay.routes) and back["swept"] > 0
+    want_len = sum(float(np.linalg.norm(np.diff(np.array(r.points), axis=0), axis=1).sum()) for r in lay.routes)
+    assert back["length_m"] == pytest.approx(want_len, abs=1e-6)
     assert back["connections"] == back["segments"] + back["bends"] - len(lay.routes)
+    assert "no plane-angle unit" not in r.stderr  # the model's is DEGREE, and the elbows' angles are in it
+    f = ifcopenshell.open(str(out))
+    angles = {round(i.Angle, 9) for b in f.by_type("IfcFlowFitting") if b.Representation
+              for i in b.Representation.Representations[0].Items if i.is_a("IfcRevolvedAreaSolid")}
+    assert angles == {90.0}
     assert schema_problems(out) == []  # the model itself has none either
+    assert ids_failures(IDS / "pipes-ifc2x3.ids", out) == []
+
+
+def piece_end(p) -> np.ndarray:
+    if p.kind == "segment":
+        return p.at + p.axis * p.length
+    if not p.radius:
+        return p.at
+    return p.at + p.radius * ((1 - math.cos(p.angle)) * p.toward + math.sin(p.angle) * p.axis)
+
+
+def test_pipe_pieces_trim_segments_to_meet_elbows():
+    """On random grid routes: the pieces chain end to start, the segments and the elbows' legs add up to the
+    route's length, each elbow turns from one run's direction to the next's, and its radius is the bend radius
+    wherever the runs allow it, never more and never under MIN_BEND_RADIUS diameters (else a tight corner)."""
+    rng = np.random.default_rng(12)
+    tight = swept = 0
+    for _ in range(300):
+        d = float(rng.choice([0.1, 0.2, 0.3]))
+        bend = float(rng.choice([BEND_RADIUS, 1.0, 3.0]))
+        pts = [np.zeros(3)]
+        axis = -1
+        for _ in range(int(rng.integers(1, 7))):
+            axis = int(rng.choice([a for a in range(3) if a != axis]))
+            step = np.zeros(3)
+            step[axis] = 0.1 * int(rng.integers(1, 12)) * rng.choice([-1, 1])
+            pts.append(pts[-1] + step)
+        pts = np.array(pts)
+        pieces = pipe_pieces(pts, d, bend)
+        route = float(np.linalg.norm(np.diff(pts, axis=0), axis=1).sum())
+        assert sum(p.length + p.legs for p in pieces) == pytest.approx(route, abs=1e-9)
+        assert np.allclose(pieces[0].at, pts[0]) and np.allclose(piece_end(pieces[-1]), pts[-1])
+        for a, b in zip(pieces, pieces[1:]):
+            assert np.allclose(piece_end(a), b.at)
+        bends = [p for p in pieces if p.kind == "bend"]
+        assert len(bends) == len(pts) - 2
+        runs = np.diff(pts, axis=0)
+        for k, p in enumerate(bends):
+            u, v = (runs[k] / np.linalg.norm(runs[k]), runs[k + 1] / np.linalg.norm(runs[k + 1]))
+            assert p.angle == pytest.approx(math.pi / 2)
+            if p.radius:
+                swept += 1
+                assert MIN_BEND_RADIUS * d - 1e-9 <= p.radius <= bend * d + 1e-9
+                assert np.allclose(p.axis, u) and np.allclose(p.toward, v)
+                room = [np.linalg.norm(runs[k]) * (1 if k == 0 else 0.5),
+                        np.linalg.norm(runs[k + 1]) * (1 if k + 1 == len(runs) - 1 else 0.5)]
+                assert p.radius == pytest.approx(min(bend * d, *room))
+            else:
+                tight += 1
+                assert np.allclose(p.at, pts[k + 1]) and np.allclose(p.axis, v)
+    assert swept > 100 and tight > 20  # both kinds were exercised
+
+
+def test_export_bend_radius_option(small, cli, tmp_path, write_yaml):
+    """--bend-radius sets the elbows' radius in diameters; under 1 is a usage error (exit 2). Its default is
+    the library's."""
+    import typer.main
+
+    from pipetool.cli import app
+
+    params = {p.name: p for p in typer.main.get_command(app).commands["export"].params}
+    assert params["bend_radius"].default == BEND_RADIUS
+    ports = write_yaml({"coords": "model", "pipes": [
+        {"id": "a", "start": [0.0, 3500.0, 2500.0], "end": [6000.0, 500.0, 2500.0], "diameter": 0.1}]}, "p.yaml")
+    scene = tmp_path / "s.yaml"
+    assert cli("import", str(small), "--storey", "Ground", "--region", "0,0,6,4", "--ports", str(ports),
+               "--out", str(scene)).exit_code == 0
+    lay = tmp_path / "l.yaml"
+    assert cli("route", str(scene), "--out", str(lay)).exit_code == 0
+    radii = {}
+    for k in (1.0, 2.5):
+        out = tmp_path / f"r{k}.ifc"
+        r = cli("export", str(lay), "--ifc", str(out), "--bend-radius", str(k))
+        assert r.exit_code == 0, r.stderr
+        f = ifcopenshell.open(str(out))
+        radii[k] = sorted(i.Axis.Location.Coordinates[0] for b in f.by_type("IfcPipeFitting")
+                          for i in b.Representation.Representations[0].Items if i.is_a("IfcRevolvedAreaSolid"))
+    assert radii[1.0] and max(radii[1.0]) == pytest.approx(0.1)
+    assert max(radii[2.5]) <= 0.25 + 1e-9 and max(radii[2.5]) > 0.1
+    r = cli("export", str(lay), "--ifc", str(tmp_path / "x.ifc"), "--bend-radius", "0.5")
+    assert r.exit_code == 2 and "--bend-radius" in r.stderr and not (tmp_path / "x.ifc").exists()
