@@ -72,7 +72,7 @@ demo-ifc: $(STAMP)  ## import Level 2 of the shared office model, route 10 pipes
 	$(PIPETOOL) route $(DEMO)/level2.yaml --method astar --out $(DEMO)/level2.layout.yaml
 	$(PIPETOOL) score $(DEMO)/level2.layout.yaml
 	$(PIPETOOL) export $(DEMO)/level2.layout.yaml --ifc $(DEMO)/hhs-office-with-pipes.ifc --into $(IFC_MODEL)
-	$(PIPETOOL) render $(DEMO)/level2.layout.yaml --out renders/ifc-demo.png --view top --size 1400x1150 --title "HHS office, Level 2: 10 pipes routed with A*"
+	$(PIPETOOL) render $(DEMO)/level2.layout.yaml --out renders/ifc-demo.png --view top --size 1400x1150 --labels --title "HHS office, Level 2: 10 pipes routed with A*, coloured by system"
 
 compare-training: $(STAMP)  ## warm start against PPO from scratch, and (256, 256) against the paper's 4 x 512
 	$(PY) benchmarks/compare_training.py

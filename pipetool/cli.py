@@ -341,13 +341,17 @@ def _size(text: str) -> tuple[int, int]:
 @app.command()
 @_guard
 def render(
-    files: List[Path] = typer.Argument(..., help="Layouts of one scene (overlaid, one colour each), or a scene."),
+    files: List[Path] = typer.Argument(..., help="Layouts of one scene (several are overlaid, one colour each), "
+                                                 "or a scene."),
     out: Path = typer.Option(..., "--out", help="FILE.png (headless render) or FILE.glb (3D model)."),
     size: str = typer.Option("1280x960", "--size", help="PNG size, WIDTHxHEIGHT."),
     view: str = typer.Option("iso", "--view", help="iso, top, front or side."),
     title: Optional[str] = typer.Option(None, "--title", help="A line of text at the top of the PNG."),
+    pipe_labels: bool = typer.Option(False, "--labels", help="Write each pipe's id beside it (PNG; clearest with "
+                                                        "--view top)."),
 ) -> None:
-    """Draw a scene and its pipes: columns, beams and other obstacles by kind, pipes with elbow fittings."""
+    """Draw a scene and its pipes: obstacles by kind; one layout's pipes coloured by system, several layouts a
+    colour each; a legend; the room framed to fill the picture."""
     from .errors import InputError
     from .fileio import parse_yaml, read_bytes
     from .layout import check_scene, layout_scene, load_layout
@@ -356,6 +360,8 @@ def render(
 
     if out.suffix.lower() not in (".png", ".glb"):
         raise UsageError(f"--out: {out} must end in .png or .glb")
+    if pipe_labels and out.suffix.lower() == ".glb":
+        raise UsageError("--labels: only a PNG has labels; a GLB names each pipe's node instead")
     if view not in ("iso", "top", "front", "side"):
         raise UsageError(f"--view: {view!r} is not one of iso, top, front, side")
     wh = _size(size)
@@ -388,7 +394,7 @@ def render(
     if out.suffix.lower() == ".glb":
         save_glb(model, out)
     else:
-        render_png(model, legend, scene.room, out, wh, view, title)
+        render_png(model, legend, scene.room, out, wh, view, title, pipe_labels)
     _err(f"wrote {out}")
 
 

@@ -35,7 +35,18 @@ KIND_COLOURS = {
     "equipment": (110, 170, 110, 255),
     "other": (160, 150, 180, 255),
 }
-#: Pipe colours, one per overlaid layout.
+#: Pipe colours by system, for a picture of one layout (MEP drawing conventions: water blue, drainage brown,
+#: gas yellow, fire protection red; heating orange, so that it is not taken for a sprinkler main).
+SYSTEM_COLOURS = {
+    "water": (30, 100, 230, 255),
+    "drainage": (125, 78, 40, 255),
+    "heating": (235, 115, 20, 255),
+    "gas": (230, 190, 0, 255),
+    "sprinkler": (210, 25, 35, 255),
+    "cable": (140, 70, 190, 255),
+    "other": (40, 150, 130, 255),
+}
+#: Pipe colours, one per overlaid layout (several layouts of one scene: a colour each, whatever the system).
 PIPE_COLOURS = [(220, 40, 40, 255), (30, 100, 230, 255), (240, 160, 20, 255), (150, 50, 200, 255),
                 (20, 170, 150, 255), (230, 90, 170, 255)]
 OVERLAY_ALPHA = 120  # layouts after the first: a wider, translucent sleeve, so that coincident runs show both
@@ -99,7 +110,7 @@ class Legend:
 
 
 def build_model(scene: Scene, layouts: Sequence[Layout] = (), labels: Optional[Sequence[str]] = None,
-                walls: bool = True):
+                walls: bool = True, by_system: Optional[bool] = None):
     """A trimesh.Scene in metres: one named node per obstacle (obstacle_N_kind) and per routed pipe
     (pipe_LABEL_ID), the floor, translucent walls, and start/end markers. Returns (scene, legend)."""
     import trimesh
@@ -118,18 +129,32 @@ def build_model(scene: Scene, layouts: Sequence[Layout] = (), labels: Optional[S
     labels = list(labels) if labels else [lay.method for lay in layouts]
     pipes = {p.id: p for p in scene.pipes}
     legend = [Legend("start", START_COLOUR), Legend("end", END_COLOUR)] if scene.pipes else []
+    if by_system is None:  # one layout: a colour per system; several: a colour per layout
+        by_system = len(layouts) == 1
+    if by_system:
+        systems = {pipes[r.pipe].system for r in layouts[0].routes if r.routed and r.pipe in pipes}
+        legend += [Legend(s, SYSTEM_COLOURS[s]) for s in SYSTEM_COLOURS if s in systems]
+    tags = []  # for --labels: per pipe of the first layout, its id and its runs' midpoints, longest first
     for k, (lay, label) in enumerate(zip(layouts, labels)):
         colour = PIPE_COLOURS[k % len(PIPE_COLOURS)]
-        legend.append(Legend(label, colour))
+        if not by_system:
+            legend.append(Legend(label, colour))
         widen = 1.0 + 0.6 * k
         if k:
             colour = (*colour[:3], OVERLAY_ALPHA)
         for r in lay.routes:
             if not r.routed or len(r.points) < 2:
                 continue
-            radius = 0.5 * (pipes[r.pipe].diameter if r.pipe in pipes else 0.1) * widen
+            pipe = pipes.get(r.pipe)
+            radius = 0.5 * (pipe.diameter if pipe else 0.1) * widen
             name = f"pipe_{label}_{r.pipe}"
-            ts.add_geometry(_pipe_mesh(r.points, radius, colour), node_name=name, geom_name=name)
+            own = SYSTEM_COLOURS[pipe.system if pipe else "other"] if by_system else colour
+            ts.add_geometry(_pipe_mesh(r.points, radius, own), node_name=name, geom_name=name)
+            if k == 0:
+                pts = np.asarray(r.points, dtype=float)
+                runs = sorted(zip(pts[:-1], pts[1:]), key=lambda ab: -float(np.linalg.norm(ab[1] - ab[0])))
+                tags.append((r.pipe, [(a + b) / 2 for a, b in runs]))
+    ts.metadata["pipe_tags"] = tags
     # For the camera: sample points along the pipes, and the obstacle boxes that may hide them.
     samples = []
     for lay in layouts:
@@ -162,26 +187,66 @@ def _visible(eye: np.ndarray, points: np.ndarray, boxes: np.ndarray) -> int:
     return int((~hit.any(axis=1)).sum())
 
 
-def camera_pose(room, view: str, yfov: float, aspect: float, direction=None) -> np.ndarray:
-    """A 4x4 camera-to-world pose looking at the room's centre from `view`, far enough to see it all."""
+def camera_pose(room, view: str, yfov: float, aspect: float, direction=None, margin: float = 0.03) -> np.ndarray:
+    """A 4x4 camera-to-world pose looking at the room from `view`, framed to fill the image: the room's eight
+    corners all fall inside it, within `margin` of the edges, and the nearest edges are touched."""
     X, Y, Z = room
-    centre = np.array([X / 2, Y / 2, Z / 2])
+    corners = np.array([[x, y, z] for x in (0, X) for y in (0, Y) for z in (0, Z)], dtype=float)
     if direction is None:
         direction = {"iso": ISO_DIRECTIONS[0], "top": (0.0, -1e-3, 1.0), "front": (0.0, -1.0, 0.15),
                      "side": (1.0, 0.0, 0.15)}[view]
     d = np.asarray(direction, dtype=float) / np.linalg.norm(direction)
-    radius = 0.5 * math.sqrt(X * X + Y * Y + Z * Z)
-    half = min(yfov, 2 * math.atan(math.tan(yfov / 2) * aspect)) / 2
-    eye = centre + d * radius / math.sin(half) * 1.05
-    forward = centre - eye
-    forward /= np.linalg.norm(forward)
-    up = np.array([0.0, 0.0, 1.0])
-    right = np.cross(forward, up)
+    forward = -d
+    right = np.cross(forward, [0.0, 0.0, 1.0])
     right /= np.linalg.norm(right)
     true_up = np.cross(right, forward)
+    ty = math.tan(yfov / 2) * (1 - margin)
+    tx = ty * aspect
+    centre = corners.mean(axis=0)
+    rel = corners - centre
+    x, y, depth = rel @ right, rel @ true_up, rel @ forward
+
+    def window(dist):  # the shifts across the view that keep every corner in frame: (lo, hi) per axis
+        wx, wy = (dist + depth) * tx, (dist + depth) * ty
+        return ((x - wx).max(), (x + wx).min()), ((y - wy).max(), (y + wy).min())
+
+    def fits(dist):
+        (a, b), (c, e) = window(dist)
+        return a <= b and c <= e
+
+    near = float(-depth.min()) + 1e-6  # every corner in front of the eye
+    far = near + 1.0
+    while not fits(far):
+        far = near + (far - near) * 2
+    for _ in range(60):  # the nearest eye that sees every corner: bisection (the window only grows with it)
+        mid = (near + far) / 2
+        near, far = (near, mid) if fits(mid) else (mid, far)
+    dist = far
+
+    def centred(coord, t, lo, hi):  # the shift within [lo, hi] that centres the corners' image on this axis
+        for _ in range(60):  # their image's max + min only falls as the shift grows: bisection
+            s = (lo + hi) / 2
+            ndc = (coord - s) / ((dist + depth) * t)
+            lo, hi = (s, hi) if ndc.max() + ndc.min() > 0 else (lo, s)
+        return (lo + hi) / 2
+
+    (a, b), (c, e) = window(dist)
+    target = centre + right * centred(x, tx, a, b) + true_up * centred(y, ty, c, e)
+    eye = target - forward * dist
     pose = np.eye(4)
     pose[:3, 0], pose[:3, 1], pose[:3, 2], pose[:3, 3] = right, true_up, -forward, eye
     return pose
+
+
+def project(pose: np.ndarray, points, yfov: float, size) -> np.ndarray:
+    """Pixel coordinates (column, row) of world points seen by a camera at `pose` (pyrender's perspective)."""
+    w, h = size
+    p = np.asarray(points, dtype=float).reshape(-1, 3)
+    cam = (np.linalg.inv(pose) @ np.c_[p, np.ones(len(p))].T)[:3]
+    depth = -cam[2]
+    t = math.tan(yfov / 2)
+    u, v = cam[0] / depth / (t * w / h), cam[1] / depth / t
+    return np.c_[(u + 1) / 2 * w, (1 - v) / 2 * h]
 
 
 def _need_osmesa() -> None:
@@ -190,7 +255,7 @@ def _need_osmesa() -> None:
                           "`sudo apt-get install libosmesa6` (make installs it for you)")
 
 
-YFOV = math.radians(40)
+YFOV = math.radians(25)  # narrow: a far eye, so little perspective distortion once the room fills the frame
 
 
 def choose_pose(model, room, view: str, size) -> np.ndarray:
@@ -203,14 +268,34 @@ def choose_pose(model, room, view: str, size) -> np.ndarray:
     return poses[int(np.argmax([_visible(p[:3, 3], pts, boxes) for p in poses]))]
 
 
+def _font_px(size) -> int:
+    return max(12, size[1] // 48)
+
+
+def view_size(size, legend: Sequence[Legend], title: bool) -> tuple[int, int]:
+    """The part of a picture of `size` that shows the model: what the title band above and the legend column
+    on the left leave, so that neither covers the model."""
+    from PIL import ImageFont
+
+    w, h = size
+    px = _font_px(size)
+    font = ImageFont.load_default(size=px)
+    left = int(max(font.getlength(i.label) for i in legend) + px * 4) if legend else 0
+    top = int(px * 2) if title else 0
+    return max(16, w - left), max(16, h - top)
+
+
 def render_image(model, legend: Sequence[Legend], room, size=(1280, 960), view: str = "iso",
-                 title: Optional[str] = None, pose: Optional[np.ndarray] = None):
-    """Render with pyrender on OSMesa and draw the title and legend; returns a PIL image."""
+                 title: Optional[str] = None, pose: Optional[np.ndarray] = None, labels: bool = False):
+    """Render with pyrender on OSMesa into the part of the picture that view_size leaves, framed to fill it;
+    draw the title above, the legend on the left and, with `labels`, each pipe's id beside its longest run
+    that has room for it. Returns a PIL image."""
     _need_osmesa()
     import pyrender
     from PIL import Image, ImageDraw, ImageFont
 
-    w, h = size
+    inner = view_size(size, legend, bool(title))
+    w, h = inner
     sc = pyrender.Scene(bg_color=(1.0, 1.0, 1.0, 1.0), ambient_light=(0.35, 0.35, 0.35))
     for name, geom in model.geometry.items():
         node = model.graph.geometry_nodes.get(name, [name])[0]
@@ -226,7 +311,7 @@ def render_image(model, legend: Sequence[Legend], room, size=(1280, 960), view: 
         else:
             mesh = pyrender.Mesh.from_trimesh(geom, smooth=False)
         sc.add(mesh, pose=tf, name=name)
-    pose = choose_pose(model, room, view, size) if pose is None else pose
+    pose = choose_pose(model, room, view, inner) if pose is None else pose
     sc.add(pyrender.PerspectiveCamera(yfov=YFOV, aspectRatio=w / h), pose=pose)
     sc.add(pyrender.DirectionalLight(color=np.ones(3), intensity=3.0), pose=pose)
     key = camera_pose(room, "side", YFOV, w / h)
@@ -237,19 +322,46 @@ def render_image(model, legend: Sequence[Legend], room, size=(1280, 960), view: 
         r.delete()
     except Exception as e:  # OpenGL failures come as many types; all mean the same thing here
         raise RenderError(f"render: OpenGL (OSMesa) failed: {type(e).__name__}: {e}") from None
-    img = Image.fromarray(colour)
-    draw = ImageDraw.Draw(img)
-    px = max(12, h // 48)
+    px = _font_px(size)
     font = ImageFont.load_default(size=px)
-    y = px // 2
+    view_img = Image.fromarray(colour).convert("RGBA")
+    if labels:
+        _draw_labels(view_img, model.metadata.get("pipe_tags") or [], pose, inner, font)
+    img = Image.new("RGB", tuple(size), "white")
+    img.paste(view_img.convert("RGB"), (size[0] - w, size[1] - h))
+    draw = ImageDraw.Draw(img)
     if title:
-        draw.text((px, y), title, fill=(20, 20, 20), font=font)
-        y += int(px * 1.6)
+        draw.text((px, px // 2), title, fill=(20, 20, 20), font=font)
+    y = size[1] - h + px // 2
     for item in legend:
         draw.rectangle((px, y + px // 5, px * 2.6, y + px), fill=tuple(item.colour[:3]))
         draw.text((px * 3, y), item.label, fill=(20, 20, 20), font=font)
         y += int(px * 1.5)
     return img
+
+
+def _draw_labels(img, tags, pose, size, font) -> None:
+    """Each pipe's id on a white tag at the middle of its longest run whose tag overlaps no tag placed before
+    (else of its longest run)."""
+    from PIL import Image, ImageDraw
+
+    layer = Image.new("RGBA", img.size, (0, 0, 0, 0))
+    draw = ImageDraw.Draw(layer)
+    placed: list[tuple[float, float, float, float]] = []
+    pad = 3
+    for pipe_id, mids in tags:
+        at = project(pose, mids, YFOV, size)
+        tw, th = font.getlength(pipe_id) + 2 * pad, font.size + 2 * pad
+        x = np.clip(at[:, 0] - tw / 2, 0, max(0, size[0] - tw))  # whole tags, inside the picture
+        y = np.clip(at[:, 1] - th / 2, 0, max(0, size[1] - th))
+        boxes = [(a, b, a + tw, b + th) for a, b in zip(x.tolist(), y.tolist())]
+        free = [b for b in boxes if not any(b[0] < q[2] and q[0] < b[2] and b[1] < q[3] and q[1] < b[3]
+                                            for q in placed)]
+        box = (free or boxes)[0]
+        placed.append(box)
+        draw.rectangle(box, fill=(255, 255, 255, 215), outline=(60, 60, 60, 255))
+        draw.text((box[0] + pad, box[1] + pad), pipe_id, fill=(10, 10, 10, 255), font=font)
+    img.alpha_composite(layer)
 
 
 def save_png(img, out: Path) -> None:
@@ -259,9 +371,9 @@ def save_png(img, out: Path) -> None:
 
 
 def render_png(model, legend: Sequence[Legend], room, out: Path, size=(1280, 960), view: str = "iso",
-               title: Optional[str] = None) -> None:
+               title: Optional[str] = None, labels: bool = False) -> None:
     """Render (render_image) and write the PNG atomically."""
-    save_png(render_image(model, legend, room, size, view, title), out)
+    save_png(render_image(model, legend, room, size, view, title, labels=labels), out)
 
 
 #: glTF is Y-up; our scenes are Z-up (metres either way). A root node turns one into the other: -90 degrees

@@ -160,7 +160,7 @@ def figure3(layout_dir: Path, out_dir: Path, presets=tuple(PRESETS), methods=MET
     """renders/figure3.png (DRL against A* in a typical room) and one PNG per method and constraint. Returns
     the room's name."""
     from .layout import check_scene, layout_scene, load_layout
-    from .render import build_model, choose_pose, render_image, render_png, save_png
+    from .render import build_model, choose_pose, render_image, render_png, save_png, view_size
 
     name = typical_room(layout_dir)
     main = "length+elbow+install"
@@ -171,10 +171,11 @@ def figure3(layout_dir: Path, out_dir: Path, presets=tuple(PRESETS), methods=MET
         check_scene(layout, str(layout_dir / f"{m}__{w}" / f"{name}.layout.yaml"), scene)
     # As the paper's: two panels, (a) DRL and (b) A*, from one camera.
     both, _ = build_model(scene, [lay["drl", main], lay["astar", main]], ["DRL", "A*"])
-    pose = choose_pose(both, scene.room, "iso", size)
+    _, legend = build_model(scene, [lay["astar", main]], ["A*"], by_system=False)  # as each panel's
+    pose = choose_pose(both, scene.room, "iso", view_size(size, legend, title=True))
     panels = []
     for tag, m in (("(a) DRL", "drl"), ("(b) A*", "astar")):
-        model, legend = build_model(scene, [lay[m, main]], [_label(m)])
+        model, legend = build_model(scene, [lay[m, main]], [_label(m)], by_system=False)  # a colour per method
         c = lay[m, main].routes[0].metrics
         panels.append(render_image(model, legend, scene.room, size, "iso",
                                    f"{tag}: {c.length_cells} cells, {c.elbows} elbows, cost {c.cost:g}", pose))
@@ -185,6 +186,6 @@ def figure3(layout_dir: Path, out_dir: Path, presets=tuple(PRESETS), methods=MET
         fig.paste(img, (k * size[0], 0))
     save_png(fig, out_dir / "figure3.png")
     for (m, w), layout in lay.items():
-        model, legend = build_model(scene, [layout], [f"{_label(m)} ({w})"])
+        model, legend = build_model(scene, [layout], [f"{_label(m)} ({w})"], by_system=False)
         render_png(model, legend, scene.room, out_dir / f"{name}_{m}_{w}.png", size, "iso", f"{name}: {m}, {w}")
     return name

@@ -10,7 +10,7 @@ import pytest
 pytest.importorskip("pyrender")
 pytest.importorskip("trimesh")
 
-from pipetool.render import PIPE_COLOURS, camera_pose, ISO_DIRECTIONS  # noqa: E402
+from pipetool.render import PIPE_COLOURS, SYSTEM_COLOURS, ISO_DIRECTIONS, YFOV, camera_pose, project  # noqa: E402
 
 from conftest import tiny_scene  # noqa: E402
 
@@ -34,31 +34,106 @@ def test_png_of_a_tiny_scene(cli, routed, tmp_path):
     img = np.asarray(Image.open(out).convert("RGB")).astype(int)
     assert img.shape == (240, 320, 3)
     assert img.std() > 10  # not blank
-    red = np.array(PIPE_COLOURS[0][:3])
-    near = (np.abs(img - red).sum(axis=2) < 90).sum()  # shaded pipe pixels stay close to its colour
+    own = np.array(SYSTEM_COLOURS["other"][:3])  # one layout: its pipe in its system's colour
+    near = (np.abs(img - own).sum(axis=2) < 90).sum()  # shaded pipe pixels stay close to its colour
     assert near > 30
 
 
-def test_camera_sees_the_whole_room():
-    room = (1.0, 0.6, 0.5)
-    w, h, yfov = 320, 240, math.radians(40)
+def corners_in_ndc(room, pose, yfov, aspect):
     corners = np.array([[x, y, z, 1.0] for x in (0, room[0]) for y in (0, room[1]) for z in (0, room[2])])
-    for view in ("top", "front", "side"):
-        dirs = [None]
-        for d in (ISO_DIRECTIONS if view == "iso" else dirs):
-            pose = camera_pose(room, view, yfov, w / h, d)
-            cam = np.linalg.inv(pose) @ corners.T          # camera looks down its -z
-            x, y, z = cam[0], cam[1], -cam[2]
-            assert (z > 0).all()
-            f = 1 / math.tan(yfov / 2)
-            u, v = f * x / z / (w / h), f * y / z            # normalised device coordinates
-            assert (np.abs(u) <= 1).all() and (np.abs(v) <= 1).all(), view
-    for d in ISO_DIRECTIONS:
-        pose = camera_pose(room, "iso", yfov, w / h, d)
-        cam = np.linalg.inv(pose) @ corners.T
-        z = -cam[2]
-        f = 1 / math.tan(yfov / 2)
-        assert (np.abs(f * cam[0] / z / (w / h)) <= 1).all() and (np.abs(f * cam[1] / z) <= 1).all()
+    cam = np.linalg.inv(pose) @ corners.T          # camera looks down its -z
+    x, y, z = cam[0], cam[1], -cam[2]
+    assert (z > 0).all()
+    f = 1 / math.tan(yfov / 2)
+    return f * x / z / aspect, f * y / z            # normalised device coordinates
+
+
+@pytest.mark.parametrize("room", [(1.0, 0.6, 0.5), (60.0, 20.0, 3.2), (4.0, 12.0, 3.0)])
+def test_camera_frames_the_room_to_fill_the_picture(room):
+    """Every view sees all eight corners of the room, centred, and the room reaches the image's edges on one
+    axis (within the margin): a 60 m x 20 m storey fills the width of a top view."""
+    w, h = 320, 240
+    for yfov in (YFOV, math.radians(40)):
+        frames(room, w, h, yfov)
+    top = camera_pose((60.0, 20.0, 3.2), "top", YFOV, w / h)
+    u, _ = corners_in_ndc((60.0, 20.0, 3.2), top, YFOV, w / h)
+    assert u.max() - u.min() > 1.9  # the storey spans the width, not half of it
+
+
+def frames(room, w, h, yfov):
+    for view, d in [("top", None), ("front", None), ("side", None)] + [("iso", d) for d in ISO_DIRECTIONS]:
+        pose = camera_pose(room, view, yfov, w / h, d)
+        u, v = corners_in_ndc(room, pose, yfov, w / h)
+        assert (np.abs(u) <= 1).all() and (np.abs(v) <= 1).all(), view
+        assert max(np.abs(u).max(), np.abs(v).max()) > 0.95, (view, d)  # filled
+        assert abs(u.max() + u.min()) < 0.01 and abs(v.max() + v.min()) < 0.01, (view, d)  # centred
+        px = project(pose, [[0, 0, 0], room], yfov, (w, h))  # pixels agree with the NDC above
+        assert np.allclose(px[:, 0], (np.array([u[0], u[-1]]) + 1) / 2 * w)
+
+
+def two_systems(tmp_path, cli, write_yaml):
+    scene = write_yaml(tiny_scene(room=[2.0, 1.2, 0.6], obstacles=[], pipes=[
+        {"id": "w1", "start": [0.0, 0.25, 0.25], "end": [2.0, 0.25, 0.25], "diameter": 0.1, "system": "water"},
+        {"id": "d1", "start": [0.0, 0.95, 0.35], "end": [2.0, 0.75, 0.35], "diameter": 0.1,
+         "system": "drainage"}]))
+    lay = tmp_path / "two.layout.yaml"
+    assert cli("route", scene, "--out", lay).exit_code == 0
+    return lay
+
+
+def test_one_layout_is_coloured_by_system_with_a_legend_per_system(cli, write_yaml, tmp_path):
+    import trimesh
+
+    from pipetool.layout import layout_scene, load_layout
+    from pipetool.render import build_model
+
+    lay = two_systems(tmp_path, cli, write_yaml)
+    layout = load_layout(lay)
+    _, legend = build_model(layout_scene(layout, str(lay)), [layout])
+    assert [(i.label, i.colour) for i in legend][2:] == [("water", SYSTEM_COLOURS["water"]),
+                                                          ("drainage", SYSTEM_COLOURS["drainage"])]
+    out = tmp_path / "two.glb"
+    assert cli("render", lay, "--out", out).exit_code == 0
+    back = trimesh.load(out, force="scene")
+    colour = {n: tuple(int(v) for v in np.asarray(back.geometry[back.graph[n][1]].visual.vertex_colors)[0][:3])
+              for n in back.graph.nodes_geometry if n.startswith("pipe_")}
+    assert colour == {"pipe_astar_w1": SYSTEM_COLOURS["water"][:3], "pipe_astar_d1": SYSTEM_COLOURS["drainage"][:3]}
+    assert len({c[:3] for c in SYSTEM_COLOURS.values()}) == len(SYSTEM_COLOURS)  # every system its own colour
+
+
+def test_labels_tag_each_pipe_in_a_top_view(cli, write_yaml, tmp_path):
+    from PIL import Image
+
+    from pipetool.layout import layout_scene, load_layout
+    from pipetool.render import build_model, view_size
+
+    lay = two_systems(tmp_path, cli, write_yaml)
+    size = (480, 320)
+    imgs = {}
+    for labels in (False, True):
+        out = tmp_path / f"l{labels}.png"
+        r = cli("render", lay, "--out", out, "--view", "top", "--size", "480x320", *(["--labels"] if labels else []))
+        assert r.exit_code == 0, r.output
+        imgs[labels] = np.asarray(Image.open(out).convert("RGB")).astype(int)
+    changed = np.abs(imgs[True] - imgs[False]).sum(axis=2) > 60
+    layout = load_layout(lay)
+    _, legend = build_model(layout_scene(layout, str(lay)), [layout])
+    inner = view_size(size, legend, title=False)  # the legend column on the left, the model beside it
+    offset = np.array([size[0] - inner[0], size[1] - inner[1]])
+    assert offset[0] > 0 and offset[1] == 0
+    pose = camera_pose((2.0, 1.2, 0.6), "top", YFOV, inner[0] / inner[1])
+    for r in load_layout(lay).routes:  # a tag at the middle of each pipe's longest run, and nowhere else
+        pts = np.asarray(r.points)
+        k = int(np.argmax(np.linalg.norm(np.diff(pts, axis=0), axis=1)))
+        x, y = project(pose, (pts[k] + pts[k + 1]) / 2, YFOV, inner)[0] + offset
+        assert changed[int(y) - 4:int(y) + 5, int(x) - 4:int(x) + 5].any(), r.pipe
+    assert changed.sum() < 0.05 * changed.size
+    # The legend has a column of its own: below its entries, and right of them, nothing but white.
+    strip = imgs[True][:, :offset[0]]
+    entries = int(max(12, size[1] // 48) * (0.5 + 1.5 * len(legend)))
+    assert (strip[entries:] == 255).all() and (strip[:, int(strip.shape[1] * 0.9):] == 255).all()
+    r = cli("render", lay, "--out", tmp_path / "x.glb", "--labels")
+    assert r.exit_code == 2 and "--labels" in r.stderr and not (tmp_path / "x.glb").exists()
 
 
 def test_overlay_and_glb_round_trip(cli, routed, tmp_path):
