@@ -331,10 +331,11 @@ def train(
 def _size(text: str) -> tuple[int, int]:
     try:
         w, h = (int(v) for v in text.lower().split("x"))
-        if not (16 <= w <= 8192 and 16 <= h <= 8192):
+        if not (320 <= w <= 8192 and 240 <= h <= 8192):  # below that, the legend and tags would cover the model
             raise ValueError
     except ValueError:
-        raise UsageError(f"--size: {text!r} is not WIDTHxHEIGHT in pixels, each 16 to 8192, e.g. 1280x960") from None
+        raise UsageError(f"--size: {text!r} is not WIDTHxHEIGHT in pixels, 320 to 8192 wide and 240 to 8192 high, "
+                         f"e.g. 1280x960") from None
     return w, h
 
 
@@ -347,8 +348,9 @@ def render(
     size: str = typer.Option("1280x960", "--size", help="PNG size, WIDTHxHEIGHT."),
     view: str = typer.Option("iso", "--view", help="iso, top, front or side."),
     title: Optional[str] = typer.Option(None, "--title", help="A line of text at the top of the PNG."),
-    pipe_labels: bool = typer.Option(False, "--labels", help="Write each pipe's id beside it (PNG; clearest with "
-                                                        "--view top)."),
+    pipe_labels: bool = typer.Option(False, "--labels", help="Tag each pipe of the (first) layout with its id, on "
+                                                             "its longest run that has room (PNG; clearest with "
+                                                             "--view top)."),
 ) -> None:
     """Draw a scene and its pipes: obstacles by kind; one layout's pipes coloured by system, several layouts a
     colour each; a legend; the room framed to fill the picture."""
@@ -488,7 +490,8 @@ def export(
                                                              "units; it is never modified."),
     bend_radius: float = typer.Option(1.5, "--bend-radius", min=1.0,
                                       help="The elbows' centreline radius in pipe diameters (1 is a short-radius "
-                                           "elbow); less where the runs beside a bend are shorter."),
+                                           "elbow); less where the runs beside a bend are shorter, and under 1 "
+                                           "the bend is a tight corner (a sphere where the runs meet)."),
 ) -> None:
     """Write routed pipes to IFC: segments trimmed to meet swept elbows, grouped by system, with property sets."""
     from .ifc import export_ifc, read_back
@@ -499,7 +502,11 @@ def export(
     back = read_back(ifc)
     tight = f" and {s.tight} tight corner(s) where the runs are too short for an elbow" if s.tight else ""
     _err(f"wrote {ifc} ({back['schema']}): {s.pipes} pipe(s), {back['segments']} segments, {back['swept']} elbows"
-         f"{tight}, {back['length_m']:.2f} m of pipe, {back['systems']} system(s)")
+         f"{tight}, {back['length_m']:.2f} m of pipe along the routes ({back['centreline_m']:.2f} m of centreline "
+         f"round the elbows), {back['systems']} system(s)")
+    if back["joints"]:  # a bug of ours, not of the input: say so plainly
+        raise OutputError(f"{ifc}: read back, {len(back['joints'])} joint(s) do not meet, such as "
+                          f"{back['joints'][0]}; please report this")
     if s.angle_unit_added:
         _err(f"note: {into} states no plane-angle unit; the copy states radians, IFC's default, which its angles "
              f"and the elbows' are in")

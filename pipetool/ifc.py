@@ -45,6 +45,7 @@ routing space's ceiling is its underside), besides running along walls, columns 
 _SYSTEM_TYPE = {"drainage": "DRAINAGE", "water": "DOMESTICCOLDWATER", "heating": "HEATING", "gas": "GAS",
                 "sprinkler": "FIREPROTECTION", "cable": "ELECTRICAL", "other": "NOTDEFINED"}
 _EPS = 1e-6
+_STRAIGHT = 1e-6  # radians: consecutive runs closer to straight on (or back) than this are taken as exactly so
 #: Imported ports this close to a face of the routing space (metres) are put on it.
 SNAP_M = 0.001
 
@@ -366,7 +367,8 @@ def import_storey(model_path, storey_name: str, *, cell: float = DEFAULT_CELL, r
             # or half a cell outside it is moved onto the face.
             d[key] = [round(_snap(x, r, cell), 6) for x, r in zip(xyz, room)]
         pipe_docs.append(d)
-    meta = {"file": os.path.basename(path), "storey": storey_name, "schema": model.schema, "unit_scale": scale,
+    meta = {"file": os.path.basename(path), "storey": storey_name, "storey_id": storey.GlobalId,
+            "schema": model.schema, "unit_scale": scale,
             "origin": [round(float(v), 6) + 0.0 for v in origin], "boxes": len(obstacles), "voxel_error": 0}
     scene = Scene(name=name or f"{Path(path).stem} {storey_name}", room=room, obstacles=tuple(obstacles), cell=cell,
                   supports=IMPORT_SUPPORTS, ifc=meta)
@@ -466,8 +468,11 @@ def pipe_pieces(points, diameter: float, bend_radius: float = BEND_RADIUS) -> li
     turns = []  # per bend between run i and i + 1: (angle, trim), trim = R tan(angle / 2)
     for i in range(last):
         u, v = dirs[i], dirs[i + 1]
-        angle = math.acos(max(-1.0, min(1.0, float(u @ v))))
-        if angle < 1e-9 or math.pi - angle < 1e-6:  # straight on (no bend) or a reversal (no elbow fits)
+        angle = math.atan2(float(np.linalg.norm(np.cross(u, v))), float(u @ v))  # exact near 0 and pi too
+        if angle < _STRAIGHT:  # straight on: no bend
+            turns.append((0.0, 0.0, 0.0))
+            continue
+        if math.pi - angle < _STRAIGHT:  # a reversal: no elbow fits
             turns.append((angle, 0.0, 0.0))
             continue
         room = min(lengths[i] * (1.0 if i == 0 else 0.5), lengths[i + 1] * (1.0 if i + 1 == last else 0.5))
@@ -484,7 +489,7 @@ def pipe_pieces(points, diameter: float, bend_radius: float = BEND_RADIUS) -> li
             pieces.append(Piece("segment", a + u * head, u, length=length - head - tail))
         if i < last:
             angle, radius, trim = turns[i]
-            if angle < 1e-9:
+            if not angle:
                 continue
             v = dirs[i + 1]
             if radius:
@@ -716,7 +721,10 @@ def export_ifc(scene: Scene, layout, out_path, into: Optional[str] = None,
         if abs(scale - float(meta["unit_scale"])) > 1e-12:
             raise InputError(into, f"--into: its length unit ({scale:g} m) is not the one the scene was imported "
                                    f"from ({meta['unit_scale']:g} m)")
-        storeys = [s for s in model.by_type("IfcBuildingStorey") if storey_name in (s.Name, s.GlobalId)]
+        storeys = model.by_type("IfcBuildingStorey")
+        # The storey the scene was imported from: by its GlobalId where the scene records it (names may repeat).
+        storeys = ([s for s in storeys if s.GlobalId == meta["storey_id"]] if meta.get("storey_id") else []) or \
+            [s for s in storeys if storey_name in (s.Name, s.GlobalId)]
         if not storeys:
             raise InputError(into, f"--into: no storey named {storey_name!r}, which the scene was imported from")
         storey, context = storeys[0], _body_context(model)
@@ -727,11 +735,13 @@ def export_ifc(scene: Scene, layout, out_path, into: Optional[str] = None,
     if ifcopenshell.util.unit.get_project_unit(model, "PLANEANGLEUNIT") is None:
         # IFC's default is radians, which our angles are in; stated, so that no reader has to guess (without
         # it, IfcOpenShell turns revolved solids the other way).
-        units = model.by_type("IfcProject")[0].UnitsInContext if model.by_type("IfcProject") else None
-        if units is not None:
-            units.Units = tuple(units.Units) + (model.create_entity("IfcSIUnit", UnitType="PLANEANGLEUNIT",
-                                                                    Name="RADIAN"),)
-            out.angle_unit_added = True
+        radian = model.create_entity("IfcSIUnit", UnitType="PLANEANGLEUNIT", Name="RADIAN")
+        project = (model.by_type("IfcProject") or [None])[0]
+        if project is not None and project.UnitsInContext is not None:
+            project.UnitsInContext.Units = tuple(project.UnitsInContext.Units) + (radian,)
+        elif project is not None:  # no unit assignment at all: one with the angle unit alone
+            project.UnitsInContext = model.create_entity("IfcUnitAssignment", Units=[radian])
+        out.angle_unit_added = True
     angle_unit = float(ifcopenshell.util.unit.calculate_unit_scale(model, "PLANEANGLEUNIT")) or 1.0
     unit = 1.0 / scale
     w = _Writer(model, storey, context, lambda p: (np.asarray(p) + origin) * unit, unit, angle_unit)
@@ -757,6 +767,8 @@ def export_ifc(scene: Scene, layout, out_path, into: Optional[str] = None,
                 out.bends += p.radius > 0
                 out.tight += p.radius == 0
                 out.length_m += p.legs
+        if not members:
+            continue
         nominal = ("IfcPositiveLengthMeasure", pipe.diameter * unit)
         w.pset("Pipetool_Pipe", {"PipeId": ("IfcIdentifier", pipe.id), "System": ("IfcLabel", pipe.system),
                                  "NominalDiameter": nominal}, members)
@@ -779,16 +791,47 @@ def _write_model(model, path) -> None:
     write_atomic(path, model.to_string())
 
 
+def _rotate(v: np.ndarray, w: np.ndarray, angle: float) -> np.ndarray:
+    """v turned by `angle` about the unit axis w, right-handed (Rodrigues), as IfcRevolvedAreaSolid revolves."""
+    return v * math.cos(angle) + np.cross(w, v) * math.sin(angle) + w * float(w @ v) * (1 - math.cos(angle))
+
+
+def _solid_ends(item, angle_unit: float) -> Optional[tuple[np.ndarray, np.ndarray]]:
+    """Where a piece's solid starts and ends (its centreline), in the element's coordinates: from the solid's
+    definition alone, not from anything export computed."""
+    import ifcopenshell.util.placement
+
+    pos = (np.asarray(ifcopenshell.util.placement.get_axis2placement(item.Position), dtype=np.float64)
+           if getattr(item, "Position", None) is not None else np.eye(4))
+    origin = pos[:3, 3]
+    if item.is_a("IfcExtrudedAreaSolid"):
+        along = np.asarray(item.ExtrudedDirection.DirectionRatios, dtype=np.float64)
+        return origin, origin + pos[:3, :3] @ (along / np.linalg.norm(along)) * float(item.Depth)
+    if item.is_a("IfcRevolvedAreaSolid"):
+        centre = np.array(list(item.Axis.Location.Coordinates) + [0.0] * (3 - len(item.Axis.Location.Coordinates)))
+        w = np.asarray(item.Axis.Axis.DirectionRatios if item.Axis.Axis else (0.0, 0.0, 1.0), dtype=np.float64)
+        end = centre + _rotate(-centre, w / np.linalg.norm(w), float(item.Angle) * angle_unit)
+        return origin, origin + pos[:3, :3] @ end
+    if item.is_a("IfcCsgSolid"):
+        return origin, origin
+    return None
+
+
 def read_back(path) -> dict:
-    """What an exported file holds, read from its geometry with ifcopenshell: pipe segments, bends (swept
-    elbows and tight corners), the pipes' length in metres (the segments' extrusions plus each elbow's legs,
-    2 R tan(angle / 2) from its revolved solid), systems and port connections (the round-trip check)."""
+    """What an exported file holds, read with ifcopenshell: pipe segments, bends (swept elbows and tight
+    corners), the pipes' length in metres (the segments' extrusions plus each elbow's legs, 2 R tan(angle / 2)
+    from its revolved solid), their centreline length (elbows' arcs R x angle), systems, port connections, and
+    the joints that do not meet: a piece's ports not at its solid's ends (computed from the solid and its
+    placement), or connected ports apart (in world coordinates). The round-trip check."""
     model = open_model(path)
+    import ifcopenshell.util.placement
+    import ifcopenshell.util.system
     import ifcopenshell.util.unit
 
     scale = float(ifcopenshell.util.unit.calculate_unit_scale(model))
     angle_unit = float(ifcopenshell.util.unit.calculate_unit_scale(model, "PLANEANGLEUNIT")) or 1.0
     old = model.schema == "IFC2X3"
+    tol = 1e-6 / scale  # a micrometre, in model units
 
     def ours(el, name):  # typed by pipetool's own types: a model given to --into may hold pipes already
         return any((r.RelatingType.Name or "").startswith(name) for r in (el.IsDefinedBy if old else el.IsTypedBy)
@@ -797,20 +840,45 @@ def read_back(path) -> dict:
     def items(el):
         return [i for rep in (el.Representation.Representations if el.Representation else ()) for i in rep.Items]
 
+    def at(placement) -> np.ndarray:
+        return np.asarray(ifcopenshell.util.placement.get_local_placement(placement), dtype=np.float64)
+
     segs = [e for e in model.by_type("IfcFlowSegment" if old else "IfcPipeSegment") if ours(e, "pipetool segment")]
     bends = [e for e in model.by_type("IfcFlowFitting" if old else "IfcPipeFitting") if ours(e, "pipetool bend")]
     systems = [g for g in model.by_type("IfcSystem") if (g.Name or "").startswith("pipetool ")]
-    length, swept = 0.0, 0
-    for s in segs:
-        length += sum(float(i.Depth) * scale for i in items(s) if i.is_a("IfcExtrudedAreaSolid"))
-    for b in bends:
-        for i in items(b):
-            if i.is_a("IfcRevolvedAreaSolid"):
+    length = centreline = 0.0
+    swept = 0
+    joints: list[str] = []
+    for el in segs + bends:
+        solid = items(el)
+        for i in solid:
+            if i.is_a("IfcExtrudedAreaSolid"):
+                length += float(i.Depth) * scale
+                centreline += float(i.Depth) * scale
+            elif i.is_a("IfcRevolvedAreaSolid"):
                 radius = math.hypot(*[float(v) for v in i.Axis.Location.Coordinates[:2]]) * scale
-                length += 2 * radius * math.tan(float(i.Angle) * angle_unit / 2)
+                angle = float(i.Angle) * angle_unit
+                length += 2 * radius * math.tan(angle / 2)
+                centreline += radius * angle
                 swept += 1
+        ends = _solid_ends(solid[0], angle_unit) if len(solid) == 1 else None
+        if ends is None:
+            joints.append(f"{el.Name}: not one solid of a known kind")
+            continue
+        m = at(el.ObjectPlacement)
+        for flow, local in zip(("SINK", "SOURCE"), ends):
+            ports = ifcopenshell.util.system.get_ports(el, flow)
+            where = m[:3, :3] @ local + m[:3, 3]
+            if len(ports) != 1 or np.abs(at(ports[0].ObjectPlacement)[:3, 3] - where).max() > tol:
+                joints.append(f"{el.Name}: its {flow.lower()} port is not at its solid's end")
     names = {e.Name for e in segs + bends}
-    connections = sum(1 for r in model.by_type("IfcRelConnectsPorts")
-                      if (r.RelatingPort.Name or "").rsplit(" ", 1)[0] in names)
+    connections = 0
+    for r in model.by_type("IfcRelConnectsPorts"):
+        if (r.RelatingPort.Name or "").rsplit(" ", 1)[0] in names:
+            connections += 1
+            a, b = (at(p.ObjectPlacement)[:3, 3] for p in (r.RelatingPort, r.RelatedPort))
+            if np.abs(a - b).max() > tol:
+                joints.append(f"{r.RelatingPort.Name} and {r.RelatedPort.Name}: connected but apart")
     return {"schema": model.schema, "segments": len(segs), "bends": len(bends), "swept": swept,
-            "length_m": length, "systems": len(systems), "connections": connections}
+            "length_m": length, "centreline_m": centreline, "systems": len(systems), "connections": connections,
+            "joints": joints}

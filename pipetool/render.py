@@ -286,15 +286,17 @@ def view_size(size, legend: Sequence[Legend], title: bool) -> tuple[int, int]:
 
 
 def render_image(model, legend: Sequence[Legend], room, size=(1280, 960), view: str = "iso",
-                 title: Optional[str] = None, pose: Optional[np.ndarray] = None, labels: bool = False):
-    """Render with pyrender on OSMesa into the part of the picture that view_size leaves, framed to fill it;
-    draw the title above, the legend on the left and, with `labels`, each pipe's id beside its longest run
-    that has room for it. Returns a PIL image."""
+                 title: Optional[str] = None, pose: Optional[np.ndarray] = None, labels: bool = False,
+                 room_for: Optional[Sequence[Legend]] = None):
+    """Render with pyrender on OSMesa into the part of the picture that view_size leaves (for the legend
+    `room_for`, default `legend`: panels that share a camera share it), framed to fill it; draw the title
+    above, the legend on the left and, with `labels`, each pipe's id on its longest run whose tag overlaps no
+    tag placed before (else its longest run). Returns a PIL image."""
     _need_osmesa()
     import pyrender
     from PIL import Image, ImageDraw, ImageFont
 
-    inner = view_size(size, legend, bool(title))
+    inner = view_size(size, legend if room_for is None else room_for, bool(title))
     w, h = inner
     sc = pyrender.Scene(bg_color=(1.0, 1.0, 1.0, 1.0), ambient_light=(0.35, 0.35, 0.35))
     for name, geom in model.geometry.items():
@@ -341,8 +343,8 @@ def render_image(model, legend: Sequence[Legend], room, size=(1280, 960), view: 
 
 
 def _draw_labels(img, tags, pose, size, font) -> None:
-    """Each pipe's id on a white tag at the middle of its longest run whose tag overlaps no tag placed before
-    (else of its longest run)."""
+    """Each pipe's id on a white tag centred on the middle of its longest run whose tag overlaps no tag placed
+    before (else of its longest run), kept whole inside the picture."""
     from PIL import Image, ImageDraw
 
     layer = Image.new("RGBA", img.size, (0, 0, 0, 0))

@@ -171,14 +171,17 @@ def figure3(layout_dir: Path, out_dir: Path, presets=tuple(PRESETS), methods=MET
         check_scene(layout, str(layout_dir / f"{m}__{w}" / f"{name}.layout.yaml"), scene)
     # As the paper's: two panels, (a) DRL and (b) A*, from one camera.
     both, _ = build_model(scene, [lay["drl", main], lay["astar", main]], ["DRL", "A*"])
-    _, legend = build_model(scene, [lay["astar", main]], ["A*"], by_system=False)  # as each panel's
-    pose = choose_pose(both, scene.room, "iso", view_size(size, legend, title=True))
+    panels_of = (("(a) DRL", "drl"), ("(b) A*", "astar"))
+    models = {m: build_model(scene, [lay[m, main]], [_label(m)], by_system=False) for _, m in panels_of}
+    room_for = [item for _, legend in models.values() for item in legend]  # both panels keep the same view
+    pose = choose_pose(both, scene.room, "iso", view_size(size, room_for, title=True))
     panels = []
-    for tag, m in (("(a) DRL", "drl"), ("(b) A*", "astar")):
-        model, legend = build_model(scene, [lay[m, main]], [_label(m)], by_system=False)  # a colour per method
+    for tag, m in panels_of:
+        model, legend = models[m]  # a colour per method
         c = lay[m, main].routes[0].metrics
         panels.append(render_image(model, legend, scene.room, size, "iso",
-                                   f"{tag}: {c.length_cells} cells, {c.elbows} elbows, cost {c.cost:g}", pose))
+                                   f"{tag}: {c.length_cells} cells, {c.elbows} elbows, cost {c.cost:g}", pose,
+                                   room_for=room_for))
     from PIL import Image
 
     fig = Image.new("RGB", (2 * size[0], size[1]), "white")

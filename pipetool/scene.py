@@ -126,6 +126,7 @@ class _PipeIn(_Strict):
 class _IfcIn(_Strict):
     file: str
     storey: str
+    storey_id: Optional[str] = None  # its GlobalId (scenes imported before it was recorded have none)
     schema_: str = Field(alias="schema")
     unit_scale: float
     origin: tuple[float, float, float]

@@ -215,6 +215,41 @@ def ids_failures(ids_path: Path, model_path: Path) -> list[str]:
             for s in ids.specifications if not s.status]
 
 
+def triangulate(f, pieces, unit: float) -> tuple[list[np.ndarray], int]:
+    """ifcopenshell's triangulation of the pieces in world metres, and how many elbows were checked: every
+    vertex of an elbow lies on its torus (the pipe radius from its arc, within the sweep's angle). `unit`:
+    model length units per metre."""
+    import ifcopenshell.util.unit
+
+    angle_unit = float(ifcopenshell.util.unit.calculate_unit_scale(f, "PLANEANGLEUNIT")) or 1.0
+    settings = geom.settings()
+    settings.set("use-world-coords", True)
+    by_id = {e.id(): e for e in pieces}
+    it = geom.iterator(settings, f, 1, include=pieces)
+    assert it.initialize()
+    verts, on_arcs = [], 0
+    while True:
+        shape = it.get()
+        v = np.asarray(shape.geometry.verts).reshape(-1, 3)
+        verts.append(v)
+        el = by_id[shape.id]
+        solid = el.Representation.Representations[0].Items[0]
+        if solid.is_a("IfcRevolvedAreaSolid"):
+            r = pset(el, "Pipetool_Pipe")["NominalDiameter"] / 2
+            m = np.linalg.inv(world(el.ObjectPlacement))
+            local = (m[:3, :3] @ (v * unit).T).T + m[:3, 3]  # model units, in the elbow's frame
+            big = solid.Axis.Location.Coordinates[0]
+            rho = np.hypot(local[:, 0] - big, local[:, 2])
+            assert np.abs(np.hypot(rho - big, local[:, 1]) - r).max() < 0.02 * r, el.Name
+            phi = np.arctan2(local[:, 2], big - local[:, 0])
+            assert phi.min() > -1e-3 and phi.max() < solid.Angle * angle_unit + 1e-3, el.Name
+            on_arcs += 1
+        if not it.next():
+            break
+    assert len(verts) == len(pieces)
+    return verts, on_arcs
+
+
 IDS = Path(__file__).parent / "data"
 
 
@@ -283,42 +318,11 @@ def test_import_route_export_round_trip(schema, small, small2x3, tmp_path, cli, 
             if solid.is_a("IfcRevolvedAreaSolid"):  # 1.5 x the diameter, or down to 1 x where the runs are short
                 assert 100.0 - 1e-6 <= bend["BendRadius"] <= 150.0 + 1e-6
                 assert bend["BendRadius"] == pytest.approx(solid.Axis.Location.Coordinates[0])
-    # Connected ports coincide: the pieces meet end to end.
-    names = {e.Name for e in list(segs) + list(fittings)}
-    pairs = [c for c in f.by_type("IfcRelConnectsPorts") if c.RelatingPort.Name.rsplit(" ", 1)[0] in names]
-    assert pairs
-    for c in pairs:
-        a, b = (world(p.ObjectPlacement)[:3, 3] for p in (c.RelatingPort, c.RelatedPort))
-        assert np.abs(a - b).max() < 1e-6, (c.RelatingPort.Name, c.RelatedPort.Name, a, b)
-    # The geometry sits where the routes are: ifcopenshell triangulates every piece, and in world metres their
-    # extent is the routes' extent, widened by at most the pipe radius (not at all along a pipe's own axis
-    # where it ends on a face). Every vertex of an elbow lies on its torus: the pipe radius from its arc.
-    settings = geom.settings()
-    settings.set("use-world-coords", True)
-    pieces = list(segs) + list(fittings)
-    by_id = {e.id(): e for e in pieces}
-    it = geom.iterator(settings, f, 1, include=pieces)
-    assert it.initialize()
-    verts, shapes, on_arcs = [], 0, 0
-    while True:
-        shape = it.get()
-        v = np.asarray(shape.geometry.verts).reshape(-1, 3)
-        verts.append(v)
-        shapes += 1
-        el = by_id[shape.id]
-        solid = el.Representation.Representations[0].Items[0]
-        if solid.is_a("IfcRevolvedAreaSolid"):
-            m = np.linalg.inv(world(el.ObjectPlacement))
-            local = (m[:3, :3] @ (v * 1000).T).T + m[:3, 3]  # millimetres, in the elbow's frame
-            big = solid.Axis.Location.Coordinates[0]
-            rho = np.hypot(local[:, 0] - big, local[:, 2])
-            assert np.abs(np.hypot(rho - big, local[:, 1]) - 50.0).max() < 1.0
-            phi = np.arctan2(local[:, 2], big - local[:, 0])
-            assert phi.min() > -1e-3 and phi.max() < solid.Angle + 1e-3
-            on_arcs += 1
-        if not it.next():
-            break
-    assert shapes == len(pieces) and on_arcs == back["swept"]
+    assert back["joints"] == []  # connected ports coincide, and each piece's ports are at its solid's ends
+    verts, on_arcs = triangulate(f, list(segs) + list(fittings), 1000.0)
+    assert on_arcs == back["swept"]
+    # The geometry sits where the routes are: in world metres the pieces' extent is the routes' extent, widened
+    # by at most the pipe radius (not at all along a pipe's own axis where it ends on a face).
     got = np.concatenate(verts)
     pts = np.concatenate([np.asarray(r.points) for r in lay.routes]) + np.array(scene.ifc["origin"])
     lo, hi = got.min(axis=0) - pts.min(axis=0), got.max(axis=0) - pts.max(axis=0)
@@ -425,6 +429,10 @@ def test_real_office_storey(tmp_path, cli):
     angles = {round(i.Angle, 9) for b in f.by_type("IfcFlowFitting") if b.Representation
               for i in b.Representation.Representations[0].Items if i.is_a("IfcRevolvedAreaSolid")}
     assert angles == {90.0}
+    assert back["joints"] == []
+    pieces = [e for e in f.by_type("IfcFlowSegment") + f.by_type("IfcFlowFitting") if pset(e, "Pipetool_Pipe")]
+    _, on_arcs = triangulate(f, pieces, 1000.0)  # the elbows on their arcs, in millimetres and degrees
+    assert on_arcs == back["swept"] > 0
     assert schema_problems(out) == []  # the model itself has none either
     assert ids_failures(IDS / "pipes-ifc2x3.ids", out) == []
 
@@ -507,3 +515,59 @@ def test_export_bend_radius_option(small, cli, tmp_path, write_yaml):
     assert max(radii[2.5]) <= 0.25 + 1e-9 and max(radii[2.5]) > 0.1
     r = cli("export", str(lay), "--ifc", str(tmp_path / "x.ifc"), "--bend-radius", "0.5")
     assert r.exit_code == 2 and "--bend-radius" in r.stderr and not (tmp_path / "x.ifc").exists()
+
+
+def test_read_back_finds_joints_that_do_not_meet(small, cli, tmp_path, write_yaml):
+    """The read-back is a check of the geometry: a segment moved off its neighbours, or an elbow revolved the
+    other way, is reported, though the lengths it sums stay the same."""
+    ports = write_yaml({"coords": "model", "pipes": [
+        {"id": "a", "start": [0.0, 3500.0, 2500.0], "end": [6000.0, 500.0, 2500.0], "diameter": 0.1}]}, "p.yaml")
+    scene, lay, out = tmp_path / "s.yaml", tmp_path / "l.yaml", tmp_path / "o.ifc"
+    assert cli("import", str(small), "--storey", "Ground", "--region", "0,0,6,4", "--ports", str(ports),
+               "--out", str(scene)).exit_code == 0
+    assert cli("route", str(scene), "--out", str(lay)).exit_code == 0
+    assert cli("export", str(lay), "--ifc", str(out)).exit_code == 0
+    good = read_back(out)
+    assert good["joints"] == [] and good["swept"] > 0
+    assert good["centreline_m"] < good["length_m"]  # an elbow's arc is shorter than its two legs
+    for mutate in ("move", "flip"):
+        f = ifcopenshell.open(str(out))
+        if mutate == "move":
+            seg = f.by_type("IfcPipeSegment")[1]
+            p = seg.ObjectPlacement.RelativePlacement.Location
+            p.Coordinates = (p.Coordinates[0] + 5.0, *p.Coordinates[1:])
+        else:
+            elbow = next(b for b in f.by_type("IfcPipeFitting")
+                         if b.Representation.Representations[0].Items[0].is_a("IfcRevolvedAreaSolid"))
+            elbow.Representation.Representations[0].Items[0].Axis.Axis.DirectionRatios = (0.0, -1.0, 0.0)
+        bad = tmp_path / f"{mutate}.ifc"
+        f.write(str(bad))
+        back = read_back(bad)
+        assert back["length_m"] == pytest.approx(good["length_m"]) and back["joints"], mutate
+
+
+def test_export_into_finds_the_storey_by_its_global_id(small, cli, tmp_path, write_yaml):
+    """Two storeys of one name: the export goes into the one the scene records by GlobalId (storey_id), not
+    the first of that name in the file."""
+    f = ifcopenshell.open(str(small))
+    ground, first = sorted(f.by_type("IfcBuildingStorey"), key=lambda s: s.Name != "Ground")
+    first.Name = "Ground"  # both named Ground; the file lists the one at 0 m first
+    twins = tmp_path / "twins.ifc"
+    f.write(str(twins))
+    ports = write_yaml({"coords": "model", "pipes": [
+        {"id": "a", "start": [0.0, 3500.0, 2500.0], "end": [6000.0, 500.0, 2500.0], "diameter": 0.1}]}, "p.yaml")
+    scene, lay = tmp_path / "s.yaml", tmp_path / "l.yaml"
+    assert cli("import", str(twins), "--storey", "0", "--region", "0,0,6,4", "--ports", str(ports),
+               "--out", str(scene)).exit_code == 0
+    assert load_scene(scene).ifc["storey_id"] == ground.GlobalId
+    assert cli("route", str(scene), "--out", str(lay)).exit_code == 0
+    # A scene that records the other storey of that name (as an import of it would) goes there.
+    other = tmp_path / "other.yaml"
+    other.write_text(scene.read_text().replace(f"storey_id: {ground.GlobalId}", f"storey_id: {first.GlobalId}"))
+    other_lay = tmp_path / "other.layout.yaml"
+    assert cli("route", str(other), "--out", str(other_lay)).exit_code == 0
+    for layout, want in ((lay, ground.GlobalId), (other_lay, first.GlobalId)):
+        out = tmp_path / f"{want}.ifc"
+        assert cli("export", str(layout), "--ifc", str(out), "--into", str(twins)).exit_code == 0
+        g = ifcopenshell.open(str(out))
+        assert {p.ContainedInStructure[0].RelatingStructure.GlobalId for p in g.by_type("IfcPipeSegment")} == {want}

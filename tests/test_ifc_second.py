@@ -21,7 +21,7 @@ ifcopenshell = pytest.importorskip("ifcopenshell")
 import ifcopenshell.api  # noqa: E402
 
 from conftest import Run  # noqa: E402
-from test_ifc import IDS, ids_failures, placed as placed_at, run, schema_problems  # noqa: E402
+from test_ifc import IDS, ids_failures, placed as placed_at, run, schema_problems, triangulate  # noqa: E402
 
 from pipetool.grid import blocked_grid  # noqa: E402
 from pipetool.ifc import read_back  # noqa: E402
@@ -256,6 +256,10 @@ def test_export_into_the_house_and_alone(house, routed, cli, tmp_path):
         assert back["systems"] == 3 and back["connections"] == back["segments"] + back["bends"] - len(lay.routes)
         assert schema_problems(out) == []  # with --into, the house's own entities too
         assert ids_failures(IDS / "pipes-ifc4.ids", out) == []
+        assert back["joints"] == []
+        f = ifcopenshell.open(str(out))
+        _, on_arcs = triangulate(f, f.by_type("IfcPipeSegment") + f.by_type("IfcPipeFitting"), 1000.0 if into else 1.0)
+        assert on_arcs == back["swept"] > 0
     assert hashlib.sha256(house["path"].read_bytes()).hexdigest() == before
     # --into keeps the house and puts the pipes in the unnamed ground storey, found by its GlobalId.
     f = ifcopenshell.open(str(tmp_path / "into.ifc"))

@@ -159,8 +159,9 @@ def test_render_errors(cli, routed, write_yaml, tmp_path):
     p, a, _ = routed
     r = cli("render", a, "--out", tmp_path / "x.jpg")
     assert r.exit_code == 2 and r.stderr == f"Error: --out: {tmp_path / 'x.jpg'} must end in .png or .glb\n"
-    r = cli("render", a, "--out", tmp_path / "x.png", "--size", "big")
-    assert r.exit_code == 2
+    for size in ("big", "160x120", "319x240", "320x239"):
+        r = cli("render", a, "--out", tmp_path / "x.png", "--size", size)
+        assert r.exit_code == 2 and "320 to 8192 wide and 240 to 8192 high" in r.stderr, size
     other = write_yaml(tiny_scene(name="other", room=[1.2, 0.6, 0.5]), "other.yaml")
     r = cli("render", other, a, "--out", tmp_path / "x.png")
     assert r.exit_code == 1 and r.stderr.startswith(f"Error: {a}: scene_sha256: other is another scene than the one this layout was routed on, or has changed since (file ")
