@@ -18,7 +18,7 @@ METHODS := dijkstra astar drl
 RUNS := $(foreach m,$(METHODS),$(foreach w,$(PRESETS),$(m)__$(w)))
 .SECONDEXPANSION:
 
-.PHONY: help setup test bench bench-drl bench-multi bench-ifc demo-ifc compare-training reproduce clean train ablations
+.PHONY: help setup test bench bench-drl bench-multi bench-ifc bench-storey demo-ifc compare-training reproduce clean train ablations
 
 # $(call apt,PACKAGES): install Debian packages, with sudo when not root.
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
@@ -61,6 +61,10 @@ bench-multi: $(STAMP)  ## 10 mixed pipes in 100 rooms against sequential routing
 
 bench-ifc: $(STAMP)  ## importing a storey of the shared office model: time and peak memory (fresh processes)
 	$(PY) benchmarks/bench_ifc.py
+
+STOREY_PIPES ?= 10,100,300
+bench-storey: $(STAMP)  ## 10, 100 and 300 pipes across Level 2 of the office model, and one 1 % drainage pipe (fresh processes)
+	$(PY) benchmarks/bench_storey.py --pipes $(STOREY_PIPES)
 
 # `make demo-ifc`: a real building, in and out. Outputs under DEMO; the picture goes to renders/.
 IFC_MODEL ?= ../shared/data/ifc/hhs-office-construction.ifc

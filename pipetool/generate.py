@@ -2,7 +2,8 @@
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+import math
+from dataclasses import dataclass, replace
 from typing import Optional
 
 import numpy as np
@@ -204,3 +205,84 @@ def generate_room(seed: int, index: int, cfg: GenConfig = GenConfig(), name: str
             return Scene(name=name, room=room, obstacles=tuple(obstacles), pipes=tuple(pipes), cell=CELL)  # type: ignore
     raise UsageError(f"gen: could not place {cfg.pipes} pipe(s) with distinct, connected wall ports in "
                      f"{MAX_ATTEMPTS} rooms; ask for fewer pipes or less clutter")
+
+
+#: storey_pipes: diameters in metres, and the systems besides drainage (heating keeps 0.05 m clearance).
+STOREY_DIAMETERS = (0.05, 0.1, 0.1, 0.15, 0.2)
+STOREY_SYSTEMS = ("water", "water", "heating", "sprinkler", "gas", "cable")
+
+
+def _storey_anchor(rng: np.random.Generator, scene: Scene, columns, z: int) -> tuple[tuple, Optional[str], Optional[str]]:
+    """A port position at height cell z: on one of the four side faces (7 in 10), else beside a column (a
+    riser's tee-off), heading away from it. Returns (point, start_dir, end_dir)."""
+    nx, ny, _ = scene.shape
+    c = scene.cell
+    if not columns or rng.random() < 0.7:
+        p = _wall_port(rng, scene.shape, int(rng.integers(4)))
+        return (p[0], p[1], round((z + 0.5) * c, 4) + 0.0), None, None
+    col = columns[int(rng.integers(len(columns)))]
+    side = int(rng.integers(4))  # 0: -x face, 1: +x, 2: -y, 3: +y
+    axis, up = side // 2, side % 2
+    p = [0.0, 0.0, (z + 0.5) * c]
+    other = 1 - axis
+    p[axis] = col.max[axis] + 0.5 * c if up else col.min[axis] - 0.5 * c
+    p[other] = (math.floor((col.min[other] + col.max[other]) / 2 / c) + 0.5) * c
+    away = ("+" if up else "-") + "xyz"[axis]
+    back = ("-" if up else "+") + "xyz"[axis]
+    return tuple(round(v, 4) + 0.0 for v in p), away, back  # type: ignore[return-value]
+
+
+def storey_pipes(scene: Scene, n: int, seed: int = 0, drainage: float = 0.2,
+                 drain_slope: Optional[float] = DRAIN_SLOPE) -> Scene:
+    """The scene with n pipes across it, as a storey carries them: ports on the four side faces and beside
+    columns (risers), at least half the storey's width apart; a `drainage` share of drainage with
+    `drain_slope` as min_slope (starting high, ending low enough for the fall), the rest water, heating (with
+    0.05 m clearance), sprinkler, gas and cable; diameters 0.05-0.2 m. Ports keep clear of each other for
+    the thickest body. Pure: the same scene, n and seed give the same pipes."""
+    from scipy import ndimage
+
+    from .grid import blocked_grid
+
+    rng = np.random.default_rng([seed, n])
+    blocked = blocked_grid(scene)
+    labels, _ = ndimage.label(~blocked)
+    nx, ny, nz = scene.shape
+    columns = [o for o in scene.obstacles if o.kind == "column"
+               and all(0 < o.min[a] and o.max[a] < scene.room[a] for a in (0, 1))]
+    span = (nx + ny) / 2
+    pipes: list[Pipe] = []
+    used: list[tuple[int, int, int]] = []
+    tries = 0
+    drains = [int(round((k + 1) * drainage)) - int(round(k * drainage)) for k in range(n)]  # the share, spread
+    while len(pipes) < n:
+        tries += 1
+        if tries > 400 * n:
+            raise UsageError(f"storey_pipes: could place only {len(pipes)} of {n} pipes with clear, connected "
+                             f"ports in {scene.name!r}")
+        k = len(pipes)
+        system = "drainage" if drains[k] else str(rng.choice(STOREY_SYSTEMS))
+        diameter = float(rng.choice(STOREY_DIAMETERS))
+        top = nz - 3 - int(rng.integers(0, max(1, nz // 3)))  # services run in the top of the space
+        if system == "drainage":
+            za, zb = top, int(rng.integers(2, max(3, nz // 3)))
+        else:
+            za = zb = top
+        (a, sd, _), (b, _, ed) = _storey_anchor(rng, scene, columns, za), _storey_anchor(rng, scene, columns, zb)
+        ca, cb = point_cell(a, scene.cell, scene.shape), point_cell(b, scene.cell, scene.shape)
+        run = abs(ca[0] - cb[0]) + abs(ca[1] - cb[1])
+        if blocked[ca] or blocked[cb] or labels[ca] != labels[cb] or run < span / 2:
+            continue
+        if any(max(abs(u - v) for u, v in zip(c, o)) < 5 for c in (ca, cb) for o in used):
+            continue  # room around each port for the thickest body and its clearance
+        slope = None
+        if system == "drainage" and drain_slope is not None:
+            if (ca[2] - cb[2]) < run * drain_slope + 2:
+                continue  # not enough height for the fall
+            slope = drain_slope
+        pipe = Pipe(id=f"{system[:3]}{len(pipes) + 1}", start=a, end=b, diameter=diameter, system=system,
+                    clearance=0.05 if system == "heating" else 0.0, min_slope=slope, start_dir=sd, end_dir=ed)
+        if not _ports_fit(scene, blocked, pipe):
+            continue
+        used += [ca, cb]
+        pipes.append(pipe)
+    return replace(scene, pipes=tuple(pipes), sha256=None)

@@ -118,6 +118,71 @@ def install_field(blocked: np.ndarray, support: Optional[np.ndarray] = None,
     return d
 
 
+@numba.njit(cache=True)
+def _install_at(blocked, support, faces, cap, i, j, k):
+    # install_field at one cell, by walking the six directions (as the sweeps count).
+    nx, ny, nz = blocked.shape
+    if blocked[i, j, k]:
+        return 0
+    best = cap
+    for h in range(6):
+        a = h // 2
+        step = 1 if h % 2 == 0 else -1
+        x, y, z = i, j, k
+        run = 0
+        while run < best:
+            if a == 0:
+                x += step
+            elif a == 1:
+                y += step
+            else:
+                z += step
+            if x < 0 or y < 0 or z < 0 or x >= nx or y >= ny or z >= nz:
+                if faces[h]:
+                    best = run
+                break
+            if blocked[x, y, z]:
+                if support[x, y, z]:
+                    best = run
+                break
+            run += 1
+    return best
+
+
+@numba.njit(cache=True)
+def _install_patch(blocked, support, faces, cap, d, lo, hi):
+    # Recompute d on every cell of every axis line through the box [lo, hi) (the cells whose walks may
+    # cross it).
+    nx, ny, nz = blocked.shape
+    for j in range(lo[1], hi[1]):  # lines along x
+        for k in range(lo[2], hi[2]):
+            for i in range(nx):
+                d[i, j, k] = _install_at(blocked, support, faces, cap, i, j, k)
+    for i in range(lo[0], hi[0]):  # along y
+        for k in range(lo[2], hi[2]):
+            for j in range(ny):
+                d[i, j, k] = _install_at(blocked, support, faces, cap, i, j, k)
+    for i in range(lo[0], hi[0]):  # along z
+        for j in range(lo[1], hi[1]):
+            for k in range(nz):
+                d[i, j, k] = _install_at(blocked, support, faces, cap, i, j, k)
+
+
+def install_field_patched(d: np.ndarray, blocked: np.ndarray, support: np.ndarray, faces: Sequence[bool],
+                          boxes) -> np.ndarray:
+    """install_field of `blocked` and `support`, given `d`, that of a grid differing from them only inside
+    `boxes` ((lo, hi) index triples, hi exclusive): a copy of d recomputed on the axis lines through the boxes,
+    the only cells whose walks can cross a changed cell."""
+    blocked = np.ascontiguousarray(blocked, dtype=np.bool_)
+    support = np.ascontiguousarray(support & blocked, dtype=np.bool_)
+    out = d.copy()
+    f = np.array([bool(v) for v in faces], dtype=np.bool_)
+    for lo, hi in boxes:
+        _install_patch(blocked, support, f, MAX_INSTALL, out, np.array(lo, dtype=np.int64),
+                       np.array(hi, dtype=np.int64))
+    return out
+
+
 def support_runs(blocked: np.ndarray, support: Optional[np.ndarray] = None,
                  faces: Sequence[bool] = (True,) * 6) -> np.ndarray:
     """(6, nx, ny, nz) int32: install_field's candidate along each heading, capped at MAX_INSTALL (also where

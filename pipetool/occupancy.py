@@ -84,16 +84,33 @@ def forbidden_alone(static: np.ndarray, fp: Footprint, ports: tuple[Port, Port],
     clearance) would touch a support, the obstacle cells `support` (default: every obstacle) or a room face
     that is one (`faces`, per heading, as grid.support_faces): the grid the installation distance walks on."""
     support = static if support is None else support
-    pad = fp.lo + fp.hi + fp.gap + 1
     if fp.k == 1 and fp.gap == 0:
         return static.copy(), support & static
+    out, sup, _ = carve(grown_parts(static, fp, support, faces), fp, ports)
+    return out, sup
+
+
+@dataclass(frozen=True)
+class Grown:
+    """What forbidden_alone computes for a footprint before its ports: the obstacles and the room's outside
+    grown by the body and clearance (`forbidden`), its support cells (`support`), and the obstacles alone
+    grown (`obstacles`, for the carve near a face port). Shared by every pipe of the footprint."""
+
+    forbidden: np.ndarray
+    support: np.ndarray
+    obstacles: np.ndarray
+
+
+def grown_parts(static: np.ndarray, fp: Footprint, support: np.ndarray, faces: Sequence[bool]) -> Grown:
+    pad = fp.lo + fp.hi + fp.gap + 1
     # Obstacles, and the room's outside as a solid shell, grown by the body and its clearance.
     shape = tuple(n + 2 * pad for n in static.shape)
     inner = tuple(slice(pad, pad + n) for n in static.shape)
     solid = np.ones(shape, dtype=bool)
     solid[inner] = static
     neg, pos = fp.hi + fp.gap, fp.lo + fp.gap
-    grown = grow(solid, neg, pos)[inner]
+    grown = np.ascontiguousarray(grow(solid, neg, pos)[inner])
+    del solid
     solid_sup = np.zeros(shape, dtype=bool)
     solid_sup[inner] = support & static
     for h in range(6):  # the shell beyond each face that is a support: heading h reaches face (h // 2, h even)
@@ -101,20 +118,43 @@ def forbidden_alone(static: np.ndarray, fp: Footprint, ports: tuple[Port, Port],
             idx = [slice(None)] * 3
             idx[h // 2] = slice(pad + static.shape[h // 2], None) if h % 2 == 0 else slice(0, pad)
             solid_sup[tuple(idx)] = True
-    grown_sup = grow(solid_sup, neg, pos)[inner]
-    obstacles = grow(np.pad(static, pad), neg, pos)[inner]
-    out = grown
+    grown_sup = np.ascontiguousarray(grow(solid_sup, neg, pos)[inner])
+    del solid_sup
+    obstacles = np.ascontiguousarray(grow(np.pad(static, pad), neg, pos)[inner])
+    return Grown(grown, grown_sup & grown, obstacles)
+
+
+def carve(parts: Grown, fp: Footprint, ports: tuple[Port, Port]) -> tuple[np.ndarray, np.ndarray, list]:
+    """(forbidden, support, boxes) of one pipe: its footprint's grown grid, where the body may pass through
+    the wall a face port is on, near the port, along its axis, as a pipe through a wall does; `boxes` are
+    the (lo, hi) index ranges changed. Without face ports, the shared arrays themselves."""
+    shape = parts.forbidden.shape
+    boxes, out = [], parts.forbidden
     for port in ports:  # let the body pass through the port's own wall near the port
         if port.face is None:
             continue
+        if out is parts.forbidden:
+            out = parts.forbidden.copy()
         axis, side = port.face
         reach = fp.lo + fp.hi + fp.gap
-        idx = [slice(max(0, port.ijk[a] - reach), port.ijk[a] + reach + 1) for a in range(3)]
-        idx[axis] = slice(0, reach + 1) if side == 0 else slice(static.shape[axis] - reach - 1, None)
-        near = tuple(idx)
+        lo = [max(0, port.ijk[a] - reach) for a in range(3)]
+        hi = [min(shape[a], port.ijk[a] + reach + 1) for a in range(3)]
+        if side == 0:
+            lo[axis], hi[axis] = 0, min(shape[axis], reach + 1)
+        else:  # as the slice (n - reach - 1):, which counts from the end when n is that small
+            s = shape[axis] - reach - 1
+            lo[axis], hi[axis] = (s if s >= 0 else max(0, shape[axis] + s)), shape[axis]
+        near = tuple(slice(a, b) for a, b in zip(lo, hi))
         # Near the port, only what the wall itself does not cause: obstacles and the other faces.
-        out[near] = obstacles[near] | _other_faces(static.shape, fp, axis)[near]
-    return out, grown_sup & out
+        out[near] = parts.obstacles[near] | _other_faces(shape, fp, axis)[near]
+        boxes.append((tuple(lo), tuple(hi)))
+    if out is parts.forbidden:
+        return out, parts.support, boxes
+    sup = parts.support.copy()
+    for lo, hi in boxes:
+        near = tuple(slice(a, b) for a, b in zip(lo, hi))
+        sup[near] &= out[near]
+    return out, sup, boxes
 
 
 def with_placed(alone: np.ndarray, fp: Footprint, placed: Sequence[tuple[np.ndarray, Footprint]]) -> np.ndarray:

@@ -9,13 +9,14 @@ take a PipeProblem.
 
 from __future__ import annotations
 
+from collections import OrderedDict
 from dataclasses import dataclass, field
 from typing import Optional, Sequence
 
 import numpy as np
 
-from .grid import Port, blocked_grid, install_field, pipe_ports, scene_supports
-from .occupancy import Footprint, footprint, forbidden_alone, usable_cells, with_placed
+from .grid import Port, blocked_grid, install_field, install_field_patched, pipe_ports, scene_supports
+from .occupancy import Footprint, Grown, carve, footprint, grown_parts, usable_cells, with_placed
 from .scene import Scene
 
 
@@ -95,30 +96,92 @@ class RouteResult:
     """Learned router: of time_s, the part spent on observations and masks."""
 
 
+class _PerPipe:
+    """One of SceneProblems' per-pipe arrays as a read-only sequence: pipe n's is made on demand."""
+
+    def __init__(self, owner: "SceneProblems", which: int):
+        self._owner, self._which = owner, which
+
+    def __getitem__(self, n: int) -> np.ndarray:
+        return self._owner._arrays(n)[self._which]
+
+    def __len__(self) -> int:
+        return len(self._owner.ports)
+
+
+#: SceneProblems keeps the arrays of this many pipes whose ports change their grid (the others share theirs).
+KEEP_PIPES = 4
+
+
 class SceneProblems:
     """What routing a scene's pipes shares, built once: obstacles, ports, footprints, and for each pipe its
     grid grown for its body (`alone`, no other pipes), its usable cells alone (`hard`, other pipes' ports
-    reserved) and its installation distances `d`."""
+    reserved) and its installation distances `d`.
+
+    Pipes of one footprint share one grown grid and its d; a pipe with a port on a face of the room differs
+    from it only near that port (occupancy.carve), and its d only on the axis lines through there
+    (grid.install_field_patched). So a storey of many pipes holds a few grids, not one per pipe: a pipe's
+    own arrays are made when asked for, and the last KEEP_PIPES kept."""
 
     def __init__(self, scene: Scene):
         self.scene = scene
-        self.static = blocked_grid(scene)
+        self.static = _frozen(blocked_grid(scene))
         support, faces = scene_supports(scene)
+        self._support = _frozen(support & self.static)
         self.ports: list[tuple[Port, Port]] = [pipe_ports(scene, p) for p in scene.pipes]
         self.fps: list[Footprint] = [footprint(p, scene.cell) for p in scene.pipes]
         self.faces = faces
-        self.alone: list[np.ndarray] = []
-        self.support: list[np.ndarray] = []
-        self.d: list[np.ndarray] = []
-        for n in range(len(scene.pipes)):
-            forbidden, sup = forbidden_alone(self.static, self.fps[n], self.ports[n], support, faces)
-            self.alone.append(forbidden)
-            self.support.append(sup)
-            self.d.append(install_field(forbidden, sup, faces))
-        self.hard = [usable_cells(a, self.ports, n) for n, a in enumerate(self.alone)]
+        self._grown: dict[Footprint, Grown] = {}
+        self._d_of: dict[Footprint, np.ndarray] = {}
+        self._cache: OrderedDict[int, tuple] = OrderedDict()
+        self.alone = _PerPipe(self, 0)
+        self.support = _PerPipe(self, 1)
+        self.d = _PerPipe(self, 2)
+        self.hard = _PerPipe(self, 3)
         self.no_up = [p.system == "drainage" for p in scene.pipes]
         self.max_run = [p.max_run for p in scene.pipes]
-        self._memo: list[dict] = [{} for _ in scene.pipes]
+        self._memo: OrderedDict[int, dict] = OrderedDict()
+
+    def _shared(self, fp: Footprint) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """The footprint's grid before any port, its support cells and its d (computed once)."""
+        if fp not in self._d_of:
+            if fp.k == 1 and fp.gap == 0:
+                self._grown[fp] = Grown(self.static, self._support, self.static)
+            else:
+                g = grown_parts(self.static, fp, self._support, self.faces)
+                self._grown[fp] = Grown(*(_frozen(a) for a in (g.forbidden, g.support, g.obstacles)))
+            g = self._grown[fp]
+            self._d_of[fp] = _frozen(install_field(g.forbidden, g.support, self.faces))
+        g = self._grown[fp]
+        return g.forbidden, g.support, self._d_of[fp]
+
+    def _arrays(self, n: int) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        """(alone, support, d, hard) of pipe n."""
+        if n in self._cache:
+            self._cache.move_to_end(n)
+            return self._cache[n]
+        fp = self.fps[n]
+        forbidden, support, d = self._shared(fp)
+        if not (fp.k == 1 and fp.gap == 0):  # a face port lets the body through its wall: this pipe's own grid
+            forbidden, support, boxes = carve(self._grown[fp], fp, self.ports[n])
+            if boxes:
+                d = install_field_patched(d, forbidden, support, self.faces, boxes)
+        out = tuple(_frozen(a) for a in (forbidden, support, d, usable_cells(forbidden, self.ports, n)))
+        self._cache[n] = out
+        while len(self._cache) > KEEP_PIPES:
+            self._cache.popitem(last=False)
+        return out
+
+    def memo(self, n: int) -> dict:
+        """What solvers keep for pipe n across its searches (the drainage heuristic), for the last two pipes
+        asked: such fields are as large as a search's own arrays."""
+        if n in self._memo:
+            self._memo.move_to_end(n)
+        else:
+            self._memo[n] = {}
+            while len(self._memo) > 2:
+                self._memo.popitem(last=False)
+        return self._memo[n]
 
     def blocked(self, n: int, placed: Sequence[tuple[np.ndarray, Footprint]] = ()) -> np.ndarray:
         """Cells pipe n's centreline may not use with `placed` (cells, footprint) routed: grown for its body."""
@@ -126,9 +189,9 @@ class SceneProblems:
 
     def problem(self, n: int, placed: Sequence[tuple[np.ndarray, Footprint]] = ()) -> PipeProblem:
         """Pipe n's problem with `placed` (cells, footprint) as obstacles."""
-        blocked = self.blocked(n, placed)
-        usable = usable_cells(blocked, self.ports, n) if placed else self.hard[n]
+        alone, support, d, hard = self._arrays(n)
+        blocked = with_placed(alone, self.fps[n], placed) if placed else alone
+        usable = usable_cells(blocked, self.ports, n) if placed else hard
         start, end = self.ports[n]
-        return PipeProblem(self.scene.pipes[n].id, usable, blocked, self.d[n], start, end, self.fps[n],
-                           self.no_up[n], self.max_run[n], self.hard[n], self._memo[n], self.alone[n],
-                           self.support[n], self.faces)
+        return PipeProblem(self.scene.pipes[n].id, usable, blocked, d, start, end, self.fps[n],
+                           self.no_up[n], self.max_run[n], hard, self.memo(n), alone, support, self.faces)

@@ -36,18 +36,18 @@ def _find(prep: SceneProblems, n: int, usable: np.ndarray, weights: Weights, sol
 
 
 #: Peak memory of routing, per grid cell (measured with `ru_maxrss` on 3.6 M-cell rooms: 120 B for one pipe,
-#: about 9 B more for each further pipe, more for thick pipes' dilations), with some margin; plus 1 B per pipe
-#: for its support mask (SceneProblems.support), added since.
+#: more for thick pipes' dilations), with some margin. Pipes of one footprint share their grids
+#: (SceneProblems), so the per-pipe part is per distinct footprint.
 BYTES_PER_CELL = 130
-BYTES_PER_CELL_PER_PIPE = 13
+BYTES_PER_CELL_PER_FOOTPRINT = 13
 BYTES_PER_CELL_THICK = 40
 
 
 def memory_needed(scene: Scene) -> int:
     """Bytes route_scene needs at its peak for this scene, estimated before anything is allocated."""
     nx, ny, nz = scene.shape
-    fps = [footprint(p, scene.cell) for p in scene.pipes]
-    per_cell = (BYTES_PER_CELL + BYTES_PER_CELL_PER_PIPE * max(0, len(fps) - 1)
+    fps = {footprint(p, scene.cell) for p in scene.pipes}
+    per_cell = (BYTES_PER_CELL + BYTES_PER_CELL_PER_FOOTPRINT * max(0, len(fps) - 1)
                 + (BYTES_PER_CELL_THICK if any(f.k > 1 or f.gap for f in fps) else 0))
     return nx * ny * nz * per_cell
 

@@ -88,3 +88,30 @@ def test_polyline_puts_face_ports_on_the_face():
     start, end = pipe_ports(s, s.pipes[0])
     cells = np.array([[i, 1, 2] for i in range(10)])
     assert route_polyline(cells, start, end, s.cell, s.room) == [(0.0, 0.15, 0.25), (1.0, 0.15, 0.25)]
+
+
+def test_scene_problems_share_grids_and_patch_d_exactly():
+    """SceneProblems builds a footprint's grid once and patches it for each pipe's face ports: every pipe's
+    forbidden cells, support cells and d equal those computed for the pipe alone from scratch
+    (occupancy.forbidden_alone, grid.install_field), on rooms with thick pipes, clearances and ports on every
+    face; thin pipes share the scene's arrays."""
+    from pipetool.generate import GenConfig, generate_room
+    from pipetool.grid import install_field, scene_supports
+    from pipetool.occupancy import forbidden_alone
+    from pipetool.problem import SceneProblems
+
+    checked = carved = 0
+    for seed in range(6):
+        scene = generate_room(seed, 0, GenConfig(pipes=6, size=(3.0, 2.5, 2.0)))
+        prep = SceneProblems(scene)
+        support, faces = scene_supports(scene)
+        for n in range(len(scene.pipes)):
+            forbidden, sup = forbidden_alone(prep.static, prep.fps[n], prep.ports[n], support, faces)
+            assert (prep.alone[n] == forbidden).all() and (prep.support[n] == sup).all()
+            assert (prep.d[n] == install_field(forbidden, sup, faces)).all()
+            checked += 1
+            thin = prep.fps[n].k == 1 and prep.fps[n].gap == 0
+            carved += not thin
+            if thin:  # no copy: the scene's obstacles and one d for all such pipes
+                assert prep.alone[n] is prep.static and prep.d[n] is prep._shared(prep.fps[n])[2]
+    assert checked == 36 and carved >= 10

@@ -103,16 +103,18 @@ def test_a_room_beyond_memory_is_refused_before_allocating(cli, write_yaml, monk
                         f"--cell or --region)\n")
 
 
-def test_memory_estimate_counts_pipes_and_thick_bodies():
+def test_memory_estimate_counts_footprints_and_thick_bodies():
     from pipetool.scene import scene_from_dict
 
     one = scene_from_dict(tiny_scene(), "t")
+    same = scene_from_dict(tiny_scene(pipes=[*tiny_scene()["pipes"],
+                                             {"id": "p2", "start": [0, 0.45, 0.25], "end": [1, 0.45, 0.25]}]), "t")
     two = scene_from_dict(tiny_scene(pipes=[*tiny_scene()["pipes"],
                                             {"id": "p2", "start": [0, 0.45, 0.25], "end": [1, 0.45, 0.25],
                                              "clearance": 0.05}]), "t")
     cells = 10 * 6 * 5
-    assert router.memory_needed(one) == cells * router.BYTES_PER_CELL
-    assert router.memory_needed(two) == cells * (router.BYTES_PER_CELL + router.BYTES_PER_CELL_PER_PIPE
+    assert router.memory_needed(one) == router.memory_needed(same) == cells * router.BYTES_PER_CELL
+    assert router.memory_needed(two) == cells * (router.BYTES_PER_CELL + router.BYTES_PER_CELL_PER_FOOTPRINT
                                                  + router.BYTES_PER_CELL_THICK)
 
 

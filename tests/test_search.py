@@ -215,6 +215,16 @@ def _brute_slope(free, d, start, end, w, max_run):
     return best[0]
 
 
+def drain_case(rng, shape):
+    """A random grid with two free cells, the start not below the end, and its installation distances."""
+    free = rng.random(shape) > 0.2
+    a, b = rng.choice(free.size, 2, replace=False)
+    s, e = (tuple(int(v) for v in np.unravel_index(x, shape)) for x in (a, b))
+    s, e = (e, s) if s[2] < e[2] else (s, e)
+    free[s] = free[e] = True
+    return free, s, e, install_field(~free)
+
+
 def test_min_slope_search_matches_brute_force():
     """The run-limited drainage search (labels with a level-run counter) against enumeration of every simple
     path, with both queues' methods, random grids, headings, weights and run limits."""
@@ -223,12 +233,7 @@ def test_min_slope_search_matches_brute_force():
     rng = np.random.default_rng(3)
     shape = (4, 3, 4)
     for t in range(90):
-        free = rng.random(shape) > 0.2
-        a, b = rng.choice(free.size, 2, replace=False)
-        s, e = (tuple(int(v) for v in np.unravel_index(x, shape)) for x in (a, b))
-        s, e = (e, s) if s[2] < e[2] else (s, e)
-        free[s] = free[e] = True
-        d = install_field(~free)
+        free, s, e, d = drain_case(rng, shape)
         w = (PRESETS["length"], PRESETS["length+elbow+install"], Weights(1, 3, 2))[t % 3]
         max_run = int(rng.integers(1, 4))
         hs, he = int(rng.integers(0, 7)), int(rng.integers(0, 7))
@@ -281,7 +286,7 @@ def test_cell_cost_to_go_is_a_consistent_lower_bound(seed):
     flat = lambda ijk: ((ijk[0] + 1) * ny2 + ijk[1] + 1) * nz2 + ijk[2] + 1  # noqa: E731
     s, e = flat(p.start.ijk), flat(p.end.ijk)
     h = np.empty(enter.size, dtype=np.int64)
-    cell_cost_to_go(enter.ravel(), shape, e, s, max(int(wl + wi * dmax + 1).bit_length(), 1), h)
+    cell_cost_to_go(enter.ravel(), shape, e, s, max(int(wl + wi * dmax + 1).bit_length(), 1), h, -1)
     ent = enter.ravel().astype(np.int64)
     free = np.flatnonzero(ent >= 0)
     offs = np.array([ny2 * nz2, -ny2 * nz2, nz2, -nz2, 1, -1])
@@ -298,3 +303,31 @@ def test_cell_cost_to_go_is_a_consistent_lower_bound(seed):
     settled = h[free] < h[s]
     assert np.allclose(h[free][settled & reach], exact_h[free][settled & reach])  # exact where settled
     assert h[s] == exact_h[s]
+
+
+@pytest.mark.parametrize("budget", [0, 40])
+def test_storey_rules_keep_the_optimum(budget, monkeypatch):
+    """On grids over CELL_H_FIRST cells (here lowered to 0) A* first searches without the cell field, within
+    a budget of expansions (0: always over it; 40: either way), and drainage takes its own never-rising cell
+    field, also in the run-limited search: the costs are still the brute-force optimum."""
+    from pipetool.solvers import exact
+
+    monkeypatch.setattr(exact, "CELL_H_FIRST", 0)
+    monkeypatch.setattr(exact, "CELL_H_MIN_BUDGET", budget)
+    monkeypatch.setattr(exact, "CELL_H_BUDGET_DIV", 10**9)
+    rng = np.random.default_rng(7)
+    shape = (4, 3, 4)
+    for t in range(60):
+        free, s, e, d = drain_case(rng, shape)
+        w = (PRESETS["length+elbow+install"], Weights(1, 3, 2))[t % 2]
+        hs, he = int(rng.integers(0, 7)), int(rng.integers(0, 7))
+        start, end = Port(s, FREE if hs == 4 else hs), Port(e, he)
+        max_run = int(rng.integers(1, 4)) if t % 3 else None
+        if max_run:
+            want = _brute_slope(free, d, start, end, w, max_run)
+        else:  # Dijkstra takes no cell field
+            want = find_route(free, d, start, end, w, False, no_up=True).cost
+        r = find_route(free, d, start, end, w, True, no_up=True, max_run=max_run)
+        assert r.cost == want, t
+        plain = find_route(free, d, start, end, w, True)  # not drainage: the budgeted first search
+        assert plain.cost == find_route(free, d, start, end, w, False).cost, t

@@ -120,9 +120,10 @@ def _warm(dtype: type = np.int32) -> None:
     for hcell in (_NO_HCELL, np.zeros(enter.size, dtype=dtype)):
         search(enter.ravel(), enter.shape, 1 * 9 + 4, 0, 3 * 9 + 4, 0, 1, 1, True, elbow_table(), 3,
                np.zeros(n, dtype=dtype), np.empty(n, dtype=np.int8), np.zeros(n, dtype=np.int32), True,
-               _NO_LIMIT, -1, hcell)
+               _NO_LIMIT, -1, hcell, _NO_LIMIT)
     enter[1:4, 1, 1] = 1
-    cell_cost_to_go(enter.ravel(), enter.shape, 3 * 9 + 4, 1 * 9 + 4, 2, np.zeros(enter.size, dtype=dtype))
+    for banned in (-1, 4):
+        cell_cost_to_go(enter.ravel(), enter.shape, 3 * 9 + 4, 1 * 9 + 4, 2, np.zeros(enter.size, dtype=dtype), banned)
 
 
 def _cost_to_go(enter, shape, e, end_heading, wl, we, table, bits, dtype, max_enter, bound=None) -> np.ndarray:
@@ -133,7 +134,8 @@ def _cost_to_go(enter, shape, e, end_heading, wl, we, table, bits, dtype, max_en
     rdist = np.zeros(nstate, dtype=dtype)
     limit = _NO_LIMIT if bound is None else np.int64(bound + max_enter)
     search(enter.ravel(), shape, e, FREE if end_heading == FREE else end_heading ^ 1, -1, FREE, wl, we, False, table,
-           bits, rdist, np.empty(nstate, dtype=np.int8), np.zeros(nstate, dtype=np.int32), False, limit, 5, _NO_HCELL)
+           bits, rdist, np.empty(nstate, dtype=np.int8), np.zeros(nstate, dtype=np.int32), False, limit, 5, _NO_HCELL,
+           _NO_LIMIT)
     out = np.empty(nstate, dtype=dtype)
     # Unknown backward costs exceed the limit, so the forward ones from there exceed limit + 1 - max_enter + e(end).
     cap = -1 if bound is None else int(limit) + 1 - max_enter + int(enter.ravel()[e])
@@ -166,8 +168,25 @@ def _warm_slope(dtype: type) -> None:
     enter = np.full((5, 3, 3), -1, dtype=np.int32)
     enter[1:4, 1, 1] = 1
     n = enter.size * 6
-    slope_search(enter.ravel(), enter.shape, 1 * 9 + 4, 0, 3 * 9 + 4, 0, 1, np.zeros(n, dtype=dtype), 5, _NO_LIMIT)
+    for hcell in (_NO_HCELL, np.zeros(enter.size, dtype=dtype)):
+        for bits in (0, 3):
+            slope_search(enter.ravel(), enter.shape, 1 * 9 + 4, 0, 3 * 9 + 4, 0, 1, np.zeros(n, dtype=dtype), 5,
+                         _NO_LIMIT, 1, elbow_table(), hcell, bits)
     forward_cost_to_go(np.zeros(n, dtype=dtype), enter.ravel(), 3 * 9 + 4, 1, np.int64(-1), np.zeros(n, dtype=dtype))
+
+
+#: A* on a grid of more than CELL_H_FIRST cells with installation costs takes the cell-level cost-to-go only
+#: after expanding CELL_H_MIN_BUDGET states, or the grid's cells / CELL_H_BUDGET_DIV if more: that backward
+#: search costs about a pass over the cells. Smaller grids (a room) take it from the start.
+CELL_H_FIRST = 2_000_000
+CELL_H_MIN_BUDGET = 20_000
+CELL_H_BUDGET_DIV = 8
+
+
+def _work(nstate: int, dtype) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The search's work arrays: dist (zeros, calloc: only the pages the search touches are ever written),
+    par and el."""
+    return np.zeros(nstate, dtype=dtype), np.empty(nstate, dtype=np.int8), np.zeros(nstate, dtype=np.int32)
 
 
 def _cells(path: np.ndarray, ny2: int, nz2: int) -> np.ndarray:
@@ -213,21 +232,42 @@ def find_route(free: np.ndarray, d: np.ndarray, start: Port, end: Port, weights:
     _, ny2, nz2 = shape
     s = ((start.ijk[0] + 1) * ny2 + start.ijk[1] + 1) * nz2 + start.ijk[2] + 1
     e = ((end.ijk[0] + 1) * ny2 + end.ijk[1] + 1) * nz2 + end.ijk[2] + 1
-    dist = np.zeros(nstate, dtype=dtype)  # calloc: only the pages the search touches are ever written
-    par = np.empty(nstate, dtype=np.int8)
-    el = np.zeros(nstate, dtype=np.int32)
     klimit = _NO_LIMIT if limit is None else np.int64(limit - wi * int(d[start.ijk]))
-    # With installation costs (or negotiation's) the elbow heuristic misses most of the cost still to come:
-    # A* then also takes the cell-level cost-to-go, a backward Dijkstra over cells (no headings) to the start.
-    cell_h = bool(heuristic) and (wi * dmax + xmax) > 0
-    hcell = _NO_HCELL
-    if cell_h:
-        hcell = np.empty(int(np.prod(shape)), dtype=dtype)
-        cell_cost_to_go(enter.ravel(), shape, e, s, max(int(wl + wi * dmax + xmax + 1).bit_length(), 1), hcell)
-    bits = _bucket_bits(wl, we, wi, dmax, table, xmax, cell_h)
     banned = 4 if no_up or max_run is not None else -1
-    cost, path, expanded = search(enter.ravel(), shape, s, start.heading, e, end.heading, wl, we, bool(heuristic),
-                                  table, bits, dist, par, el, True, klimit, banned, hcell)
+    # With installation costs (or negotiation's) the elbow heuristic misses most of the cost still to come:
+    # A* can also take the cell-level cost-to-go, a backward Dijkstra over cells (no headings) towards the
+    # start. That search settles every cell cheaper than the start, which on a storey costs far more than the
+    # A* it guides: on a grid of more than CELL_H_FIRST cells A* first goes without it, and takes it only past
+    # a budget of expansions (a deterministic rule, so the same problem always gets the same route).
+    # Drainage on such a grid takes a cell field of its own from the start, the drainage route's (never
+    # rising): far tighter than the others', and the run-limited search below reuses it.
+    cell_h = bool(heuristic) and (wi * dmax + xmax) > 0
+    expanded = 0
+    cost = -2
+    cells = int(np.prod(shape))
+    big = cells > CELL_H_FIRST
+    hcell = _NO_HCELL
+    if bool(heuristic) and big and banned == 4:
+        hcell = np.empty(cells, dtype=dtype)
+        cell_cost_to_go(enter.ravel(), shape, e, s, max(int(wl + wi * dmax + xmax + 1).bit_length(), 1), hcell, 4)
+        cell_h = True
+    elif cell_h and big:
+        budget = max(CELL_H_MIN_BUDGET, cells // CELL_H_BUDGET_DIV)
+        dist, par, el = _work(nstate, dtype)
+        cost, path, expanded = search(enter.ravel(), shape, s, start.heading, e, end.heading, wl, we, True, table,
+                                      _bucket_bits(wl, we, wi, dmax, table, xmax), dist, par, el, True, klimit,
+                                      banned, _NO_HCELL, np.int64(budget))
+        del dist, par, el
+    if cost == -2:  # no budget, or over it
+        if cell_h and hcell is _NO_HCELL:
+            hcell = np.empty(int(np.prod(shape)), dtype=dtype)
+            cell_cost_to_go(enter.ravel(), shape, e, s, max(int(wl + wi * dmax + xmax + 1).bit_length(), 1), hcell,
+                            -1)
+        dist, par, el = _work(nstate, dtype)
+        cost, path, more = search(enter.ravel(), shape, s, start.heading, e, end.heading, wl, we, bool(heuristic),
+                                  table, _bucket_bits(wl, we, wi, dmax, table, xmax, cell_h), dist, par, el, True,
+                                  klimit, banned, hcell, _NO_LIMIT)
+        expanded += more
     runs = level_runs(_cells(path, ny2, nz2)) if max_run is not None and cost >= 0 else [0]
     if max(runs) > (max_run or 0):
         tw = time.perf_counter()
@@ -240,10 +280,18 @@ def find_route(free: np.ndarray, d: np.ndarray, start: Port, end: Port, weights:
         # some moves; or the caller's limit.
         extra_drops = sum(max(0, -(-r // max(max_run, 1)) - 1) for r in runs)
         bound = int(min(klimit, cost + 2 * we * (extra_drops + 2) + 20 * wl))
-        hfield = slope_h(bound) if slope_h is not None else _cost_to_go(enter, shape, e, end.heading, wl, we, table,
-                                                                        bits, dtype, wl + wi * dmax + xmax, bound)
+        bits = _bucket_bits(wl, we, wi, dmax, table, xmax)
+        if big and heuristic:  # the drainage cell field from above
+            hfield = _NO_HCELL
+        else:
+            hcell = _NO_HCELL
+            hfield = slope_h(bound) if slope_h is not None else _cost_to_go(enter, shape, e, end.heading, wl, we,
+                                                                            table, bits, dtype, wl + wi * dmax + xmax,
+                                                                            bound)
+        # On a storey, a bucket queue (the cell field's f rises by at most an edge and an entering cost).
+        sbits = _bucket_bits(wl, we, wi, dmax, table, xmax, True) if big and heuristic else 0
         cost, path, more = slope_search(enter.ravel(), shape, s, start.heading, e, end.heading, we, hfield,
-                                        int(max_run), klimit)
+                                        int(max_run), klimit, wl, table, hcell, sbits)
         expanded += more
     elapsed = time.perf_counter() - t0
     if cost < 0:
@@ -307,7 +355,7 @@ def reverse_cost_field(free: np.ndarray, d: np.ndarray, end: Port, weights: Weig
     dmax = int(d[free].max()) if free.any() else 0
     search(enter.ravel(), shape, s, h0, -1, FREE, wl, we, False, table, _bucket_bits(wl, we, wi, dmax, table),
            dist, np.empty(n, dtype=np.int8), np.zeros(n, dtype=np.int32), False,
-           _NO_LIMIT if limit is None else np.int64(limit), -1, _NO_HCELL)
+           _NO_LIMIT if limit is None else np.int64(limit), -1, _NO_HCELL, _NO_LIMIT)
     closed = dist < 0
     out = np.where(closed, -1 - dist, -1).reshape(*shape, 6)[1:-1, 1:-1, 1:-1]
     return np.ascontiguousarray(out)

@@ -97,13 +97,14 @@ def _heap_pop(hf, hg, hs, n):
 
 
 @numba.njit(cache=True)
-def cell_cost_to_go(enter, shape, end, start, bucket_bits, out):
+def cell_cost_to_go(enter, shape, end, start, bucket_bits, out, banned):
     """A* heuristic term for the installation weight: out[c] (flat, over the grid with its border) = the least
     sum of entering costs from cell c to the end, ignoring headings and elbows (a relaxation of the route
     problem, so admissible and consistent), by a Dijkstra backwards from the end, stopped once the start cell
     is settled at cost H. Cells not settled by then cost at least H, and get H: the field stays a consistent
     lower bound. enter as for `search`; a bucket queue of 2^bucket_bits buckets (bucket_bits > 0: every
-    entering cost is under it). Returns the cells settled."""
+    entering cost is under it). banned: a forward heading no move may take (4, +z, for drainage), or -1.
+    Returns the cells settled."""
     nx2, ny2, nz2 = shape
     n = nx2 * ny2 * nz2
     off = np.array([ny2 * nz2, -ny2 * nz2, nz2, -nz2, 1, -1], dtype=np.int64)
@@ -150,6 +151,8 @@ def cell_cost_to_go(enter, shape, end, start, bucket_bits, out):
             break
         g2 = g + np.int64(enter[u])  # a forward move from a neighbour into u pays entering u
         for m in range(6):
+            if banned >= 0 and (m ^ 1) == banned:
+                continue  # the forward move from v = u + off[m] into u heads m ^ 1
             v = u + off[m]
             if enter[v] < 0 or closed[v]:
                 continue
@@ -182,7 +185,7 @@ def cell_cost_to_go(enter, shape, end, start, bucket_bits, out):
 
 @numba.njit(cache=True)
 def search(enter, shape, start, h0, end, hr, wl, we, use_h, table, bucket_bits, dist, par, el, tiebreak, limit,
-           banned, hcell):
+           banned, hcell, max_expanded):
     """enter: flat (nx+2)(ny+2)(nz+2) int32, the cost of moving into a cell (w_length + w_install * d), -1 where
     blocked, with a blocked one-cell border. start/end: flat indices; h0: start heading or FREE; hr: required
     end heading or FREE. dist (6 * cells, any int dtype, zeros), par (int8) and el (int32, zeros) are work
@@ -193,7 +196,8 @@ def search(enter, shape, start, h0, end, hr, wl, we, use_h, table, bucket_bits, 
     end = -1 searches the whole grid (a cost field); the search stops once f exceeds `limit`. banned is a
     heading no move may take, or -1: +z (4) for drainage, which never rises along its flow, and -z (5) for a
     drainage cost field searched backwards from its end. hcell (flat, per cell; size 1: none), a bound on the
-    entering costs still to pay (`cell_cost_to_go`), tightens A*'s heuristic (see _hijk)."""
+    entering costs still to pay (`cell_cost_to_go`), tightens A*'s heuristic (see _hijk). After
+    max_expanded expansions the search gives up: cost -2 (the work arrays are then left dirty)."""
     nx2, ny2, nz2 = shape
     nstate = nx2 * ny2 * nz2 * 6
     goal = nstate
@@ -280,6 +284,8 @@ def search(enter, shape, start, h0, end, hr, wl, we, use_h, table, bucket_bits, 
         gs = v - 1
         dist[s] = -v
         expanded += 1
+        if expanded > max_expanded:
+            return -2, np.empty(0, dtype=np.int64), expanded
         cell = s // 6
         hd = s - cell * 6
         if use_h:  # the cell's coordinates once; each neighbour's differ by one step
@@ -403,7 +409,7 @@ def search(enter, shape, start, h0, end, hr, wl, we, use_h, table, bucket_bits, 
 
 
 @numba.njit(cache=True)
-def slope_search(enter, shape, start, h0, end, hr, we, hfield, max_run, limit):
+def slope_search(enter, shape, start, h0, end, hr, we, hfield, max_run, limit, wl, table, hcell, bucket_bits):
     """A* (or Dijkstra, use_h False) for a drainage pipe with a minimum slope: it never moves up, and it moves
     at most max_run cells horizontally between two moves down (from the start, and into the end).
 
@@ -415,8 +421,20 @@ def slope_search(enter, shape, start, h0, end, hr, we, hfield, max_run, limit):
     dominated by one settled earlier at the same (cell, heading) with a run no longer, which cost no more:
     every continuation of the first is open to the second. So each state keeps the shortest run settled so
     far, and the first goal off the queue is optimal, as in A*. Other arguments as for `search`; returns
-    (cost, path, labels expanded), cost -1 when there is no route within `limit`."""
+    (cost, path, labels expanded), cost -1 when there is no route within `limit`.
+
+    With hcell (per cell; size 1: none) the heuristic is instead search's (_hijk with that cell field, wl,
+    we and the elbow table), computed per state as labels are made, and hfield is not read: a per-cell field
+    of the drainage route (`cell_cost_to_go` with +z banned) costs a sixth of a per-state one, and the
+    heuristic stays consistent and a function of the state alone, as the dominance rule needs.
+
+    bucket_bits > 0 queues labels in 2^bucket_bits buckets by f (every push raises f by less than that),
+    the most recent first within one f, instead of the binary heap (f, then the larger g)."""
     nx2, ny2, nz2 = shape
+    use_hc = hcell.size > 1
+    ei = end // (ny2 * nz2)
+    ej = (end - ei * ny2 * nz2) // nz2
+    ek = end - ei * ny2 * nz2 - ej * nz2
     nstate = nx2 * ny2 * nz2 * 6
     off = np.array([ny2 * nz2, -ny2 * nz2, nz2, -nz2, 1, -1], dtype=np.int64)
     best = np.full(nstate, max_run + 1, dtype=np.int32)  # the shortest run settled per state
@@ -433,6 +451,12 @@ def slope_search(enter, shape, start, h0, end, hr, we, hfield, max_run, limit):
     expanded = 0
     goal = -1
     goal_cost = -1
+    use_buckets = bucket_bits > 0
+    nbuck = 1 << bucket_bits if use_buckets else 1
+    mask = nbuck - 1
+    head = np.full(nbuck, -1, dtype=np.int64)
+    lab_n = np.empty(cap, dtype=np.int64)  # with buckets: the next label in its bucket
+    cur_f = np.int64(1) << np.int64(62)
     # Label -1 is the start cell: heading h0, run 0.
     cell = start
     hd = h0
@@ -468,6 +492,10 @@ def slope_search(enter, shape, start, h0, end, hr, we, hfield, max_run, limit):
                 g2 = gs + c + (we if hd != FREE and m != hd else 0)
                 if nb == end:
                     hh = 0 if hr == FREE or m == hr else we
+                elif use_hc:
+                    i = nb // (ny2 * nz2)
+                    j = (nb - i * ny2 * nz2) // nz2
+                    hh = _hijk(i, j, nb - i * ny2 * nz2 - j * nz2, m, ei, ej, ek, hr, wl, we, table, hcell[nb])
                 else:
                     hh = hfield[s2]
                     if hh < 0:
@@ -481,21 +509,36 @@ def slope_search(enter, shape, start, h0, end, hr, we, hfield, max_run, limit):
                 lab_r = _grow32(lab_r, cap)
                 lab_g = _grow(lab_g, cap)
                 lab_p = _grow(lab_p, cap)
+                if use_buckets:
+                    lab_n = _grow(lab_n, cap)
             lab_s[nlab] = s2
             lab_r[nlab] = r2
             lab_g[nlab] = g2
             lab_p[nlab] = cur
-            if live >= hf.size:
-                hf = _grow(hf, 2 * hf.size)
-                hg = _grow(hg, 2 * hg.size)
-                hs = _grow(hs, 2 * hs.size)
-            _heap_push(hf, hg, hs, live, f, g2, nlab)
+            if use_buckets:
+                lab_n[nlab] = head[f & mask]
+                head[f & mask] = nlab
+                if f < cur_f:
+                    cur_f = f
+            else:
+                if live >= hf.size:
+                    hf = _grow(hf, 2 * hf.size)
+                    hg = _grow(hg, 2 * hg.size)
+                    hs = _grow(hs, 2 * hs.size)
+                _heap_push(hf, hg, hs, live, f, g2, nlab)
             live += 1
             nlab += 1
         # The next label that is not dominated.
         found = False
         while live > 0:
-            f, lab = _heap_pop(hf, hg, hs, live)
+            if use_buckets:
+                lab = head[cur_f & mask]
+                if lab == -1:
+                    cur_f += 1
+                    continue
+                head[cur_f & mask] = lab_n[lab]
+            else:
+                f, lab = _heap_pop(hf, hg, hs, live)
             live -= 1
             s = lab_s[lab]
             if s < 0:
