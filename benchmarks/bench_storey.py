@@ -49,15 +49,31 @@ else:  # one 1 % drainage pipe across the storey, from the west face near the to
     scene = replace(base, pipes=(pipe,))
 save_scene(scene, out)
 scene = load_scene(out)
+import pipetool.router as R
+phases = {}
+def timed(name, f):
+    def wrap(*a, **k):
+        t0 = time.perf_counter()
+        try:
+            return f(*a, **k)
+        finally:
+            phases[name] = phases.get(name, 0.0) + time.perf_counter() - t0
+    return wrap
+R.SceneProblems = timed("prepare", R.SceneProblems)
+R._solo_routes = timed("lone routes", R._solo_routes)
+R.negotiate = timed("negotiation", R.negotiate)
+R._ripup = timed("rip-up", R._ripup)
 t = time.perf_counter()
 lay = route_scene(scene, make_solver("astar"), PRESETS[DEFAULT_PRESET], out)
 el = time.perf_counter() - t
+phases["in order (the rest)"] = el - sum(phases.values())
 scores = score_routes(scene, lay)
 hwm = [int(l.split()[1]) / 1024 for l in open("/proc/self/status") if l.startswith("VmHWM:")][0]
 failed = [r for r in lay.routes if not r.routed]
 print(json.dumps({"pipes": len(lay.routes), "routed": len(lay.routes) - len(failed), "route_s": el,
                   "clash_free": all(s.status != "invalid" for s in scores), "peak_rss_mib": hwm,
                   "iterations": lay.iterations, "drainage_sloped": sum(1 for p in scene.pipes if p.min_slope),
+                  "phases_s": {k: round(v, 2) for k, v in phases.items()},
                   "search_s": [r.metrics.time_s for r in lay.routes if r.routed],
                   "failed": [f"{r.pipe}: {r.reason}" for r in failed][:5]}))
 """
@@ -126,7 +142,8 @@ def main() -> None:
             else:
                 print(f"{what}: {r['routed']}/{r['pipes']} routed, clash-free {r['clash_free']}, route "
                       f"{r['route_s']:.1f} s (process {r['wall_s']:.1f} s), peak {r['peak_rss_mib']:.0f} MiB, "
-                      f"negotiation iterations {r['iterations']}", flush=True)
+                      f"negotiation iterations {r['iterations']}; "
+                      + ", ".join(f"{k} {v:.1f} s" for k, v in r["phases_s"].items()), flush=True)
     out = ROOT / "benchmarks" / "results" / "bench_storey.json"
     out.write_text(json.dumps(results, indent=2) + "\n")
     print(f"wrote {out}")

@@ -1,5 +1,5 @@
 # Ten pipes across Level 2 of the HHS office model, in the model's coordinates (millimetres).
-# Used by `make demo-ifc`; see the README's IFC section.
+# Used by `make demo-ifc`; see the README's IFC section. Both drainage pipes fall at least 1 %.
 coords: model
 pipes:
 - id: dra1
@@ -7,6 +7,7 @@ pipes:
   end: [53097.1, 10801.2, 5250.0]
   diameter: 0.15
   system: drainage
+  min_slope: 0.01
 - id: wat2
   start: [27747.1, -12848.8, 6750.0]
   end: [18947.1, 41051.2, 6750.0]
@@ -33,6 +34,7 @@ pipes:
   end: [15947.1, 41051.2, 5250.0]
   diameter: 0.1
   system: drainage
+  min_slope: 0.01
 - id: gas7
   start: [-12602.9, 22401.2, 6750.0]
   end: [53097.1, 18401.2, 6750.0]

@@ -8,6 +8,8 @@ not depend on the order the routes are listed in.
 
 from __future__ import annotations
 
+import os
+from concurrent.futures import FIRST_COMPLETED, ThreadPoolExecutor, wait
 from dataclasses import replace
 from typing import Optional, Sequence
 
@@ -132,39 +134,18 @@ def route_scene(scene: Scene, solver: Solver, weights: Weights, scene_path: str,
         reason = _port_problem(prep, n, [])
         if reason:
             reasons[n] = reason
-        elif coordinate:
-            solo[n] = _find(prep, n, prep.hard[n], weights, solver)
-            spent[n] += solo[n].time_s
+    if coordinate:
+        solo = _solo_routes(prep, [n for n in seq if n not in reasons], weights, solver)
+        for n, res in solo.items():
+            spent[n] += res.time_s
     placed: list[tuple[np.ndarray, Footprint]] = []
     by_order = []
-    for n in seq:
-        if n in reasons:
-            continue
-        start, end = prep.ports[n]
-        problem = prep.problem(n, placed)
-        reason = _port_problem(prep, n, placed, problem.usable)
-        if reason:
-            reasons[n] = reason
-            by_order += [n] if "before it" in reason else []
-            continue
-        lone = solo.get(n)
-        if lone is not None and (lone.cells is None or problem.usable[tuple(lone.cells.T)].all()):
-            res = lone  # unreachable even alone, or its lone route is still free: optimal either way
-        else:
-            res = solver.solve(problem, weights)
-            spent[n] += res.time_s
-        if res.cells is None and res.reason:
-            reasons[n] = res.reason  # the solver knows why (the learned router: trapped, or its step limit)
-            continue
-        if res.cells is None:
-            reason = f"no route from start cell {list(start.ijk)} to end cell {list(end.ijk)} through free cells"
-            if (lone.cells is not None) if lone is not None else bool(placed):
-                reason += f" with the {len(placed)} pipe(s) routed before it as obstacles"
-                by_order.append(n)
-            reasons[n] = reason + _drainage_terms(prep.scene.pipes[n])
-            continue
-        paths[n] = res.cells
-        placed.append((res.cells, prep.fps[n]))
+    ahead = _Ahead(prep, solver, weights) if coordinate else None
+    try:
+        _in_order(prep, seq, solver, weights, solo, reasons, by_order, placed, paths, spent, ahead)
+    finally:
+        if ahead is not None:
+            ahead.close()
     iterations = None
     if coordinate and by_order:
         iterations, paths, failed = negotiate(prep, seq, [n for n in seq if n not in reasons or n in by_order],
@@ -187,6 +168,119 @@ def route_scene(scene: Scene, solver: Solver, weights: Weights, scene_path: str,
                             note=slope_note(pipe, c, scene.cell)))
     return Layout(scene=scene_path, scene_sha256=scene.sha256 or "", method=solver.name, weights=weights,
                   routes=tuple(routes), iterations=iterations, supports=scene.supports)
+
+
+def workers() -> int:
+    """Threads for searches that do not depend on each other: the cores this process may use."""
+    try:
+        return max(1, len(os.sched_getaffinity(0)))
+    except (AttributeError, OSError):
+        return max(1, os.cpu_count() or 1)
+
+
+def _solo_routes(prep: SceneProblems, todo: Sequence[int], weights: Weights, solver: Solver) -> dict:
+    """Each pipe's route alone (its lower bound), on `workers()` threads: the search kernels release the GIL,
+    and each problem is built here, just before its search, so that only as many pipes' arrays are alive
+    as there are searches running. The results do not depend on the threads."""
+    out: dict[int, object] = {}
+    threads = min(workers(), len(todo))
+    if threads <= 1:
+        for n in todo:
+            out[n] = solver.solve(prep.problem(n), weights)
+        return out
+    with ThreadPoolExecutor(threads) as pool:
+        running: dict = {}
+        for n in todo:
+            if len(running) >= threads:
+                done, _ = wait(running, return_when=FIRST_COMPLETED)
+                for f in done:
+                    out[running.pop(f)] = f.result()
+            running[pool.submit(solver.solve, prep.problem(n), weights)] = n
+        for f in running:
+            out[running[f]] = f.result()
+    return out
+
+
+def _in_order(prep: SceneProblems, seq, solver: Solver, weights: Weights, solo, reasons, by_order, placed, paths,
+              spent, ahead) -> None:
+    """The routes in order, in place: each pipe on the grid of those placed before it (its lone route where
+    that is still free)."""
+    for i, n in enumerate(seq):
+        if n in reasons:
+            continue
+        start, end = prep.ports[n]
+        problem = prep.problem(n, placed)
+        reason = _port_problem(prep, n, placed, problem.usable)
+        if reason:
+            reasons[n] = reason
+            by_order += [n] if "before it" in reason else []
+            continue
+        lone = solo.get(n)
+        if lone is not None and (lone.cells is None or problem.usable[tuple(lone.cells.T)].all()):
+            res = lone  # unreachable even alone, or its lone route is still free: optimal either way
+        else:
+            res, early = ahead.take(n, placed) if ahead is not None else (None, 0.0)
+            spent[n] += early
+            if res is None:
+                if ahead is not None:  # while this search runs, the next pipe's, without this one
+                    ahead.start(next((m for m in seq[i + 1:] if m not in reasons), None), placed, solo)
+                res = solver.solve(problem, weights)
+                spent[n] += res.time_s
+        if res.cells is None and res.reason:
+            reasons[n] = res.reason  # the solver knows why (the learned router: trapped, or its step limit)
+            continue
+        if res.cells is None:
+            reason = f"no route from start cell {list(start.ijk)} to end cell {list(end.ijk)} through free cells"
+            if (lone.cells is not None) if lone is not None else bool(placed):
+                reason += f" with the {len(placed)} pipe(s) routed before it as obstacles"
+                by_order.append(n)
+            reasons[n] = reason + _drainage_terms(prep.scene.pipes[n])
+            continue
+        paths[n] = res.cells
+        placed.append((res.cells, prep.fps[n]))
+
+
+class _Ahead:
+    """Routing in order, one pipe ahead: while pipe n is searched, the next pipe m whose lone route the pipes
+    placed so far block is searched too, on the grid without n (on a second thread where there is one). At
+    m's turn that route is taken if it meets none of the pipes placed since: it is then optimal on the
+    grid with them as well, which only removes cells it does not use (and "unreachable" stays so); else m
+    is searched again. Whether it is taken does not depend on the threads, so neither do the routes."""
+
+    def __init__(self, prep: SceneProblems, solver: Solver, weights: Weights):
+        self.prep, self.solver, self.weights = prep, solver, weights
+        self.pool = ThreadPoolExecutor(1) if workers() > 1 else None
+        self.pending: dict[int, tuple[object, int]] = {}
+
+    def start(self, m: Optional[int], placed, solo) -> None:
+        if m is None or m in self.pending:
+            return
+        problem = self.prep.problem(m, placed)
+        if _port_problem(self.prep, m, placed, problem.usable):
+            return
+        lone = solo.get(m)
+        if lone is not None and (lone.cells is None or problem.usable[tuple(lone.cells.T)].all()):
+            return  # its lone route is free so far: nothing to search ahead
+        if self.pool is not None:
+            self.pending[m] = (self.pool.submit(self.solver.solve, problem, self.weights), len(placed))
+        else:
+            self.pending[m] = (self.solver.solve(problem, self.weights), len(placed))
+
+    def take(self, m: int, placed) -> tuple[Optional[object], float]:
+        """(m's route searched ahead if it still holds with everything placed since, else None; the time
+        that search took, spent on m either way)."""
+        if m not in self.pending:
+            return None, 0.0
+        res, k = self.pending.pop(m)
+        res = res.result() if hasattr(res, "result") else res
+        fp = self.prep.fps[m]
+        if res.cells is not None and any(meets(res.cells, fp, c, f) for c, f in placed[k:]):
+            return None, res.time_s
+        return res, res.time_s
+
+    def close(self) -> None:
+        if self.pool is not None:
+            self.pool.shutdown(wait=True)
 
 
 def _drainage_terms(pipe) -> str:

@@ -315,3 +315,31 @@ def test_gen_drain_slope_changes_only_the_slopes(cli, tmp_path):
         for p in d["pipes"]:
             p.pop("min_slope", None)
     assert with_slope == without
+
+
+def test_threads_change_no_route(monkeypatch):
+    """The lone routes on two threads and the search one pipe ahead give the same layouts as one thread,
+    and the routes searched ahead are taken where they still hold."""
+    import pipetool.router as router
+    from pipetool.generate import GenConfig, generate_room
+
+    taken = []
+    real_take = router._Ahead.take
+
+    def spy(self, m, placed):
+        res, t = real_take(self, m, placed)
+        taken.append(res is not None)
+        return res, t
+
+    monkeypatch.setattr(router._Ahead, "take", spy)
+    w = PRESETS["length+elbow+install"]
+    for seed in range(14, 17):
+        scene = generate_room(seed, 0, GenConfig(pipes=10, size=(8.0, 8.0, 3.0)))
+        layouts = []
+        for threads in (1, 2):
+            monkeypatch.setattr(router, "workers", lambda threads=threads: threads)
+            layouts.append(route_scene(scene, make_solver("astar"), w, "x"))
+        one, two = layouts
+        assert [(r.pipe, r.status, None if r.cells is None else r.cells.tolist()) for r in one.routes] == \
+            [(r.pipe, r.status, None if r.cells is None else r.cells.tolist()) for r in two.routes], seed
+    assert any(taken) and not all(taken)  # both outcomes of searching ahead happened

@@ -23,7 +23,7 @@ _NO_EXTRA = np.zeros((1, 1, 1), dtype=np.int64)
 _NO_HCELL = np.zeros(1, dtype=np.int64)
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, nogil=True)
 def _enter_costs(free, d, extra, has_extra, wl, wi, out):
     """Fill out (the grid with a one-cell border) with the cost of entering each cell, -1 where blocked;
     returns (the largest d and the largest extra over free cells). Costs that overflow int32 are clipped:

@@ -23,7 +23,7 @@ FROM_START = 6
 MAX_BUCKET_BITS = 22
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, nogil=True)
 def _h(cell, hd, ny2, nz2, ei, ej, ek, hr, wl, we, table, use_h, hc):
     if not use_h:
         return 0
@@ -51,7 +51,7 @@ def _hijk(i, j, k, hd, ei, ej, ek, hr, wl, we, table, hc):
     return a + we * table[(sx + 1) * 9 + (sy + 1) * 3 + (sz + 1), hd, hr]
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, nogil=True)
 def _heap_push(hf, hg, hs, n, f, g, s):
     # Order by f, then by larger g (deeper first).
     i = n
@@ -68,7 +68,7 @@ def _heap_push(hf, hg, hs, n, f, g, s):
     hs[i] = s
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, nogil=True)
 def _heap_pop(hf, hg, hs, n):
     """Remove the top of a heap of n items; returns (f, s). The caller then has n - 1 items."""
     f0 = hf[0]
@@ -96,7 +96,7 @@ def _heap_pop(hf, hg, hs, n):
     return f0, s0
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, nogil=True)
 def cell_cost_to_go(enter, shape, end, start, bucket_bits, out, banned):
     """A* heuristic term for the installation weight: out[c] (flat, over the grid with its border) = the least
     sum of entering costs from cell c to the end, ignoring headings and elbows (a relaxation of the route
@@ -183,7 +183,7 @@ def cell_cost_to_go(enter, shape, end, start, bucket_bits, out, banned):
     return settled
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, nogil=True)
 def search(enter, shape, start, h0, end, hr, wl, we, use_h, table, bucket_bits, dist, par, el, tiebreak, limit,
            banned, hcell, max_expanded):
     """enter: flat (nx+2)(ny+2)(nz+2) int32, the cost of moving into a cell (w_length + w_install * d), -1 where
@@ -408,7 +408,7 @@ def search(enter, shape, start, h0, end, hr, wl, we, use_h, table, bucket_bits, 
     return goal_cost, path, expanded
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, nogil=True)
 def slope_search(enter, shape, start, h0, end, hr, we, hfield, max_run, limit, wl, table, hcell, bucket_bits):
     """A* (or Dijkstra, use_h False) for a drainage pipe with a minimum slope: it never moves up, and it moves
     at most max_run cells horizontally between two moves down (from the start, and into the end).
@@ -576,21 +576,21 @@ def slope_search(enter, shape, start, h0, end, hr, we, hfield, max_run, limit, w
     return goal_cost, path, expanded
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, nogil=True)
 def _grow(a, n):
     b = np.empty(n, dtype=np.int64)
     b[:a.size] = a
     return b
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, nogil=True)
 def _grow32(a, n):
     b = np.empty(n, dtype=np.int32)
     b[:a.size] = a
     return b
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, nogil=True)
 def forward_cost_to_go(rdist, enter, end, we, cap, out):
     """out[c * 6 + h]: the least cost from cell c with heading h to the end, from rdist, a backward search's
     work array from the end (closed states hold -(R + 1), R the cost of arriving in c along a heading; see
