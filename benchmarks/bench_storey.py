@@ -58,6 +58,7 @@ def timed(name, f):
             return f(*a, **k)
         finally:
             phases[name] = phases.get(name, 0.0) + time.perf_counter() - t0
+            print(f"{name}: {phases[name]:.1f} s", file=sys.stderr, flush=True)  # read if the run is stopped
     return wrap
 R.SceneProblems = timed("prepare", R.SceneProblems)
 R._solo_routes = timed("lone routes", R._solo_routes)
@@ -93,18 +94,23 @@ def _rss_mib(pid: int) -> float:
 def run(scene: Path, n: int, tmp: Path, limit_s: float, cap_mib: float) -> dict:
     out = tmp / f"storey_{n}.yaml"
     t = time.perf_counter()
-    p = subprocess.Popen([sys.executable, "-c", _ROUTE, str(scene), str(n), str(out)], stdout=subprocess.PIPE,
-                         stderr=subprocess.PIPE, text=True, cwd=ROOT)
-    peak = 0.0
-    while p.poll() is None:
-        peak = max(peak, _rss_mib(p.pid))
-        if time.perf_counter() - t > limit_s or peak > cap_mib:
-            p.kill()
-            p.wait()
-            why = f"stopped after {time.perf_counter() - t:.0f} s" + (f" at {peak:.0f} MiB" if peak > cap_mib else "")
-            return {"pipes": n, "stopped": why, "peak_rss_mib": peak}
-        time.sleep(0.2)
-    stdout, stderr = p.communicate()
+    log = tmp / f"storey_{n}.log"
+    with open(log, "w") as err:
+        p = subprocess.Popen([sys.executable, "-c", _ROUTE, str(scene), str(n), str(out)], stdout=subprocess.PIPE,
+                             stderr=err, text=True, cwd=ROOT)
+        peak = 0.0
+        while p.poll() is None:
+            peak = max(peak, _rss_mib(p.pid))
+            if time.perf_counter() - t > limit_s or peak > cap_mib:
+                p.kill()
+                p.wait()
+                why = (f"stopped after {time.perf_counter() - t:.0f} s" +
+                       (f" at {peak:.0f} MiB" if peak > cap_mib else ""))
+                done = [line.strip() for line in log.read_text().splitlines() if line.strip()]
+                return {"pipes": n, "stopped": why, "peak_rss_mib": peak, "phases_done": done}
+            time.sleep(0.2)
+        stdout = p.communicate()[0]
+    stderr = log.read_text()
     if p.returncode != 0:
         return {"pipes": n, "stopped": f"exit {p.returncode}: {stderr.strip().splitlines()[-1:]}"}
     res = json.loads(stdout)
@@ -135,7 +141,8 @@ def main() -> None:
             results["runs"].append(r)
             what = "one 1 % drainage pipe" if n == 0 else f"{n} pipes"
             if "stopped" in r:
-                print(f"{what}: {r['stopped']}", flush=True)
+                print(f"{what}: {r['stopped']}; phases finished: {'; '.join(r.get('phases_done', [])) or 'none'}",
+                      flush=True)
             elif n == 0:
                 print(f"{what} across the storey: {r['routed']}/1 routed, search {r['search_s'][0]:.2f} s, "
                       f"peak {r['peak_rss_mib']:.0f} MiB", flush=True)

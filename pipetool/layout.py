@@ -31,6 +31,9 @@ class Route:
     reason: Optional[str] = None
     note: Optional[str] = None
     """What the grid could not express, such as a drainage fall under one cell."""
+    lone_cost: Optional[float] = None
+    """The exact methods, with several pipes: the cost of this pipe's optimal route with no other pipe, a
+    lower bound of its cost; cost - lone_cost is what the other pipes cost it."""
 
     @property
     def routed(self) -> bool:
@@ -79,6 +82,7 @@ class _RouteIn(BaseModel):
     points: list[tuple[float, float, float]] = []
     metrics: Optional[_MetricsIn] = None
     note: Optional[str] = None
+    lone_cost: Optional[float] = None
 
 
 class _WeightsIn(BaseModel):
@@ -113,6 +117,8 @@ def layout_to_dict(layout: Layout) -> dict:
             d["metrics"] = r.metrics.as_dict()
         if r.note:
             d["note"] = r.note
+        if r.lone_cost is not None:
+            d["lone_cost"] = r.lone_cost
         routes.append(d)
     return {"format": LAYOUT_FORMAT, "scene": layout.scene, "scene_sha256": layout.scene_sha256,
             "method": layout.method, "weights": layout.weights.as_dict(),
@@ -158,7 +164,8 @@ def load_layout(path) -> Layout:
     routes = tuple(
         Route(pipe=r.pipe, status=r.status, reason=r.reason,
               cells=np.array(r.cells, dtype=np.int64).reshape(-1, 3), points=tuple(r.points),
-              metrics=Metrics(**r.metrics.model_dump()) if r.metrics else None, note=r.note)
+              metrics=Metrics(**r.metrics.model_dump()) if r.metrics else None, note=r.note,
+              lone_cost=r.lone_cost)
         for r in m.routes)
     return Layout(scene=m.scene, scene_sha256=m.scene_sha256, method=m.method,
                   weights=Weights(**m.weights.model_dump()), routes=routes, pipetool_version=m.pipetool_version,

@@ -17,6 +17,7 @@ from typing import Optional, Sequence
 import numpy as np
 
 from .grid import Port
+from .jit import numba
 from .scene import EPS as _EPS, Pipe
 
 
@@ -180,6 +181,33 @@ def _zone_groups(placed: Sequence[tuple[np.ndarray, Footprint]], fp: Footprint, 
         yield grow(m, neg, pos)
 
 
+def zone_key(fp: Footprint, other: Footprint) -> tuple[int, int]:
+    """(neg, pos): a pipe of footprint fp may not put its centreline within [-neg, pos] of a centreline cell of
+    a placed pipe of footprint `other` (their bodies and the larger clearance), as _zone_groups dilates."""
+    g = max(fp.gap, other.gap)
+    return other.lo + fp.hi + g, other.hi + fp.lo + g
+
+
+@numba.njit(cache=True, nogil=True)
+def _stamp(mask, cells, neg, pos):
+    nx, ny, nz = mask.shape
+    for t in range(cells.shape[0]):
+        i, j, k = cells[t, 0], cells[t, 1], cells[t, 2]
+        for a in range(max(0, i - neg), min(nx, i + pos + 1)):
+            for b in range(max(0, j - neg), min(ny, j + pos + 1)):
+                for c in range(max(0, k - neg), min(nz, k + pos + 1)):
+                    mask[a, b, c] = True
+
+
+def stamp_zone(mask: np.ndarray, fp: Footprint, placed: Sequence[tuple[np.ndarray, Footprint]]) -> None:
+    """Add to `mask`, in place, the centreline cells where a pipe of footprint fp would meet the placed
+    pipes: each placed cell's box [-neg, pos] (zone_key), written directly, so that the cost grows with the
+    placed cells rather than with the grid (the incremental form of _zone_groups)."""
+    for cells, other in placed:
+        neg, pos = zone_key(fp, other)
+        _stamp(mask, np.ascontiguousarray(np.asarray(cells, dtype=np.int64).reshape(-1, 3)), neg, pos)
+
+
 def meets(cells_a: np.ndarray, fa: Footprint, cells_b: np.ndarray, fb: Footprint) -> bool:
     """Whether two routed pipes clash or come within the larger of their clearances: some centreline cell a of
     the first lies in the zone of the second (a - b in [-(lo_b + hi_a + g), hi_b + lo_a + g] on every axis,
@@ -201,8 +229,13 @@ def meets(cells_a: np.ndarray, fa: Footprint, cells_b: np.ndarray, fb: Footprint
 def zone_count(placed: Sequence[tuple[np.ndarray, Footprint]], fp: Footprint, shape) -> np.ndarray:
     """How many groups of placed pipes (by size) a centreline cell of a pipe with footprint fp would clash
     with; negotiation's congestion."""
+    groups: dict[tuple[int, int], list[tuple[np.ndarray, Footprint]]] = {}
+    for cells, other in placed:
+        groups.setdefault(zone_key(fp, other), []).append((cells, other))
     out = np.zeros(shape, dtype=np.float64)
-    for zone in _zone_groups(placed, fp, shape):
+    for members in groups.values():  # each group's zone stamped (as _zone_groups dilates it), then counted
+        zone = np.zeros(shape, dtype=bool)
+        stamp_zone(zone, fp, members)
         out += zone
     return out
 

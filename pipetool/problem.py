@@ -16,7 +16,7 @@ from typing import Optional, Sequence
 import numpy as np
 
 from .grid import Port, blocked_grid, install_field, install_field_patched, pipe_ports, scene_supports
-from .occupancy import Footprint, Grown, carve, footprint, grown_parts, usable_cells, with_placed
+from .occupancy import Footprint, Grown, carve, footprint, grown_parts, stamp_zone, usable_cells
 from .scene import Scene
 
 
@@ -141,6 +141,7 @@ class SceneProblems:
         self.no_up = [p.system == "drainage" for p in scene.pipes]
         self.max_run = [p.max_run for p in scene.pipes]
         self._memo: OrderedDict[int, dict] = OrderedDict()
+        self._zones: dict[Footprint, tuple] = {}
 
     def _shared(self, fp: Footprint) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """The footprint's grid before any port, its support cells and its d (computed once)."""
@@ -183,14 +184,25 @@ class SceneProblems:
                 self._memo.popitem(last=False)
         return self._memo[n]
 
+    def _zone(self, fp: Footprint, placed: Sequence[tuple[np.ndarray, Footprint]]) -> np.ndarray:
+        """Where a pipe of footprint fp would meet the placed pipes. Routing in order calls this with one list
+        that only grows: the mask kept for it then only takes the pipes added since (stamp_zone); any other
+        list is stamped afresh."""
+        kept = self._zones.get(fp)
+        if kept is None or kept[0] is not placed or kept[1] > len(placed):
+            kept = (placed, 0, np.zeros(self.static.shape, dtype=bool))
+        stamp_zone(kept[2], fp, placed[kept[1]:])
+        self._zones[fp] = (placed, len(placed), kept[2])
+        return kept[2]
+
     def blocked(self, n: int, placed: Sequence[tuple[np.ndarray, Footprint]] = ()) -> np.ndarray:
         """Cells pipe n's centreline may not use with `placed` (cells, footprint) routed: grown for its body."""
-        return with_placed(self.alone[n], self.fps[n], placed) if placed else self.alone[n]
+        return self.alone[n] | self._zone(self.fps[n], placed) if placed else self.alone[n]
 
     def problem(self, n: int, placed: Sequence[tuple[np.ndarray, Footprint]] = ()) -> PipeProblem:
         """Pipe n's problem with `placed` (cells, footprint) as obstacles."""
         alone, support, d, hard = self._arrays(n)
-        blocked = with_placed(alone, self.fps[n], placed) if placed else alone
+        blocked = alone | self._zone(self.fps[n], placed) if placed else alone
         usable = usable_cells(blocked, self.ports, n) if placed else hard
         start, end = self.ports[n]
         return PipeProblem(self.scene.pipes[n].id, usable, blocked, d, start, end, self.fps[n],

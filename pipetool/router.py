@@ -38,9 +38,12 @@ def _find(prep: SceneProblems, n: int, usable: np.ndarray, weights: Weights, sol
 
 
 #: Peak memory of routing, per grid cell (measured with `ru_maxrss` on 3.6 M-cell rooms: 120 B for one pipe,
-#: more for thick pipes' dilations), with some margin. Pipes of one footprint share their grids
-#: (SceneProblems), so the per-pipe part is per distinct footprint.
+#: more for thick pipes' dilations), with some margin: per search running at once (one per thread, see
+#: workers), more per search for drainage with a min_slope (its labels), and per distinct footprint (pipes of
+#: one footprint share their grids, SceneProblems). A 10-pipe storey of 11.3 M cells, drainage falling, two
+#: threads: 4,646 MiB measured, 5,230 MiB estimated.
 BYTES_PER_CELL = 130
+BYTES_PER_CELL_SLOPE = 60
 BYTES_PER_CELL_PER_FOOTPRINT = 13
 BYTES_PER_CELL_THICK = 40
 
@@ -49,7 +52,10 @@ def memory_needed(scene: Scene) -> int:
     """Bytes route_scene needs at its peak for this scene, estimated before anything is allocated."""
     nx, ny, nz = scene.shape
     fps = {footprint(p, scene.cell) for p in scene.pipes}
-    per_cell = (BYTES_PER_CELL + BYTES_PER_CELL_PER_FOOTPRINT * max(0, len(fps) - 1)
+    searches = max(1, min(workers(), len(scene.pipes)))
+    slope = any(p.max_run is not None for p in scene.pipes)
+    per_cell = ((BYTES_PER_CELL + (BYTES_PER_CELL_SLOPE if slope else 0)) * searches
+                + BYTES_PER_CELL_PER_FOOTPRINT * max(0, len(fps) - 1)
                 + (BYTES_PER_CELL_THICK if any(f.k > 1 or f.gap for f in fps) else 0))
     return nx * ny * nz * per_cell
 
@@ -156,6 +162,7 @@ def route_scene(scene: Scene, solver: Solver, weights: Weights, scene_path: str,
     if coordinate:
         _ripup(prep, seq, paths, solo, weights, solver, spent)
     routes = []
+    unit = float(integer_weights(weights)[3])  # an integer cost unit, in the metrics' cost
     for n in seq:
         pipe, (start, end) = scene.pipes[n], prep.ports[n]
         c = paths[n]
@@ -163,9 +170,12 @@ def route_scene(scene: Scene, solver: Solver, weights: Weights, scene_path: str,
             routes.append(Route(pipe=pipe.id, status="failed", reason=reasons.get(n, "not routed")))
             continue
         metrics = route_metrics(c, start, end, prep.d[n], weights, scene.cell, spent[n])
+        lone = solo.get(n)
         routes.append(Route(pipe=pipe.id, status="routed", cells=c, metrics=metrics,
                             points=tuple(route_polyline(c, start, end, scene.cell, scene.room)),
-                            note=slope_note(pipe, c, scene.cell)))
+                            note=slope_note(pipe, c, scene.cell),
+                            lone_cost=(round(lone.cost * unit, 6) if lone is not None and lone.cost is not None
+                                       else None)))
     return Layout(scene=scene_path, scene_sha256=scene.sha256 or "", method=solver.name, weights=weights,
                   routes=tuple(routes), iterations=iterations, supports=scene.supports)
 
@@ -413,7 +423,7 @@ def negotiate(prep: SceneProblems, seq, pending, paths, weights: Weights, solver
     for n in order:
         start, end = prep.ports[n]
         c = paths[n]
-        usable = usable_cells(with_placed(prep.alone[n], prep.fps[n], placed), prep.ports, n)
+        usable = usable_cells(prep.blocked(n, placed), prep.ports, n)  # `placed` grows: stamped incrementally
         if c is None or not usable[tuple(c.T)].all():
             rivals = sorted(scene.pipes[m].id for m in conflicts.get(n, ())) or ["the pipes routed before it"]
             failed[n] = (f"could not be placed without clashing with {', '.join(rivals)} after {iterations} "

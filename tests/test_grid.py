@@ -115,3 +115,39 @@ def test_scene_problems_share_grids_and_patch_d_exactly():
             if thin:  # no copy: the scene's obstacles and one d for all such pipes
                 assert prep.alone[n] is prep.static and prep.d[n] is prep._shared(prep.fps[n])[2]
     assert checked == 36 and carved >= 10
+
+
+def test_placed_zones_stamped_incrementally_equal_the_dilation():
+    """SceneProblems.blocked with a growing list of placed pipes (stamped as they come) and with fresh lists
+    equals occupancy.with_placed's dilation of them all, for every footprint pair."""
+    from pipetool.generate import GenConfig, generate_room
+    from pipetool.occupancy import with_placed
+    from pipetool.problem import SceneProblems
+
+    rng = np.random.default_rng(5)
+    scene = generate_room(3, 0, GenConfig(pipes=6, size=(3.0, 2.5, 2.0)))
+    prep = SceneProblems(scene)
+    shape = prep.static.shape
+    placed = []
+    for step in range(8):
+        cells = np.stack([rng.integers(0, s, 12) for s in shape], axis=1)
+        placed.append((cells, prep.fps[int(rng.integers(len(prep.fps)))]))
+        for n in range(len(scene.pipes)):
+            want = with_placed(prep.alone[n], prep.fps[n], placed)
+            assert (prep.blocked(n, placed) == want).all(), (step, n)
+            assert (prep.blocked(n, list(placed)) == want).all(), (step, n)
+
+
+def test_zone_count_by_stamps_equals_the_dilated_groups():
+    """negotiation's congestion count, stamped, equals the sum of _zone_groups' dilations."""
+    from pipetool.occupancy import Footprint, _zone_groups, zone_count
+
+    rng = np.random.default_rng(9)
+    shape = (14, 11, 9)
+    fps = [Footprint(0, 0, 0), Footprint(0, 1, 0), Footprint(1, 1, 1), Footprint(0, 0, 1)]
+    for _ in range(10):
+        placed = [(np.stack([rng.integers(0, s, 15) for s in shape], axis=1), fps[int(rng.integers(4))])
+                  for _ in range(int(rng.integers(1, 6)))]
+        fp = fps[int(rng.integers(4))]
+        want = sum(z.astype(np.float64) for z in _zone_groups(placed, fp, shape))
+        assert (zone_count(placed, fp, shape) == want).all()

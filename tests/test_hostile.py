@@ -103,8 +103,10 @@ def test_a_room_beyond_memory_is_refused_before_allocating(cli, write_yaml, monk
                         f"--cell or --region)\n")
 
 
-def test_memory_estimate_counts_footprints_and_thick_bodies():
+def test_memory_estimate_counts_footprints_and_thick_bodies(monkeypatch):
     from pipetool.scene import scene_from_dict
+
+    monkeypatch.setattr(router, "workers", lambda: 1)  # one search at a time
 
     one = scene_from_dict(tiny_scene(), "t")
     same = scene_from_dict(tiny_scene(pipes=[*tiny_scene()["pipes"],
@@ -116,6 +118,9 @@ def test_memory_estimate_counts_footprints_and_thick_bodies():
     assert router.memory_needed(one) == router.memory_needed(same) == cells * router.BYTES_PER_CELL
     assert router.memory_needed(two) == cells * (router.BYTES_PER_CELL + router.BYTES_PER_CELL_PER_FOOTPRINT
                                                  + router.BYTES_PER_CELL_THICK)
+    monkeypatch.setattr(router, "workers", lambda: 2)  # two searches at once, for two pipes
+    assert router.memory_needed(one) == cells * router.BYTES_PER_CELL
+    assert router.memory_needed(same) == cells * 2 * router.BYTES_PER_CELL
 
 
 @pytest.mark.parametrize("pipe, field, message", [

@@ -343,3 +343,25 @@ def test_threads_change_no_route(monkeypatch):
         assert [(r.pipe, r.status, None if r.cells is None else r.cells.tolist()) for r in one.routes] == \
             [(r.pipe, r.status, None if r.cells is None else r.cells.tolist()) for r in two.routes], seed
     assert any(taken) and not all(taken)  # both outcomes of searching ahead happened
+
+
+def test_layouts_report_each_pipes_lone_cost(tmp_path):
+    """With several pipes an exact method writes each route's lone cost, a lower bound of its cost, and the
+    layout file keeps it."""
+    from pipetool.generate import GenConfig, generate_room
+    from pipetool.layout import save_layout
+
+    w = PRESETS["length+elbow+install"]
+    above = 0
+    for seed in range(14, 18):
+        scene = generate_room(seed, 0, GenConfig(pipes=6, size=(6.0, 6.0, 3.0)))
+        lay = route_scene(scene, make_solver("astar"), w, "x")
+        for r in lay.routes:
+            if r.routed:
+                assert r.lone_cost is not None and r.lone_cost <= r.metrics.cost + 1e-6
+                above += r.lone_cost < r.metrics.cost - 1e-6
+        save_layout(lay, tmp_path / "l.yaml")
+        assert [r.lone_cost for r in load_layout(tmp_path / "l.yaml").routes] == [r.lone_cost for r in lay.routes]
+    assert above > 0  # some pipes paid for the others
+    one = generate_room(1, 0)
+    assert route_scene(one, make_solver("astar"), w, "x").routes[0].lone_cost is None  # one pipe: its cost is it

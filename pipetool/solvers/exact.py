@@ -257,7 +257,6 @@ def find_route(free: np.ndarray, d: np.ndarray, start: Port, end: Port, weights:
         cost, path, expanded = search(enter.ravel(), shape, s, start.heading, e, end.heading, wl, we, True, table,
                                       _bucket_bits(wl, we, wi, dmax, table, xmax), dist, par, el, True, klimit,
                                       banned, _NO_HCELL, np.int64(budget))
-        del dist, par, el
     if cost == -2:  # no budget, or over it
         if cell_h and hcell is _NO_HCELL:
             hcell = np.empty(int(np.prod(shape)), dtype=dtype)
@@ -268,6 +267,7 @@ def find_route(free: np.ndarray, d: np.ndarray, start: Port, end: Port, weights:
                                   table, _bucket_bits(wl, we, wi, dmax, table, xmax, cell_h), dist, par, el, True,
                                   klimit, banned, hcell, _NO_LIMIT)
         expanded += more
+    dist = par = el = None  # before a run-limited search: it has arrays of its own
     runs = level_runs(_cells(path, ny2, nz2)) if max_run is not None and cost >= 0 else [0]
     if max(runs) > (max_run or 0):
         tw = time.perf_counter()
