@@ -1,7 +1,8 @@
 """`make bench-ifc`: a real building. Imports Level 2 of the shared HHS office model (IFC2X3, millimetres) at
 0.1 m in fresh processes (time and peak memory, median of 3), then routes the 10 pipes of
 examples/hhs-office-level2-ports.yaml across it with astar and checks the result with the scorer.
-Writes benchmarks/results/bench_ifc.json. One core.
+Writes benchmarks/results/bench_ifc.json. Imports on one core; routing on the cores the process may use
+(at most 4).
 """
 
 from __future__ import annotations

@@ -180,12 +180,18 @@ def route_scene(scene: Scene, solver: Solver, weights: Weights, scene_path: str,
                   routes=tuple(routes), iterations=iterations, supports=scene.supports)
 
 
+#: At most this many searches at once: each holds arrays of about 60 bytes per state (memory_needed).
+MAX_THREADS = 4
+
+
 def workers() -> int:
-    """Threads for searches that do not depend on each other: the cores this process may use."""
+    """Threads for searches that do not depend on each other: the cores this process may use, at most
+    MAX_THREADS."""
     try:
-        return max(1, len(os.sched_getaffinity(0)))
+        cores = len(os.sched_getaffinity(0))
     except (AttributeError, OSError):
-        return max(1, os.cpu_count() or 1)
+        cores = os.cpu_count() or 1
+    return max(1, min(cores, MAX_THREADS))
 
 
 def _solo_routes(prep: SceneProblems, todo: Sequence[int], weights: Weights, solver: Solver) -> dict:
