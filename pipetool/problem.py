@@ -202,7 +202,7 @@ class SceneProblems:
     def problem(self, n: int, placed: Sequence[tuple[np.ndarray, Footprint]] = ()) -> PipeProblem:
         """Pipe n's problem with `placed` (cells, footprint) as obstacles."""
         alone, support, d, hard = self._arrays(n)
-        blocked = alone | self._zone(self.fps[n], placed) if placed else alone
+        blocked = self.blocked(n, placed)
         usable = usable_cells(blocked, self.ports, n) if placed else hard
         start, end = self.ports[n]
         return PipeProblem(self.scene.pipes[n].id, usable, blocked, d, start, end, self.fps[n],

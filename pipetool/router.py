@@ -19,7 +19,7 @@ from .errors import ResourceError
 from .grid import route_polyline
 from .layout import Layout, Route
 from .objective import Weights, int_route_cost, integer_weights, level_runs, route_metrics
-from .occupancy import Footprint, footprint, meets, routing_order, usable_cells, with_placed, zone_count
+from .occupancy import Footprint, footprint, meets, routing_order, usable_cells, zone_count
 from .problem import SceneProblems
 from .scene import Scene
 from .solvers import Solver
@@ -41,7 +41,7 @@ def _find(prep: SceneProblems, n: int, usable: np.ndarray, weights: Weights, sol
 #: more for thick pipes' dilations), with some margin: per search running at once (one per thread, see
 #: workers), more per search for drainage with a min_slope (its labels), and per distinct footprint (pipes of
 #: one footprint share their grids, SceneProblems). A 10-pipe storey of 11.3 M cells, drainage falling, two
-#: threads: 4,646 MiB measured, 5,230 MiB estimated.
+#: threads: 3,648 MiB measured (make bench-storey), 5,230 MiB estimated.
 BYTES_PER_CELL = 130
 BYTES_PER_CELL_SLOPE = 60
 BYTES_PER_CELL_PER_FOOTPRINT = 13
@@ -366,7 +366,7 @@ def _ripup(prep: SceneProblems, seq, paths, solo, weights: Weights, solver: Solv
             trial[q], tcost[q] = target, solo[q].cost
             for m in blockers:
                 placed = [(trial[o], prep.fps[o]) for o in seq if o != m and trial[o] is not None]
-                usable = usable_cells(with_placed(prep.alone[m], prep.fps[m], placed), prep.ports, m)
+                usable = usable_cells(prep.blocked(m, placed), prep.ports, m)
                 if not all(usable[port.ijk] for port in prep.ports[m]):
                     break  # the search never tests its own ports; here another pipe's clearance may cover one
                 # Only a route that keeps the total below the current one is worth finding; the blockers not
