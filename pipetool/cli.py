@@ -111,7 +111,12 @@ def gen(
     seed: int = typer.Option(0, "--seed", min=0, max=2**63 - 1,
                              help="Series seed: room i of seed S is always the same room."),
     out: Path = typer.Option(Path("scenes"), "--out", help="Folder for the scene files."),
-    pipes: int = typer.Option(GenConfig.pipes, "--pipes", min=1, max=1000, help="Pipes per room."),
+    pipes: int = typer.Option(GenConfig.pipes, "--pipes", min=0, max=1000, help="Pipes per room."),
+    networks: int = typer.Option(GenConfig.networks, "--networks", min=0, max=100,
+                                 help="Branched networks per room besides the pipes: water to wall fixtures, "
+                                      "sprinklers under the ceiling, drainage from floor inlets, in turn."),
+    terminals: int = typer.Option(GenConfig.terminals, "--terminals", min=2, max=64,
+                                  help="Terminals per network (ends; drainage: starts)."),
     ducts: int = typer.Option(GenConfig.ducts, "--ducts", min=0, max=1000, help="Ducts per room, under the beams."),
     equipment: int = typer.Option(GenConfig.equipment, "--equipment", min=0, max=1000,
                                   help="Floor-standing boxes per room."),
@@ -128,8 +133,10 @@ def gen(
     if not _plain_name(prefix):
         raise UsageError(f"--prefix: {excerpt(prefix)} must be a plain file name part: no '/', '\\', '..', "
                          f"control characters or leading '.', so that every file lands in --out")
+    if pipes + networks == 0:
+        raise UsageError("--pipes: 0 with no --networks makes rooms with nothing to route")
     cfg = GenConfig(pipes=pipes, ducts=ducts, equipment=equipment, partitions=partitions,
-                    drain_slope=drain_slope or None)
+                    drain_slope=drain_slope or None, networks=networks, terminals=terminals)
     if out.exists() and not out.is_dir():
         raise OutputError(f"{out}: exists and is not a folder")
     with _progress(n, "gen") as bar:
@@ -154,13 +161,17 @@ def route(
     method: str = typer.Option(DEFAULT_METHOD, "--method", help="; ".join(f"{m.name}: {m.summary}"
                                                                            for m in METHODS.values()) + "."),
     weights: str = typer.Option(DEFAULT_PRESET, "--weights",
-                                help=f"A preset ({', '.join(PRESETS)}) or length=A,elbow=B,install=C."),
+                                help=f"A preset ({', '.join(PRESETS)}) or length=A,elbow=B,install=C[,tee=D] "
+                                     f"(tee: per tee of a network, default the elbow weight)."),
     model: Optional[Path] = typer.Option(None, "--model", help="With --method drl: the model (a pipetool/model-2 "
                                          ".zip, data only); default for --weights: ./models/drl-PRESET.zip if there, "
                                          "else the shipped pipetool/models/drl-PRESET.zip."),
     out: Optional[Path] = typer.Option(None, "--out", help="Layout file for one scene (default: standard "
                                        "output), or a folder where x.yaml gives x.layout.yaml."),
     jobs: int = typer.Option(1, "--jobs", min=1, help="Worker processes for many scenes."),
+    tree: str = typer.Option("auto", "--tree", help="Branched networks (astar, dijkstra): exact (Dreyfus-Wagner "
+                             "over terminal subsets, proven optimal), fast (shortest paths from the tree, then "
+                             "improved; a lower bound beside the cost), or auto: exact up to 4 terminals."),
 ) -> None:
     """Route every pipe of each scene with the exact minimum-cost search. Exit 3 if some pipe failed."""
     from .batch import layout_targets, route_files
@@ -168,8 +179,10 @@ def route(
     entry = method_entry(method)
     if model is not None and entry.exact:
         raise UsageError("--model: only with --method drl")
+    if tree not in ("auto", "exact", "fast"):
+        raise UsageError(f"--tree: {tree!r} is not one of auto, exact, fast")
     w = parse_weights(weights)
-    solver = make_solver(entry.name, **({} if entry.exact else {"model": model, "weights": w}))
+    solver = make_solver(entry.name, **({"tree": tree} if entry.exact else {"model": model, "weights": w}))
     trained = getattr(getattr(solver, "policy", None), "preset", w.preset)
     if trained != w.preset:
         _err(f"warning: {solver.model} was trained for --weights {trained}; its routes are scored with "
@@ -199,7 +212,8 @@ def route(
             else:
                 times.append(m["time_s"])
                 if len(scenes) == 1:
-                    _err(f"{r.name}: pipe {pipe}: {m['length_cells']} cells, {m['elbows']} elbows, "
+                    tees = f", {m['tees']} tees" if m.get("tees") is not None else ""
+                    _err(f"{r.name}: pipe {pipe}: {m['length_cells']} cells, {m['elbows']} elbows{tees}, "
                          f"install {m['install_cells']:.2f}, cost {m['cost']:g} ({m['time_s'] * 1000:.1f} ms)")
                 if note:
                     _err(f"{r.name}: pipe {pipe}: {note}")
@@ -501,8 +515,9 @@ def export(
     s = export_ifc(scene, lay, ifc, str(into) if into else None, bend_radius)
     back = read_back(ifc)
     tight = f" and {s.tight} tight corner(s) where the runs are too short for an elbow" if s.tight else ""
+    tees = f", {back['tees']} tees" if back["tees"] else ""
     _err(f"wrote {ifc} ({back['schema']}): {s.pipes} pipe(s), {back['segments']} segments, {back['swept']} elbows"
-         f"{tight}, {back['length_m']:.2f} m of pipe along the routes ({back['centreline_m']:.2f} m of centreline "
+         f"{tight}{tees}, {back['length_m']:.2f} m of pipe along the routes ({back['centreline_m']:.2f} m of centreline "
          f"round the elbows), {back['systems']} system(s)")
     if back["joints"]:  # a bug of ours, not of the input: say so plainly
         raise OutputError(f"{ifc}: read back, {len(back['joints'])} joint(s) do not meet, such as "

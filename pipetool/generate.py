@@ -37,6 +37,14 @@ class GenConfig:
     drain_slope: Optional[float] = DRAIN_SLOPE
     """With several pipes: the min_slope of drainage whose ports leave height for it; None for none. The
     rooms are otherwise the same."""
+    networks: int = 0
+    """Branched networks per room, besides the pipes: a water network from a wall to fixtures on the walls,
+    a sprinkler line from a wall to heads under the ceiling, or drainage from inlets above the floor to an
+    outlet low on a wall, in turn."""
+    terminals: int = 4
+    """Terminals per network (2 to 64)."""
+    network_systems: tuple[str, ...] = ("water", "sprinkler", "drainage")
+    """The networks' systems, in turn."""
 
 
 def _box(kind: str, lo, hi, **extra) -> Obstacle:
@@ -201,10 +209,74 @@ def generate_room(seed: int, index: int, cfg: GenConfig = GenConfig(), name: str
                 break
             else:
                 break
-        if len(pipes) == cfg.pipes:
+        for k in range(cfg.networks):
+            net = _network(rng, n, blocked, labels, used, k, cfg.terminals,
+                           cfg.network_systems[k % len(cfg.network_systems)])
+            if net is None:
+                break
+            pipes.append(net)
+        if len(pipes) == cfg.pipes + cfg.networks:
             return Scene(name=name, room=room, obstacles=tuple(obstacles), pipes=tuple(pipes), cell=CELL)  # type: ignore
-    raise UsageError(f"gen: could not place {cfg.pipes} pipe(s) with distinct, connected wall ports in "
-                     f"{MAX_ATTEMPTS} rooms; ask for fewer pipes or less clutter")
+    what = f"{cfg.pipes} pipe(s)" + (f" and {cfg.networks} network(s) of {cfg.terminals} terminals"
+                                     if cfg.networks else "")
+    raise UsageError(f"gen: could not place {what} with distinct, connected ports in {MAX_ATTEMPTS} rooms; ask "
+                     f"for fewer pipes or terminals, or less clutter")
+
+
+def _free_point(rng, n, blocked, used, zlo: int, zhi: int, dz: int, tries: int = 400):
+    """A free cell's centre (x, y, z in metres) with z between zlo and zhi (cells) and the cell dz above it
+    free too (where its pipe comes from), away from used cells."""
+    for _ in range(tries):
+        c = (int(rng.integers(2, n[0] - 2)), int(rng.integers(2, n[1] - 2)), int(rng.integers(zlo, zhi + 1)))
+        if blocked[c] or blocked[c[0], c[1], c[2] + dz] or any(max(abs(u - v) for u, v in zip(c, o)) < 3 for o in used):
+            continue
+        return c, tuple(round((v + 0.5) * CELL, 4) + 0.0 for v in c)
+    return None
+
+
+def _network(rng, n, blocked, labels, used: set, k: int, terminals: int, system: str) -> Optional[Pipe]:
+    """One generated network (see GenConfig.networks), its ports connected on the bare grid; None if its
+    ports could not be placed."""
+    for _ in range(50):
+        wall = int(rng.integers(4))
+        root = _wall_port(rng, n, wall)
+        if system == "drainage":  # the outlet low on a wall
+            root = (root[0], root[1], round(2.5 * CELL, 4))
+        rc = point_cell(root, CELL, n)
+        if blocked[rc] or rc in used:
+            continue
+        pts, cells, dirs = [], [], []
+        for _ in range(terminals):
+            if system == "water":  # fixtures on the walls, at 0.4-1.2 m
+                got = None
+                for _ in range(200):
+                    p = _wall_port(rng, n, int(rng.integers(4)))
+                    p = (p[0], p[1], round((int(rng.integers(4, 12)) + 0.5) * CELL, 4))
+                    c = point_cell(p, CELL, n)
+                    if not blocked[c] and all(max(abs(u - v) for u, v in zip(c, o)) >= 3 for o in used | set(cells)):
+                        got = (c, p)
+                        break
+                d = None
+            elif system == "sprinkler":  # heads under the ceiling (or the beams), the pipe coming down to them
+                got = _free_point(rng, n, blocked, used | set(cells), n[2] - 12, n[2] - 3, 1)
+                d = "-z"
+            else:  # inlets 0.5-1.0 m above the floor, draining down
+                got = _free_point(rng, n, blocked, used | set(cells), 5, 10, -1)
+                d = "-z"
+            if got is None or labels[got[0]] != labels[rc]:
+                break
+            cells.append(got[0])
+            pts.append(got[1])
+            dirs.append(d)
+        if len(pts) < terminals:
+            continue
+        used.update([rc, *cells])
+        common = dict(id=f"n{k + 1}", diameter=0.1, system=system, terminals=tuple(pts),
+                      terminal_dirs=tuple(dirs) if any(dirs) else ())
+        if system == "drainage":
+            return Pipe(start=pts[0], end=root, **common)
+        return Pipe(start=root, end=pts[0], **common)
+    return None
 
 
 #: storey_pipes: diameters in metres, and the systems besides drainage (heating keeps 0.05 m clearance).

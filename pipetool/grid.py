@@ -213,18 +213,29 @@ class Port:
     face: Optional[tuple[int, int]] = None
 
 
-def pipe_ports(scene: Scene, pipe: Pipe) -> tuple[Port, Port]:
+def _port(scene: Scene, pt, given: Optional[str], is_start: bool, reverse: bool = False) -> Port:
+    faces = port_faces(pt, scene.room)
+    if faces:
+        h = face_heading(faces[0], is_start != reverse)
+    else:
+        h = FREE if given is None else HEADINGS.index(given) ^ (1 if reverse else 0)
+    return Port(point_cell(pt, scene.cell, scene.shape), h, faces[0] if faces else None)
+
+
+def pipe_ports(scene: Scene, pipe: Pipe) -> tuple[Port, ...]:
     """The start and end ports. A face port heads along the inward normal at the start and must be entered
-    along the outward normal at the end; an interior port uses start_dir / end_dir, or is free."""
-    out = []
-    for pt, given, is_start in ((pipe.start, pipe.start_dir, True), (pipe.end, pipe.end_dir, False)):
-        faces = port_faces(pt, scene.room)
-        if faces:
-            h = face_heading(faces[0], is_start)
-        else:
-            h = FREE if given is None else HEADINGS.index(given)
-        out.append(Port(point_cell(pt, scene.cell, scene.shape), h, faces[0] if faces else None))
-    return out[0], out[1]
+    along the outward normal at the end; an interior port uses start_dir / end_dir, or is free.
+
+    A network's ports are its root and then its terminals, as its tree runs (pipetool.network): from the
+    source to the ends, or for drainage from the outlet to the inlets, the flow's headings reversed."""
+    if pipe.network:
+        rev = pipe.system == "drainage"
+        dirs = pipe.terminal_dirs or (None,) * len(pipe.terminals)
+        root = _port(scene, pipe.end, pipe.end_dir, False, True) if rev else _port(scene, pipe.start,
+                                                                                   pipe.start_dir, True)
+        return (root, *(_port(scene, t, h, rev, rev) if rev else _port(scene, t, h, False)
+                        for t, h in zip(pipe.terminals, dirs)))
+    return _port(scene, pipe.start, pipe.start_dir, True), _port(scene, pipe.end, pipe.end_dir, False)
 
 
 def cell_centre(ijk, cell: float) -> tuple[float, float, float]:

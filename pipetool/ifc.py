@@ -30,7 +30,7 @@ import numpy as np
 
 from .errors import InputError
 from .fileio import excerpt, parse_yaml, read_bytes, write_atomic
-from .scene import DEFAULT_CELL, MAX_CELLS, Obstacle, Scene, scene_from_dict, scene_to_dict
+from .scene import DEFAULT_CELL, FREE, MAX_CELLS, Obstacle, Scene, scene_from_dict, scene_to_dict
 
 #: The IFC classes imported as obstacles by default (subclasses included); a schema lacking one skips it.
 DEFAULT_CLASSES = ("IfcColumn", "IfcBeam", "IfcWall", "IfcSlab", "IfcMember", "IfcStair", "IfcStairFlight",
@@ -416,11 +416,21 @@ class ExportSummary:
     segments: int = 0
     bends: int = 0  # swept elbows
     tight: int = 0  # tight corners: bends whose runs are too short for an elbow of MIN_BEND_RADIUS
+    tees: int = 0  # networks' junction fittings
     length_m: float = 0.0  # the routes' length: the segments plus each elbow's legs
     systems: int = 0
     pipes: int = 0
     schema: str = ""
     angle_unit_added: bool = False  # the --into model had no plane-angle unit; the copy states radians
+
+    def count(self, p: "Piece") -> None:
+        if p.kind == "segment":
+            self.segments += 1
+            self.length_m += p.length
+        else:
+            self.bends += p.radius > 0
+            self.tight += p.radius == 0
+            self.length_m += p.legs
 
 
 #: The default bend radius of an elbow's centreline, in pipe diameters (a long-radius elbow).
@@ -563,6 +573,10 @@ class _Writer:
             if kind == "segment":
                 t = self._root("IfcPipeSegmentType", Name=f"pipetool segment {size}", PredefinedType="RIGIDSEGMENT")
                 t.HasPropertySets = [self.pset("Pset_PipeSegmentTypeCommon", nominal)]
+            elif kind == "tee":
+                t = self._root("IfcPipeFittingType", Name=f"pipetool tee {size}", PredefinedType="JUNCTION")
+                if self.old:
+                    t.HasPropertySets = [self.pset("Pset_PipeFittingTypeCommon", nominal)]
             else:
                 t = self._root("IfcPipeFittingType", Name=f"pipetool bend {size}", PredefinedType="BEND")
                 if self.old:  # IFC4's Pset_PipeFittingTypeCommon has no NominalDiameter; its ports carry it
@@ -603,18 +617,8 @@ class _Writer:
             el = self._root("IfcPipeSegment" if seg else "IfcPipeFitting", Name=name, ObjectPlacement=place,
                             Representation=shape, PredefinedType="RIGIDSEGMENT" if seg else "BEND")
         self.typed.setdefault(self._type(p.kind, diameter), []).append(el)
-        ports = []
-        for flow, at in (("SINK", np.zeros(3)), ("SOURCE", end)):
-            port_place = f.createIfcLocalPlacement(place, f.createIfcAxis2Placement3D(
-                f.createIfcCartesianPoint(_point(at)), None, None))
-            kw = {} if self.old else {"PredefinedType": "PIPE", "SystemType": _SYSTEM_TYPE.get(system, "NOTDEFINED")}
-            port = self._root("IfcDistributionPort", Name=f"{name} {flow.lower()}", FlowDirection=flow,
-                              ObjectPlacement=port_place, **kw)
-            if self.old:
-                self._root("IfcRelConnectsPortToElement", RelatingPort=port, RelatedElement=el)
-            ports.append(port)
+        ports = self._ports(el, place, name, system, (("SINK", np.zeros(3)), ("SOURCE", end)))
         if not self.old:
-            self._root("IfcRelNests", RelatingObject=el, RelatedObjects=ports)
             if p.kind == "bend":
                 bend = {"BendAngle": ("IfcPositivePlaneAngleMeasure", p.angle / self.angle_unit)}
                 if p.radius:
@@ -625,6 +629,47 @@ class _Writer:
                 self.bend_psets[key][1].append(el)
         self.products.append(el)
         return el, ports
+
+    def _ports(self, el, place, name: str, system: str, flows) -> list:
+        """Ports of element el, each (flow, point in its own coordinates), placed there and nested in it."""
+        f = self.f
+        ports = []
+        for flow, at in flows:
+            port_place = f.createIfcLocalPlacement(place, f.createIfcAxis2Placement3D(
+                f.createIfcCartesianPoint(_point(at)), None, None))
+            kw = {} if self.old else {"PredefinedType": "PIPE", "SystemType": _SYSTEM_TYPE.get(system, "NOTDEFINED")}
+            label = flow.lower() if len(flows) == 2 else f"{flow.lower()} {len(ports) + 1}"
+            port = self._root("IfcDistributionPort", Name=f"{name} {label}", FlowDirection=flow,
+                              ObjectPlacement=port_place, **kw)
+            if self.old:
+                self._root("IfcRelConnectsPortToElement", RelatingPort=port, RelatedElement=el)
+            ports.append(port)
+        if not self.old:
+            self._root("IfcRelNests", RelatingObject=el, RelatedObjects=ports)
+        return ports
+
+    def tee(self, at, name: str, diameter: float, system: str, sinks: int):
+        """A network's tee: a junction fitting (a sphere of the pipe's size at the tee's centre, where the
+        runs meet), with three ports there: `sinks` of them flowing in, the others out."""
+        f = self.f
+        solid = f.createIfcCsgSolid(f.createIfcSphere(self._origin3d(), diameter / 2 * self.unit))
+        shape = f.createIfcProductDefinitionShape(None, None, [
+            f.createIfcShapeRepresentation(self.context, "Body", "SolidModel", [solid])])
+        place = f.createIfcLocalPlacement(None, self._axes(self.to_model(at), np.array([0.0, 0.0, 1.0])))
+        if self.old:
+            el = self._root("IfcFlowFitting", Name=name, ObjectPlacement=place, Representation=shape)
+        else:
+            el = self._root("IfcPipeFitting", Name=name, ObjectPlacement=place, Representation=shape,
+                            PredefinedType="JUNCTION")
+        self.typed.setdefault(self._type("tee", diameter), []).append(el)
+        flows = [("SINK", np.zeros(3))] * sinks + [("SOURCE", np.zeros(3))] * (3 - sinks)
+        ports = self._ports(el, place, name, system, flows)
+        self.products.append(el)
+        return el, ports
+
+    def link(self, source, sink) -> None:
+        """Connect one element's outflowing port to the next one's inflowing port."""
+        self._root("IfcRelConnectsPorts", RelatingPort=source, RelatedPort=sink)
 
     def connect(self, a_ports, b_ports) -> None:
         self._root("IfcRelConnectsPorts", RelatingPort=a_ports[1], RelatedPort=b_ports[0])
@@ -752,7 +797,9 @@ def export_ifc(scene: Scene, layout, out_path, into: Optional[str] = None,
             continue
         pipe = pipes[r.pipe]
         prev, members, ports_all, counts = None, [], [], Counter()
-        for p in pipe_pieces(r.points, pipe.diameter, bend_radius):
+        if r.branches:
+            _network_pieces(w, scene, r, pipe, bend_radius, members, ports_all, out)
+        for p in (pipe_pieces(r.points, pipe.diameter, bend_radius) if not r.branches else ()):
             counts[p.kind] += 1
             el, ports = w.piece(p, f"{pipe.id} {p.kind} {counts[p.kind]}", pipe.diameter, pipe.system)
             if prev is not None:
@@ -760,13 +807,7 @@ def export_ifc(scene: Scene, layout, out_path, into: Optional[str] = None,
             prev = ports
             members.append(el)
             ports_all.extend(ports)
-            if p.kind == "segment":
-                out.segments += 1
-                out.length_m += p.length
-            else:
-                out.bends += p.radius > 0
-                out.tight += p.radius == 0
-                out.length_m += p.legs
+            out.count(p)
         if not members:
             continue
         nominal = ("IfcPositiveLengthMeasure", pipe.diameter * unit)
@@ -783,6 +824,62 @@ def export_ifc(scene: Scene, layout, out_path, into: Optional[str] = None,
     w.finish()
     _write_model(model, out_path)
     return out
+
+
+def _network_pieces(w: _Writer, scene: Scene, r, pipe, bend_radius: float, members: list, ports_all: list,
+                    out: ExportSummary) -> None:
+    """A network's pieces: each key path of its tree (network.key_paths) as segments and elbows in flow order,
+    a junction fitting at each tee, ports connected along the flow (a drainage network's towards its
+    outlet, its tree's root)."""
+    from .grid import Port, pipe_ports, route_polyline
+    from .network import key_paths, tee_cells
+
+    ports = pipe_ports(scene, pipe)
+    root, terms = ports[0], ports[1:]
+    branches = [(b.to, b.cells) for b in r.branches]
+    tees = {c: n for n, c in enumerate(dict.fromkeys(tee_cells(branches)))}
+    by_cell = {tuple(t.ijk): t for t in terms}
+    drain = pipe.system == "drainage"
+    # Per tee: the pieces' ports that meet it, (port, flows into the tee?).
+    meet: dict[tuple, list] = {c: [] for c in tees}
+    counts: Counter = Counter()
+    for path in key_paths(branches, root, terms):
+        a, b = tuple(int(v) for v in path[0]), tuple(int(v) for v in path[-1])
+        start = root if a == tuple(root.ijk) else Port(a, FREE, None)
+        end = by_cell.get(b, Port(b, FREE, None))
+        pts = route_polyline(path, start, end, scene.cell, scene.room)
+        if drain:
+            pts = pts[::-1]
+        prev, first = None, None
+        for p in pipe_pieces(pts, pipe.diameter, bend_radius):
+            counts[p.kind] += 1
+            el, pp = w.piece(p, f"{pipe.id} {p.kind} {counts[p.kind]}", pipe.diameter, pipe.system)
+            if prev is not None:
+                w.connect(prev, pp)
+            first = first or pp
+            prev = pp
+            members.append(el)
+            ports_all.extend(pp)
+            out.count(p)
+        if prev is None:
+            continue
+        up, down = (b, a) if drain else (a, b)  # the key cells at the path's flow start and end
+        if up in meet:
+            meet[up].append((first[0], False))
+        if down in meet:
+            meet[down].append((prev[1], True))
+    for cell, n in tees.items():
+        ins = [p for p, into in meet[cell] if into]
+        outs = [p for p, into in meet[cell] if not into]
+        at = (np.asarray(cell, dtype=np.float64) + 0.5) * scene.cell
+        el, tp = w.tee(at, f"{pipe.id} tee {n + 1}", pipe.diameter, pipe.system, len(ins))
+        for port, mine in zip(ins, tp[:len(ins)]):
+            w.link(port, mine)
+        for port, mine in zip(outs, tp[len(ins):]):
+            w.link(mine, port)
+        members.append(el)
+        ports_all.extend(tp)
+        out.tees += 1
 
 
 def _write_model(model, path) -> None:
@@ -819,7 +916,7 @@ def _solid_ends(item, angle_unit: float) -> Optional[tuple[np.ndarray, np.ndarra
 
 def read_back(path) -> dict:
     """What an exported file holds, read with ifcopenshell: pipe segments, bends (swept elbows and tight
-    corners), the pipes' length in metres (the segments' extrusions plus each elbow's legs, 2 R tan(angle / 2)
+    corners), tees (networks' junctions), the pipes' length in metres (the segments' extrusions plus each elbow's legs, 2 R tan(angle / 2)
     from its revolved solid), their centreline length (elbows' arcs R x angle), systems, port connections, and
     the joints that do not meet: a piece's ports not at its solid's ends (computed from the solid and its
     placement), or connected ports apart (in world coordinates). The round-trip check."""
@@ -845,6 +942,7 @@ def read_back(path) -> dict:
 
     segs = [e for e in model.by_type("IfcFlowSegment" if old else "IfcPipeSegment") if ours(e, "pipetool segment")]
     bends = [e for e in model.by_type("IfcFlowFitting" if old else "IfcPipeFitting") if ours(e, "pipetool bend")]
+    tees = [e for e in model.by_type("IfcFlowFitting" if old else "IfcPipeFitting") if ours(e, "pipetool tee")]
     systems = [g for g in model.by_type("IfcSystem") if (g.Name or "").startswith("pipetool ")]
     length = centreline = 0.0
     swept = 0
@@ -871,7 +969,12 @@ def read_back(path) -> dict:
             where = m[:3, :3] @ local + m[:3, 3]
             if len(ports) != 1 or np.abs(at(ports[0].ObjectPlacement)[:3, 3] - where).max() > tol:
                 joints.append(f"{el.Name}: its {flow.lower()} port is not at its solid's end")
-    names = {e.Name for e in segs + bends}
+    for el in tees:  # a junction: a sphere with its three ports at its centre, one flowing in at least
+        m = at(el.ObjectPlacement)
+        ports = ifcopenshell.util.system.get_ports(el)
+        if len(ports) != 3 or any(np.abs(at(p.ObjectPlacement)[:3, 3] - m[:3, 3]).max() > tol for p in ports):
+            joints.append(f"{el.Name}: not three ports at its centre")
+    names = {e.Name for e in segs + bends + tees}
     connections = 0
     for r in model.by_type("IfcRelConnectsPorts"):
         if (r.RelatingPort.Name or "").rsplit(" ", 1)[0] in names:
@@ -879,6 +982,6 @@ def read_back(path) -> dict:
             a, b = (at(p.ObjectPlacement)[:3, 3] for p in (r.RelatingPort, r.RelatedPort))
             if np.abs(a - b).max() > tol:
                 joints.append(f"{r.RelatingPort.Name} and {r.RelatedPort.Name}: connected but apart")
-    return {"schema": model.schema, "segments": len(segs), "bends": len(bends), "swept": swept,
+    return {"schema": model.schema, "segments": len(segs), "bends": len(bends), "tees": len(tees), "swept": swept,
             "length_m": length, "centreline_m": centreline, "systems": len(systems), "connections": connections,
             "joints": joints}

@@ -34,10 +34,29 @@ class Route:
     lone_cost: Optional[float] = None
     """The exact methods, with several pipes: the cost of this pipe's optimal route with no other pipe, a
     lower bound of its cost; cost - lone_cost is what the other pipes cost it."""
+    branches: tuple["Branch", ...] = ()
+    """A branched network's tree (pipetool.network); `cells` is then every cell of it once, and `points`
+    empty."""
+    lower_bound: Optional[float] = None
+    """A network: a proven lower bound on its optimal tree's cost alone (equal to the cost when the tree is
+    proven optimal)."""
 
     @property
     def routed(self) -> bool:
         return self.status == "routed"
+
+    @property
+    def network(self) -> bool:
+        return bool(self.branches)
+
+
+@dataclass(frozen=True)
+class Branch:
+    """One branch of a network's tree: from the source (the first branch) or a tee to terminal `to`."""
+
+    to: int
+    cells: np.ndarray
+    points: tuple = ()
 
 
 @dataclass(frozen=True)
@@ -71,6 +90,14 @@ class _MetricsIn(BaseModel):
     install_m: float
     cost: float
     time_s: float
+    tees: Optional[int] = None
+
+
+class _BranchIn(BaseModel):
+    model_config = _CFG
+    to: int
+    cells: list[tuple[_Index, _Index, _Index]]
+    points: list[tuple[float, float, float]] = []
 
 
 class _RouteIn(BaseModel):
@@ -83,6 +110,8 @@ class _RouteIn(BaseModel):
     metrics: Optional[_MetricsIn] = None
     note: Optional[str] = None
     lone_cost: Optional[float] = None
+    branches: Optional[list[_BranchIn]] = None
+    lower_bound: Optional[float] = None
 
 
 class _WeightsIn(BaseModel):
@@ -90,6 +119,7 @@ class _WeightsIn(BaseModel):
     length: float
     elbow: float
     install: float
+    tee: Optional[float] = None
 
 
 class _LayoutIn(BaseModel):
@@ -111,14 +141,21 @@ def layout_to_dict(layout: Layout) -> dict:
         d: dict[str, Any] = {"pipe": r.pipe, "status": r.status}
         if r.reason:
             d["reason"] = r.reason
-        d["cells"] = [flow(c) for c in np.asarray(r.cells).tolist()]
-        d["points"] = [flow(round(float(v), 6) + 0.0 for v in p) for p in r.points]
+        if r.branches:
+            d["branches"] = [{"to": b.to, "cells": [flow(c) for c in np.asarray(b.cells).tolist()],
+                              "points": [flow(round(float(v), 6) + 0.0 for v in p) for p in b.points]}
+                             for b in r.branches]
+        else:
+            d["cells"] = [flow(c) for c in np.asarray(r.cells).tolist()]
+            d["points"] = [flow(round(float(v), 6) + 0.0 for v in p) for p in r.points]
         if r.metrics is not None:
             d["metrics"] = r.metrics.as_dict()
         if r.note:
             d["note"] = r.note
         if r.lone_cost is not None:
             d["lone_cost"] = r.lone_cost
+        if r.lower_bound is not None:
+            d["lower_bound"] = r.lower_bound
         routes.append(d)
     return {"format": LAYOUT_FORMAT, "scene": layout.scene, "scene_sha256": layout.scene_sha256,
             "method": layout.method, "weights": layout.weights.as_dict(),
@@ -159,17 +196,26 @@ def load_layout(path) -> Layout:
             problems.append(f"routes[{n}].metrics: missing for a routed pipe")
         if r.status == "failed" and not r.reason:
             problems.append(f"routes[{n}].reason: missing for a failed pipe")
+        if r.branches is not None and r.cells:
+            problems.append(f"routes[{n}].cells: a network's route gives branches, not cells")
     if problems:
         raise InputError(path, problems)
-    routes = tuple(
-        Route(pipe=r.pipe, status=r.status, reason=r.reason,
-              cells=np.array(r.cells, dtype=np.int64).reshape(-1, 3), points=tuple(r.points),
-              metrics=Metrics(**r.metrics.model_dump()) if r.metrics else None, note=r.note,
-              lone_cost=r.lone_cost)
-        for r in m.routes)
+    routes = tuple(_route_of(r) for r in m.routes)
     return Layout(scene=m.scene, scene_sha256=m.scene_sha256, method=m.method,
                   weights=Weights(**m.weights.model_dump()), routes=routes, pipetool_version=m.pipetool_version,
                   iterations=m.negotiation_iterations, supports=tuple(m.supports) if m.supports is not None else None)
+
+
+def _route_of(r: _RouteIn) -> Route:
+    from .network import TreeCells
+
+    branches = tuple(Branch(b.to, np.array(b.cells, dtype=np.int64).reshape(-1, 3), tuple(b.points))
+                     for b in (r.branches or ()))
+    cells = (TreeCells([(b.to, b.cells) for b in branches]) if branches
+             else np.array(r.cells, dtype=np.int64).reshape(-1, 3))
+    return Route(pipe=r.pipe, status=r.status, reason=r.reason, cells=cells, points=tuple(r.points),
+                 metrics=Metrics(**r.metrics.model_dump()) if r.metrics else None, note=r.note,
+                 lone_cost=r.lone_cost, branches=branches, lower_bound=r.lower_bound)
 
 
 def _exists(p: Path) -> bool:

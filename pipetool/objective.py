@@ -1,6 +1,8 @@
 """The one objective: weights and presets, the exact integer costs, the route metrics and the RL reward.
 
-cost = w_length * moves + w_elbow * elbows + w_install * sum of d(c) over the route's cells
+cost = w_length * moves + w_elbow * elbows + w_tee * tees + w_install * sum of d(c) over the route's cells
+
+(tees only in branched networks, pipetool.network)
 
 The exact search, the learned router's reward, the scorer, training and the benchmarks all call this module;
 nobody else adds the terms up.
@@ -12,7 +14,7 @@ import math
 from dataclasses import dataclass, replace
 from decimal import Decimal
 from fractions import Fraction
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Optional
 
 import numpy as np
 
@@ -31,15 +33,25 @@ class Weights:
     """Per change of heading, including those next to the ports."""
     install: float
     """Per cell of installation distance d(c), summed over the route's cells."""
+    tee: float | None = None
+    """Per tee of a branched network; None: equal to the elbow weight."""
+
+    @property
+    def tee_weight(self) -> float:
+        return self.elbow if self.tee is None else self.tee
 
     def as_dict(self) -> dict[str, float]:
-        return {"length": self.length, "elbow": self.elbow, "install": self.install}
+        out = {"length": self.length, "elbow": self.elbow, "install": self.install}
+        if self.tee is not None:
+            out["tee"] = self.tee
+        return out
 
     @property
     def preset(self) -> str | None:
-        """The preset name these weights equal, if any."""
+        """The preset name these weights equal, if any (a tee weight equal to the elbow's is the default)."""
         for name, w in PRESETS.items():
-            if w == self:
+            if (w.length, w.elbow, w.install, w.tee_weight) == (self.length, self.elbow, self.install,
+                                                                self.tee_weight):
                 return name
         return None
 
@@ -56,12 +68,13 @@ MAX_WEIGHT = 1e6
 
 
 def parse_weights(text: str) -> Weights:
-    """A preset name, or `length=0.5,elbow=5,install=0.15` (missing terms are 0)."""
+    """A preset name, or `length=0.5,elbow=5,install=0.15[,tee=5]` (missing terms are 0; a missing tee weight
+    equals the elbow weight)."""
     text = text.strip()
     if text in PRESETS:
         return PRESETS[text]
-    values = {"length": 0.0, "elbow": 0.0, "install": 0.0}
-    expected = f"a preset ({', '.join(PRESETS)}) or length=A,elbow=B,install=C"
+    values: dict = {"length": 0.0, "elbow": 0.0, "install": 0.0, "tee": None}
+    expected = f"a preset ({', '.join(PRESETS)}) or length=A,elbow=B,install=C[,tee=D]"
     for part in text.split(","):
         key, sep, val = part.partition("=")
         key = key.strip()
@@ -87,24 +100,37 @@ def check_weights(w: Weights, where: str) -> None:
         raise UsageError(f"{where}: length={w.length!r} must be positive")
 
 
-def integer_weights(w: Weights) -> tuple[int, int, int, Fraction]:
-    """(length, elbow, install) as integers with a common unit, and that unit in cost.
-
-    Decimal weights are exact rationals, so the search runs on exact integer costs: A* and Dijkstra agree to
-    the last digit, and ties are real ties.
-    """
-    fr = [Fraction(Decimal(repr(float(v)))) for v in (w.length, w.elbow, w.install)]
+def _integers(w: Weights) -> tuple[int, int, int, int, Fraction]:
+    fr = [Fraction(Decimal(repr(float(v)))) for v in (w.length, w.elbow, w.install, w.tee_weight)]
     den = math.lcm(*(f.denominator for f in fr))
     ints = [int(f * den) for f in fr]
     g = math.gcd(*ints) or 1
     ints = [v // g for v in ints]
-    return ints[0], ints[1], ints[2], Fraction(g, den)
+    return ints[0], ints[1], ints[2], ints[3], Fraction(g, den)
 
 
-def route_cost(w: Weights, moves: int, elbows: int, install_sum: int) -> float:
+def integer_weights(w: Weights) -> tuple[int, int, int, Fraction]:
+    """(length, elbow, install) as integers with a common unit (shared with the tee weight, integer_tee),
+    and that unit in cost.
+
+    Decimal weights are exact rationals, so the search runs on exact integer costs: A* and Dijkstra agree to
+    the last digit, and ties are real ties.
+    """
+    a, b, c, _, unit = _integers(w)
+    return a, b, c, unit
+
+
+def integer_tee(w: Weights) -> int:
+    """The tee weight in the unit of integer_weights."""
+    return _integers(w)[3]
+
+
+
+
+def route_cost(w: Weights, moves: int, elbows: int, install_sum: int, tees: int = 0) -> float:
     """The objective in cost units, computed exactly and rounded once."""
-    a, b, c, unit = integer_weights(w)
-    return float((a * moves + b * elbows + c * install_sum) * unit)
+    a, b, c, t, unit = _integers(w)
+    return float((a * moves + b * elbows + c * install_sum + t * tees) * unit)
 
 
 # --- route metrics --------------------------------------------------------------------------------------
@@ -158,9 +184,11 @@ class Metrics:
     install_m: float
     cost: float
     time_s: float
+    tees: Optional[int] = None
+    """Branched networks only."""
 
     def as_dict(self) -> dict:
-        return {k: getattr(self, k) for k in self.__dataclass_fields__}
+        return {k: getattr(self, k) for k in self.__dataclass_fields__ if not (k == "tees" and self.tees is None)}
 
 
 def int_route_cost(weights: Weights, cells: np.ndarray, start: "Port", end: "Port", d: np.ndarray) -> int:

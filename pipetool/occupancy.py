@@ -265,7 +265,8 @@ def routing_order(pipes: Sequence[Pipe]) -> list[int]:
 def usable_cells(blocked: np.ndarray, ports, n: int) -> np.ndarray:
     """Cells pipe n may occupy: not blocked, and not a port cell of another pipe (those are reserved)."""
     usable = ~blocked
-    for m, (a, b) in enumerate(ports):
+    for m, own in enumerate(ports):
         if m != n:
-            usable[a.ijk] = usable[b.ijk] = False
+            for a in own:
+                usable[a.ijk] = False
     return usable

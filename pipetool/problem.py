@@ -48,6 +48,9 @@ class PipeProblem:
     """Drainage: never moves up (+z) along its flow."""
     max_run: Optional[int] = None
     """Drainage with a min_slope: at most this many level moves between two moves down."""
+    terminals: tuple[Port, ...] = ()
+    """A branched network's terminals (pipetool.network), `start` its root and `end` its first terminal;
+    empty for a point-to-point pipe."""
     lone: Optional[np.ndarray] = field(default=None, repr=False)
     """The pipe's usable cells with no pipes placed (default: usable): what a heuristic computed once per pipe
     is computed on, so that it stays admissible on every grid of the pipe."""
@@ -94,6 +97,9 @@ class RouteResult:
     """Why the pipe was not routed, when the solver knows better than "unreachable" (the learned router)."""
     observe_s: float = 0.0
     """Learned router: of time_s, the part spent on observations and masks."""
+    lower_bound: Optional[int] = None
+    """Networks: a proven lower bound on the optimal tree's cost, in the unit of cost (equal to it when the
+    tree is proven optimal); None where none is known."""
 
 
 class _PerPipe:
@@ -128,7 +134,8 @@ class SceneProblems:
         self.static = _frozen(blocked_grid(scene))
         support, faces = scene_supports(scene)
         self._support = _frozen(support & self.static)
-        self.ports: list[tuple[Port, Port]] = [pipe_ports(scene, p) for p in scene.pipes]
+        self.ports: list[tuple[Port, ...]] = [pipe_ports(scene, p) for p in scene.pipes]
+        """Each pipe's (start, end), or a network's (root, *terminals)."""
         self.fps: list[Footprint] = [footprint(p, scene.cell) for p in scene.pipes]
         self.faces = faces
         self._grown: dict[Footprint, Grown] = {}
@@ -204,6 +211,7 @@ class SceneProblems:
         alone, support, d, hard = self._arrays(n)
         blocked = self.blocked(n, placed)
         usable = usable_cells(blocked, self.ports, n) if placed else hard
-        start, end = self.ports[n]
-        return PipeProblem(self.scene.pipes[n].id, usable, blocked, d, start, end, self.fps[n],
-                           self.no_up[n], self.max_run[n], hard, self.memo(n), alone, support, self.faces)
+        ports = self.ports[n]
+        return PipeProblem(self.scene.pipes[n].id, usable, blocked, d, ports[0], ports[1], self.fps[n],
+                           self.no_up[n], self.max_run[n], ports[1:] if self.scene.pipes[n].network else (), hard,
+                           self.memo(n), alone, support, self.faces)

@@ -50,6 +50,8 @@ SYSTEM_COLOURS = {
 PIPE_COLOURS = [(220, 40, 40, 255), (30, 100, 230, 255), (240, 160, 20, 255), (150, 50, 200, 255),
                 (20, 170, 150, 255), (230, 90, 170, 255)]
 OVERLAY_ALPHA = 120  # layouts after the first: a wider, translucent sleeve, so that coincident runs show both
+TEE_COLOUR = (60, 60, 70, 255)
+"""A network's tees, drawn as fittings (boxes) where a branch leaves."""
 START_COLOUR = (30, 190, 60, 255)
 END_COLOUR = (40, 40, 40, 255)
 FLOOR_COLOUR = (215, 212, 205, 255)
@@ -135,6 +137,7 @@ def build_model(scene: Scene, layouts: Sequence[Layout] = (), labels: Optional[S
         systems = {pipes[r.pipe].system for r in layouts[0].routes if r.routed and r.pipe in pipes}
         legend += [Legend(s, SYSTEM_COLOURS[s]) for s in SYSTEM_COLOURS if s in systems]
     tags = []  # for --labels: per pipe of the first layout, its id and its runs' midpoints, longest first
+    has_tees = False
     for k, (lay, label) in enumerate(zip(layouts, labels)):
         colour = PIPE_COLOURS[k % len(PIPE_COLOURS)]
         if not by_system:
@@ -143,30 +146,56 @@ def build_model(scene: Scene, layouts: Sequence[Layout] = (), labels: Optional[S
         if k:
             colour = (*colour[:3], OVERLAY_ALPHA)
         for r in lay.routes:
-            if not r.routed or len(r.points) < 2:
+            lines = route_lines(r)
+            if not r.routed or not lines:
                 continue
             pipe = pipes.get(r.pipe)
             radius = 0.5 * (pipe.diameter if pipe else 0.1) * widen
             name = f"pipe_{label}_{r.pipe}"
             own = SYSTEM_COLOURS[pipe.system if pipe else "other"] if by_system else colour
-            ts.add_geometry(_pipe_mesh(r.points, radius, own), node_name=name, geom_name=name)
+            mesh = trimesh.util.concatenate([_pipe_mesh(pts, radius, own) for pts in lines])
+            ts.add_geometry(mesh, node_name=name, geom_name=name)
+            for i, at in enumerate(tee_points(r, scene.cell)):
+                tee = f"tee_{label}_{r.pipe}_{i}"
+                ts.add_geometry(_box(at - 1.6 * radius, at + 1.6 * radius, TEE_COLOUR), node_name=tee, geom_name=tee)
+                has_tees = True
             if k == 0:
-                pts = np.asarray(r.points, dtype=float)
-                runs = sorted(zip(pts[:-1], pts[1:]), key=lambda ab: -float(np.linalg.norm(ab[1] - ab[0])))
+                runs = sorted(((np.asarray(a, float), np.asarray(b, float)) for pts in lines for a, b in zip(pts, pts[1:])),
+                              key=lambda ab: -float(np.linalg.norm(ab[1] - ab[0])))
                 tags.append((r.pipe, [(a + b) / 2 for a, b in runs]))
+    if has_tees:
+        legend.append(Legend("tee", TEE_COLOUR))
     ts.metadata["pipe_tags"] = tags
     # For the camera: sample points along the pipes, and the obstacle boxes that may hide them.
     samples = []
     for lay in layouts:
         for r in lay.routes:
-            for a, b in zip(r.points, r.points[1:]):
-                samples += [np.add(a, np.subtract(b, a) * f) for f in np.linspace(0, 1, 6)]
+            for pts in route_lines(r):
+                for a, b in zip(pts, pts[1:]):
+                    samples += [np.add(a, np.subtract(b, a) * f) for f in np.linspace(0, 1, 6)]
     ts.metadata["pipe_points"] = np.array(samples).reshape(-1, 3) if samples else None
     ts.metadata["boxes"] = np.array([[o.min, o.max] for o in scene.obstacles], dtype=float).reshape(-1, 2, 3)
     for p in scene.pipes:
-        ts.add_geometry(_marker(p.start, 0.12, START_COLOUR), node_name=f"start_{p.id}", geom_name=f"start_{p.id}")
-        ts.add_geometry(_marker(p.end, 0.12, END_COLOUR), node_name=f"end_{p.id}", geom_name=f"end_{p.id}")
+        many = p.network
+        starts = p.terminals if many and p.system == "drainage" else (p.start,)
+        ends = p.terminals if many and p.system != "drainage" else (p.end,)
+        for tag, pts, colour in (("start", starts, START_COLOUR), ("end", ends, END_COLOUR)):
+            for i, pt in enumerate(pts):
+                name = f"{tag}_{p.id}" + (f"_{i}" if len(pts) > 1 else "")
+                ts.add_geometry(_marker(pt, 0.12, colour), node_name=name, geom_name=name)
     return ts, legend
+
+
+def route_lines(r) -> list:
+    """A route's polylines (metres): its points, or each branch's of a network."""
+    if r.branches:
+        return [b.points for b in r.branches if len(b.points) >= 2]
+    return [r.points] if len(r.points) >= 2 else []
+
+
+def tee_points(r, cell: float) -> list:
+    """Centres (metres) of a network route's tee cells."""
+    return [(np.asarray(b.cells[0], dtype=float) + 0.5) * cell for b in r.branches[1:]]
 
 
 ISO_DIRECTIONS = [(sx, sy * 1.3, 0.5) for sx, sy in ((1, -1), (-1, -1), (1, 1), (-1, 1))]

@@ -17,7 +17,9 @@ import numpy as np
 
 from .errors import ResourceError
 from .grid import route_polyline
-from .layout import Layout, Route
+from .layout import Branch, Layout, Route
+from .solvers.tree import network_bytes_per_cell
+from .network import branch_polylines, int_tree_cost, is_tree, reverse_note, tree_metrics
 from .objective import Weights, int_route_cost, integer_weights, level_runs, route_metrics
 from .occupancy import Footprint, footprint, meets, routing_order, usable_cells, zone_count
 from .problem import SceneProblems
@@ -54,7 +56,9 @@ def memory_needed(scene: Scene) -> int:
     fps = {footprint(p, scene.cell) for p in scene.pipes}
     searches = max(1, min(workers(), len(scene.pipes)))
     slope = any(p.max_run is not None for p in scene.pipes)
-    per_cell = ((BYTES_PER_CELL + (BYTES_PER_CELL_SLOPE if slope else 0)) * searches
+    per_cell = ((BYTES_PER_CELL + (BYTES_PER_CELL_SLOPE if slope else 0)
+                 + max((network_bytes_per_cell(len(p.terminals), nx * ny * nz) for p in scene.pipes if p.network),
+                       default=0)) * searches
                 + BYTES_PER_CELL_PER_FOOTPRINT * max(0, len(fps) - 1)
                 + (BYTES_PER_CELL_THICK if any(f.k > 1 or f.gap for f in fps) else 0))
     return nx * ny * nz * per_cell
@@ -146,9 +150,10 @@ def route_scene(scene: Scene, solver: Solver, weights: Weights, scene_path: str,
             spent[n] += res.time_s
     placed: list[tuple[np.ndarray, Footprint]] = []
     by_order = []
+    bounds: dict[int, int] = {n: r.lower_bound for n, r in solo.items() if getattr(r, "lower_bound", None) is not None}
     ahead = _Ahead(prep, solver, weights) if coordinate else None
     try:
-        _in_order(prep, seq, solver, weights, solo, reasons, by_order, placed, paths, spent, ahead)
+        _in_order(prep, seq, solver, weights, solo, reasons, by_order, placed, paths, spent, ahead, bounds)
     finally:
         if ahead is not None:
             ahead.close()
@@ -164,13 +169,17 @@ def route_scene(scene: Scene, solver: Solver, weights: Weights, scene_path: str,
     routes = []
     unit = float(integer_weights(weights)[3])  # an integer cost unit, in the metrics' cost
     for n in seq:
-        pipe, (start, end) = scene.pipes[n], prep.ports[n]
+        pipe, ports = scene.pipes[n], prep.ports[n]
         c = paths[n]
         if c is None:
             routes.append(Route(pipe=pipe.id, status="failed", reason=reasons.get(n, "not routed")))
             continue
-        metrics = route_metrics(c, start, end, prep.d[n], weights, scene.cell, spent[n])
         lone = solo.get(n)
+        if is_tree(c):
+            routes.append(_network_route(prep, n, c, weights, spent[n], unit, lone, bounds.get(n)))
+            continue
+        start, end = ports
+        metrics = route_metrics(c, start, end, prep.d[n], weights, scene.cell, spent[n])
         routes.append(Route(pipe=pipe.id, status="routed", cells=c, metrics=metrics,
                             points=tuple(route_polyline(c, start, end, scene.cell, scene.room)),
                             note=slope_note(pipe, c, scene.cell),
@@ -178,6 +187,21 @@ def route_scene(scene: Scene, solver: Solver, weights: Weights, scene_path: str,
                                        else None)))
     return Layout(scene=scene_path, scene_sha256=scene.sha256 or "", method=solver.name, weights=weights,
                   routes=tuple(routes), iterations=iterations, supports=scene.supports)
+
+
+def _network_route(prep: SceneProblems, n: int, cells, weights: Weights, spent: float, unit: float, lone,
+                   bound: Optional[int]) -> Route:
+    """A network's route: its branches with their bend points, metrics with tees, and its lower bound."""
+    scene, ports = prep.scene, prep.ports[n]
+    pipe = scene.pipes[n]
+    root, terms = ports[0], ports[1:]
+    metrics = tree_metrics(cells.branches, root, terms, prep.d[n], weights, scene.cell, spent)
+    polys = branch_polylines(cells.branches, root, terms, scene.cell, scene.room)
+    branches = tuple(Branch(to, c, tuple(pts)) for (to, c), pts in zip(cells.branches, polys))
+    return Route(pipe=pipe.id, status="routed", cells=cells, metrics=metrics, branches=branches,
+                 note=reverse_note(pipe.system),
+                 lone_cost=(round(lone.cost * unit, 6) if lone is not None and lone.cost is not None else None),
+                 lower_bound=round(bound * unit, 6) if bound is not None else None)
 
 
 #: At most this many searches at once: each holds arrays of about 60 bytes per state (memory_needed).
@@ -218,13 +242,12 @@ def _solo_routes(prep: SceneProblems, todo: Sequence[int], weights: Weights, sol
 
 
 def _in_order(prep: SceneProblems, seq, solver: Solver, weights: Weights, solo, reasons, by_order, placed, paths,
-              spent, ahead) -> None:
+              spent, ahead, bounds: dict) -> None:
     """The routes in order, in place: each pipe on the grid of those placed before it (its lone route where
     that is still free)."""
     for i, n in enumerate(seq):
         if n in reasons:
             continue
-        start, end = prep.ports[n]
         problem = prep.problem(n, placed)
         reason = _port_problem(prep, n, placed, problem.usable)
         if reason:
@@ -234,6 +257,11 @@ def _in_order(prep: SceneProblems, seq, solver: Solver, weights: Weights, solo, 
         lone = solo.get(n)
         if lone is not None and (lone.cells is None or problem.usable[tuple(lone.cells.T)].all()):
             res = lone  # unreachable even alone, or its lone route is still free: optimal either way
+        elif problem.terminals:  # a network: searched on its own (the search ahead is for pipes)
+            res = solver.solve(problem, weights)
+            spent[n] += res.time_s
+            if res.lower_bound is not None and n not in bounds:
+                bounds[n] = res.lower_bound
         else:
             res, early = ahead.take(n, placed) if ahead is not None else (None, 0.0)
             spent[n] += early
@@ -246,7 +274,7 @@ def _in_order(prep: SceneProblems, seq, solver: Solver, weights: Weights, solo, 
             reasons[n] = res.reason  # the solver knows why (the learned router: trapped, or its step limit)
             continue
         if res.cells is None:
-            reason = f"no route from start cell {list(start.ijk)} to end cell {list(end.ijk)} through free cells"
+            reason = _no_route(prep, n)
             if (lone.cells is not None) if lone is not None else bool(placed):
                 reason += f" with the {len(placed)} pipe(s) routed before it as obstacles"
                 by_order.append(n)
@@ -272,7 +300,7 @@ class _Ahead:
         if m is None or m in self.pending:
             return
         problem = self.prep.problem(m, placed)
-        if _port_problem(self.prep, m, placed, problem.usable):
+        if problem.terminals or _port_problem(self.prep, m, placed, problem.usable):
             return
         lone = solo.get(m)
         if lone is not None and (lone.cells is None or problem.usable[tuple(lone.cells.T)].all()):
@@ -322,13 +350,32 @@ def slope_note(pipe, cells: np.ndarray, cell: float) -> Optional[str]:
     return text
 
 
+def _no_route(prep: SceneProblems, n: int) -> str:
+    ports = prep.ports[n]
+    if prep.scene.pipes[n].network:
+        return (f"no tree from its {'outlet' if prep.no_up[n] else 'source'} cell {list(ports[0].ijk)} to its "
+                f"{len(ports) - 1} terminals through free cells")
+    return f"no route from start cell {list(ports[0].ijk)} to end cell {list(ports[1].ijk)} through free cells"
+
+
 def _port_problem(prep: SceneProblems, n: int, placed, usable: Optional[np.ndarray] = None) -> Optional[str]:
     """Why pipe n cannot even start: drainage whose end is higher, or no room for its body at a port."""
-    pipe, (start, end) = prep.scene.pipes[n], prep.ports[n]
-    if prep.no_up[n] and end.ijk[2] > start.ijk[2]:
-        return f"drainage cannot rise: its end cell {list(end.ijk)} is above its start cell {list(start.ijk)}"
+    pipe, ports = prep.scene.pipes[n], prep.ports[n]
     usable = prep.hard[n] if usable is None else usable
-    for at, port in (("start", start), ("end", end)):
+    if pipe.network:
+        root = ports[0]
+        for i, t in enumerate(ports[1:]):
+            if prep.no_up[n] and t.ijk[2] < root.ijk[2]:
+                return (f"drainage cannot rise: its outlet cell {list(root.ijk)} is above its starts[{i}] cell "
+                        f"{list(t.ijk)}")
+        named = [("start" if not prep.no_up[n] else "end", root)] + [
+            (f"{'starts' if prep.no_up[n] else 'ends'}[{i}]", t) for i, t in enumerate(ports[1:])]
+    else:
+        start, end = ports
+        if prep.no_up[n] and end.ijk[2] > start.ijk[2]:
+            return f"drainage cannot rise: its end cell {list(end.ijk)} is above its start cell {list(start.ijk)}"
+        named = [("start", start), ("end", end)]
+    for at, port in named:
         if not usable[port.ijk]:
             by = " next to the pipes routed before it" if placed and prep.hard[n][port.ijk] else ""
             return f"no room for a {pipe.diameter:g} m pipe with {pipe.clearance:g} m clearance at its {at} port{by}"
@@ -336,8 +383,10 @@ def _port_problem(prep: SceneProblems, n: int, placed, usable: Optional[np.ndarr
 
 
 def _int_cost(prep: SceneProblems, n: int, cells: np.ndarray, weights: Weights) -> int:
-    start, end = prep.ports[n]
-    return int_route_cost(weights, cells, start, end, prep.d[n])
+    ports = prep.ports[n]
+    if is_tree(cells):
+        return int_tree_cost(weights, cells.branches, ports[0], ports[1:], prep.d[n])
+    return int_route_cost(weights, cells, ports[0], ports[1], prep.d[n])
 
 
 def _ripup(prep: SceneProblems, seq, paths, solo, weights: Weights, solver: Solver, spent) -> None:
@@ -427,14 +476,12 @@ def negotiate(prep: SceneProblems, seq, pending, paths, weights: Weights, solver
     failed: dict[int, str] = {}
     placed = []
     for n in order:
-        start, end = prep.ports[n]
         c = paths[n]
         usable = usable_cells(prep.blocked(n, placed), prep.ports, n)  # `placed` grows: stamped incrementally
         if c is None or not usable[tuple(c.T)].all():
             rivals = sorted(scene.pipes[m].id for m in conflicts.get(n, ())) or ["the pipes routed before it"]
             failed[n] = (f"could not be placed without clashing with {', '.join(rivals)} after {iterations} "
-                         f"negotiation iteration(s)" if c is not None else
-                         f"no route from start cell {list(start.ijk)} to end cell {list(end.ijk)} through free cells")
+                         f"negotiation iteration(s)" if c is not None else _no_route(prep, n))
             continue
         kept[n] = c
         placed.append((c, prep.fps[n]))

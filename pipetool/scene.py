@@ -30,6 +30,8 @@ MAX_CELLS = 400_000_000  # a 4 GiB bitmap; beyond that the search arrays cannot 
 EPS = 1e-9
 """Tolerance for metres compared with cell boundaries and faces."""
 _EPS = EPS
+MAX_TERMINALS = 64
+"""The most terminals a branched network may have."""
 MIN_SLOPE = 1e-4
 """The smallest min_slope (0.01 %): a fall of one cell per 10,000 cells of run."""
 
@@ -48,7 +50,9 @@ class Obstacle:
 
 @dataclass(frozen=True)
 class Pipe:
-    """One pipe from `start` to `end` (metres). Optional keys are used by multi-pipe routing."""
+    """One pipe from `start` to `end` (metres), or a branched network: one start and several `ends`, or for
+    drainage several `starts` (inlets) and one `end` (the outlet); those are its `terminals`, and `start` or
+    `end` is then the first of them. Optional keys are used by multi-pipe routing."""
 
     id: str
     start: XYZ
@@ -60,6 +64,19 @@ class Pipe:
     system: str = "other"
     priority: int = 0
     min_slope: Optional[float] = None
+    terminals: tuple[XYZ, ...] = ()
+    """A network's ends (drainage: its starts); empty for a point-to-point pipe."""
+    terminal_dirs: tuple[Optional[str], ...] = ()
+    """Their headings (end_dirs, or a drainage network's start_dirs), None for any; empty when none given."""
+
+    @property
+    def network(self) -> bool:
+        return bool(self.terminals)
+
+    @property
+    def root(self) -> XYZ:
+        """A network's root: its start, or a drainage network's outlet (its end)."""
+        return self.end if self.system == "drainage" and self.network else self.start
 
     @property
     def max_run(self) -> Optional[int]:
@@ -107,8 +124,12 @@ class _ObstacleIn(BaseModel):
 
 class _PipeIn(_Strict):
     id: str
-    start: tuple[float, float, float]
-    end: tuple[float, float, float]
+    start: Optional[tuple[float, float, float]] = None
+    end: Optional[tuple[float, float, float]] = None
+    starts: Optional[list[tuple[float, float, float]]] = None
+    ends: Optional[list[tuple[float, float, float]]] = None
+    start_dirs: Optional[list[Optional[Literal[HEADINGS]]]] = None  # type: ignore[valid-type]
+    end_dirs: Optional[list[Optional[Literal[HEADINGS]]]] = None  # type: ignore[valid-type]
     diameter: float = 0.1
     start_dir: Optional[Literal[HEADINGS]] = None  # type: ignore[valid-type]
     end_dir: Optional[Literal[HEADINGS]] = None  # type: ignore[valid-type]
@@ -282,14 +303,15 @@ def _check(s: _SceneIn) -> list[str]:
         elif p.min_slope is not None and p.system != "drainage":
             problems.append(f"pipes[{n}].min_slope: only a drainage pipe has a minimum slope (system is "
                             f"{p.system})")
-        fit = _fit_problem(p, s.cell, room, shape) if p.diameter > 0 and p.clearance >= 0 else None
+        shape_problems, ports = _port_list(p, n)
+        problems += shape_problems
+        if shape_problems:
+            continue
+        fit = _fit_problem(p, ports, s.cell, room, shape) if p.diameter > 0 and p.clearance >= 0 else None
         if fit:
-            alone = _fit_problem(p.model_copy(update={"clearance": 0.0}), s.cell, room, shape)
+            alone = _fit_problem(p.model_copy(update={"clearance": 0.0}), ports, s.cell, room, shape)
             problems.append(f"pipes[{n}].{'diameter' if alone else 'clearance'}: {fit}")
-        cells = []
-        for key, dkey in (("start", "start_dir"), ("end", "end_dir")):
-            pt = getattr(p, key)
-            where = f"pipes[{n}].{key}"
+        for where, pt, dkey, given, is_start in ports:
             if any(pt[a] < -_EPS or pt[a] > room[a] + _EPS for a in range(3)):
                 problems.append(f"{where}: {fmt_xyz(pt)} is outside the room ({_room_text(room)})")
                 continue
@@ -299,12 +321,11 @@ def _check(s: _SceneIn) -> list[str]:
                 problems.append(f"{where}: {fmt_xyz(pt)} lies on an edge of the room (faces {names}); "
                                 f"put a port on exactly one face")
                 continue
-            given = getattr(p, dkey)
             if faces and given is not None:
-                need = face_heading(faces[0], key == "start")
+                need = face_heading(faces[0], is_start)
                 if given != HEADINGS[need]:
-                    problems.append(f"pipes[{n}].{dkey}: {excerpt(given)} contradicts the face the port is on "
-                                    f"(a {key} there heads {HEADINGS[need]!r})")
+                    problems.append(f"{dkey}: {excerpt(given)} contradicts the face the port is on "
+                                    f"(a {'start' if is_start else 'end'} there heads {HEADINGS[need]!r})")
             ijk = point_cell(pt, s.cell, shape)  # type: ignore[arg-type]
             for m, o in enumerate(s.obstacles):
                 if cell_in_box(ijk, s.cell, o.min, o.max):
@@ -315,8 +336,57 @@ def _check(s: _SceneIn) -> list[str]:
                 if other is not None:
                     problems.append(f"{where}: {fmt_xyz(pt)} is in cell {list(ijk)}, which {other} uses already")
                 seen_cells.setdefault(ijk, where)
-            cells.append(ijk)
     return problems
+
+
+def _port_list(p: _PipeIn, n: int) -> tuple[list[str], list[tuple]]:
+    """A pipe's ports as (field, point, heading field, heading, is_start), or the problems with which keys
+    it gives: start and end, or a network's start and ends (drainage: starts and end)."""
+    at = f"pipes[{n}]"
+    problems: list[str] = []
+    for one, many in (("start", "starts"), ("end", "ends")):
+        if getattr(p, one) is not None and getattr(p, many) is not None:
+            problems.append(f"{at}.{many}: give either {one} or {many}, not both")
+        elif getattr(p, one) is None and getattr(p, many) is None:
+            problems.append(f"{at}.{one}: missing required key")
+    if problems:
+        return problems, []
+    if p.starts is not None and p.ends is not None:
+        return [f"{at}.ends: a network has one start and several ends, or (drainage) several starts and one "
+                f"end"], []
+    if p.starts is not None and p.system != "drainage":
+        return [f"{at}.starts: only a drainage network collects several starts into one end (system is "
+                f"{p.system}); a {p.system} network has one start and several ends"], []
+    if p.ends is not None and p.system == "drainage":
+        return [f"{at}.ends: a drainage network collects several starts into one end; give starts and end"], []
+    for many, dirs, one_dir in (("starts", "start_dirs", "start_dir"), ("ends", "end_dirs", "end_dir")):
+        pts, hs = getattr(p, many), getattr(p, dirs)
+        if hs is not None and pts is None:
+            problems.append(f"{at}.{dirs}: only with {many} (a single port takes {one_dir})")
+        elif pts is not None:
+            if getattr(p, one_dir) is not None:
+                problems.append(f"{at}.{one_dir}: a network with {many} takes {dirs}, one per port")
+            if not 2 <= len(pts) <= MAX_TERMINALS:
+                problems.append(f"{at}.{many}: {len(pts)} terminal(s); a network has 2 to {MAX_TERMINALS} (for one, "
+                                f"use {many[:-1]})")
+            if hs is not None and len(hs) != len(pts):
+                problems.append(f"{at}.{dirs}: {len(hs)} heading(s) for {len(pts)} {many}; give one per port "
+                                f"(null for any)")
+    if (p.starts is not None or p.ends is not None) and p.min_slope is not None and not problems:
+        problems.append(f"{at}.min_slope: not supported on a network yet (a drainage network never rises; "
+                        f"route each branch as a pipe for a minimum slope)")
+    if problems:
+        return problems, []
+    ports = []
+    for key, many, dkey, dirs, is_start in (("start", "starts", "start_dir", "start_dirs", True),
+                                            ("end", "ends", "end_dir", "end_dirs", False)):
+        if getattr(p, key) is not None:
+            ports.append((f"{at}.{key}", getattr(p, key), f"{at}.{dkey}", getattr(p, dkey), is_start))
+        else:
+            hs = getattr(p, dirs) or [None] * len(getattr(p, many))
+            for i, pt in enumerate(getattr(p, many)):
+                ports.append((f"{at}.{many}[{i}]", pt, f"{at}.{dirs}[{i}]", hs[i], is_start))
+    return [], ports
 
 
 def _support_problems(supports: Optional[list[str]]) -> list[str]:
@@ -335,7 +405,7 @@ def _support_problems(supports: Optional[list[str]]) -> list[str]:
     return problems
 
 
-def _fit_problem(p: _PipeIn, cell: float, room: XYZ, shape) -> Optional[str]:
+def _fit_problem(p: _PipeIn, ports, cell: float, room: XYZ, shape) -> Optional[str]:
     """Why a pipe's body and clearance cannot fit the room at one of its ports, or None. Its cross-section is
     k = ceil(diameter / cell) cells plus g = ceil(clearance / cell) on each side, (k - 1) // 2 + g cells below
     the port's cell and k // 2 + g above it, and at a port on a face it must stay inside the room on the two
@@ -345,8 +415,8 @@ def _fit_problem(p: _PipeIn, cell: float, room: XYZ, shape) -> Optional[str]:
     k = math.ceil(p.diameter / cell - _EPS) if across <= 2 * max(shape) + 2 else None
     g = math.ceil(p.clearance / cell - _EPS) if k is not None else None
     head = f"{_fmt(p.diameter)} m with {_fmt(p.clearance)} m clearance does not fit the room at its"
-    for key in ("start", "end"):
-        pt = getattr(p, key)
+    for where, pt, *_ in ports:
+        key = where.split(".")[-1]
         if any(not -_EPS <= pt[a] <= room[a] + _EPS for a in range(3)):
             continue  # outside the room: its own error
         faces = port_faces(pt, room)
@@ -376,12 +446,33 @@ def _to_scene(s: _SceneIn, sha: Optional[str]) -> Scene:
     obstacles = tuple(
         Obstacle(o.kind, tuple(o.min), tuple(o.max), dict(o.model_extra or {}))  # type: ignore[arg-type]
         for o in s.obstacles)
-    pipes = tuple(Pipe(id=p.id, start=tuple(p.start), end=tuple(p.end), diameter=p.diameter,  # type: ignore
-                       start_dir=p.start_dir, end_dir=p.end_dir, clearance=p.clearance, system=p.system,
-                       priority=p.priority, min_slope=p.min_slope) for p in s.pipes)
+    pipes = tuple(_to_pipe(p) for p in s.pipes)
     supports = DEFAULT_SUPPORTS if s.supports is None else tuple(s.supports)
     return Scene(name=s.name, room=tuple(s.room), obstacles=obstacles, pipes=pipes, cell=s.cell,  # type: ignore
                  supports=supports, sha256=sha, ifc=s.ifc.model_dump(by_alias=True) if s.ifc else None)
+
+
+def _to_pipe(p: _PipeIn) -> Pipe:
+    many = p.ends if p.ends is not None else p.starts
+    dirs = p.end_dirs if p.ends is not None else p.start_dirs
+    terminals = tuple(tuple(v) for v in many) if many is not None else ()
+    start = tuple(p.start) if p.start is not None else terminals[0]
+    end = tuple(p.end) if p.end is not None else terminals[0]
+    return Pipe(id=p.id, start=start, end=end, diameter=p.diameter, start_dir=p.start_dir,  # type: ignore[arg-type]
+                end_dir=p.end_dir, clearance=p.clearance, system=p.system, priority=p.priority,
+                min_slope=p.min_slope, terminals=terminals, terminal_dirs=tuple(dirs) if dirs else ())  # type: ignore
+
+
+def _raw_port_keys(doc: dict) -> list[str]:
+    """The missing port keys of each pipe mapping, for when the schema has failed elsewhere (start and end
+    are optional to the schema, since a network gives starts or ends instead)."""
+    out = []
+    pipes = doc.get("pipes")
+    for n, p in enumerate(pipes if isinstance(pipes, list) else ()):
+        if isinstance(p, dict):
+            out += [f"pipes[{n}].{one}: missing required key" for one in ("start", "end")
+                    if p.get(one) is None and p.get(one + "s") is None]
+    return out
 
 
 def scene_from_dict(doc: Any, path: str = "<scene>", sha: Optional[str] = None) -> Scene:
@@ -396,7 +487,7 @@ def scene_from_dict(doc: Any, path: str = "<scene>", sha: Optional[str] = None) 
     try:
         model = _SceneIn.model_validate(doc)
     except ValidationError as e:
-        raise InputError(path, pydantic_problems(e, _SceneIn)) from None
+        raise InputError(path, pydantic_problems(e, _SceneIn) + _raw_port_keys(doc)) from None
     problems = _check(model)
     if problems:
         raise InputError(path, problems)
@@ -426,11 +517,19 @@ def scene_to_dict(scene: Scene) -> dict:
                                  "max": flow(_num(v) for v in o.max), **o.extra})
     defaults = Pipe("", (0, 0, 0), (0, 0, 0))
     for p in scene.pipes:
-        d: dict[str, Any] = {"id": p.id, "start": flow(_num(v) for v in p.start),
-                             "end": flow(_num(v) for v in p.end), "diameter": _num(p.diameter)}
+        d: dict[str, Any] = {"id": p.id}
+        many = ("starts" if p.system == "drainage" else "ends") if p.network else None
+        for key in ("start", "end"):
+            if many and many.startswith(key):
+                d[many] = [flow(_num(v) for v in t) for t in p.terminals]
+            else:
+                d[key] = flow(_num(v) for v in getattr(p, key))
+        d["diameter"] = _num(p.diameter)
         for key in ("start_dir", "end_dir", "clearance", "system", "priority", "min_slope"):
             if getattr(p, key) != getattr(defaults, key):
                 d[key] = getattr(p, key)
+        if many and p.terminal_dirs:
+            d[many[:-1] + "_dirs"] = flow(p.terminal_dirs)
         doc["pipes"].append(d)
     return doc
 

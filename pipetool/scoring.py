@@ -57,8 +57,11 @@ def score_routes(scene: Scene, layout: Layout, layout_path: str = "<layout>") ->
         # The pipe's problem as the router saw it: the routes listed before it placed.
         problem = problems_of.problem(index[r.pipe], _placed_before(scene, layout, n, index))
         start, end = problem.start, problem.end
-        problems = [f"routes[{n}].{p}" for p in route_problems(r.cells, start, end, problem.usable)]
         pipe = next(p for p in scene.pipes if p.id == r.pipe)
+        if pipe.network or r.network:
+            out.append(_score_network(base, n, r, pipe, problem, layout, scene))
+            continue
+        problems = [f"routes[{n}].{p}" for p in route_problems(r.cells, start, end, problem.usable)]
         if pipe.system == "drainage" and not problems:
             rises = np.flatnonzero(move_headings(r.cells) == 4)
             if len(rises):
@@ -83,6 +86,31 @@ def score_routes(scene: Scene, layout: Layout, layout_path: str = "<layout>") ->
             out.append(RouteScore(layout=layout_path, scene=scene.name, method=layout.method, constraint=constraint,
                                   pipe=i, status="invalid", metrics=None, problems=(f"routes: no route for pipe {excerpt(i)}",)))
     return out
+
+
+def _score_network(base: dict, n: int, r, pipe, problem, layout: Layout, scene: Scene) -> RouteScore:
+    """A network's route: a valid tree (network.tree_problems) and its metrics recomputed."""
+    from .network import DOWN, tree_metrics, tree_problems
+
+    if not pipe.network:
+        return RouteScore(**base, status="invalid", metrics=None,
+                          problems=(f"routes[{n}].branches: pipe {pipe.id} is a point-to-point pipe; its route "
+                                    f"gives cells, not branches",))
+    if not r.network:
+        return RouteScore(**base, status="invalid", metrics=None,
+                          problems=(f"routes[{n}].branches: missing: pipe {pipe.id} is a network",))
+    branches = [(b.to, b.cells) for b in r.branches]
+    problems = [f"routes[{n}].{p}" for p in tree_problems(branches, problem.start, problem.terminals, problem.usable,
+                                                          DOWN if problem.no_up else -1)]
+    if problems:
+        return RouteScore(**base, status="invalid", metrics=None, problems=tuple(problems))
+    m = tree_metrics(branches, problem.start, problem.terminals, problem.d, layout.weights, scene.cell,
+                     r.metrics.time_s if r.metrics else 0.0)
+    for key, v in m.as_dict().items():
+        have = getattr(r.metrics, key)
+        if have is None or abs(have - v) > _METRIC_TOL * max(1.0, abs(v)):
+            problems.append(f"routes[{n}].metrics.{key}: the file says {have}, recomputed {v}")
+    return RouteScore(**base, status="invalid" if problems else "routed", metrics=m, problems=tuple(problems))
 
 
 def _placed_before(scene: Scene, layout: Layout, upto: int, index: dict[str, int]) -> list:
@@ -172,13 +200,21 @@ def aggregate(scores: list[RouteScore]) -> list[Aggregate]:
 _METRIC_KEYS = ("length_cells", "length_m", "elbows", "install_cells", "install_m", "cost", "time_s")
 
 
+def _keys(scores: list[RouteScore]) -> tuple[str, ...]:
+    """The metric columns: with tees after elbows where some route is a network's."""
+    if any(s.metrics is not None and s.metrics.tees is not None for s in scores):
+        return _METRIC_KEYS[:3] + ("tees",) + _METRIC_KEYS[3:]
+    return _METRIC_KEYS
+
+
 def scores_json(scores: list[RouteScore], rows: list[Aggregate]) -> str:
     """`score --json`: every route with its problems and metrics, and the aggregate rows."""
     import json
 
     doc = {"routes": [{"layout": s.layout, "scene": s.scene, "method": s.method, "constraint": s.constraint,
                        "pipe": s.pipe, "status": s.status, "problems": list(s.problems),
-                       **(s.metrics.as_dict() if s.metrics else {k: None for k in _METRIC_KEYS})} for s in scores],
+                       **{k: None for k in _keys(scores)}, **(s.metrics.as_dict() if s.metrics else {})}
+                      for s in scores],
            "aggregate": [r.as_dict() for r in rows]}
     return json.dumps(doc, indent=2)
 
@@ -191,10 +227,11 @@ def scores_csv(scores: list[RouteScore], rows: list[Aggregate], per_route: bool 
     buf = io.StringIO()
     wr = csv.writer(buf, lineterminator="\n")
     if per_route:
-        wr.writerow(["layout", "scene", "method", "constraint", "pipe", "status", *_METRIC_KEYS])
+        keys = _keys(scores)
+        wr.writerow(["layout", "scene", "method", "constraint", "pipe", "status", *keys])
         for s in scores:
             m = s.metrics.as_dict() if s.metrics else {}
-            wr.writerow([s.layout, s.scene, s.method, s.constraint, s.pipe, s.status, *(m.get(k, "") for k in _METRIC_KEYS)])
+            wr.writerow([s.layout, s.scene, s.method, s.constraint, s.pipe, s.status, *(m.get(k, "") for k in keys)])
     else:
         fields = list(rows[0].as_dict()) if rows else ["method", "constraint"]
         wr.writerow(fields)
@@ -221,13 +258,17 @@ def scores_tables(scores: list[RouteScore], rows: list[Aggregate], per_route: bo
     tables = []
     if per_route:
         t = Table(title="Routes")
-        for c in ("scene", "pipe", "method", "constraint", "status", "length", "elbows", "install", "cost",
-                  "time (ms)"):
-            t.add_column(c, justify="right" if c in ("length", "elbows", "install", "cost", "time (ms)") else "left")
+        tees = any(s.metrics is not None and s.metrics.tees is not None for s in scores)
+        cols = ("scene", "pipe", "method", "constraint", "status", "length", "elbows", *(("tees",) if tees else ()),
+                "install", "cost", "time (ms)")
+        for c in cols:
+            t.add_column(c, justify="right" if c in ("length", "elbows", "tees", "install", "cost", "time (ms)")
+                         else "left")
         for s in scores:
             m = s.metrics
+            tee = (((str(m.tees) if m and m.tees is not None else "-"),) if tees else ())
             t.add_row(*row(s.scene, s.pipe, s.method, s.constraint, s.status, str(m.length_cells) if m else "-",
-                           str(m.elbows) if m else "-", _fmt(m.install_cells if m else None),
+                           str(m.elbows) if m else "-", *tee, _fmt(m.install_cells if m else None),
                            _fmt(m.cost if m else None), _fmt(m.time_s * 1000 if m else None, 1)))
         tables.append(t)
     t = Table(title="Table 2: means over routed pipes")

@@ -108,3 +108,79 @@ def optimal_routes(usable: np.ndarray, d: np.ndarray, start, end, weights, max_n
     if best[0] is None:
         return None
     return float(best[0] * unit), best[1]
+
+
+def _tree_fittings(edges, ports_side):
+    """(elbows, tees, ok) of a tree given as edges (cell, cell); ports_side: cell -> the heading of its wall
+    side (root: against its heading; terminal: its heading). ok is False for a cross or an end entered
+    against a port's heading. From the issue's words: two collinear ends go straight on; a tee is three ends."""
+    ends = {}
+    for a, b in edges:
+        h = AXES.index(tuple(b[i] - a[i] for i in range(3)))
+        ends.setdefault(a, []).append(h)
+        ends.setdefault(b, []).append(h ^ 1)
+    for c, h in ports_side.items():
+        ends.setdefault(c, []).append(h)
+    elbows = tees = 0
+    for e in ends.values():
+        if len(set(e)) < len(e) or len(e) > 3:
+            return 0, 0, False
+        opposite = any(e[i] == (e[j] ^ 1) for i in range(len(e)) for j in range(i + 1, len(e)))
+        if len(e) == 2:
+            elbows += not opposite
+        elif len(e) == 3:
+            tees += 1
+            elbows += not opposite
+    return elbows, tees, True
+
+
+def best_tree(usable, d, root, root_h, terminals, term_h, ints, banned=-1, bound=None):
+    """The least cost of a tree from root to every terminal on a tiny grid, by enumerating every subtree that
+    contains the root (each once: take the first frontier edge or leave it out for good), with branch and
+    bound on length. Terminals and the root are leaves; no tee at a port; `banned`: a heading no edge may take
+    from the root outwards. ints: (w_length, w_elbow, w_install, w_tee) integers. None if no tree."""
+    wl, we, wi, wt = ints
+    shape = usable.shape
+    ports = {tuple(root), *map(tuple, terminals)}
+    side = {}
+    if root_h != FREE:
+        side[tuple(root)] = root_h ^ 1
+    for t, h in zip(terminals, term_h):
+        if h != FREE:
+            side[tuple(t)] = h
+    need = set(map(tuple, terminals))
+    best = [math.inf if bound is None else bound + 1]
+
+    def nbrs(c):
+        for h, s in enumerate(AXES):
+            n = tuple(c[i] + s[i] for i in range(3))
+            if h != banned and all(0 <= n[i] < shape[i] for i in range(3)) and usable[n]:
+                yield n
+
+    def visit(cells, edges, frontier, dsum):
+        if wl * len(edges) + wi * dsum > best[0] - (best[0] != math.inf):
+            return
+        if not frontier:
+            if not need <= cells:
+                return
+            deg = {}
+            for a, b in edges:
+                deg[a] = deg.get(a, 0) + 1
+                deg[b] = deg.get(b, 0) + 1
+            if any(deg.get(p, 0) != 1 for p in ports) or any(v == 1 for c, v in deg.items() if c not in ports):
+                return
+            e, t, ok = _tree_fittings(edges, side)
+            if ok:
+                cost = wl * len(edges) + we * e + wt * t + wi * sum(int(d[c]) for c in cells)
+                best[0] = min(best[0], cost)
+            return
+        (a, b), rest = frontier[0], frontier[1:]
+        visit(cells, edges, rest, dsum)  # leave this edge out for good
+        if b in cells or (a in ports and a != tuple(root)) or (a == tuple(root) and edges):
+            return
+        new = [(b, n) for n in nbrs(b) if n not in cells]
+        visit(cells | {b}, edges + [(a, b)], [f for f in rest if f[1] != b] + new, dsum + int(d[b]))
+
+    r = tuple(root)
+    visit({r}, [], [(r, n) for n in nbrs(r)], int(d[r]))
+    return None if best[0] == math.inf or (bound is not None and best[0] > bound) else best[0]

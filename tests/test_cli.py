@@ -192,7 +192,7 @@ def test_usage_errors_exit_2(cli, write_yaml, tmp_path):
     r = cli("route", p, "--weights", "heavy")
     assert r.exit_code == 2
     assert r.stderr == ("Error: --weights: 'heavy' is not a preset (length, length+elbow, length+elbow+install) "
-                        "or length=A,elbow=B,install=C\n")
+                        "or length=A,elbow=B,install=C[,tee=D]\n")
     r = cli("route", p, p)
     assert r.exit_code == 2 and r.stderr == "Error: --out: give a folder when routing more than one scene\n"
     assert cli("route").exit_code == 2

@@ -57,6 +57,9 @@ class LearnedSolver:
               limit: Optional[int] = None) -> RouteResult:
         from .env import RoutingTask
 
+        if problem.terminals:
+            return RouteResult(None, None, 0.0, 0, "the learned router lays point-to-point pipes only; route "
+                                                   "branched networks with --method astar or dijkstra")
         t0 = time.perf_counter()  # the task's fields are part of routing: they grow with the room
         task = RoutingTask(problem, self.policy.drop)
         t1 = time.perf_counter()

@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import functools
-import itertools
 import time
 from dataclasses import dataclass
 from typing import Callable, ClassVar, Optional
@@ -16,7 +15,7 @@ from ..grid import Port
 from ..objective import Weights, integer_weights, level_runs
 from ..problem import PipeProblem, RouteResult
 from ..scene import FREE
-from .search import MAX_BUCKET_BITS, cell_cost_to_go, forward_cost_to_go, search, slope_search
+from .search import MAX_BUCKET_BITS, cell_cost_to_go, elbow_table, forward_cost_to_go, search, slope_search
 
 _NO_LIMIT = np.int64(1) << np.int64(62)
 _NO_EXTRA = np.zeros((1, 1, 1), dtype=np.int64)
@@ -43,55 +42,6 @@ def _enter_costs(free, d, extra, has_extra, wl, wi, out):
                         xmax = x
                     out[i + 1, j + 1, k + 1] = min(wl + wi * np.int64(d[i, j, k]) + x, 2147483647)
     return dmax, xmax
-
-
-@functools.lru_cache(maxsize=1)
-def elbow_table() -> np.ndarray:
-    """(27, 7, 7) int64: the fewest elbows from a cell with heading h to the end with required heading r, in
-    empty unbounded space. Index 0 is (sx+1)*9 + (sy+1)*3 + (sz+1), the signs of end - cell.
-
-    Only the signs matter: a route is a sequence of straight segments of any positive length, so it can reach
-    the end iff, on each axis, it uses the direction towards the end (or, when already level, both directions
-    or neither). Obstacles and walls only add elbows, so the table is admissible, and as the exact cost-to-go
-    of a relaxed problem it is consistent.
-    """
-    big = 99
-    # Fewest segments for each (directions used, first, last), by breadth-first extension of segment lists.
-    best: dict[tuple[int, int, int], int] = {(1 << m, m, m): 1 for m in range(6)}
-    frontier = list(best)
-    for n in range(2, 9):
-        nxt = []
-        for mask, first, last in frontier:
-            for m in range(6):
-                key = (mask | 1 << m, first, m)
-                if m != last and m != (last ^ 1) and key not in best:
-                    best[key] = n
-                    nxt.append(key)
-        frontier = nxt
-    keys = np.array(list(best), dtype=np.int64)
-    mask, first, last = keys[:, 0], keys[:, 1], keys[:, 2]
-    nseg = np.array(list(best.values()), dtype=np.int64)
-    table = np.full((27, 7, 7), big, dtype=np.int64)
-    for code, need in enumerate(itertools.product((-1, 0, 1), repeat=3)):
-        ok = np.ones(len(keys), dtype=bool)
-        for a in range(3):
-            pos, neg = (mask >> (2 * a)) & 1 == 1, (mask >> (2 * a + 1)) & 1 == 1
-            ok &= pos if need[a] > 0 else neg if need[a] < 0 else pos == neg
-        for h in range(7):
-            for r in range(7):
-                sel = ok.copy()
-                e = nseg - 1
-                if h != FREE:
-                    sel &= first != (h ^ 1)
-                    e = e + (first != h)
-                if r != FREE:
-                    sel &= last != (r ^ 1)
-                    e = e + (last != r)
-                if sel.any():
-                    table[code, h, r] = e[sel].min()
-                if need == (0, 0, 0) and not (h != FREE and r != FREE and h == (r ^ 1)):
-                    table[code, h, r] = int(h != FREE and r != FREE and h != r)
-    return table
 
 
 def _bucket_bits(wl: int, we: int, wi: int, dmax: int, table: np.ndarray, extra_max: int = 0,
@@ -309,9 +259,15 @@ class AStar:
     name: ClassVar[str] = "astar"
     exact: ClassVar[bool] = True
     heuristic: ClassVar[bool] = True
+    tree: str = "auto"
+    """Branched networks (solvers.tree): exact up to EXACT_TERMINALS terminals (auto), exact, or fast."""
 
     def solve(self, problem: PipeProblem, weights: Weights, *, extra: Optional[np.ndarray] = None,
               limit: Optional[int] = None) -> RouteResult:
+        if problem.terminals:
+            from .tree import solve_network
+
+            return solve_network(problem, weights, extra=extra, limit=limit, mode=self.tree)
         slope_h = None
         if problem.max_run is not None:
             def slope_h(bound: int) -> np.ndarray:  # once per pipe and weights, on its grid with nothing placed

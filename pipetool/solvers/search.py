@@ -13,6 +13,9 @@ exact least sum of entering costs over cells, headings ignored.
 
 from __future__ import annotations
 
+import functools
+import itertools
+
 from ..jit import numba
 import numpy as np
 
@@ -622,3 +625,52 @@ def forward_cost_to_go(rdist, enter, end, we, cap, out):
             elif cap >= 0 and e >= 0:
                 best = cap
             out[c * 6 + h] = best
+
+
+@functools.lru_cache(maxsize=1)
+def elbow_table() -> np.ndarray:
+    """(27, 7, 7) int64: the fewest elbows from a cell with heading h to the end with required heading r, in
+    empty unbounded space. Index 0 is (sx+1)*9 + (sy+1)*3 + (sz+1), the signs of end - cell.
+
+    Only the signs matter: a route is a sequence of straight segments of any positive length, so it can reach
+    the end iff, on each axis, it uses the direction towards the end (or, when already level, both directions
+    or neither). Obstacles and walls only add elbows, so the table is admissible, and as the exact cost-to-go
+    of a relaxed problem it is consistent.
+    """
+    big = 99
+    # Fewest segments for each (directions used, first, last), by breadth-first extension of segment lists.
+    best: dict[tuple[int, int, int], int] = {(1 << m, m, m): 1 for m in range(6)}
+    frontier = list(best)
+    for n in range(2, 9):
+        nxt = []
+        for mask, first, last in frontier:
+            for m in range(6):
+                key = (mask | 1 << m, first, m)
+                if m != last and m != (last ^ 1) and key not in best:
+                    best[key] = n
+                    nxt.append(key)
+        frontier = nxt
+    keys = np.array(list(best), dtype=np.int64)
+    mask, first, last = keys[:, 0], keys[:, 1], keys[:, 2]
+    nseg = np.array(list(best.values()), dtype=np.int64)
+    table = np.full((27, 7, 7), big, dtype=np.int64)
+    for code, need in enumerate(itertools.product((-1, 0, 1), repeat=3)):
+        ok = np.ones(len(keys), dtype=bool)
+        for a in range(3):
+            pos, neg = (mask >> (2 * a)) & 1 == 1, (mask >> (2 * a + 1)) & 1 == 1
+            ok &= pos if need[a] > 0 else neg if need[a] < 0 else pos == neg
+        for h in range(7):
+            for r in range(7):
+                sel = ok.copy()
+                e = nseg - 1
+                if h != FREE:
+                    sel &= first != (h ^ 1)
+                    e = e + (first != h)
+                if r != FREE:
+                    sel &= last != (r ^ 1)
+                    e = e + (last != r)
+                if sel.any():
+                    table[code, h, r] = e[sel].min()
+                if need == (0, 0, 0) and not (h != FREE and r != FREE and h == (r ^ 1)):
+                    table[code, h, r] = int(h != FREE and r != FREE and h != r)
+    return table
