@@ -18,7 +18,7 @@ METHODS := dijkstra astar drl
 RUNS := $(foreach m,$(METHODS),$(foreach w,$(PRESETS),$(m)__$(w)))
 .SECONDEXPANSION:
 
-.PHONY: help setup test bench bench-drl bench-multi bench-ifc bench-storey demo-ifc compare-training reproduce clean train ablations
+.PHONY: help setup test bench bench-drl bench-multi bench-networks demo-networks bench-ifc bench-storey demo-ifc compare-training reproduce clean train ablations
 
 # $(call apt,PACKAGES): install Debian packages, with sudo when not root.
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
@@ -59,12 +59,24 @@ bench-drl: $(STAMP)  ## the shipped models on 200 unseen rooms against A*, env a
 bench-multi: $(STAMP)  ## 10 mixed pipes in 100 rooms against sequential routing; 30 pipes on a 20 m floor
 	$(PY) benchmarks/bench_multi.py
 
+bench-networks: $(STAMP)  ## branched networks: exact against fast (2-4 terminals), 10 and 30 terminals, against separate pipes
+	$(PY) benchmarks/bench_networks.py
+
 bench-ifc: $(STAMP)  ## importing a storey of the shared office model: time and peak memory (fresh processes)
 	$(PY) benchmarks/bench_ifc.py
 
 STOREY_PIPES ?= 10,100,300
 bench-storey: $(STAMP)  ## 10, 100 and 300 pipes across Level 2 of the office model, and one 1 % drainage pipe (fresh processes)
 	$(PY) benchmarks/bench_storey.py --pipes $(STOREY_PIPES)
+
+# `make demo-networks`: a generated room with a water, a sprinkler and a drainage network of 5 terminals each.
+demo-networks: $(STAMP)  ## route three branched networks in a generated room, score, export IFC, render renders/networks.png
+	@mkdir -p $(DEMO) renders
+	$(PIPETOOL) gen --n 1 --seed 14 --pipes 0 --networks 3 --terminals 5 --prefix networks --out $(DEMO)
+	$(PIPETOOL) route $(DEMO)/networks_0000.yaml --out $(DEMO)/networks_0000.layout.yaml
+	$(PIPETOOL) score $(DEMO)/networks_0000.layout.yaml
+	$(PIPETOOL) export $(DEMO)/networks_0000.layout.yaml --ifc $(DEMO)/networks_0000.ifc
+	$(PIPETOOL) render $(DEMO)/networks_0000.layout.yaml --out renders/networks.png --labels --title "Three branched networks (make demo-networks)"
 
 # `make demo-ifc`: a real building, in and out. Outputs under DEMO; the picture goes to renders/.
 IFC_MODEL ?= ../shared/data/ifc/hhs-office-construction.ifc

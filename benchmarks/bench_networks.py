@@ -86,7 +86,7 @@ def warm() -> None:
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--rooms", type=int, default=4, help="paper rooms for exact against fast (3 networks each)")
-    ap.add_argument("--large", type=int, default=3, help="rooms for the 10- and 30-terminal cases")
+    ap.add_argument("--large", type=int, default=2, help="rooms for the 10- and 30-terminal cases")
     a = ap.parse_args()
     warm()
     presets = ["length", "length+elbow", "length+elbow+install"]

@@ -354,18 +354,24 @@ def import_storey(model_path, storey_name: str, *, cell: float = DEFAULT_CELL, r
                                       {"ifc_class": cls, "global_id": el.GlobalId}))
     summary.boxes = len(obstacles)
 
+    def place(v):
+        if not (isinstance(v, (list, tuple)) and len(v) == 3 and
+                all(isinstance(x, (int, float)) and not isinstance(x, bool) for x in v)):
+            return v  # left for the scene's own validation to report
+        xyz = [float(x) * scale - o for x, o in zip(v, origin)] if coords == "model" else [float(x) for x in v]
+        # Model coordinates rarely land on the grid's faces exactly: a point within SNAP_M inside the room or
+        # half a cell outside it is moved onto the face.
+        return [round(_snap(x, r, cell), 6) for x, r in zip(xyz, room)]
+
     pipe_docs = []
     for n, p in enumerate(pipes):
         d = dict(p)
         for key in ("start", "end"):
-            v = d.get(key)
-            if not (isinstance(v, (list, tuple)) and len(v) == 3 and
-                    all(isinstance(x, (int, float)) and not isinstance(x, bool) for x in v)):
-                continue  # left for the scene's own validation to report
-            xyz = [float(x) * scale - o for x, o in zip(v, origin)] if coords == "model" else [float(x) for x in v]
-            # Model coordinates rarely land on the grid's faces exactly: a point within SNAP_M inside the room
-            # or half a cell outside it is moved onto the face.
-            d[key] = [round(_snap(x, r, cell), 6) for x, r in zip(xyz, room)]
+            if key in d:
+                d[key] = place(d[key])
+        for key in ("starts", "ends"):  # a network's terminals
+            if isinstance(d.get(key), list):
+                d[key] = [place(v) for v in d[key]]
         pipe_docs.append(d)
     meta = {"file": os.path.basename(path), "storey": storey_name, "storey_id": storey.GlobalId,
             "schema": model.schema, "unit_scale": scale,

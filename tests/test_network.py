@@ -21,6 +21,7 @@ from pipetool.objective import PRESETS, Weights, integer_tee, integer_weights
 from pipetool.problem import PipeProblem
 from pipetool.scene import FREE, scene_from_dict
 from pipetool.solvers.tree import solve_network
+from test_ifc import small, small2x3  # noqa: F401  (the IFC test models, as fixtures)
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -351,3 +352,41 @@ def test_layout_round_trip_keeps_branches(tmp_path):
     r = back.routes[0]
     assert isinstance(r.cells, TreeCells) and len(r.cells) == r.metrics.length_cells + 1
     assert "cells" not in layout_to_dict(back)["routes"][0]
+
+
+@pytest.mark.parametrize("schema", ["IFC4", "IFC2X3"])
+def test_a_network_exported_into_a_model_keeps_validators_quiet(schema, small, small2x3, tmp_path, cli, write_yaml):
+    """A network given in model coordinates at import, routed, and exported into the model: junctions of the
+    schema's kind with three connected ports, 0 validator issues, the IDS passes, the read-back joints meet."""
+    import ifcopenshell
+
+    from pipetool.ifc import read_back
+    from test_ifc import IDS, ids_failures, schema_problems
+
+    model = small if schema == "IFC4" else small2x3
+    ports = write_yaml({"coords": "model", "pipes": [
+        {"id": "w", "start": [0.0, 3500.0, 2500.0], "ends": [[6000.0, 500.0, 2500.0], [2500.0, 4000.0, 1500.0],
+                                                             [5500.0, 3950.0, 550.0]], "diameter": 0.1,
+         "system": "water"}]}, "ports.yaml")
+    scene_path, lay_path, out = tmp_path / "s.yaml", tmp_path / "s.layout.yaml", tmp_path / "into.ifc"
+    r = cli("import", str(model), "--storey", "Ground", "--region", "0,0,6,4", "--ports", str(ports),
+            "--out", str(scene_path))
+    assert r.exit_code == 0, r.stderr
+    assert cli("route", str(scene_path), "--out", str(lay_path)).exit_code == 0
+    lay = load_layout(lay_path)
+    tees = lay.routes[0].metrics.tees
+    r = cli("export", str(lay_path), "--ifc", str(out), "--into", str(model))
+    assert r.exit_code == 0, r.stderr
+    back = read_back(out)
+    assert back["tees"] == tees >= 1 and back["joints"] == [] and f"{tees} tees" in r.stderr
+    assert schema_problems(out) == []
+    assert ids_failures(IDS / f"pipes-{schema.lower()}.ids", out) == []
+    f = ifcopenshell.open(str(out))
+    if schema == "IFC4":
+        junctions = [e for e in f.by_type("IfcPipeFitting") if e.PredefinedType == "JUNCTION"]
+    else:
+        junctions = [r.RelatedObjects for r in f.by_type("IfcRelDefinesByType")
+                     if r.RelatingType.is_a("IfcPipeFittingType") and r.RelatingType.PredefinedType == "JUNCTION"]
+        junctions = [e for group in junctions for e in group]
+        assert all(e.is_a("IfcFlowFitting") for e in junctions)
+    assert len(junctions) == tees
