@@ -33,10 +33,12 @@ from .search import cell_cost_to_go, elbow_table
 
 EXACT_TERMINALS = 4
 DP_MOVE_STATES = 150_000
+DP_MOVE_STATES_SMALL = 1_500_000
 MOVE_MARGIN = 6
 """Key-vertex elimination re-joins the subtrees by the DP (over two or three groups) within the box around
-the cells it removed, MOVE_MARGIN cells wider; where that box has more than DP_MOVE_STATES states, one after
-the other by shortest paths."""
+the cells it removed, MOVE_MARGIN cells wider; where that box has more than DP_MOVE_STATES states
+(DP_MOVE_STATES_SMALL for networks of up to EXACT_TERMINALS terminals, which have few such moves), one
+after the other by shortest paths."""
 """`auto` solves networks of up to this many terminals exactly."""
 IMPROVE_ROUNDS = 3
 """At most this many rounds of re-routing every leaf branch (a round that changes nothing ends it)."""
@@ -95,6 +97,7 @@ class _Grid:
         self.term_index = {t: i for i, t in enumerate(self.terms.tolist())}
         self.banned = DOWN if problem.no_up else -1
         self.nstate = 6 * self.enter.size
+        self.move_states = DP_MOVE_STATES_SMALL if len(self.terms) <= EXACT_TERMINALS else DP_MOVE_STATES
 
     def box_around(self, cells: Sequence[int], margin: int) -> "_Box":
         """The box of the padded grid around some flat cells, `margin` cells wider on every side."""
@@ -379,7 +382,7 @@ class _Tree:
 
     def eliminate(self, w: _Work, x: int, pair: bool = False) -> Optional["_Tree"]:
         """Key-vertex elimination: tee x (with pair, also the tee above it) and its key paths removed, the
-        subtrees left joined again to the rest: exactly (the DP over them) on grids of up to DP_MOVE_STATES
+        subtrees left joined again to the rest: exactly (the DP over them) within boxes of up to g.move_states
         states, else one after the other in the order that costs less; None if that fails."""
         kids = self.children()
         if len(kids.get(x, ())) != 2:
@@ -393,7 +396,7 @@ class _Tree:
         rest, subs = self.dissolve(tees, kids)
         gone = [c for c in self.parent if c not in rest.parent and all(c not in sub for sub in subs)]
         box = self.g.box_around(gone + list(tees), MOVE_MARGIN)
-        if box.nstate <= DP_MOVE_STATES:
+        if box.nstate <= self.g.move_states:
             return rest.attach_exact(subs, self.cost(), box)
         if pair:
             return None
