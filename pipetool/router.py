@@ -18,7 +18,6 @@ import numpy as np
 from .errors import ResourceError
 from .grid import route_polyline
 from .layout import Branch, Layout, Route
-from .solvers.tree import network_bytes_per_cell
 from .network import branch_polylines, int_tree_cost, is_tree, reverse_note, tree_metrics
 from .objective import Weights, int_route_cost, integer_weights, level_runs, route_metrics
 from .occupancy import Footprint, footprint, meets, routing_order, usable_cells, zone_count
@@ -52,6 +51,8 @@ BYTES_PER_CELL_THICK = 40
 
 def memory_needed(scene: Scene) -> int:
     """Bytes route_scene needs at its peak for this scene, estimated before anything is allocated."""
+    from .solvers.tree import network_bytes_per_cell  # only for networks; it imports the search kernels
+
     nx, ny, nz = scene.shape
     fps = {footprint(p, scene.cell) for p in scene.pipes}
     searches = max(1, min(workers(), len(scene.pipes)))

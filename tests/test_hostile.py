@@ -222,7 +222,8 @@ def test_ctrl_c_stops_route_jobs_cleanly(tmp_path):
     scenes = _scenes(tmp_path, 30, 10)
     p, workers, out = _start_jobs(tmp_path, scenes)
     os.killpg(p.pid, signal.SIGINT)  # what the terminal does: the whole process group
-    assert p.wait(timeout=10) == 130
+    # It stops in about 0.5 s; a fresh clone's CI run, numba compiling in the other test worker, took over 10.
+    assert p.wait(timeout=30) == 130
     err = p.stderr.read()
     assert err.endswith("interrupted (outputs already written are whole; the one in progress was not written)\n")
     assert "Traceback" not in err

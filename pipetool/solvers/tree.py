@@ -26,12 +26,14 @@ import numpy as np
 
 from ..network import DOWN, TreeCells, branch_order
 from ..objective import Weights, integer_tee, integer_weights
+from ..errors import ResourceError
 from ..problem import PipeProblem, RouteResult
 from ..scene import FREE
 from . import treekernels as K
 from .search import cell_cost_to_go, elbow_table
 
 EXACT_TERMINALS = 4
+"""`auto` solves networks of up to this many terminals exactly."""
 DP_MOVE_STATES = 150_000
 DP_MOVE_STATES_SMALL = 1_500_000
 MOVE_MARGIN = 6
@@ -39,15 +41,15 @@ MOVE_MARGIN = 6
 the cells it removed, MOVE_MARGIN cells wider; where that box has more than DP_MOVE_STATES states
 (DP_MOVE_STATES_SMALL for networks of up to EXACT_TERMINALS terminals, which have few such moves), one
 after the other by shortest paths."""
-"""`auto` solves networks of up to this many terminals exactly."""
 IMPROVE_ROUNDS = 3
 """At most this many rounds of re-routing every leaf branch (a round that changes nothing ends it)."""
 TREE_MODES = ("auto", "exact", "fast")
 _ZERO_TABLE = np.zeros((27, 7, 7), dtype=np.int64)
 EXACT_MAX_BYTES = 1_500_000_000
+"""`auto` takes the exact DP only where its tables (12 bytes per state and terminal subset) fit in this, and
+`exact` refuses a network whose tables do not."""
 FALLBACK_TERMINALS = 8
 """Where the fast method finds no tree, the DP takes over up to this many terminals (if it fits)."""
-"""`auto` takes the exact DP only where its tables (12 bytes per state and terminal subset) fit in this."""
 WORK_BYTES_PER_STATE = 17
 """The fast method's per-state arrays (dist, par) and its cells' (goal ids, tree marks)."""
 
@@ -58,13 +60,17 @@ def exact_bytes(terminals: int, cells: int) -> int:
 
 
 def use_exact(mode: str, terminals: int, cells: int) -> bool:
-    return mode == "exact" or (mode == "auto" and terminals <= EXACT_TERMINALS
-                               and exact_bytes(terminals, cells) <= EXACT_MAX_BYTES)
+    fits = exact_bytes(terminals, cells) <= EXACT_MAX_BYTES
+    if mode == "exact" and not fits:
+        raise ResourceError(f"--tree exact: a network of {terminals} terminals on {cells:,} cells needs "
+                            f"{exact_bytes(terminals, cells) / 2**30:.1f} GiB of tables (the most is "
+                            f"{EXACT_MAX_BYTES / 2**30:.1f} GiB); use --tree fast or auto")
+    return mode == "exact" or (mode == "auto" and terminals <= EXACT_TERMINALS and fits)
 
 
 def network_bytes_per_cell(terminals: int, cells: int, mode: str = "auto") -> int:
     """Peak bytes per grid cell of routing one network (memory_needed's share for it)."""
-    work = 6 * WORK_BYTES_PER_STATE
+    work = 6 * WORK_BYTES_PER_STATE + 4 * terminals  # and each terminal's cell field
     return work + (exact_bytes(terminals, 1) if use_exact(mode, terminals, cells) else 0)
 
 
@@ -144,9 +150,8 @@ class _Work:
         self.bits = max(int(int(g.enter.max()) + 1).bit_length(), 1)
         self.sub: Optional[np.ndarray] = None
 
-    def sub_field(self, goals: list[int], tree: list[int], low: int) -> np.ndarray:
-        """(1, cells): the cell field towards a subtree's cells (treekernels.goal_field), less `low` (the most
-        negative arrival cost, 0 if none) so that it stays a lower bound."""
+    def sub_field(self, goals: list[int], tree: list[int]) -> np.ndarray:
+        """(1, cells): the cell field towards a subtree's cells (treekernels.goal_field)."""
         g = self.g
         if self.sub is None:
             self.sub = np.empty((1, g.enter.size), dtype=np.int64)
@@ -157,9 +162,6 @@ class _Work:
                          self.sub[0])
         finally:
             self.stop[tree] = False
-        if low < 0:
-            self.sub += low
-            np.maximum(self.sub, 0, out=self.sub)
         return self.sub
 
     def rows(self, aim: list[int]) -> np.ndarray:
@@ -249,7 +251,12 @@ class _Tree:
             if aim:
                 hg, hgh, fields, rows = g.terms[aim], g.term_h[aim], w.fields, w.rows(aim)
             else:  # towards a subtree: its cell field (one goal row, a zero Manhattan part)
-                fields = w.sub_field(cells, list(self.parent), int(min(gjoin.min(), 0)))
+                # Arriving at a goal may pay less than nothing (a tee weight under the elbow weight): every
+                # path arrives once, so all arrivals raised alike keep the search's order and its stopping
+                # rule right, and the field (arrival 0) a lower bound.
+                low = int(min(gjoin[gjoin < K.INF].min(initial=0), 0))
+                gjoin = np.where(gjoin < K.INF, gjoin - low, gjoin)
+                fields = w.sub_field(cells, list(self.parent))
                 hg, hgh, rows = np.array([cells[0]], dtype=np.int64), np.array([FREE], dtype=np.int64), np.zeros(1, dtype=np.int64)
             found, s, _ = K.grow(g.enter, g.offs, states, costs, w.goalid, gjoin, g.port, w.intree, g.banned,
                                  g.we, 0 if not aim else g.wl, hg, hgh, elbow_table() if aim else _ZERO_TABLE,
@@ -445,9 +452,13 @@ class _Tree:
         for sub in subs:
             port |= set(sub)
             fixed += int(g.enter[list(sub)].sum()) + sum(_fit(g, e) for e in self.ends(sub).values())
+            # What the DP pays on arriving counts the join's edge (a lone terminal: its entering) again.
+            fixed -= int(g.enter[next(iter(sub))]) if len(sub) == 1 else g.wl
             bases.append({b * 6 + h: int(v) - int(g.enter[b]) for b, join in self._joins(sub).items()
                           for h, v in enumerate(join) if v < K.INF})
-        best, parent, reached = _dp(box, bases, port, self.starts(), current - fixed - 1)
+        starts = self.starts()
+        low = min(int(starts[1].min(initial=0)), 0)  # a start may pay less than nothing (tee under elbow)
+        best, parent, reached = _dp(box, bases, port, starts, current - fixed - 1 - low)
         if best < 0 or parent is None or -1 in reached:
             return None
         out = _Tree(g, self.parent)

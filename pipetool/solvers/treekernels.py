@@ -233,6 +233,8 @@ def grow(enter, offs, inits, initv, goalid, gjoin, port, intree, banned, we, wl,
     for i in range(inits.shape[0]):
         s = inits[i]
         u = s // 6
+        if goalid[u] < 0 and intree[u]:
+            continue
         if goalid[u] >= 0:
             j = gjoin[goalid[u], s - u * 6]
             if j >= INF:
@@ -304,8 +306,8 @@ def grow(enter, offs, inits, initv, goalid, gjoin, port, intree, banned, we, wl,
 @numba.njit(cache=True, nogil=True)
 def goal_field(enter, offs, goalid, goals, stop, banned, out):
     """A*'s cell field towards a set of goal cells (a detached subtree's): out[c] = the least sum of entering
-    costs from cell c to any goal, headings ignored, arriving at a goal counted 0 (what it adds instead is
-    never negative in the callers' use), by a Dijkstra backwards from the goals, stopped once a `stop` cell
+    costs from cell c to any goal, headings ignored, arriving at a goal counted 0 (the caller raises what
+    arriving adds to at least 0), by a Dijkstra backwards from the goals, stopped once a `stop` cell
     (the tree the search starts from) is settled at cost F; cells not settled get F, which keeps the field
     consistent (as search.cell_cost_to_go). banned: a forward heading no move may take."""
     n = enter.shape[0]
