@@ -189,8 +189,12 @@ def _alive(pid: int) -> bool:
 
 def _start_jobs(tmp_path: Path, scenes: list[str]):
     out = tmp_path / "layouts"
+    # Ctrl-C as a terminal delivers it: the child starts with SIGINT at its default, whatever this test process
+    # has (a process that starts with SIGINT ignored keeps ignoring it, as nohup relies on; a CI worker of the
+    # suite was found so, and the route then ran to its end).
     p = subprocess.Popen([*PIPETOOL, "route", *scenes, "--jobs", "2", "--out", str(out)], stderr=subprocess.PIPE,
-                         text=True, start_new_session=True)
+                         text=True, start_new_session=True,
+                         preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
     deadline = time.time() + 60
     while time.time() < deadline and not (out.exists() and any(out.iterdir()) and len(_children(p.pid)) >= 2):
         time.sleep(0.1)
@@ -222,8 +226,7 @@ def test_ctrl_c_stops_route_jobs_cleanly(tmp_path):
     scenes = _scenes(tmp_path, 30, 10)
     p, workers, out = _start_jobs(tmp_path, scenes)
     os.killpg(p.pid, signal.SIGINT)  # what the terminal does: the whole process group
-    # It stops in about 0.5 s; a fresh clone's CI run, numba compiling in the other test worker, took over 10.
-    assert p.wait(timeout=30) == 130
+    assert p.wait(timeout=10) == 130
     err = p.stderr.read()
     assert err.endswith("interrupted (outputs already written are whole; the one in progress was not written)\n")
     assert "Traceback" not in err
