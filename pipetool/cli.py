@@ -47,8 +47,7 @@ def _guard(fn: Callable) -> Callable:
         except SystemError as e:  # Ctrl-C inside a numba kernel surfaces as "returned a result with an exception set"
             if _state["debug"] or not isinstance(e.__context__, KeyboardInterrupt):
                 raise
-            _err("interrupted (outputs already written are whole; the one in progress was not written)")
-            raise typer.Exit(130) from None
+            _interrupted()
         except MemoryError:
             if _state["debug"]:
                 raise
@@ -57,10 +56,17 @@ def _guard(fn: Callable) -> Callable:
         except KeyboardInterrupt:
             if _state["debug"]:
                 raise
-            _err("interrupted (outputs already written are whole; the one in progress was not written)")
-            raise typer.Exit(130) from None
+            _interrupted()
 
     return wrapper
+
+
+def _interrupted() -> None:
+    """Ctrl-C: one line, exit 130. The --jobs workers were killed on the way here; what their pipes raise as
+    the interpreter shuts down ("Exception ignored in ...") is not the user's business, so it is not shown."""
+    _err("interrupted (outputs already written are whole; the one in progress was not written)")
+    sys.unraisablehook = lambda unraisable: None
+    raise typer.Exit(130) from None
 
 
 def _version(value: bool) -> None:
