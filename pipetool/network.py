@@ -21,7 +21,6 @@ import numpy as np
 from .objective import Metrics, Weights, integer_tee, integer_weights, route_cost
 from .scene import FREE, HEADINGS
 
-MAX_TERMINALS = 64
 #: heading index of each unit step
 _STEP = {(1, 0, 0): 0, (-1, 0, 0): 1, (0, 1, 0): 2, (0, -1, 0): 3, (0, 0, 1): 4, (0, 0, -1): 5}
 DOWN = 5
