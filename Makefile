@@ -53,7 +53,7 @@ bench: $(STAMP)  ## benchmarks: A*/Dijkstra medians on 100 rooms, a scipy baseli
 	$(PY) benchmarks/bench_core.py
 	$(PY) benchmarks/bench_render.py
 
-bench-drl: $(STAMP)  ## the shipped models on 200 unseen rooms against A*, env and training throughput
+bench-drl: $(STAMP)  ## the shipped models on the hold-out families (100 rooms each) and 10-pipe rooms, against A*; renders/drl-holdout.png
 	$(PY) benchmarks/bench_drl.py
 
 bench-multi: $(STAMP)  ## 10 mixed pipes in 100 rooms against sequential routing; 30 pipes on a 20 m floor
@@ -90,7 +90,7 @@ demo-ifc: $(STAMP)  ## import Level 2 of the shared office model, route 10 pipes
 	$(PIPETOOL) export $(DEMO)/level2.layout.yaml --ifc $(DEMO)/hhs-office-with-pipes.ifc --into $(IFC_MODEL)
 	$(PIPETOOL) render $(DEMO)/level2.layout.yaml --out renders/ifc-demo.png --view top --size 1400x1150 --labels --title "HHS office, Level 2: 10 pipes routed with A*, coloured by system"
 
-compare-training: $(STAMP)  ## warm start against PPO from scratch, and (256, 256) against the paper's 4 x 512
+compare-training: $(STAMP)  ## warm start alone, warm start + PPO and PPO from scratch, judged on the hold-out families
 	$(PY) benchmarks/compare_training.py
 
 train: $(STAMP)  ## retrain the three shipped models (pipetool/models/drl-PRESET.zip), about 20 minutes

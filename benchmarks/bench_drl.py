@@ -1,9 +1,16 @@
-"""`make bench-drl`: the shipped models on 200 generated rooms none of them trained on, against A*.
+"""`make bench-drl`: the learned router on the hold-out families (pipetool.holdout), which training never
+samples, against the exact optimum.
 
-Reports, per constraint setting: success rate, mean cost relative to the exact optimum, median inference per
-route (and its observation part), the training wall time to 95% success (from the model's metadata); then the
-environment's throughput with random masked actions and PPO's training throughput with the default network.
-Writes benchmarks/results/bench_drl.json. One process; torch on one thread.
+For each family, each of its rooms (100 by default) and each constraint preset: A*'s optimal route and its
+time, then the shipped model's route as `route --method drl` lays it (the default beam) and its greedy
+rollout alone (--beam 1 --topk 1), each timed from the problem to the route (the task's set-up, the guide,
+every observation and policy step). Reported per family, preset and decoder: success, mean / median / max
+cost over the optimum (on the routes that succeed), median time per route, and why routes failed. Then
+10-pipe rooms (storey_pipes on hold-out rooms): the share of pipes the learned router lays in order, every
+layout checked clash-free by `score`'s validator.
+
+Writes benchmarks/results/bench_drl.json and renders/drl-holdout.png (success and cost ratio per family and
+preset). One process, one thread for numba and numpy's BLAS; the machine is noisy: medians.
 """
 
 from __future__ import annotations
@@ -12,139 +19,187 @@ import argparse
 import json
 import os
 import platform
-import random
 import statistics
 import sys
 import time
 from pathlib import Path
 
 os.environ.setdefault("NUMBA_NUM_THREADS", "1")
+os.environ.setdefault("OMP_NUM_THREADS", "1")
+os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
 
-from pipetool.objective import PRESETS, cost_of  # noqa: E402
-from pipetool.generate import generate_room  # noqa: E402
-from pipetool.rl.env import PipeRoutingEnv  # noqa: E402
-from pipetool.rl.modelfile import read_model_metadata  # noqa: E402
-from pipetool.rl.modelfile import load_policy  # noqa: E402
+from pipetool.generate import storey_pipes  # noqa: E402
+from pipetool.holdout import FAMILIES  # noqa: E402
+from pipetool.objective import PRESETS  # noqa: E402
 from pipetool.problem import SceneProblems  # noqa: E402
-from pipetool.rl.solver import SHIPPED_MODELS, LearnedSolver  # noqa: E402
+from pipetool.rl.config import DEFAULT_BEAM, DEFAULT_TOPK  # noqa: E402
+from pipetool.rl.modelfile import load_policy, read_model_metadata  # noqa: E402
+from pipetool.rl.solver import SHIPPED_MODELS, WIDEN, LearnedSolver  # noqa: E402
+from pipetool.router import route_scene  # noqa: E402
+from pipetool.scoring import score_routes  # noqa: E402
 from pipetool.solvers.exact import AStar  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[1]
-BENCH_SEED = 777  # rooms generate_room(777, i), i >= 1; training draws index 0 only
+BENCH_SEED = 777
+DECODERS = {"beam": (DEFAULT_BEAM, DEFAULT_TOPK, WIDEN), "greedy": (1, 1, 0)}
+MULTI_FAMILIES = ("plantroom", "apartments")
 
 
-def bench_model(preset: str, n_rooms: int) -> dict:
-    path = SHIPPED_MODELS / f"drl-{preset}.zip"
-    solver = LearnedSolver(load_policy(path))
-    side = read_model_metadata(path)
-    w = PRESETS[preset]
-    ok, ratios, times, obs_times, fails = 0, [], [], [], {}
-    for i in range(1, n_rooms + 1):
-        scene = generate_room(BENCH_SEED, i)
-        problem = SceneProblems(scene).problem(0)
-        start, end, d = problem.start, problem.end, problem.d
-        best = AStar().solve(problem, w)
-        opt = cost_of(w, best.cells, start, end, d)
-        # As `route --method drl` does for a one-pipe scene: the fields, then the rollout, both timed; the
-        # fields count as observation.
-        r = solver.solve(problem, w)
-        times.append(r.time_s)
-        obs_times.append(r.observe_s)
-        if r.cells is None:
-            key = r.reason.split(":")[0].split(" at ")[0]
-            fails[key] = fails.get(key, 0) + 1
-            continue
-        ok += 1
-        c = cost_of(w, r.cells, start, end, d)
-        ratios.append(c / opt)
-    return {"preset": preset, "rooms": n_rooms, "success_rate": ok / n_rooms,
+def _summary(ratios, times, ok, n, fails) -> dict:
+    return {"rooms": n, "success_rate": ok / n,
             "cost_ratio_mean": statistics.fmean(ratios) if ratios else None,
             "cost_ratio_median": statistics.median(ratios) if ratios else None,
-            "route_ms_median": 1000 * statistics.median(times),
-            "observe_ms_median": 1000 * statistics.median(obs_times),
-            "failures": fails,
-            "train_wall_s": side.get("wall_time_s"), "time_to_95_success_s": side.get("time_to_95_success_s"),
-            "train_timesteps": side.get("timesteps")}
+            "cost_ratio_max": max(ratios) if ratios else None,
+            "route_s_median": statistics.median(times), "failures": fails}
 
 
-def env_throughput(steps: int = 50_000, repeats: int = 3) -> dict:
-    rates, no_reset = [], []
-    for rep in range(repeats):
-        env = PipeRoutingEnv()
-        env.reset(seed=rep)
-        rnd = random.Random(rep)
-        t_reset, t0 = 0.0, time.perf_counter()
-        for _ in range(steps):
-            mask = env.action_masks()
-            valid = [m for m in range(6) if mask[m]]
-            _, _, term, trunc, _ = env.step(valid[int(rnd.random() * len(valid))])
-            if term or trunc:
+def bench_family(name: str, rooms: int, solvers: dict, log) -> dict:
+    fam = FAMILIES[name]
+    acc = {(p, d): ([], [], [0], {}) for p in PRESETS for d in DECODERS}
+    astar_t = {p: [] for p in PRESETS}
+    cells = []
+    for i in range(1, rooms + 1):
+        scene = fam.make(BENCH_SEED, i)
+        problem = SceneProblems(scene).problem(0)
+        cells.append(problem.usable.size)
+        for preset, w in PRESETS.items():
+            best = AStar().solve(problem, w)
+            astar_t[preset].append(best.time_s)
+            if best.cells is None:
+                raise SystemExit(f"{name} room {i}: A* found no route; the family must make routable rooms")
+            for dec in DECODERS:
+                r = solvers[preset, dec].solve(problem, w)
+                ratios, times, ok, fails = acc[preset, dec]
+                times.append(r.time_s)
+                if r.cells is None:
+                    key = r.reason.split(": ")[1].split(" after")[0].split(":")[0] if ": " in r.reason else r.reason
+                    fails[key] = fails.get(key, 0) + 1
+                    continue
+                ok[0] += 1
+                ratios.append(r.cost / best.cost)
+        if i % 10 == 0:
+            log(f"    {name}: {i}/{rooms}")
+    out = {"family": name, "description": fam.description, "rooms": rooms,
+           "cells_median": statistics.median(cells), "presets": {}}
+    for preset in PRESETS:
+        out["presets"][preset] = {"astar_s_median": statistics.median(astar_t[preset]),
+                                  **{dec: _summary(acc[preset, dec][0], acc[preset, dec][1], acc[preset, dec][2][0],
+                                                   rooms, acc[preset, dec][3]) for dec in DECODERS}}
+    return out
+
+
+def bench_multi(rooms: int, pipes: int, solver, log) -> dict:
+    """10-pipe rooms: the learned router in order, against A* in the same order (no negotiation) and A* as
+    `route` runs it (negotiation and rip-up): the share of pipes each lays, and invalid routes (clashes)."""
+    w = PRESETS["length+elbow"]
+    runs = {"drl": (solver, True), "astar-in-order": (AStar(), False), "astar": (AStar(), True)}
+    out = {name: {"routed": 0, "pipes": 0, "invalid_routes": 0, "times": []} for name in runs}
+    scenes = 0
+    for fam in MULTI_FAMILIES:
+        for i in range(1, rooms + 1):
+            scene = storey_pipes(FAMILIES[fam].make(BENCH_SEED + 1, i), pipes, seed=i)
+            scenes += 1
+            for name, (sv, negotiation) in runs.items():
                 t = time.perf_counter()
-                env.reset()
-                t_reset += time.perf_counter() - t
-        total = time.perf_counter() - t0
-        rates.append(steps / total)
-        no_reset.append(steps / (total - t_reset))
-    return {"steps_per_s_median": statistics.median(rates), "steps_per_s_without_resets": statistics.median(no_reset)}
+                layout = route_scene(scene, sv, w, f"{fam}_{i}.yaml", negotiation=negotiation)
+                r = out[name]
+                r["times"].append(time.perf_counter() - t)
+                r["invalid_routes"] += sum(1 for s in score_routes(scene, layout) if s.status == "invalid")
+                r["routed"] += sum(1 for x in layout.routes if x.routed)
+                r["pipes"] += len(layout.routes)
+        log(f"    multi: {fam} done")
+    res = {"families": list(MULTI_FAMILIES), "scenes": scenes, "pipes_per_scene": pipes, "preset": "length+elbow"}
+    for name, r in out.items():
+        res[name] = {"pipes_routed_share": r["routed"] / r["pipes"], "pipes": r["pipes"],
+                     "invalid_routes": r["invalid_routes"], "scene_s_median": statistics.median(r["times"])}
+    return res
 
 
-def train_throughput(steps: int = 16_384, repeats: int = 2) -> dict:
-    """MaskablePPO with the default config (network, envs, rollout) from scratch, no warm start."""
-    import torch
-    from sb3_contrib import MaskablePPO
-    from stable_baselines3.common.vec_env import DummyVecEnv
+def figure(res: dict, path: Path) -> None:
+    import matplotlib
 
-    from pipetool.rl.config import TrainConfig
-    from pipetool.rl.nets import SharedMLP
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
 
-    cfg = TrainConfig()
-    torch.set_num_threads(cfg.threads)
-    rates = []
-    for rep in range(repeats):
-        venv = DummyVecEnv([lambda r=r: PipeRoutingEnv(reward=cfg.scaled_reward()) for r in range(cfg.n_envs)])
-        venv.seed(rep)
-        model = MaskablePPO("MlpPolicy", venv, n_steps=cfg.n_steps, batch_size=cfg.batch_size, n_epochs=cfg.n_epochs,
-                            learning_rate=cfg.learning_rate, seed=rep, device="cpu",
-                            policy_kwargs=dict(features_extractor_class=SharedMLP,
-                                               features_extractor_kwargs=dict(net=cfg.net),
-                                               net_arch=dict(pi=[], vf=[]), share_features_extractor=True))
-        t0 = time.perf_counter()
-        model.learn(total_timesteps=steps)
-        rates.append(model.num_timesteps / (time.perf_counter() - t0))
-    return {"timesteps_per_s_median": statistics.median(rates), "net": list(cfg.net), "n_envs": cfg.n_envs,
-            "torch_threads": cfg.threads}
+    fams = [f["family"] for f in res["families"]]
+    presets = list(PRESETS)
+    fig, axes = plt.subplots(1, 2, figsize=(11, 3.8))
+    width = 0.8 / len(presets)
+    for k, preset in enumerate(presets):
+        xs = [i + (k - 1) * width for i in range(len(fams))]
+        succ = [100 * f["presets"][preset]["beam"]["success_rate"] for f in res["families"]]
+        cost = [f["presets"][preset]["beam"]["cost_ratio_mean"] or 0 for f in res["families"]]
+        axes[0].bar(xs, succ, width, label=preset)
+        axes[1].bar(xs, cost, width, label=preset)
+    axes[0].axhline(98, color="k", lw=0.8, ls="--")
+    axes[0].set_ylabel("success (%)")
+    axes[0].set_ylim(min(80, min(100 * f["presets"][p]["beam"]["success_rate"] for f in res["families"]
+                                 for p in presets) - 2), 100.5)
+    axes[1].axhline(1.05, color="k", lw=0.8, ls="--")
+    axes[1].set_ylabel("mean cost / exact optimum")
+    axes[1].set_ylim(1.0, max(1.12, max((f["presets"][p]["beam"]["cost_ratio_mean"] or 1) for f in res["families"]
+                                         for p in presets) + 0.01))
+    for ax in axes:
+        ax.set_xticks(range(len(fams)))
+        ax.set_xticklabels(fams)
+    axes[1].legend(fontsize=8, loc="upper left")
+    fig.suptitle(f"The learned router (drl, beam {DEFAULT_BEAM}) on hold-out families training never samples "
+                 f"({res['families'][0]['rooms']} rooms each)", fontsize=10)
+    fig.tight_layout()
+    tmp = path.with_suffix(".tmp.png")
+    fig.savefig(tmp, dpi=110)
+    os.replace(tmp, path)
 
 
 def main() -> None:
     ap = argparse.ArgumentParser()
-    ap.add_argument("--rooms", type=int, default=200)
-    ap.add_argument("--quick", action="store_true", help="20 rooms, short throughput runs")
+    ap.add_argument("--rooms", type=int, default=100, help="rooms per family (the families hold 100)")
+    ap.add_argument("--multi-rooms", type=int, default=10, help="10-pipe rooms per multi-pipe family")
+    ap.add_argument("--families", default=",".join(FAMILIES))
+    ap.add_argument("--quick", action="store_true", help="5 rooms a family, 2 multi-pipe rooms")
     ap.add_argument("--out", default=str(ROOT / "benchmarks" / "results" / "bench_drl.json"))
+    ap.add_argument("--figure", default=str(ROOT / "renders" / "drl-holdout.png"))
     args = ap.parse_args()
     if args.quick:
-        args.rooms = 20
-    models = []
-    for preset in PRESETS:
-        print(f"  {preset} ...", file=sys.stderr, flush=True)
-        models.append(bench_model(preset, args.rooms))
-    env = env_throughput(10_000 if args.quick else 50_000)
-    tr = train_throughput(4096 if args.quick else 16_384)
+        args.rooms, args.multi_rooms = 5, 2
+    log = lambda s: print(s, file=sys.stderr, flush=True)  # noqa: E731
+    policies = {p: load_policy(SHIPPED_MODELS / f"drl-{p}.zip") for p in PRESETS}
+    solvers = {(p, d): LearnedSolver(policies[p], None, *DECODERS[d][:2], widen=DECODERS[d][2])
+               for p in PRESETS for d in DECODERS}
+    models = {p: {k: read_model_metadata(SHIPPED_MODELS / f"drl-{p}.zip").get(k)
+                  for k in ("wall_time_s", "time_to_95_success_s", "timesteps")} for p in PRESETS}
+    fams = []
+    for name in args.families.split(","):
+        log(f"  {name} ...")
+        fams.append(bench_family(name, args.rooms, solvers, log))
+    log("  10-pipe rooms ...")
+    multi = bench_multi(args.multi_rooms, 10, solvers["length+elbow", "beam"], log)
     res = {"date": time.strftime("%Y-%m-%d"), "machine": {"python": platform.python_version(), "cores": os.cpu_count()},
-           "models": models, "env": env, "train": tr}
-    Path(args.out).write_text(json.dumps(res, indent=2) + "\n")
-    print(f"\n{args.rooms} generated rooms (seed {BENCH_SEED}) none of the models trained on; greedy masked rollout")
-    print(f"  {'constraint':<22} {'success':>8} {'cost/A*':>8} {'route ms':>9} {'of which obs':>13} {'to 95% (s)':>11}")
-    for m in models:
-        ratio = f"{m['cost_ratio_mean']:.3f}" if m["cost_ratio_mean"] else "-"
-        t95 = f"{m['time_to_95_success_s']:.0f}" if m["time_to_95_success_s"] is not None else "never"
-        print(f"  {m['preset']:<22} {m['success_rate']:>8.1%} {ratio:>8} {m['route_ms_median']:>9.2f} "
-              f"{m['observe_ms_median']:>13.2f} {t95:>11}")
-        if m["failures"]:
-            print(f"    failures: {m['failures']}")
-    print(f"env, one instance, random masked actions: {env['steps_per_s_median']:,.0f} steps/s "
-          f"({env['steps_per_s_without_resets']:,.0f} without resets)")
-    print(f"training, MaskablePPO {tr['net']} x {tr['n_envs']} envs: {tr['timesteps_per_s_median']:,.0f} timesteps/s")
-    print(f"wrote {args.out}")
+           "seed": BENCH_SEED, "beam": DEFAULT_BEAM, "topk": DEFAULT_TOPK, "models": models, "families": fams,
+           "multi": multi}
+    out = Path(args.out)
+    tmp = out.with_suffix(".tmp")
+    tmp.write_text(json.dumps(res, indent=2) + "\n")
+    os.replace(tmp, out)
+    if not args.quick:
+        figure(res, Path(args.figure))
+    print(f"\nhold-out families (seed {BENCH_SEED}), {args.rooms} rooms each; cost over A*'s optimum on routed pipes")
+    print(f"  {'family':<11} {'constraint':<22} {'decoder':<7} {'success':>8} {'mean':>6} {'median':>7} {'max':>6} "
+          f"{'drl s':>7} {'A* s':>7}")
+    for f in fams:
+        for preset, v in f["presets"].items():
+            for dec in DECODERS:
+                m = v[dec]
+                fmt = lambda x: f"{x:.3f}" if x is not None else "-"  # noqa: E731
+                print(f"  {f['family']:<11} {preset:<22} {dec:<7} {m['success_rate']:>8.1%} {fmt(m['cost_ratio_mean']):>6} "
+                      f"{fmt(m['cost_ratio_median']):>7} {fmt(m['cost_ratio_max']):>6} {m['route_s_median']:>7.3f} "
+                      f"{v['astar_s_median']:>7.3f}" + (f"  failures {m['failures']}" if m["failures"] else ""))
+    print(f"10-pipe rooms ({', '.join(MULTI_FAMILIES)}, {multi['scenes']} scenes, {multi['preset']}):")
+    for name in ("drl", "astar-in-order", "astar"):
+        m = multi[name]
+        print(f"  {name:<15} {m['pipes_routed_share']:>6.1%} of {m['pipes']} pipes routed, {m['invalid_routes']} invalid "
+              f"routes, median {m['scene_s_median']:.1f} s a scene")
+    print(f"wrote {out}")
 
 
 if __name__ == "__main__":

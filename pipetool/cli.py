@@ -17,7 +17,7 @@ from .generate import GenConfig
 from .methods import DEFAULT_METHOD, METHODS, make_solver, method as method_entry
 from .objective import DEFAULT_PRESET, PRESETS, parse_weights
 from .scene import DEFAULT_CELL
-from .rl.config import TrainConfig
+from .rl.config import DEFAULT_BEAM, DEFAULT_TOPK, TrainConfig
 
 app = typer.Typer(add_completion=False, no_args_is_help=True, pretty_exceptions_enable=False,
                   help="Automatic 3D layout of building pipes: generate rooms, route pipes, score layouts.")
@@ -175,6 +175,13 @@ def route(
     out: Optional[Path] = typer.Option(None, "--out", help="Layout file for one scene (default: standard "
                                        "output), or a folder where x.yaml gives x.layout.yaml."),
     jobs: int = typer.Option(1, "--jobs", min=1, help="Worker processes for many scenes."),
+    beam: int = typer.Option(DEFAULT_BEAM, "--beam", help="With --method drl: routes kept side by side at each "
+                             "step (1: the policy's greedy rollout)."),
+    topk: int = typer.Option(DEFAULT_TOPK, "--topk", help="With --method drl: the policy's likeliest moves each "
+                             "kept route tries (1 to 6)."),
+    fallback: Optional[str] = typer.Option(None, "--fallback", help="With --method drl: astar or dijkstra lays a "
+                                           "pipe the policy does not bring to its end (the layout says which "
+                                           "router laid each pipe); default: that pipe fails."),
     tree: str = typer.Option("auto", "--tree", help="Branched networks (astar, dijkstra): exact (Dreyfus-Wagner "
                              "over terminal subsets, proven optimal), fast (shortest paths from the tree, then "
                              "improved; a lower bound beside the cost), or auto: exact up to 4 terminals."),
@@ -185,10 +192,16 @@ def route(
     entry = method_entry(method)
     if model is not None and entry.exact:
         raise UsageError("--model: only with --method drl")
+    if entry.exact and fallback is not None:
+        raise UsageError("--fallback: only with --method drl")
+    if entry.exact and (beam, topk) != (DEFAULT_BEAM, DEFAULT_TOPK):
+        raise UsageError("--beam, --topk: only with --method drl")
     if tree not in ("auto", "exact", "fast"):
         raise UsageError(f"--tree: {tree!r} is not one of auto, exact, fast")
     w = parse_weights(weights)
-    solver = make_solver(entry.name, **({"tree": tree} if entry.exact else {"model": model, "weights": w}))
+    solver = make_solver(entry.name, **({"tree": tree} if entry.exact else
+                                        {"model": model, "weights": w, "beam": beam, "topk": topk,
+                                         "fallback": fallback}))
     trained = getattr(getattr(solver, "policy", None), "preset", w.preset)
     if trained != w.preset:
         _err(f"warning: {solver.model} was trained for --weights {trained}; its routes are scored with "
@@ -292,6 +305,8 @@ def train(
     elbow_reward: Optional[float] = typer.Option(None, "--elbow-reward", help="Override the elbow reward "
                                                  "(the paper's variant: -20)."),
     drop: List[str] = typer.Option([], "--drop", help="Leave out an observation group (repeatable), e.g. angle."),
+    rooms: str = typer.Option(TrainConfig.rooms, "--rooms", help="What training samples: wide (3-30 m rooms with "
+                              "clutter, thick pipes and drainage, small first) or paper (the paper's offices)."),
     eval_every: int = typer.Option(TrainConfig.eval_every, "--eval-every", min=1, help="PPO steps between evaluations."),
     eval_rooms: int = typer.Option(TrainConfig.eval_rooms, "--eval-rooms", min=1,
                                    help="Fixed evaluation rooms, never trained on."),
@@ -327,12 +342,15 @@ def train(
             raise UsageError(f"--drop: {g!r} is not an observation group ({', '.join(GROUPS)})")
     if resume is not None and not resume.exists():
         raise UsageError(f"--resume: {resume} does not exist")
+    if rooms not in ("wide", "paper"):
+        raise UsageError(f"--rooms: {rooms!r} is not wide or paper")
     from .rl.train import train as run_training
 
     cfg = TrainConfig(preset=weights, timesteps=timesteps, seed=seed, net=widths, bc_rooms=bc_rooms,
                       dagger_rounds=dagger_rounds, dagger_rooms=dagger_rooms, elbow_reward=elbow_reward,
                       drop=tuple(drop), eval_every=eval_every, eval_rooms=eval_rooms, learning_rate=learning_rate,
-                      gamma=gamma, ent_coef=ent_coef, clip_range=clip_range, checkpoint_every=checkpoint_every)
+                      gamma=gamma, ent_coef=ent_coef, clip_range=clip_range, checkpoint_every=checkpoint_every,
+                      rooms=rooms)
     out = out or Path("models") / f"drl-{weights}.zip"
     with _progress(max(timesteps, 2), "train PPO") as bar:
         task = bar.add_task("train", total=timesteps)

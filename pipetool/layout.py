@@ -40,6 +40,9 @@ class Route:
     lower_bound: Optional[float] = None
     """A network: a proven lower bound on its optimal tree's cost alone (equal to the cost when the tree is
     proven optimal)."""
+    router: Optional[str] = None
+    """The method that laid this route, written when the layout's method had a fallback (drl --fallback):
+    the layout's method, or the fallback where that laid it (the note says why)."""
 
     @property
     def routed(self) -> bool:
@@ -112,6 +115,7 @@ class _RouteIn(BaseModel):
     lone_cost: Optional[float] = None
     branches: Optional[list[_BranchIn]] = None
     lower_bound: Optional[float] = None
+    router: Optional[Literal[METHOD_NAMES]] = None  # type: ignore[valid-type]
 
 
 class _WeightsIn(BaseModel):
@@ -156,6 +160,8 @@ def layout_to_dict(layout: Layout) -> dict:
             d["lone_cost"] = r.lone_cost
         if r.lower_bound is not None:
             d["lower_bound"] = r.lower_bound
+        if r.router is not None:
+            d["router"] = r.router
         routes.append(d)
     return {"format": LAYOUT_FORMAT, "scene": layout.scene, "scene_sha256": layout.scene_sha256,
             "method": layout.method, "weights": layout.weights.as_dict(),
@@ -215,7 +221,7 @@ def _route_of(r: _RouteIn) -> Route:
              else np.array(r.cells, dtype=np.int64).reshape(-1, 3))
     return Route(pipe=r.pipe, status=r.status, reason=r.reason, cells=cells, points=tuple(r.points),
                  metrics=Metrics(**r.metrics.model_dump()) if r.metrics else None, note=r.note,
-                 lone_cost=r.lone_cost, branches=branches, lower_bound=r.lower_bound)
+                 lone_cost=r.lone_cost, branches=branches, lower_bound=r.lower_bound, router=r.router)
 
 
 def _exists(p: Path) -> bool:

@@ -100,6 +100,10 @@ class RouteResult:
     lower_bound: Optional[int] = None
     """Networks: a proven lower bound on the optimal tree's cost, in the unit of cost (equal to it when the
     tree is proven optimal); None where none is known."""
+    router: Optional[str] = None
+    """The method that laid the route when it is not the solver's own: the learned router's --fallback."""
+    note: Optional[str] = None
+    """Why that was, for the layout."""
 
 
 class _PerPipe:

@@ -153,8 +153,9 @@ def route_scene(scene: Scene, solver: Solver, weights: Weights, scene_path: str,
     by_order = []
     bounds: dict[int, int] = {n: r.lower_bound for n, r in solo.items() if getattr(r, "lower_bound", None) is not None}
     ahead = _Ahead(prep, solver, weights) if coordinate else None
+    laid_by: dict[int, tuple[str, Optional[str]]] = {}
     try:
-        _in_order(prep, seq, solver, weights, solo, reasons, by_order, placed, paths, spent, ahead, bounds)
+        _in_order(prep, seq, solver, weights, solo, reasons, by_order, placed, paths, spent, ahead, bounds, laid_by)
     finally:
         if ahead is not None:
             ahead.close()
@@ -169,6 +170,7 @@ def route_scene(scene: Scene, solver: Solver, weights: Weights, scene_path: str,
         _ripup(prep, seq, paths, solo, weights, solver, spent)
     routes = []
     unit = float(integer_weights(weights)[3])  # an integer cost unit, in the metrics' cost
+    says_router = getattr(solver, "fallback", None) is not None  # then every route says who laid it
     for n in seq:
         pipe, ports = scene.pipes[n], prep.ports[n]
         c = paths[n]
@@ -176,14 +178,17 @@ def route_scene(scene: Scene, solver: Solver, weights: Weights, scene_path: str,
             routes.append(Route(pipe=pipe.id, status="failed", reason=reasons.get(n, "not routed")))
             continue
         lone = solo.get(n)
+        by, why = laid_by.get(n, (solver.name, None))
         if is_tree(c):
-            routes.append(_network_route(prep, n, c, weights, spent[n], unit, lone, bounds.get(n)))
+            routes.append(_network_route(prep, n, c, weights, spent[n], unit, lone, bounds.get(n),
+                                         by if says_router else None, why))
             continue
         start, end = ports
         metrics = route_metrics(c, start, end, prep.d[n], weights, scene.cell, spent[n])
+        note = "; ".join(t for t in (why, slope_note(pipe, c, scene.cell)) if t) or None
         routes.append(Route(pipe=pipe.id, status="routed", cells=c, metrics=metrics,
                             points=tuple(route_polyline(c, start, end, scene.cell, scene.room)),
-                            note=slope_note(pipe, c, scene.cell),
+                            note=note, router=by if says_router else None,
                             lone_cost=(round(lone.cost * unit, 6) if lone is not None and lone.cost is not None
                                        else None)))
     return Layout(scene=scene_path, scene_sha256=scene.sha256 or "", method=solver.name, weights=weights,
@@ -191,8 +196,9 @@ def route_scene(scene: Scene, solver: Solver, weights: Weights, scene_path: str,
 
 
 def _network_route(prep: SceneProblems, n: int, cells, weights: Weights, spent: float, unit: float, lone,
-                   bound: Optional[int]) -> Route:
-    """A network's route: its branches with their bend points, metrics with tees, and its lower bound."""
+                   bound: Optional[int], router: Optional[str] = None, why: Optional[str] = None) -> Route:
+    """A network's route: its branches with their bend points, metrics with tees, and its lower bound;
+    router and why: who laid it, where the layout says so (drl --fallback)."""
     scene, ports = prep.scene, prep.ports[n]
     pipe = scene.pipes[n]
     root, terms = ports[0], ports[1:]
@@ -200,7 +206,7 @@ def _network_route(prep: SceneProblems, n: int, cells, weights: Weights, spent: 
     polys = branch_polylines(cells.branches, root, terms, scene.cell, scene.room)
     branches = tuple(Branch(to, c, tuple(pts)) for (to, c), pts in zip(cells.branches, polys))
     return Route(pipe=pipe.id, status="routed", cells=cells, metrics=metrics, branches=branches,
-                 note=reverse_note(pipe.system),
+                 note="; ".join(t for t in (why, reverse_note(pipe.system)) if t) or None, router=router,
                  lone_cost=(round(lone.cost * unit, 6) if lone is not None and lone.cost is not None else None),
                  lower_bound=round(bound * unit, 6) if bound is not None else None)
 
@@ -243,9 +249,9 @@ def _solo_routes(prep: SceneProblems, todo: Sequence[int], weights: Weights, sol
 
 
 def _in_order(prep: SceneProblems, seq, solver: Solver, weights: Weights, solo, reasons, by_order, placed, paths,
-              spent, ahead, bounds: dict) -> None:
+              spent, ahead, bounds: dict, laid_by: dict) -> None:
     """The routes in order, in place: each pipe on the grid of those placed before it (its lone route where
-    that is still free)."""
+    that is still free). laid_by[n]: (method, why) where another method than the solver's laid pipe n."""
     for i, n in enumerate(seq):
         if n in reasons:
             continue
@@ -283,6 +289,8 @@ def _in_order(prep: SceneProblems, seq, solver: Solver, weights: Weights, solo, 
             continue
         paths[n] = res.cells
         placed.append((res.cells, prep.fps[n]))
+        if getattr(res, "router", None):
+            laid_by[n] = (res.router, res.note)
 
 
 class _Ahead:

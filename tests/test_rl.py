@@ -94,7 +94,7 @@ def test_mask_never_allows_a_blocked_move(seed):
     env = PipeRoutingEnv()
     env.reset(seed=seed)
     task = env.task
-    usable = task.base_occ == 0
+    usable = task.usable
     rnd = random.Random(seed)
     for _ in range(400):
         mask = env.action_masks()
@@ -440,10 +440,10 @@ MALFORMED = {
                        "pipetool-model.yaml: format: 'pipetool/model-9' is not 'pipetool/model-2' (the only model "
                        "format this pipetool reads): retrain it with `pipetool train`"),
     "net against shapes": (lambda e, m: _meta_edit(config={"preset": "length", "net": [128, 256], "drop": []})(e),
-                           "entry `layer0.weight.npy`: shape (256, 104), expected (128, 104): retrain it with "
+                           "entry `layer0.weight.npy`: shape (256, 112), expected (128, 112): retrain it with "
                            "`pipetool train`"),
     "observation size": (lambda e, m: _meta_edit(observation_size=78)(e),
-                         "model expects 78 observation features, this pipetool computes 104 (drop=[]): retrain it "
+                         "model expects 78 observation features, this pipetool computes 112 (drop=[]): retrain it "
                          "with `pipetool train`"),
     "extra entry": (lambda e, m: e.__setitem__("notes.txt", b"hi"),
                     "unexpected entry `notes.txt`; expected a model (pipetool/model-2 zip: pipetool-model.yaml and "
@@ -544,7 +544,12 @@ def test_shipped_models_are_data_only_and_packaged(tmp_path, monkeypatch):
         assert yaml.safe_load(z.with_suffix(".yaml").read_text()) == meta  # the readable copy is the inside
         assert z.with_suffix(".log.csv").exists() and len(meta["evaluations"]) >= 10
         policy = load_policy(z)
-        assert policy.preset == meta["config"]["preset"] and list(policy.drop) == meta["config"]["drop"]
+        assert policy.preset == meta["config"]["preset"]
+        drop = meta["config"]["drop"]
+        if z.parent == SHIPPED_DIR:  # the shipped routers observe the guide
+            assert list(policy.drop) == drop and "guide" not in drop
+        elif list(policy.drop) != drop:  # an ablation trained before the guide existed
+            assert list(policy.drop) == drop + ["guide"] and meta["observation_size"] == obs_size((*drop, "guide"))
 
 
 # --- training: output checked first, nothing replaced until the end, data-only checkpoints ------------

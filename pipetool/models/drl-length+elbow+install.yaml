@@ -2,7 +2,7 @@
 format: pipetool/model-2
 config:
   preset: length+elbow+install
-  timesteps: 300000
+  timesteps: 150000
   seed: 0
   net:
   - 256
@@ -28,254 +28,196 @@ config:
   checkpoint_every: 100000
   threads: 1
   reward_scale: 0.01
+  rooms: wide
   critic_warmup_rooms: 100
 reward:
   weights:
     length: 0.5
     elbow: 5.0
     install: 0.15
+    tee: null
   scale: 1.0
   success: 100.0
   closer: 1.0
   further: -1.0
   fail: -100.0
 reward_scale: 0.01
-timesteps: 301056
+timesteps: 151552
 selected_at_timesteps: 0
-selected_at_wall_s: 302.8
-wall_time_s: 392.0
-ppo_steps_per_s: 3441.1
-time_to_95_success_s: 97.5
+selected_at_wall_s: 1144.6
+wall_time_s: 1835.1
+ppo_steps_per_s: 1597.5
+time_to_95_success_s: 1144.6
 machine:
-  platform: Linux-6.18.44-fc-v1607-x86_64-with-glibc2.36
+  platform: Linux-6.18.44-fc-v2771-x86_64-with-glibc2.36
   python: 3.11.7
   cpus: 2
   torch: 2.13.0+cpu
   torch_threads: 1
 final_eval:
-  phase: dagger6
+  phase: dagger5
   timesteps: 0
-  wall_s: 302.8
-  success_rate: 1.0
-  cost_ratio: 1.0367426733276097
-  length: 96.36
-  elbows: 7.48
-  install: 0.45381474275473577
-  route_ms_median: 1.9815010000456823
-  observe_ms_median: 0.4484140044951346
+  wall_s: 1144.6
+  success_rate: 0.96
+  cost_ratio: 1.2995980461535874
+  length: 193.8125
+  elbows: 11.958333333333334
+  install: 0.5664167682278729
+  route_ms_median: 11.165099000209011
+  observe_ms_median: 2.147553510440048
 last_eval:
   phase: final
-  timesteps: 301056
-  wall_s: 392.0
-  success_rate: 1.0
-  cost_ratio: 1.0775626042302546
-  length: 96.16
-  elbows: 8.16
-  install: 0.5091466547292284
-  route_ms_median: 2.1721595012422767
-  observe_ms_median: 0.40249450557894306
+  timesteps: 151552
+  wall_s: 1835.0
+  success_rate: 0.94
+  cost_ratio: 1.363317354875694
+  length: 199.14893617021278
+  elbows: 12.808510638297872
+  install: 0.6970413746655161
+  route_ms_median: 13.279150999551348
+  observe_ms_median: 2.5522524965708726
 checkpoint: drl-length+elbow+install.ckpt.zip
 log: drl-length+elbow+install.log.csv
 evaluations:
 - phase: bc
   timesteps: 0
-  wall_s: 63.8
+  wall_s: 60.8
   success_rate: 0.88
-  cost_ratio: 1.9365500295853117
-  length: 138.0
-  elbows: 7.409090909090909
-  install: 3.0939834206347814
-  route_ms_median: 3.327633999106183
-  observe_ms_median: 0.6520375000036438
+  cost_ratio: 2.0872027665814077
+  length: 203.1590909090909
+  elbows: 6.25
+  install: 4.409962930175111
+  route_ms_median: 11.89127249926969
+  observe_ms_median: 2.259859501464234
 - phase: dagger1
   timesteps: 0
-  wall_s: 97.5
-  success_rate: 1.0
-  cost_ratio: 1.1368038747762845
-  length: 96.96
-  elbows: 7.76
-  install: 1.047321047489871
-  route_ms_median: 2.0673025010182755
-  observe_ms_median: 0.43783100682048826
+  wall_s: 117.5
+  success_rate: 0.94
+  cost_ratio: 1.2740588918313345
+  length: 183.80851063829786
+  elbows: 8.808510638297872
+  install: 1.0298490287020214
+  route_ms_median: 10.493611499441613
+  observe_ms_median: 1.927354001054482
 - phase: dagger2
   timesteps: 0
-  wall_s: 133.6
-  success_rate: 1.0
-  cost_ratio: 1.2053843939027205
-  length: 105.72
-  elbows: 8.56
-  install: 0.9920253971351434
-  route_ms_median: 2.2647679998044623
-  observe_ms_median: 0.46190049397409894
+  wall_s: 319.0
+  success_rate: 0.88
+  cost_ratio: 1.2520452731085936
+  length: 182.6590909090909
+  elbows: 9.795454545454545
+  install: 0.6849761642883946
+  route_ms_median: 24.153249999471882
+  observe_ms_median: 4.60919400666171
 - phase: dagger3
   timesteps: 0
-  wall_s: 170.7
-  success_rate: 1.0
-  cost_ratio: 1.0456932576322868
-  length: 94.44
-  elbows: 7.46
-  install: 0.5842556892791919
-  route_ms_median: 2.0762100002684747
-  observe_ms_median: 0.43068300055892905
+  wall_s: 526.7
+  success_rate: 0.94
+  cost_ratio: 1.2660587917835158
+  length: 194.9787234042553
+  elbows: 10.02127659574468
+  install: 0.6284259611456855
+  route_ms_median: 12.521683500381187
+  observe_ms_median: 2.3934890086820815
 - phase: dagger4
   timesteps: 0
-  wall_s: 209.2
-  success_rate: 1.0
-  cost_ratio: 1.0555915177138375
-  length: 96.64
-  elbows: 7.06
-  install: 0.6942127902048278
-  route_ms_median: 2.0982549995096633
-  observe_ms_median: 0.39989649940253
+  wall_s: 789.9
+  success_rate: 0.9
+  cost_ratio: 1.3940209274319304
+  length: 184.55555555555554
+  elbows: 12.311111111111112
+  install: 0.7055223393201906
+  route_ms_median: 14.42498049891583
+  observe_ms_median: 2.6270154894518782
 - phase: dagger5
   timesteps: 0
-  wall_s: 253.7
-  success_rate: 1.0
-  cost_ratio: 1.0381845495888744
-  length: 96.0
-  elbows: 7.32
-  install: 0.5869173891815461
-  route_ms_median: 2.274779500112345
-  observe_ms_median: 0.5323935001797508
+  wall_s: 1144.6
+  success_rate: 0.96
+  cost_ratio: 1.2995980461535874
+  length: 193.8125
+  elbows: 11.958333333333334
+  install: 0.5664167682278729
+  route_ms_median: 11.165099000209011
+  observe_ms_median: 2.147553510440048
 - phase: dagger6
   timesteps: 0
-  wall_s: 302.8
-  success_rate: 1.0
-  cost_ratio: 1.0367426733276097
-  length: 96.36
-  elbows: 7.48
-  install: 0.45381474275473577
-  route_ms_median: 1.9815010000456823
-  observe_ms_median: 0.4484140044951346
+  wall_s: 1730.6
+  success_rate: 0.92
+  cost_ratio: 1.1356588088563806
+  length: 169.2608695652174
+  elbows: 9.369565217391305
+  install: 0.5545078368017615
+  route_ms_median: 10.764834000838164
+  observe_ms_median: 2.4785290042927954
 - phase: ppo
   timesteps: 25000
-  wall_s: 311.5
-  success_rate: 1.0
-  cost_ratio: 1.0451191213283983
-  length: 96.64
-  elbows: 7.98
-  install: 0.2912708438799685
-  route_ms_median: 2.1474804998433683
-  observe_ms_median: 0.40996250663738465
+  wall_s: 1757.5
+  success_rate: 0.94
+  cost_ratio: 1.3109179760377125
+  length: 188.46808510638297
+  elbows: 10.957446808510639
+  install: 0.8136465620380671
+  route_ms_median: 11.978440999882878
+  observe_ms_median: 2.2525860094901873
 - phase: ppo
   timesteps: 50000
-  wall_s: 319.7
-  success_rate: 1.0
-  cost_ratio: 1.0411740845617772
-  length: 96.44
-  elbows: 7.82
-  install: 0.3595796627710083
-  route_ms_median: 2.2722699995938456
-  observe_ms_median: 0.4309685073167202
+  wall_s: 1772.9
+  success_rate: 0.92
+  cost_ratio: 1.288931663696106
+  length: 182.54347826086956
+  elbows: 10.717391304347826
+  install: 0.7530126941574767
+  route_ms_median: 12.273112999537261
+  observe_ms_median: 2.32157801019639
 - phase: ppo
   timesteps: 75000
-  wall_s: 326.8
-  success_rate: 1.0
-  cost_ratio: 1.0705841900855362
-  length: 94.16
-  elbows: 7.4
-  install: 0.7671487789424936
-  route_ms_median: 2.032475500527653
-  observe_ms_median: 0.4200274997856468
+  wall_s: 1787.1
+  success_rate: 0.9
+  cost_ratio: 1.454946327921237
+  length: 203.82222222222222
+  elbows: 15.11111111111111
+  install: 0.7794565766833453
+  route_ms_median: 12.418439999237307
+  observe_ms_median: 2.358347497647628
 - phase: ppo
   timesteps: 100000
-  wall_s: 334.5
-  success_rate: 1.0
-  cost_ratio: 1.0515678119223102
-  length: 95.56
-  elbows: 7.58
-  install: 0.5238904083522171
-  route_ms_median: 3.3250099995711935
-  observe_ms_median: 0.7023189982646727
+  wall_s: 1803.7
+  success_rate: 0.88
+  cost_ratio: 1.4361146302343553
+  length: 205.11363636363637
+  elbows: 14.772727272727273
+  install: 1.1267917110968633
+  route_ms_median: 14.832849001322757
+  observe_ms_median: 2.535250006985734
 - phase: ppo
   timesteps: 125000
-  wall_s: 343.1
-  success_rate: 1.0
-  cost_ratio: 1.0481439691787788
-  length: 95.0
-  elbows: 7.5
-  install: 0.5762563179990723
-  route_ms_median: 2.0749134992001927
-  observe_ms_median: 0.45513550321629737
+  wall_s: 1818.4
+  success_rate: 0.9
+  cost_ratio: 1.3020759212783057
+  length: 181.44444444444446
+  elbows: 11.377777777777778
+  install: 0.8086748603712127
+  route_ms_median: 12.247384500369662
+  observe_ms_median: 2.3312185103350203
 - phase: ppo
   timesteps: 150000
-  wall_s: 350.0
-  success_rate: 1.0
-  cost_ratio: 1.0456845221619673
-  length: 95.28
-  elbows: 7.52
-  install: 0.5389238050926344
-  route_ms_median: 2.0897885005979333
-  observe_ms_median: 0.40550550056650536
-- phase: ppo
-  timesteps: 175000
-  wall_s: 356.6
-  success_rate: 1.0
-  cost_ratio: 1.0551005693061148
-  length: 95.4
-  elbows: 7.56
-  install: 0.5464240801570215
-  route_ms_median: 1.9299699997645803
-  observe_ms_median: 0.37419549880723935
-- phase: ppo
-  timesteps: 200000
-  wall_s: 363.6
-  success_rate: 1.0
-  cost_ratio: 1.060789887064847
-  length: 95.84
-  elbows: 7.84
-  install: 0.507032284047955
-  route_ms_median: 2.54410699926666
-  observe_ms_median: 0.5494894930961891
-- phase: ppo
-  timesteps: 225000
-  wall_s: 370.6
-  success_rate: 1.0
-  cost_ratio: 1.0557506665248761
-  length: 96.44
-  elbows: 7.78
-  install: 0.5318370162438854
-  route_ms_median: 1.9147619996147114
-  observe_ms_median: 0.42984000174328685
-- phase: ppo
-  timesteps: 250000
-  wall_s: 377.7
-  success_rate: 1.0
-  cost_ratio: 1.05868277888307
-  length: 95.72
-  elbows: 7.82
-  install: 0.5665975694543054
-  route_ms_median: 1.98144499972841
-  observe_ms_median: 0.40681049813429127
-- phase: ppo
-  timesteps: 275000
-  wall_s: 384.5
-  success_rate: 1.0
-  cost_ratio: 1.0818093092488061
-  length: 94.2
-  elbows: 7.18
-  install: 0.9403466907522329
-  route_ms_median: 1.9698975002029329
-  observe_ms_median: 0.3917855001418502
-- phase: ppo
-  timesteps: 300000
-  wall_s: 391.4
-  success_rate: 1.0
-  cost_ratio: 1.092745814768989
-  length: 95.92
-  elbows: 8.18
-  install: 0.6418878580264348
-  route_ms_median: 2.0875469999737106
-  observe_ms_median: 0.4087109937245259
+  wall_s: 1833.2
+  success_rate: 0.92
+  cost_ratio: 1.2606355402917486
+  length: 178.2826086956522
+  elbows: 9.5
+  install: 0.9123765204177051
+  route_ms_median: 12.342292499852192
+  observe_ms_median: 2.3391194990836084
 - phase: final
-  timesteps: 301056
-  wall_s: 392.0
-  success_rate: 1.0
-  cost_ratio: 1.0775626042302546
-  length: 96.16
-  elbows: 8.16
-  install: 0.5091466547292284
-  route_ms_median: 2.1721595012422767
-  observe_ms_median: 0.40249450557894306
-observation_size: 104
+  timesteps: 151552
+  wall_s: 1835.0
+  success_rate: 0.94
+  cost_ratio: 1.363317354875694
+  length: 199.14893617021278
+  elbows: 12.808510638297872
+  install: 0.6970413746655161
+  route_ms_median: 13.279150999551348
+  observe_ms_median: 2.5522524965708726
+observation_size: 112
 actions: 6

@@ -10,16 +10,34 @@ from ..objective import PRESETS, REWARD_SCALE, Reward, Weights
 TRAIN_INDEX = 0
 """Training rooms are generate_room(seed, TRAIN_INDEX) with random seeds; evaluation and benchmark rooms use
 other indices, so no model ever trains on them."""
+DEFAULT_BEAM = 16
+"""Routes kept at each step by `route --method drl` (--beam); 1 follows the policy's most likely move alone."""
+DEFAULT_TOPK = 3
+"""Of each kept route's allowed moves, the policy's likeliest this many are tried (--topk)."""
 EVAL_SEED = 4242
-"""Evaluation rooms during training: generate_room(EVAL_SEED, i) for i >= 1."""
+"""Evaluation rooms during training: generate_room(EVAL_SEED, i) for i >= 1 (paper rooms), or
+training_room(EVAL_WIDE + i) (wide rooms, from seeds training never draws: it draws below 2**31 - 1)."""
+EVAL_WIDE = 2**31
+ROOM_KINDS = ("wide", "paper")
+
+
+def train_room(kind: str, seed: int, stage: float = 1.0):
+    """A training room of `kind` (TrainConfig.rooms) from its seed, at curriculum stage (wide rooms only)."""
+    if kind == "paper":
+        from ..generate import generate_room
+
+        return generate_room(seed, TRAIN_INDEX)
+    from .rooms import training_room
+
+    return training_room(seed, stage)
 
 
 @dataclass(frozen=True)
 class TrainConfig:
     preset: str = "length+elbow+install"
     """Constraint setting: which reward terms are on, and the cost the evaluation compares with A*'s."""
-    timesteps: int = 300_000
-    """PPO environment steps (after the warm start)."""
+    timesteps: int = 150_000
+    """PPO environment steps (after the warm start). make compare-training measures what they add."""
     seed: int = 0
     """Seeds the training rooms, the network and PPO."""
     net: tuple[int, ...] = (256, 256)
@@ -65,6 +83,9 @@ class TrainConfig:
     reward_scale: float = 0.01
     """PPO sees the paper's rewards times this, so that returns are near 1 for the critic (the optimal policy
     does not change)."""
+    rooms: str = "wide"
+    """What training samples: `wide` (rl.rooms.training_room: 3-30 m rooms, clutter, thick pipes, drainage,
+    small rooms first) or `paper` (generate_room's paper-like offices, as models before it were trained)."""
     critic_warmup_rooms: int = 100
     """Before PPO, fit the value head (trunk frozen) to the warm-started policy's returns on these rooms."""
 

@@ -8,41 +8,62 @@ import gymnasium as gym
 import numpy as np
 
 from ..generate import GenConfig, generate_room
-from ..grid import free_runs, support_runs
 from ..objective import PRESETS, Reward
 from ..problem import PipeProblem, SceneProblems
 from ..scene import FREE, Scene, load_scene
 from ..solvers.exact import elbow_table
-from .config import TRAIN_INDEX
-from .features import STEPS, action_mask, group_mask, obs_size, observe, prefix_counts
+from .config import TRAIN_INDEX, train_room
+from .features import (GUIDE_SLACK, STEPS, action_mask, group_mask, guide_block, guide_field, guide_shape, obs_size,
+                       observe)
 
 ENV_ID = "pipetool/PipeRouting-v0"
 
 
+_BIT = np.uint64(1)
+
+
+def guide_for(problem: PipeProblem) -> tuple[np.ndarray, int]:
+    """features.guide_field for the problem's usable cells and ports: (block grid int32, block side)."""
+    k = guide_block(problem.usable.shape)
+    shape = guide_shape(problem.usable.shape, k)
+    D = np.zeros(shape, dtype=np.int32)
+    state = np.zeros(shape, dtype=np.int8)
+    queue = np.empty(D.size, dtype=np.int64)
+    (si, sj, sk), (ei, ej, ek) = problem.start.ijk, problem.end.ijk
+    guide_field(problem.usable, si, sj, sk, ei, ej, ek, k, GUIDE_SLACK, D, state, queue)
+    return D, k
+
+
 class RoutingTask:
-    """One PipeProblem as the learned router sees it: static fields computed once, then the pipe's progress,
-    one move at a time. The installation distances are the problem's (the objective's d, to the structure);
-    the distance features see the problem's `blocked` grid, placed pipes included."""
+    """One PipeProblem as the learned router sees it: the problem's grids, read around the pipe's head as it
+    moves (rl.features), and the pipe's progress, one move at a time. Nothing grid-sized is computed or
+    copied per task but `closed` (zeros, which cost nothing until touched): the pipe's own cells. The
+    installation distances are the problem's (the objective's d, to the structure); the distance features see
+    the problem's `blocked` grid, placed pipes included."""
 
     def __init__(self, problem: PipeProblem, drop: Sequence[str] = ()):
         self.problem = problem
         self.no_up = problem.no_up  # drainage: never along +z
         self.max_run = problem.max_run  # drainage with a minimum slope: horizontal moves between two moves down
-        self.base_occ = np.ascontiguousarray(~problem.usable, dtype=np.uint8)
-        self.runs = free_runs(problem.blocked)
+        self.usable = problem.usable
+        self.blocked = problem.blocked
+        self.structure, self.support = problem.structure, problem.support
+        self.faces = np.array(problem.faces, dtype=np.bool_)
         self.d = problem.d
-        self.sruns = support_runs(problem.structure, problem.support, problem.faces)
-        self.px, self.py, self.pz = prefix_counts(problem.blocked)
+        self.closed = np.zeros(problem.usable.shape, dtype=np.uint64)  # a bit per route (rl.policy.beam_route)
         self.start, self.end = problem.start, problem.end
+        self.guide, self.guide_block = guide_for(problem)
         self.groups = group_mask(tuple(drop))
         self.table = elbow_table()
         self.obs = np.zeros(obs_size(tuple(drop)), dtype=np.float32)
         self.mask = np.zeros(6, dtype=np.bool_)
+        self.cells: list = []
         self.reset()
 
     def reset(self) -> None:
-        self.occ = self.base_occ.copy()
-        self.occ[self.start.ijk] = 1
+        for c in self.cells:
+            self.closed[c] = 0
+        self.closed[self.start.ijk] = 1
         self.cell = self.start.ijk
         self.heading = self.start.heading
         self.cells = [self.cell]
@@ -52,15 +73,14 @@ class RoutingTask:
 
     def observe(self) -> np.ndarray:
         (ci, cj, ck), (ei, ej, ek) = self.cell, self.end.ijk
-        observe(self.occ, self.runs, self.d, self.sruns, self.px, self.py, self.pz, ci, cj, ck, self.heading, ei, ej, ek,
-                self.end.heading, self.table, self.groups, self.obs)
+        observe(self.usable, self.closed, _BIT, self.blocked, self.structure, self.support, self.faces, self.d, self.guide,
+                self.guide_block, ci, cj, ck, self.heading, ei, ej, ek, self.end.heading, self.table, self.groups, self.obs)
         return self.obs
 
     def action_mask(self) -> np.ndarray:
         (ci, cj, ck), (ei, ej, ek) = self.cell, self.end.ijk
-        action_mask(self.occ, ci, cj, ck, self.heading, ei, ej, ek, self.end.heading, self.mask, self.no_up)
-        if self.max_run is not None and self.run >= self.max_run:
-            self.mask[:4] = False  # level long enough: the next move is down
+        action_mask(self.usable, self.closed, _BIT, ci, cj, ck, self.heading, ei, ej, ek, self.end.heading, self.mask,
+                    self.no_up, self.run, -1 if self.max_run is None else self.max_run)
         return self.mask
 
     def move(self, m: int) -> tuple[int, int, bool]:
@@ -74,7 +94,7 @@ class RoutingTask:
         self.heading = m
         self.run = 0 if m == 5 else self.run + 1
         self.cell = nb
-        self.occ[nb] = 1
+        self.closed[nb] = 1
         self.cells.append(nb)
         reached = nb == e
         if reached and self.end.heading != FREE and m != self.end.heading:
@@ -121,8 +141,9 @@ class PipeRoutingEnv(gym.Env):
 
     def __init__(self, preset: str = "length+elbow+install", reward: Optional[Reward] = None,
                  scenes: Optional[Sequence[str]] = None, gen: GenConfig = GenConfig(), drop: Sequence[str] = (),
-                 max_steps: Optional[int] = None):
+                 max_steps: Optional[int] = None, rooms: str = "paper"):
         super().__init__()
+        self.rooms = rooms
         self.reward_cfg = reward or Reward(PRESETS[preset])
         self.scenes = list(scenes) if scenes else None
         self.gen = gen
@@ -136,6 +157,8 @@ class PipeRoutingEnv(gym.Env):
     def _draw(self) -> tuple[Scene, int]:
         if self.scenes:
             scene = load_scene(self.scenes[int(self.np_random.integers(len(self.scenes)))])
+        elif self.rooms == "wide":
+            scene = train_room("wide", int(self.np_random.integers(2**31 - 1)))
         else:
             scene = generate_room(int(self.np_random.integers(2**31 - 1)), TRAIN_INDEX, self.gen)
         return scene, int(self.np_random.integers(len(scene.pipes)))

@@ -302,6 +302,8 @@ def read_model(path):
             raise InputError(p, f"{MODEL_META}: observation_size: {n_in!r} is not a whole number")
         if n_act != N_ACTIONS:
             raise InputError(p, f"{MODEL_META}: actions: {n_act!r}, expected {N_ACTIONS}")
+        if n_in != obs_size(drop) and "guide" not in drop and n_in == obs_size((*drop, "guide")):
+            drop = (*drop, "guide")  # a model from before the guide group: it observes all the others
         if n_in != obs_size(drop):
             raise InputError(p, f"model expects {n_in} observation features, this pipetool computes "
                                 f"{obs_size(drop)} (drop={list(drop)}){_MODEL_HINT}")

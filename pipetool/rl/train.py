@@ -19,7 +19,8 @@ from ..generate import generate_room
 from ..objective import PRESETS, cost_of, elbows, install_sum, integer_weights, moves
 from ..scene import FREE
 from ..solvers.exact import AStar, reverse_cost_field
-from .config import EVAL_SEED, TRAIN_INDEX, TrainConfig
+from .config import EVAL_SEED, EVAL_WIDE, TrainConfig, train_room
+from .rooms import training_room
 from .env import PipeRoutingEnv, RoutingTask
 from .features import obs_size
 from .modelfile import (CKPT_META, N_ACTIONS, checkpoint_bytes, policy_arrays, read_checkpoint, read_model_metadata,
@@ -36,11 +37,13 @@ class EvalSet:
     preset: str
 
     @classmethod
-    def build(cls, n: int, preset: str, drop: tuple[str, ...], seed: int = EVAL_SEED, first: int = 1) -> "EvalSet":
+    def build(cls, n: int, preset: str, drop: tuple[str, ...], seed: int = EVAL_SEED, first: int = 1,
+              rooms: str = "paper") -> "EvalSet":
+        """n rooms: paper rooms generate_room(seed, i), or with rooms="wide" training_room(EVAL_WIDE + i)."""
         tasks, opt = [], []
         w = PRESETS[preset]
         for i in range(first, first + n):
-            scene = generate_room(seed, i)
+            scene = generate_room(seed, i) if rooms == "paper" else training_room(EVAL_WIDE + i)
             task = RoutingTask.for_pipe(scene, 0, drop)
             res = AStar().solve(task.problem, w)
             tasks.append(task)
@@ -93,15 +96,17 @@ def _collect(args) -> tuple[np.ndarray, np.ndarray, np.ndarray, int, int]:
     with `eps` random moves (DAgger), so that the labels cover the states the policy actually reaches.
     Returns (obs, masks, expert moves, rooms, rooms where the driver reached the end).
     """
-    seeds, cfg, policy, eps = args
+    seeds, cfg, policy, eps, stage = args
     rng = np.random.default_rng(seeds[0])
     w = cfg.weights()  # the expert minimizes the cost the reward is derived from
     _, we, _, _ = integer_weights(w)
     obs, masks, acts = [], [], []
     reached = 0
     for seed in seeds:
-        task = RoutingTask.for_pipe(generate_room(int(seed), TRAIN_INDEX), 0, cfg.drop)
-        R = reverse_cost_field(task.problem.usable, task.d, task.end, w)
+        task = RoutingTask.for_pipe(train_room(cfg.rooms, int(seed), stage), 0, cfg.drop)
+        # The expert's field ignores a minimum slope (its max_run): where the mask forces a move down, the
+        # label is the best of what is allowed.
+        R = reverse_cost_field(task.problem.usable, task.d, task.end, w, no_up=task.no_up)
         task.reset()
         s, e = task.start.ijk, task.end.ijk
         limit = 4 * sum(abs(a - b) for a, b in zip(s, e)) + 64
@@ -132,10 +137,11 @@ def _collect(args) -> tuple[np.ndarray, np.ndarray, np.ndarray, int, int]:
 
 
 def collect(n_rooms: int, cfg: TrainConfig, rng: np.random.Generator, policy: Optional[NumpyPolicy], eps: float,
-            workers: int = 2):
-    """_collect over n_rooms fresh rooms, split across worker processes (the expert's field is the cost)."""
+            workers: int = 2, stage: float = 1.0):
+    """_collect over n_rooms fresh rooms (at curriculum `stage`), split across worker processes (the
+    expert's field is the cost)."""
     seeds = rng.integers(2**31 - 1, size=n_rooms)
-    chunks = [(c, cfg, policy, eps) for c in np.array_split(seeds, max(1, min(workers, n_rooms))) if len(c)]
+    chunks = [(c, cfg, policy, eps, stage) for c in np.array_split(seeds, max(1, min(workers, n_rooms))) if len(c)]
     if workers > 1 and len(chunks) > 1:
         from ..workers import worker_pool  # workers that die with this process and leave Ctrl-C to it
 
@@ -182,7 +188,7 @@ def warm_critic(model, cfg: TrainConfig, rng: np.random.Generator, log: Callable
 
     if not cfg.critic_warmup_rooms:
         return
-    env = PipeRoutingEnv(reward=cfg.scaled_reward(), drop=cfg.drop)
+    env = PipeRoutingEnv(reward=cfg.scaled_reward(), drop=cfg.drop, rooms=cfg.rooms)
     env.reset(seed=int(rng.integers(2**31 - 1)))
     policy = model.policy
     fast = NumpyPolicy.from_sb3(model, cfg.preset, cfg.drop)
@@ -422,7 +428,7 @@ def load_checkpoint_model(path, cfg: Optional[TrainConfig] = None):
     if cfg is None:
         cfg = config_from_doc(read_checkpoint(path)[0]["config"])
     state = _Resumed(Path(path), cfg)
-    venv = DummyVecEnv([lambda: PipeRoutingEnv(reward=cfg.scaled_reward(), drop=cfg.drop) for _ in range(cfg.n_envs)])
+    venv = DummyVecEnv([lambda: PipeRoutingEnv(reward=cfg.scaled_reward(), drop=cfg.drop, rooms=cfg.rooms) for _ in range(cfg.n_envs)])
     model = _new_model(cfg, venv)
     state.apply(model)
     return model
@@ -464,13 +470,13 @@ def train(cfg: TrainConfig, out: Path, resume: Optional[Path] = None,
 
     def make(rank: int):
         def f():
-            env = PipeRoutingEnv(reward=reward, drop=cfg.drop)
+            env = PipeRoutingEnv(reward=reward, drop=cfg.drop, rooms=cfg.rooms)
             env.reset(seed=cfg.seed * 1000 + rank)
             return env
         return f
 
     venv = DummyVecEnv([make(i) for i in range(cfg.n_envs)])
-    evalset = EvalSet.build(cfg.eval_rooms, cfg.preset, cfg.drop)
+    evalset = EvalSet.build(cfg.eval_rooms, cfg.preset, cfg.drop, rooms=cfg.rooms)
     model = _new_model(cfg, venv)
     rows: list[dict] = []
     best: Optional[tuple[dict, NumpyPolicy]] = None  # the best evaluation so far, and its weights
@@ -504,14 +510,15 @@ def train(cfg: TrainConfig, out: Path, resume: Optional[Path] = None,
     if resumed is None:
         if cfg.bc_rooms:
             t = time.perf_counter()
-            obs, masks, acts, _ = collect(cfg.bc_rooms, cfg, rng, None, 0.0)
+            obs, masks, acts, _ = collect(cfg.bc_rooms, cfg, rng, None, 0.0, stage=0.0)
             log(f"warm start: {len(acts):,} A* moves from {cfg.bc_rooms} rooms in {time.perf_counter() - t:.0f} s")
             behaviour_clone(model, (obs, masks, acts), cfg, cfg.bc_epochs, log)
             record("bc", 0, NumpyPolicy.from_sb3(model, cfg.preset, cfg.drop))
             for k in range(cfg.dagger_rounds):
                 t = time.perf_counter()
                 pol = NumpyPolicy.from_sb3(model, cfg.preset, cfg.drop)
-                o2, m2, a2, ok = collect(cfg.dagger_rooms, cfg, rng, pol, cfg.dagger_eps)
+                o2, m2, a2, ok = collect(cfg.dagger_rooms, cfg, rng, pol, cfg.dagger_eps,
+                                         stage=(k + 1) / cfg.dagger_rounds)
                 obs, masks, acts = np.concatenate([obs, o2]), np.concatenate([masks, m2]), np.concatenate([acts, a2])
                 log(f"dagger round {k + 1}/{cfg.dagger_rounds}: policy reached the end in {ok:.0%} of "
                     f"{cfg.dagger_rooms} rooms, +{len(a2):,} labelled states in {time.perf_counter() - t:.0f} s")

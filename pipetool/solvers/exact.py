@@ -289,13 +289,14 @@ class Dijkstra(AStar):
 
 
 def reverse_cost_field(free: np.ndarray, d: np.ndarray, end: Port, weights: Weights,
-                       limit: Optional[int] = None) -> np.ndarray:
+                       limit: Optional[int] = None, no_up: bool = False) -> np.ndarray:
     """(nx, ny, nz, 6) int64: R[c, m] = the cost of the cheapest route from the end backwards that arrives in
     cell c moving along heading m, in the integer unit of objective.integer_weights; -1 where not reached.
 
     Forward, a pipe in cell c with heading h whose next move is m still pays R[c, m ^ 1] + w_elbow * [m != h]
     - w_install * d(c) + w_install * d(end): this is the exact router's cost-to-go, which labels states for
-    imitation learning. `limit` stops the search once costs exceed it (states beyond stay -1).
+    imitation learning. `limit` stops the search once costs exceed it (states beyond stay -1). no_up: for
+    drainage, which never moves along +z (so the backward search never along -z).
     """
     wl, we, wi, _ = integer_weights(weights)
     table = elbow_table()
@@ -311,7 +312,7 @@ def reverse_cost_field(free: np.ndarray, d: np.ndarray, end: Port, weights: Weig
     dmax = int(d[free].max()) if free.any() else 0
     search(enter.ravel(), shape, s, h0, -1, FREE, wl, we, False, table, _bucket_bits(wl, we, wi, dmax, table),
            dist, np.empty(n, dtype=np.int8), np.zeros(n, dtype=np.int32), False,
-           _NO_LIMIT if limit is None else np.int64(limit), -1, _NO_HCELL, _NO_LIMIT)
+           _NO_LIMIT if limit is None else np.int64(limit), 5 if no_up else -1, _NO_HCELL, _NO_LIMIT)
     closed = dist < 0
     out = np.where(closed, -1 - dist, -1).reshape(*shape, 6)[1:-1, 1:-1, 1:-1]
     return np.ascontiguousarray(out)
