@@ -93,10 +93,10 @@ demo-ifc: $(STAMP)  ## import Level 2 of the shared office model, route 10 pipes
 compare-training: $(STAMP)  ## warm start alone, warm start + PPO and PPO from scratch, judged on the hold-out families
 	$(PY) benchmarks/compare_training.py
 
-train: $(STAMP)  ## retrain the three shipped models (pipetool/models/drl-PRESET.zip), about 20 minutes
+train: $(STAMP)  ## retrain the three shipped models (pipetool/models/drl-PRESET.zip), about 30 minutes each on 2 cores
 	$(foreach w,$(PRESETS),$(PIPETOOL) train --weights $(w) --out pipetool/models/drl-$(w).zip &&) true
 
-ablations: $(STAMP)  ## retrain Figure 2's ablations (no angle feature; elbow reward -20), about 14 minutes
+ablations: $(STAMP)  ## retrain Figure 2's ablations (no angle feature; elbow reward -20) on the wide rooms, about 30 minutes each
 	$(PIPETOOL) train --drop angle --out pipetool/models/ablations/no-angle.zip
 	$(PIPETOOL) train --elbow-reward -20 --out pipetool/models/ablations/elbow-20.zip
 

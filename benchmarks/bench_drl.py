@@ -53,16 +53,17 @@ def _summary(ratios, times, ok, n, fails) -> dict:
             "route_s_median": statistics.median(times), "failures": fails}
 
 
-def bench_family(name: str, rooms: int, solvers: dict, log) -> dict:
+def bench_family(name: str, rooms: int, solvers: dict, log, presets) -> dict:
     fam = FAMILIES[name]
-    acc = {(p, d): ([], [], [0], {}) for p in PRESETS for d in DECODERS}
-    astar_t = {p: [] for p in PRESETS}
+    acc = {(p, d): ([], [], [0], {}) for p in presets for d in DECODERS}
+    astar_t = {p: [] for p in presets}
     cells = []
     for i in range(1, rooms + 1):
         scene = fam.make(BENCH_SEED, i)
         problem = SceneProblems(scene).problem(0)
         cells.append(problem.usable.size)
-        for preset, w in PRESETS.items():
+        for preset in presets:
+            w = PRESETS[preset]
             best = AStar().solve(problem, w)
             astar_t[preset].append(best.time_s)
             if best.cells is None:
@@ -81,7 +82,7 @@ def bench_family(name: str, rooms: int, solvers: dict, log) -> dict:
             log(f"    {name}: {i}/{rooms}")
     out = {"family": name, "description": fam.description, "rooms": rooms,
            "cells_median": statistics.median(cells), "presets": {}}
-    for preset in PRESETS:
+    for preset in presets:
         out["presets"][preset] = {"astar_s_median": statistics.median(astar_t[preset]),
                                   **{dec: _summary(acc[preset, dec][0], acc[preset, dec][1], acc[preset, dec][2][0],
                                                    rooms, acc[preset, dec][3]) for dec in DECODERS}}
@@ -157,6 +158,8 @@ def main() -> None:
     ap.add_argument("--multi-rooms", type=int, default=10, help="10-pipe rooms per multi-pipe family")
     ap.add_argument("--families", default=",".join(FAMILIES))
     ap.add_argument("--quick", action="store_true", help="5 rooms a family, 2 multi-pipe rooms")
+    ap.add_argument("--presets", default=",".join(PRESETS), help="these presets only, merged into --out's results")
+    ap.add_argument("--no-multi", action="store_true", help="skip the 10-pipe rooms (keep --out's)")
     ap.add_argument("--out", default=str(ROOT / "benchmarks" / "results" / "bench_drl.json"))
     ap.add_argument("--figure", default=str(ROOT / "renders" / "drl-holdout.png"))
     args = ap.parse_args()
@@ -168,20 +171,30 @@ def main() -> None:
                for p in PRESETS for d in DECODERS}
     models = {p: {k: read_model_metadata(SHIPPED_MODELS / f"drl-{p}.zip").get(k)
                   for k in ("wall_time_s", "time_to_95_success_s", "timesteps")} for p in PRESETS}
+    presets = args.presets.split(",")
+    out = Path(args.out)
+    old = json.loads(out.read_text()) if out.exists() and not args.quick else {}
+    old_fams = {f["family"]: f for f in old.get("families", [])}
     fams = []
     for name in args.families.split(","):
         log(f"  {name} ...")
-        fams.append(bench_family(name, args.rooms, solvers, log))
-    log("  10-pipe rooms ...")
-    multi = bench_multi(args.multi_rooms, 10, solvers["length+elbow", "beam"], log)
+        f = bench_family(name, args.rooms, solvers, log, presets)
+        if name in old_fams and old_fams[name]["rooms"] == f["rooms"]:  # the other presets from an earlier run
+            f["presets"] = {**old_fams[name]["presets"], **f["presets"]}
+            f["presets"] = {p: f["presets"][p] for p in PRESETS if p in f["presets"]}
+        fams.append(f)
+    if args.no_multi:
+        multi = old.get("multi")
+    else:
+        log("  10-pipe rooms ...")
+        multi = bench_multi(args.multi_rooms, 10, solvers["length+elbow", "beam"], log)
     res = {"date": time.strftime("%Y-%m-%d"), "machine": {"python": platform.python_version(), "cores": os.cpu_count()},
            "seed": BENCH_SEED, "beam": DEFAULT_BEAM, "topk": DEFAULT_TOPK, "models": models, "families": fams,
            "multi": multi}
-    out = Path(args.out)
     tmp = out.with_suffix(".tmp")
     tmp.write_text(json.dumps(res, indent=2) + "\n")
     os.replace(tmp, out)
-    if not args.quick:
+    if not args.quick and all(len(f["presets"]) == len(PRESETS) for f in fams):
         figure(res, Path(args.figure))
     print(f"\nhold-out families (seed {BENCH_SEED}), {args.rooms} rooms each; cost over A*'s optimum on routed pipes")
     print(f"  {'family':<11} {'constraint':<22} {'decoder':<7} {'success':>8} {'mean':>6} {'median':>7} {'max':>6} "
@@ -194,8 +207,8 @@ def main() -> None:
                 print(f"  {f['family']:<11} {preset:<22} {dec:<7} {m['success_rate']:>8.1%} {fmt(m['cost_ratio_mean']):>6} "
                       f"{fmt(m['cost_ratio_median']):>7} {fmt(m['cost_ratio_max']):>6} {m['route_s_median']:>7.3f} "
                       f"{v['astar_s_median']:>7.3f}" + (f"  failures {m['failures']}" if m["failures"] else ""))
-    print(f"10-pipe rooms ({', '.join(MULTI_FAMILIES)}, {multi['scenes']} scenes, {multi['preset']}):")
-    for name in ("drl", "astar-in-order", "astar"):
+    print(f"10-pipe rooms ({', '.join(MULTI_FAMILIES)}, {multi['scenes']} scenes, {multi['preset']}):" if multi else "")
+    for name in ("drl", "astar-in-order", "astar") if multi else ():
         m = multi[name]
         print(f"  {name:<15} {m['pipes_routed_share']:>6.1%} of {m['pipes']} pipes routed, {m['invalid_routes']} invalid "
               f"routes, median {m['scene_s_median']:.1f} s a scene")

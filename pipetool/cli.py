@@ -201,7 +201,7 @@ def route(
     w = parse_weights(weights)
     solver = make_solver(entry.name, **({"tree": tree} if entry.exact else
                                         {"model": model, "weights": w, "beam": beam, "topk": topk,
-                                         "fallback": fallback}))
+                                         "fallback": fallback, "tree": tree}))
     trained = getattr(getattr(solver, "policy", None), "preset", w.preset)
     if trained != w.preset:
         _err(f"warning: {solver.model} was trained for --weights {trained}; its routes are scored with "

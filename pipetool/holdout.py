@@ -1,9 +1,14 @@
 """Hold-out room families: rooms no training generator draws, for measuring how a learned router generalizes.
 
-Training sees `pipetool.generate` rooms (single offices of 5-10 m x 5-10 m x 2.8-4 m: columns on the walls
-and one middle line, beams under the ceiling, optional ducts, equipment and partitions) and the broader
-training generator of `pipetool/rl/rooms.py`; this module imports neither. Each family changes what those
-rooms share: their scale, their topology or their density.
+Training samples `pipetool.rl.rooms.training_room` (and, with `--rooms paper`, `pipetool.generate`'s
+offices): single storeys of 3-30 m a side, the paper's structure or columns on a grid or off it, with
+partitions with doors, ducts, equipment, loose boxes, shafts and placed pipes. This module imports neither
+and shares no code with them. Each family changes what those rooms share: their scale, their topology or
+their density. How far each is from training, honestly: `maze` and `risers` are topologies training never
+has (a lattice of walls and slabs; several storeys); `floor50` is training's column grid at 1.7 times its
+largest side and 10 M cells, so it tests scale (and the guide's coarser blocks) more than structure;
+`plantroom` and `apartments` are denser and more partitioned than training's clutter and partitions,
+which partly cover them.
 
 - `maze`: a 10 m cube (100 x 100 x 100 cells) split by a lattice of thin walls and slabs into chambers of
   1-2 m, opened to one another along a random spanning tree (a perfect 3D labyrinth) plus a few loops,
@@ -12,16 +17,16 @@ rooms share: their scale, their topology or their density.
 - `floor50`: a 50 m x 50 m x 4 m open-plan floor (10 M cells, 100 times a training room): a regular column
   grid of 6-9 m bays, main beams on every column line, secondary beams between, a central core and a few
   equipment boxes and ducts. The ports are at least 20 m apart on the side faces, so routes run through
-  many bays under beams; training rooms hold at most one middle column line.
+  many bays under beams; training rooms are at most 30 m a side.
 - `plantroom`: an 8-15 m x 6-12 m x 3.5-5 m plant room filled to 27-37 % of its volume: equipment and tall
   tanks on the floor, ducts and cable trays at two or three heights in both directions, a few columns.
   The pipe runs from a wall to another wall or to a nozzle beside a piece of equipment (an interior port);
-  training rooms are mostly open space.
+  training's loose boxes and equipment fill far less of a room.
 - `apartments`: a 20-30 m x 8-12 m x 2.8-3.2 m corridor building: a corridor along the long side with rooms
   on one or both sides, 0.1-0.2 m partitions at full height, each room with a 0.8-1.0 m x 2.1 m door to the
   corridor and some with doors to their neighbours, a dropped bulkhead along the corridor. The pipe runs
   from the corridor's end face to the outer wall of a room at the far end, so it must pass doors and the
-  bulkhead; training rooms have at most a few partitions across one room.
+  bulkhead; training rooms have at most three partitions across the room, each with one door.
 - `risers`: a 5-9 m x 5-9 m box of three storeys, each slab pierced by one or two shafts at other places,
   beams under each slab, columns and equipment on every level. The pipe climbs from a wall of the bottom
   storey to a wall of the top one, threading the shafts; training rooms are one storey high.

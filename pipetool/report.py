@@ -90,6 +90,19 @@ FIGURE2_RUNS = {
 wrote one, else the shipped pipetool/models/ (pipetool.rl.solver.model_file)."""
 
 
+def _trained_on(log: Path) -> str:
+    """What the model beside an evaluation log trained and was evaluated on, from its readable metadata
+    copy (NAME.yaml): the wide training rooms or the paper's."""
+    import yaml
+
+    side = log.with_name(log.name[:-len(".log.csv")] + ".yaml")
+    try:
+        rooms = (yaml.safe_load(side.read_text()) or {}).get("config", {}).get("rooms", "paper")
+    except (OSError, yaml.YAMLError, AttributeError):
+        return "rooms unknown"
+    return "wide rooms" if rooms == "wide" else "paper rooms"
+
+
 def figure2(out: Path, models: Optional[Path] = None) -> None:
     """Success rate (top) and cost relative to A* (bottom) against training time, for the observation and
     the reward ablations: the analogue of the paper's Figure 2. `models`: read every log from that folder."""
@@ -109,6 +122,7 @@ def figure2(out: Path, models: Optional[Path] = None) -> None:
                 top.text(0.5, 0.5, f"missing: {rel}", transform=top.transAxes, ha="center")
                 continue
             rows = _read_log(path)
+            label = f"{label}: {_trained_on(path)}"
             x = [r["wall_s"] / 60 for r in rows]
             top.plot(x, [100 * r["success_rate"] for r in rows], marker="o", ms=3, label=label)
             bottom.plot(x, [r["cost_ratio"] if r["cost_ratio"] is not None else float("nan") for r in rows],
@@ -122,7 +136,7 @@ def figure2(out: Path, models: Optional[Path] = None) -> None:
         for ax in (top, bottom):
             ax.grid(alpha=0.3)
         top.legend(loc="lower right", fontsize=9)
-    axes[0, 0].set_ylabel("success rate on 50 unseen rooms (%)")
+    axes[0, 0].set_ylabel("greedy success on 50 unseen rooms (%)")
     axes[0, 0].set_ylim(-3, 103)
     axes[1, 0].set_ylabel("mean cost / A*'s optimum")
     fig.suptitle("Figure 2, regenerated: warm start (behaviour cloning, then DAgger), then PPO", fontsize=12)

@@ -21,6 +21,7 @@ from pipetool.rl.modelfile import load_policy
 from pipetool.rl.policy import NumpyPolicy, beam_route, greedy_route
 from pipetool.rl.rooms import MAX_SIDE, training_room
 from pipetool.rl.solver import SHIPPED_MODELS, LearnedSolver
+from pipetool.scene import scene_from_dict
 
 from conftest import tiny_scene
 
@@ -89,7 +90,7 @@ def _block_bfs(usable, end):
 @given(g=grids, data=st.data())
 def test_guide_is_block_breadth_first_search(g, data):
     *shape, seed, density = g
-    shape = tuple(2 * s for s in shape)
+    shape = tuple(2 * s + data.draw(st.integers(0, 1)) for s in shape)  # odd sizes: partial blocks at the edge
     blocked, _ = _grid(shape, seed, density / 4)
     usable = ~blocked
     s = tuple(data.draw(st.integers(0, n - 1)) for n in shape)
@@ -152,10 +153,7 @@ def test_beam_routes_are_valid_and_priced_as_the_objective(policy):
         assert len({tuple(c) for c in r.cells}) == len(r.cells)
         if p.no_up:
             assert (np.diff(r.cells[:, 2]) <= 0).all()
-        # the beam's own running cost is the objective's
-        assert int_route_cost(w, r.cells, p.start, p.end, p.d) >= 0
-        res = LearnedSolver(policy).solve(p, w)
-        assert res.cost == int_route_cost(w, res.cells, p.start, p.end, p.d)
+        assert r.cost == int_route_cost(w, r.cells, p.start, p.end, p.d)  # the beam's own sum is the objective's
     assert routed >= 10
 
 
@@ -180,16 +178,19 @@ def test_the_beam_keeps_the_greedy_rollout_and_finds_cheaper_routes():
 
 
 def test_the_step_budget_does_not_grow_with_the_room():
-    """A policy that never heads for the end: its rollout stops at 4 x Manhattan + 64 moves in any room."""
+    """A policy that prefers +y, then -y: in a long empty room whose end lies along x it shuttles along y and
+    never heads for the end, and its rollout stops at exactly 4 x Manhattan + 64 moves."""
     n = obs_size(("guide",))
     layer = (np.zeros((4, n), np.float32), np.zeros(4, np.float32))
-    head = (np.zeros((6, 4), np.float32), np.array([0, 0, 5, 0, 0, 0], np.float32))  # always +y if it can
+    head = (np.zeros((6, 4), np.float32), np.array([0, 0, 5, 4, -5, -5], np.float32))
     stubborn = NumpyPolicy((layer,), head, "length", ("guide",))
-    scene = training_room(5, 1.0)
-    task = RoutingTask(SceneProblems(scene).problem(0), ("guide",))
+    doc = tiny_scene(room=[4.0, 30.0, 0.3], obstacles=[],
+                     pipes=[{"id": "p1", "start": [0.0, 15.05, 0.15], "end": [4.0, 15.05, 0.15]}])
+    task = RoutingTask(SceneProblems(scene_from_dict(doc)).problem(0), ("guide",))
     r = beam_route(stubborn, task, (1, 0, 0), 1, 1)
     manhattan = sum(abs(a - b) for a, b in zip(task.start.ijk, task.end.ijk))
-    assert r.steps <= 4 * manhattan + 64
+    assert r.cells is None and r.reason.startswith("step limit") and r.steps == 4 * manhattan + 64
+    assert task.closed.sum() == 1  # only the start is left closed, for the next rollout on this task
 
 
 def test_training_rooms_are_reproducible_and_span_sizes():

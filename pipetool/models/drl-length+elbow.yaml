@@ -2,7 +2,7 @@
 format: pipetool/model-2
 config:
   preset: length+elbow
-  timesteps: 300000
+  timesteps: 150000
   seed: 0
   net:
   - 256
@@ -28,254 +28,196 @@ config:
   checkpoint_every: 100000
   threads: 1
   reward_scale: 0.01
+  rooms: wide
   critic_warmup_rooms: 100
 reward:
   weights:
     length: 0.5
     elbow: 5.0
     install: 0.0
+    tee: null
   scale: 1.0
   success: 100.0
   closer: 1.0
   further: -1.0
   fail: -100.0
 reward_scale: 0.01
-timesteps: 301056
+timesteps: 151552
 selected_at_timesteps: 0
-selected_at_wall_s: 273.0
-wall_time_s: 407.1
-ppo_steps_per_s: 3138.6
-time_to_95_success_s: 42.2
+selected_at_wall_s: 1600.3
+wall_time_s: 1833.8
+ppo_steps_per_s: 693.7
+time_to_95_success_s: 97.8
 machine:
-  platform: Linux-6.18.44-fc-v1607-x86_64-with-glibc2.36
+  platform: Linux-6.18.44-fc-v2771-x86_64-with-glibc2.36
   python: 3.11.7
   cpus: 2
   torch: 2.13.0+cpu
   torch_threads: 1
 final_eval:
-  phase: dagger5
+  phase: dagger6
   timesteps: 0
-  wall_s: 273.0
-  success_rate: 1.0
-  cost_ratio: 1.00140350877193
-  length: 85.48
-  elbows: 2.22
-  install: 11.302385724453334
-  route_ms_median: 2.232467999419896
-  observe_ms_median: 0.46901700443413574
+  wall_s: 1600.3
+  success_rate: 0.98
+  cost_ratio: 1.0243418378969371
+  length: 151.79591836734693
+  elbows: 3.0816326530612246
+  install: 10.734420632749513
+  route_ms_median: 24.060882000412676
+  observe_ms_median: 7.468961993254197
 last_eval:
   phase: final
-  timesteps: 301056
-  wall_s: 407.0
-  success_rate: 1.0
-  cost_ratio: 1.0031177944862155
-  length: 85.52
-  elbows: 2.24
-  install: 11.493888302295272
-  route_ms_median: 2.2720149991073413
-  observe_ms_median: 0.4485554973143735
+  timesteps: 151552
+  wall_s: 1833.6
+  success_rate: 0.98
+  cost_ratio: 1.0304197382972908
+  length: 152.12244897959184
+  elbows: 3.183673469387755
+  install: 10.66642846624046
+  route_ms_median: 22.57772049961204
+  observe_ms_median: 4.4441104955694755
 checkpoint: drl-length+elbow.ckpt.zip
 log: drl-length+elbow.log.csv
 evaluations:
 - phase: bc
   timesteps: 0
-  wall_s: 42.2
-  success_rate: 1.0
-  cost_ratio: 1.128633499238732
-  length: 90.24
-  elbows: 3.42
-  install: 10.96397764342965
-  route_ms_median: 3.0673435003336635
-  observe_ms_median: 0.6641515001319931
+  wall_s: 97.8
+  success_rate: 0.96
+  cost_ratio: 1.2597801281052163
+  length: 175.45833333333334
+  elbows: 5.4375
+  install: 10.261244580545414
+  route_ms_median: 9.995870499551529
+  observe_ms_median: 2.0421844974407577
 - phase: dagger1
   timesteps: 0
-  wall_s: 69.5
-  success_rate: 1.0
-  cost_ratio: 1.0267936567046547
-  length: 86.52
-  elbows: 2.5
-  install: 11.119784898615364
-  route_ms_median: 1.892831999612099
-  observe_ms_median: 0.3801609918809845
+  wall_s: 201.8
+  success_rate: 0.96
+  cost_ratio: 1.048821625983298
+  length: 156.375
+  elbows: 3.2083333333333335
+  install: 10.570382783125345
+  route_ms_median: 12.708798500170815
+  observe_ms_median: 2.81661949793488
 - phase: dagger2
   timesteps: 0
-  wall_s: 99.9
-  success_rate: 1.0
-  cost_ratio: 1.0071194653299917
-  length: 85.76
-  elbows: 2.28
-  install: 11.257242955186575
-  route_ms_median: 1.8711924994931906
-  observe_ms_median: 0.40700599674892146
+  wall_s: 320.5
+  success_rate: 0.98
+  cost_ratio: 1.0525491835542815
+  length: 153.22448979591837
+  elbows: 3.5510204081632653
+  install: 10.646449397779268
+  route_ms_median: 10.226923000118404
+  observe_ms_median: 2.097528010381211
 - phase: dagger3
   timesteps: 0
-  wall_s: 162.8
-  success_rate: 1.0
-  cost_ratio: 1.009185006541511
-  length: 85.68
-  elbows: 2.32
-  install: 11.240487355372206
-  route_ms_median: 5.5243250008061295
-  observe_ms_median: 0.5166025030121091
+  wall_s: 453.4
+  success_rate: 0.98
+  cost_ratio: 1.0519538449896062
+  length: 157.30612244897958
+  elbows: 3.326530612244898
+  install: 10.740203961435789
+  route_ms_median: 9.586469001078513
+  observe_ms_median: 2.093980492645642
 - phase: dagger4
   timesteps: 0
-  wall_s: 235.3
-  success_rate: 1.0
-  cost_ratio: 1.0066272284484796
-  length: 85.64
-  elbows: 2.28
-  install: 11.245903613348576
-  route_ms_median: 1.9342169998708414
-  observe_ms_median: 0.42901599499600707
+  wall_s: 657.5
+  success_rate: 0.96
+  cost_ratio: 1.0271612454181538
+  length: 152.89583333333334
+  elbows: 3.0
+  install: 10.969856745229855
+  route_ms_median: 10.459167000590242
+  observe_ms_median: 2.2382099969036062
 - phase: dagger5
   timesteps: 0
-  wall_s: 273.0
-  success_rate: 1.0
-  cost_ratio: 1.00140350877193
-  length: 85.48
-  elbows: 2.22
-  install: 11.302385724453334
-  route_ms_median: 2.232467999419896
-  observe_ms_median: 0.46901700443413574
+  wall_s: 1054.0
+  success_rate: 0.96
+  cost_ratio: 1.021240349145925
+  length: 152.35416666666666
+  elbows: 3.0208333333333335
+  install: 10.87880047854776
+  route_ms_median: 22.384679000424512
+  observe_ms_median: 1.461851994463359
 - phase: dagger6
   timesteps: 0
-  wall_s: 309.5
-  success_rate: 1.0
-  cost_ratio: 1.0046272284484798
-  length: 85.56
-  elbows: 2.26
-  install: 11.284018565477261
-  route_ms_median: 1.892164999844681
-  observe_ms_median: 0.38150499585754005
+  wall_s: 1600.3
+  success_rate: 0.98
+  cost_ratio: 1.0243418378969371
+  length: 151.79591836734693
+  elbows: 3.0816326530612246
+  install: 10.734420632749513
+  route_ms_median: 24.060882000412676
+  observe_ms_median: 7.468961993254197
 - phase: ppo
   timesteps: 25000
-  wall_s: 319.2
-  success_rate: 1.0
-  cost_ratio: 1.0102606516290726
-  length: 86.32
-  elbows: 2.26
-  install: 11.29409201880966
-  route_ms_median: 1.794488500308944
-  observe_ms_median: 0.3766344952964573
+  wall_s: 1657.6
+  success_rate: 0.98
+  cost_ratio: 1.025710407103204
+  length: 152.0
+  elbows: 3.0816326530612246
+  install: 10.732585255070749
+  route_ms_median: 23.736054499750026
+  observe_ms_median: 5.810023999401892
 - phase: ppo
   timesteps: 50000
-  wall_s: 328.1
-  success_rate: 1.0
-  cost_ratio: 1.0153246241115503
-  length: 86.36
-  elbows: 2.32
-  install: 11.2873844633353
-  route_ms_median: 2.4077845000647358
-  observe_ms_median: 0.45772049725201214
+  wall_s: 1691.1
+  success_rate: 0.98
+  cost_ratio: 1.0307238542088988
+  length: 152.6122448979592
+  elbows: 3.163265306122449
+  install: 10.75998790012877
+  route_ms_median: 10.059659500257112
+  observe_ms_median: 1.9307465063320706
 - phase: ppo
   timesteps: 75000
-  wall_s: 335.3
-  success_rate: 1.0
-  cost_ratio: 1.0046272284484798
-  length: 85.56
-  elbows: 2.26
-  install: 11.38106785169908
-  route_ms_median: 1.8523030003052554
-  observe_ms_median: 0.3726379982254002
+  wall_s: 1720.0
+  success_rate: 0.98
+  cost_ratio: 1.0318660881621005
+  length: 151.91836734693877
+  elbows: 3.2244897959183674
+  install: 10.612769883680606
+  route_ms_median: 18.92903599946294
+  observe_ms_median: 2.726402490225155
 - phase: ppo
   timesteps: 100000
-  wall_s: 342.3
-  success_rate: 1.0
-  cost_ratio: 1.0046272284484798
-  length: 85.56
-  elbows: 2.26
-  install: 11.373728402157797
-  route_ms_median: 1.8483730000298237
-  observe_ms_median: 0.3498370006127516
+  wall_s: 1750.3
+  success_rate: 0.98
+  cost_ratio: 1.0403733795136978
+  length: 152.12244897959184
+  elbows: 3.2857142857142856
+  install: 10.541458791305326
+  route_ms_median: 19.747382999412366
+  observe_ms_median: 3.517268008181418
 - phase: ppo
   timesteps: 125000
-  wall_s: 349.4
-  success_rate: 1.0
-  cost_ratio: 1.009338613798798
-  length: 85.6
-  elbows: 2.32
-  install: 11.324466419355334
-  route_ms_median: 1.784160499482823
-  observe_ms_median: 0.3586919983717962
+  wall_s: 1790.9
+  success_rate: 0.98
+  cost_ratio: 1.0347065050820712
+  length: 152.3265306122449
+  elbows: 3.2653061224489797
+  install: 10.645333777208126
+  route_ms_median: 23.603005499353458
+  observe_ms_median: 4.1939345028367825
 - phase: ppo
   timesteps: 150000
-  wall_s: 357.4
-  success_rate: 1.0
-  cost_ratio: 1.006350442734194
-  length: 85.56
-  elbows: 2.28
-  install: 11.272920537189982
-  route_ms_median: 1.7864149995148182
-  observe_ms_median: 0.3556059946276946
-- phase: ppo
-  timesteps: 175000
-  wall_s: 366.8
-  success_rate: 1.0
-  cost_ratio: 1.0031177944862155
-  length: 85.52
-  elbows: 2.24
-  install: 11.369139535367093
-  route_ms_median: 2.45791850011301
-  observe_ms_median: 0.46756200936215464
-- phase: ppo
-  timesteps: 200000
-  wall_s: 374.8
-  success_rate: 1.0
-  cost_ratio: 1.0031177944862155
-  length: 85.52
-  elbows: 2.24
-  install: 11.375708878432787
-  route_ms_median: 3.149982499962789
-  observe_ms_median: 0.6551095029863063
-- phase: ppo
-  timesteps: 225000
-  wall_s: 383.0
-  success_rate: 1.0
-  cost_ratio: 1.0031177944862155
-  length: 85.52
-  elbows: 2.24
-  install: 11.399787238698384
-  route_ms_median: 2.102322499922593
-  observe_ms_median: 0.44295850329945097
-- phase: ppo
-  timesteps: 250000
-  wall_s: 391.1
-  success_rate: 1.0
-  cost_ratio: 1.0031177944862155
-  length: 85.52
-  elbows: 2.24
-  install: 11.418342858930293
-  route_ms_median: 2.6212330003545503
-  observe_ms_median: 0.5225849963608198
-- phase: ppo
-  timesteps: 275000
-  wall_s: 398.7
-  success_rate: 1.0
-  cost_ratio: 1.00140350877193
-  length: 85.48
-  elbows: 2.22
-  install: 11.414842680005181
-  route_ms_median: 1.9620875000327942
-  observe_ms_median: 0.39604599896847503
-- phase: ppo
-  timesteps: 300000
-  wall_s: 406.4
-  success_rate: 1.0
-  cost_ratio: 1.0017142857142858
-  length: 85.48
-  elbows: 2.22
-  install: 11.494231965057923
-  route_ms_median: 1.9339685004524654
-  observe_ms_median: 0.3757049944397295
+  wall_s: 1829.6
+  success_rate: 0.98
+  cost_ratio: 1.030363794867287
+  length: 152.12244897959184
+  elbows: 3.183673469387755
+  install: 10.666298391253628
+  route_ms_median: 23.517714999798045
+  observe_ms_median: 5.569696496422694
 - phase: final
-  timesteps: 301056
-  wall_s: 407.0
-  success_rate: 1.0
-  cost_ratio: 1.0031177944862155
-  length: 85.52
-  elbows: 2.24
-  install: 11.493888302295272
-  route_ms_median: 2.2720149991073413
-  observe_ms_median: 0.4485554973143735
-observation_size: 104
+  timesteps: 151552
+  wall_s: 1833.6
+  success_rate: 0.98
+  cost_ratio: 1.0304197382972908
+  length: 152.12244897959184
+  elbows: 3.183673469387755
+  install: 10.66642846624046
+  route_ms_median: 22.57772049961204
+  observe_ms_median: 4.4441104955694755
+observation_size: 112
 actions: 6

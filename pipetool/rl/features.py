@@ -159,8 +159,8 @@ def guide_field(usable, si, sj, sk, ei, ej, ek, k, slack, D, state, queue):
     where not reached). A closed block next to a reached open one gets a value too, one more, but is not
     searched from, so that cells beside obstacles have a direction as well. Blocks are tested for being open
     as the search meets them (state: 0 untested, 1 open, 2 closed), and the search stops at `slack` times the
-    start block's value plus 16: its work grows with the route, not with the room. Returns the start block's
-    value (0: not reached)."""
+    start block's value plus 16, and in any case at the rollout's step budget: its work grows with the
+    route, not with the room. Returns the start block's value (0: not reached)."""
     cx, cy, cz = D.shape
     b0 = (ei // k * cy + ej // k) * cz + ek // k
     sb = (si // k * cy + sj // k) * cz + sk // k
@@ -169,7 +169,12 @@ def guide_field(usable, si, sj, sk, ei, ej, ek, k, slack, D, state, queue):
     flat[b0] = 1
     queue[0] = b0
     head, tail = 0, 1
-    stop = np.int64(1 << 40)
+    # No rollout runs further than its step budget (4 x Manhattan + 64 cells): the search never needs to
+    # either, even where it does not reach the start's block.
+    manhattan = abs(si - ei) + abs(sj - ej) + abs(sk - ek)
+    stop = np.int64((4 * manhattan + 64) // k + 2)
+    if sb == b0:
+        stop = min(stop, np.int64(slack) + 16)
     while head < tail:
         q = queue[head]
         head += 1
@@ -190,7 +195,7 @@ def guide_field(usable, si, sj, sk, ei, ej, ek, k, slack, D, state, queue):
                 st[r] = 1 if _block_open(usable, na, nb, nc, k) else 2
             flat[r] = dq + 1
             if r == sb:
-                stop = np.int64(slack * (dq + 1)) + 16
+                stop = min(stop, np.int64(slack * (dq + 1)) + 16)
             if st[r] == 1:
                 queue[tail] = r
                 tail += 1

@@ -84,6 +84,8 @@ class Rollout:
     observe_s: float
     """Of time_s, the part spent computing observations and masks."""
     steps: int
+    cost: Optional[int] = None
+    """beam_route: the route's cost as the beam added it up (objective.int_route_cost's unit)."""
 
 
 def greedy_route(policy: NumpyPolicy, task, max_steps: Optional[int] = None) -> Rollout:
@@ -112,14 +114,14 @@ def greedy_route(policy: NumpyPolicy, task, max_steps: Optional[int] = None) -> 
 
 
 @numba.njit(cache=True)
-def _expand(cells, heads, runs, g, logp, masks, nb, topk, d, guide, blk, ei, ej, ek, hr, table, wl, we, wi,
+def _expand(cells, heads, runs, g, logp, masks, nb, topk, d, ei, ej, ek, hr, table, wl, we, wi,
             o_beam, o_move, o_cell, o_g, o_f, o_logp):
     """The candidate moves of the first nb routes: for each, its allowed moves with the policy's topk highest
     log-probabilities (logp (B, 6), cumulative), each with its cost so far g (the integer unit of the exact
-    search) and f = g + an estimate of the cost still to pay: the elbows still needed in empty space and the
-    length, the larger of the Manhattan distance and the guide's (features.guide_field: blk cells a block
-    step, less two blocks for where in its blocks a cell lies). A move onto the end has f = g and its end
-    elbow paid. Returns the number of candidates written."""
+    search) and f = g + a lower bound of the cost still to pay: the length and the elbows still needed in
+    empty space (A*'s heuristic, admissible), so that a route pruned for f >= the best route's cost could
+    not have beaten it. A move onto the end has f = g and its end elbow paid. Returns the number of
+    candidates written."""
     n = 0
     for b in range(nb):
         for _ in range(topk):
@@ -141,11 +143,7 @@ def _expand(cells, heads, runs, g, logp, masks, nb, topk, d, guide, blk, ei, ej,
                 f = cost
             else:
                 code = (np.sign(ei - i) + 1) * 9 + (np.sign(ej - j) + 1) * 3 + (np.sign(ek - k) + 1)
-                togo = abs(ei - i) + abs(ej - j) + abs(ek - k)
-                gb = guide[i // blk, j // blk, k // blk]
-                if gb > 2 and blk * (gb - 2) > togo:
-                    togo = blk * (gb - 2)
-                f = cost + wl * togo + we * table[code, m, hr]
+                f = cost + wl * (abs(ei - i) + abs(ej - j) + abs(ek - k)) + we * table[code, m, hr]
             o_beam[n] = b
             o_move[n] = m
             o_cell[n, 0] = i
@@ -326,7 +324,7 @@ def _beam_loop(Ws, bs, Wh, bh, usable, closed, blocked, structure, support, face
                     z += np.exp(logits[b, m] - top)
             for m in range(6):
                 logp[b, m] = (logits[b, m] - top - np.log(z) + cum[b]) if masks[b, m] else -np.inf
-        k = _expand(cells, heads, runs, g, logp, masks, nb, topk, d, guide, blk, ei, ej, ek, hr, table, wl, we, wi,
+        k = _expand(cells, heads, runs, g, logp, masks, nb, topk, d, ei, ej, ek, hr, table, wl, we, wi,
                     c_beam, c_move, c_cell, c_g, c_f, c_logp)
         steps += 1
         n_alive, n_nodes = _select(k, width, c_beam, c_move, c_cell, c_g, c_f, c_logp, ei, ej, ek, best, closed,
@@ -339,7 +337,7 @@ def beam_route(policy: NumpyPolicy, task, weights: tuple[int, int, int], width: 
     """The policy's routes, `width` of them side by side: at each step every kept route tries the policy's
     `topk` most likely allowed moves, and the `width` likeliest of all these (the policy's cumulative
     log-probability), one per cell, go on, less those whose cost so far plus an estimate of the rest
-    (_expand) cannot beat the cheapest route that reached the end. Each route's own cells are closed to it
+    (_expand, a lower bound) cannot beat the cheapest route that reached the end. Each route's own cells are closed to it
     alone (a bit of task.closed per route, _select): it never crosses itself, and the other routes do not
     exist for it. Stops when no route is left, and returns the cheapest that reached the end.
 
@@ -366,7 +364,7 @@ def beam_route(policy: NumpyPolicy, task, weights: tuple[int, int, int], width: 
     g[0] = wi * int(d[s])
     cum = np.zeros(width, dtype=np.float64)
     nodes = np.zeros(width, dtype=np.int64)
-    size = limit * width + cap + 1
+    size = 2 * limit * width + 2  # each step keeps at most width routes and records at most width ends
     parent = np.full(size, -1, dtype=np.int64)
     ncell = np.zeros((size, 3), dtype=np.int64)
     ncell[0] = s
@@ -400,4 +398,4 @@ def beam_route(policy: NumpyPolicy, task, weights: tuple[int, int, int], width: 
     while q >= 0:
         path.append(ncell[q])
         q = int(parent[q])
-    return Rollout(np.array(path[::-1], dtype=np.int64), None, time.perf_counter() - t0, 0.0, steps)
+    return Rollout(np.array(path[::-1], dtype=np.int64), None, time.perf_counter() - t0, 0.0, steps, int(best[0]))

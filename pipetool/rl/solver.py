@@ -39,7 +39,7 @@ def default_model(preset: Optional[str]) -> Path:
 
 WIDEN = 2
 """Where every route of the beam dead-ends, the rollout is tried again with a beam 4 times as wide, at most
-this many times (and never wider than MAX_BEAM)."""
+this many times (and never wider than MAX_BEAM). A beam of 1, the greedy rollout, is never widened."""
 MAX_BEAM = 64
 """task.closed holds a bit per route in 64."""
 
@@ -65,9 +65,9 @@ class LearnedSolver:
 
     @classmethod
     def load(cls, model: Optional[Path] = None, weights: Optional[Weights] = None, beam: int = DEFAULT_BEAM,
-             topk: int = DEFAULT_TOPK, fallback: Optional[str] = None) -> "LearnedSolver":
+             topk: int = DEFAULT_TOPK, fallback: Optional[str] = None, tree: str = "auto") -> "LearnedSolver":
         """From a model file (data only), by default the one for the weights' preset; fallback: None, or an
-        exact method's name (astar, dijkstra)."""
+        exact method's name (astar, dijkstra), which lays networks with `tree` (see solvers.tree)."""
         if not 1 <= beam <= MAX_BEAM:
             raise UsageError(f"--beam: {beam} is not between 1 and {MAX_BEAM}")
         if not 1 <= topk <= 6:
@@ -78,7 +78,7 @@ class LearnedSolver:
 
             if not method(fallback, "--fallback").exact:
                 raise UsageError(f"--fallback: {fallback!r} is not an exact method (astar or dijkstra)")
-            fb = make_solver(fallback)
+            fb = make_solver(fallback, tree=tree)
         path = Path(model) if model is not None else default_model(weights.preset if weights else None)
         return cls(load_policy(path), path, beam, topk, fb)
 
@@ -98,7 +98,7 @@ class LearnedSolver:
         for attempt in range(self.widen + 1):  # every route dead-ended: again with a wider beam
             r = beam_route(self.policy, task, (wl, we, wi), width, self.topk)
             steps += r.steps
-            if r.cells is not None or width >= MAX_BEAM or r.reason.startswith("step limit"):
+            if r.cells is not None or width == 1 or width >= MAX_BEAM or r.reason.startswith("step limit"):
                 break
             width = min(MAX_BEAM, width * 4)
         spent = time.perf_counter() - t0
