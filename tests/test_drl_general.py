@@ -14,7 +14,7 @@ from hypothesis import strategies as st
 from pipetool.grid import MAX_INSTALL, STEP, free_runs, support_runs
 from pipetool.objective import PRESETS, int_route_cost, integer_weights, route_problems
 from pipetool.problem import SceneProblems
-from pipetool.rl.env import RoutingTask, guide_for
+from pipetool.rl.env import RoutingTask
 from pipetool.rl.features import (GUIDE_BLOCK, _segment_free, free_run_at, guide_field, guide_shape, obs_size,
                                   support_run_at)
 from pipetool.rl.modelfile import load_policy

@@ -13,8 +13,8 @@ from ..problem import PipeProblem, SceneProblems
 from ..scene import FREE, Scene, load_scene
 from ..solvers.exact import elbow_table
 from .config import TRAIN_INDEX, train_room
-from .features import (GUIDE_SLACK, STEPS, action_mask, group_mask, guide_block, guide_field, guide_shape, obs_size,
-                       observe)
+from .features import (GUIDE_BLOCK, GUIDE_SLACK, STEPS, action_mask, group_mask, guide_block, guide_field,
+                       guide_shape, obs_size, observe)
 
 ENV_ID = "pipetool/PipeRouting-v0"
 
@@ -36,9 +36,9 @@ def guide_for(problem: PipeProblem) -> tuple[np.ndarray, int]:
 
 class RoutingTask:
     """One PipeProblem as the learned router sees it: the problem's grids, read around the pipe's head as it
-    moves (rl.features), and the pipe's progress, one move at a time. Nothing grid-sized is computed or
-    copied per task but `closed` (zeros, which cost nothing until touched): the pipe's own cells. The
-    installation distances are the problem's (the objective's d, to the structure); the distance features see
+    moves (rl.features), and the pipe's progress, one move at a time. Per task it computes only the guide
+    (guide_for; skipped, as a single empty block, where the observation drops it) and `closed` (zeros, which
+    cost nothing until touched): the pipe's own cells. The installation distances are the problem's (the objective's d, to the structure); the distance features see
     the problem's `blocked` grid, placed pipes included."""
 
     def __init__(self, problem: PipeProblem, drop: Sequence[str] = ()):
@@ -52,8 +52,9 @@ class RoutingTask:
         self.d = problem.d
         self.closed = np.zeros(problem.usable.shape, dtype=np.uint64)  # a bit per route (rl.policy.beam_route)
         self.start, self.end = problem.start, problem.end
-        self.guide, self.guide_block = guide_for(problem)
         self.groups = group_mask(tuple(drop))
+        self.guide, self.guide_block = (guide_for(problem) if "guide" not in drop else
+                                        (np.zeros((1, 1, 1), dtype=np.int32), GUIDE_BLOCK))
         self.table = elbow_table()
         self.obs = np.zeros(obs_size(tuple(drop)), dtype=np.float32)
         self.mask = np.zeros(6, dtype=np.bool_)
@@ -113,8 +114,8 @@ class PipeRoutingEnv(gym.Env):
     """Lay one pipe from its start port to its end port, one cell per step.
 
     ## Description
-    A room from the generator (paper-like: 5-10 m by 5-10 m, 2.8-4 m high, beams and columns) is drawn anew at
-    each reset from `reset(seed=...)`, or one of the given scene files (a random pipe of it, the others' ports
+    A room from the generator (paper-like: 5-10 m by 5-10 m, 2.8-4 m high, beams and columns; with
+    rooms="wide" the training rooms of rl.rooms) is drawn anew at each reset from `reset(seed=...)`, or one of the given scene files (a random pipe of it, the others' ports
     reserved). The pipe starts at its start cell heading along the start port's heading.
 
     ## Action Space

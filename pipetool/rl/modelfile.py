@@ -376,12 +376,13 @@ def load_policy(path) -> NumpyPolicy:
 
 
 def _warm_kernels(policy: NumpyPolicy) -> None:
-    """Load the observation kernels (numba) once, so that no route's time includes it."""
+    """Load the kernels `route` runs (numba: the guide and the beam's loop) once, so that no route's time
+    includes it."""
     from ..grid import Port
     from ..problem import PipeProblem
     from .env import RoutingTask
-    from .policy import greedy_route
+    from .policy import beam_route
 
     usable = np.ones((3, 1, 1), dtype=bool)
-    greedy_route(policy, RoutingTask(PipeProblem.on_grid(usable, Port((0, 0, 0), 0), Port((2, 0, 0), 0)),
-                                     policy.drop))
+    beam_route(policy, RoutingTask(PipeProblem.on_grid(usable, Port((0, 0, 0), 0), Port((2, 0, 0), 0)),
+                                   policy.drop), (1, 0, 0), 1, 1)

@@ -31,14 +31,6 @@ class NumpyPolicy:
         w, b = self.head
         return w @ x + b
 
-    def logits_batch(self, obs: np.ndarray) -> np.ndarray:
-        """logits for a (B, n) batch of observations: (B, 6)."""
-        x = obs
-        for w, b in self.layers:
-            x = np.maximum(x @ w.T + b, 0.0)
-        w, b = self.head
-        return x @ w.T + b
-
     def kernel_weights(self):
         """The weights as _mlp takes them: (tuple of layer weights, tuple of biases, head weight, head bias),
         float32 and C-contiguous."""
