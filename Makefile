@@ -8,6 +8,11 @@ STAMP  := $(VENV)/.installed
 # .venv or installing anything: the test suite's smoke test does this.
 SETUP  := $(if $(NO_SETUP),,$(STAMP))
 JOBS   ?= 2
+# BACKEND=ray: `make ablations` and `make compare-training` train their models as parallel Ray tasks, on the
+# cluster at ADDRESS (auto, or HOST:PORT of its head), or without ADDRESS on a Ray instance on this machine.
+BACKEND ?= local
+ADDRESS ?=
+RAY_OPTS = --backend $(BACKEND) $(if $(ADDRESS),--address $(ADDRESS))
 TEST_JOBS ?= 2
 N      ?= 100
 SEED   ?= 2024
@@ -18,7 +23,7 @@ METHODS := dijkstra astar drl
 RUNS := $(foreach m,$(METHODS),$(foreach w,$(PRESETS),$(m)__$(w)))
 .SECONDEXPANSION:
 
-.PHONY: help setup test bench bench-drl bench-multi bench-networks demo-networks bench-ifc bench-storey demo-ifc compare-training reproduce clean train ablations
+.PHONY: help setup test bench bench-ray bench-drl bench-multi bench-networks demo-networks bench-ifc bench-storey demo-ifc compare-training reproduce clean train ablations
 
 # $(call apt,PACKAGES): install Debian packages, with sudo when not root.
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
@@ -33,7 +38,7 @@ $(STAMP): pyproject.toml
 	@ldconfig -p | grep -q libOSMesa || $(call apt,libosmesa6)
 	$(PYTHON) -m venv $(VENV)
 	$(VENV)/bin/pip install -q --upgrade pip
-	$(VENV)/bin/pip install -q -e '.[rl,render,ifc,dev]'
+	$(VENV)/bin/pip install -q -e '.[rl,render,ifc,dev,ray]'
 	@touch $@
 
 setup: $(STAMP)  ## create .venv and install pipetool with its dependencies
@@ -47,7 +52,7 @@ $(GLTF_VALIDATOR):
 	  echo "note: could not install gltf-validator with npm; the glTF validator tests will be skipped" >&2
 
 test: $(STAMP) $(GLTF_VALIDATOR)  ## run the test suite
-	$(PY) -m pytest -n $(TEST_JOBS)
+	$(PY) -m pytest -n $(TEST_JOBS) --dist loadgroup
 
 bench: $(STAMP)  ## benchmarks: A*/Dijkstra medians on 100 rooms, a scipy baseline, scaling, start-up; rendering
 	$(PY) benchmarks/bench_core.py
@@ -64,6 +69,9 @@ bench-networks: $(STAMP)  ## branched networks: exact against fast (2-4 terminal
 
 bench-ifc: $(STAMP)  ## importing a storey of the shared office model: time and peak memory (fresh processes)
 	$(PY) benchmarks/bench_ifc.py
+
+bench-ray: $(STAMP)  ## Ray's overhead: 200 paper rooms with --backend ray against --jobs 2 and 1; PPO with 2 envs in Ray actors against local
+	$(PY) benchmarks/bench_ray.py
 
 STOREY_PIPES ?= 10,100,300
 bench-storey: $(STAMP)  ## 10, 100 and 300 pipes across Level 2 of the office model, and one 1 % drainage pipe (fresh processes)
@@ -91,14 +99,13 @@ demo-ifc: $(STAMP)  ## import Level 2 of the shared office model, route 10 pipes
 	$(PIPETOOL) render $(DEMO)/level2.layout.yaml --out renders/ifc-demo.png --view top --size 1400x1150 --labels --title "HHS office, Level 2: 10 pipes routed with A*, coloured by system"
 
 compare-training: $(STAMP)  ## warm start alone, warm start + PPO and PPO from scratch, judged on the hold-out families
-	$(PY) benchmarks/compare_training.py
+	$(PY) benchmarks/compare_training.py $(RAY_OPTS)
 
 train: $(STAMP)  ## retrain the three shipped models (pipetool/models/drl-PRESET.zip), about 30 minutes each on 2 cores
 	$(foreach w,$(PRESETS),$(PIPETOOL) train --weights $(w) --out pipetool/models/drl-$(w).zip &&) true
 
-ablations: $(STAMP)  ## retrain Figure 2's ablations (no angle feature; elbow reward -20) on the wide rooms, about 30 minutes each
-	$(PIPETOOL) train --drop angle --out pipetool/models/ablations/no-angle.zip
-	$(PIPETOOL) train --elbow-reward -20 --out pipetool/models/ablations/elbow-20.zip
+ablations: $(STAMP)  ## retrain Figure 2's ablations (no angle feature; elbow reward -20) on the wide rooms, about 30 minutes each (BACKEND=ray: in parallel)
+	$(PY) benchmarks/ablations.py $(RAY_OPTS)
 
 # `make reproduce` writes under WORK (default: here): scenes/paper, layouts, renders.
 WORK    ?= .

@@ -99,15 +99,22 @@ def main() -> None:
     ap.add_argument("--only", choices=list(VARIANTS))
     ap.add_argument("--summary", action="store_true", help="train nothing; judge the models on disk")
     ap.add_argument("--rooms", type=int, default=30, help="rooms per hold-out family")
+    ap.add_argument("--backend", choices=["local", "ray"], default="local",
+                    help="ray: the variants train as parallel Ray tasks (warm+ppo once warm is done)")
+    ap.add_argument("--address", default=None, help="with --backend ray: auto or HOST:PORT (default: this machine)")
     args = ap.parse_args()
     OUT.mkdir(parents=True, exist_ok=True)
     from pipetool.rl.train import train
+    from pipetool.rl.variants import Variant, train_variants
 
-    for name, cfg in VARIANTS.items():
-        if not args.summary and args.only in (None, name):
-            resume = OUT / "warm.ckpt.zip" if name == "warm+ppo" else None  # the same warm start, once
-            train(cfg, OUT / f"{name}.zip", resume=resume,
-                  log=lambda line, n=name: print(f"[{n}] {line}", flush=True))
+    if args.only is not None and not args.summary:
+        resume = OUT / "warm.ckpt.zip" if args.only == "warm+ppo" else None  # the warm start on disk
+        train(VARIANTS[args.only], OUT / f"{args.only}.zip", resume=resume,
+              log=lambda line: print(f"[{args.only}] {line}", flush=True), backend="local")
+    elif not args.summary:  # warm+ppo continues from warm's checkpoint: the same warm start, once
+        train_variants({n: Variant(c, "warm" if n == "warm+ppo" else None) for n, c in VARIANTS.items()}, OUT,
+                       args.backend, args.address or None, log=lambda line: print(line, flush=True),
+                       task_log=lambda line: print(line, flush=True))
     preset = TrainConfig().preset
     problems = holdout_problems(args.rooms, preset)
     summary = {"preset": preset, "rooms_per_family": args.rooms, "seed": SEED, "variants": {}}

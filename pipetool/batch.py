@@ -27,6 +27,8 @@ class SceneResult:
     """(pipe id, status, reason, metrics as a dict or None, note) per route, in routing order."""
     error: Optional[str] = None
     code: int = 0
+    node: Optional[str] = None
+    """The Ray node it was routed on (--backend ray)."""
 
 
 def layout_name(scene: Path) -> str:
@@ -55,19 +57,21 @@ def layout_targets(scenes: Sequence[Path], out: Optional[Path]) -> list[Optional
 
 
 def route_file(scene_path: str, solver: Solver, weights: Weights, out: Optional[str],
-               raise_errors: bool = False) -> SceneResult:
+               raise_errors: bool = False, data: Optional[bytes] = None, write: bool = True) -> SceneResult:
     """Route one scene file and write its layout atomically to `out` (None: return it as text). A bad file is
-    a SceneResult with its error, unless raise_errors. Runs in worker processes too."""
-    from .fileio import dump_yaml
+    a SceneResult with its error, unless raise_errors. Runs in worker processes too: a Ray worker gets the
+    scene's bytes (`data`, read by the driver) and returns the layout as text (`write` False) for the driver
+    to write."""
+    from .fileio import dump_yaml, read_bytes
     from .layout import layout_to_dict, save_layout
     from .router import route_scene
-    from .scene import load_scene
+    from .scene import scene_from_bytes
 
     try:
-        scene = load_scene(scene_path)
+        scene = scene_from_bytes(read_bytes(scene_path) if data is None else data, scene_path)
         layout = route_scene(scene, solver, weights, scene_path)
         text = None
-        if out is None:
+        if out is None or not write:
             text = dump_yaml(layout_to_dict(layout))
         else:
             save_layout(layout, out)
@@ -75,9 +79,37 @@ def route_file(scene_path: str, solver: Solver, weights: Weights, out: Optional[
         if raise_errors:
             raise
         return SceneResult(scene_path, error=str(e), code=e.exit_code)
-    return SceneResult(scene_path, out, text, scene.name, layout.iterations,
-                       tuple((r.pipe, r.status, r.reason, r.metrics.as_dict() if r.metrics else None, r.note)
-                             for r in layout.routes))
+    return SceneResult(scene_path, out, text, scene.name, layout.iterations, route_rows(layout))
+
+
+def route_rows(layout) -> tuple:
+    """SceneResult.routes of a layout."""
+    return tuple((r.pipe, r.status, r.reason, r.metrics.as_dict() if r.metrics else None, r.note)
+                 for r in layout.routes)
+
+
+def up_to_date(scene_path: str, out: Optional[str], method: str, weights: Weights) -> Optional[SceneResult]:
+    """For --resume: the SceneResult of the layout already at `out` when it was routed on these very scene
+    bytes (its scene_sha256), with this method and these weights; None when it must be routed (missing,
+    unreadable, or routed otherwise). A scene that cannot be read is routed, so that its error is reported."""
+    import hashlib
+
+    from .fileio import parse_yaml, read_bytes
+    from .layout import load_layout
+
+    if out is None or not Path(out).is_file():
+        return None
+    try:
+        data = read_bytes(scene_path)
+        layout = load_layout(out)
+        if (layout.scene_sha256 != hashlib.sha256(data).hexdigest() or layout.method != method
+                or layout.weights.as_dict() != weights.as_dict()):
+            return None
+        doc = parse_yaml(data, scene_path)
+    except PipetoolError:
+        return None
+    name = str(doc.get("name", Path(scene_path).stem)) if isinstance(doc, dict) else Path(scene_path).stem
+    return SceneResult(scene_path, out, None, name, layout.iterations, route_rows(layout))
 
 
 def route_files(scenes: Sequence[str], solver: Solver, weights: Weights, targets: Sequence[Optional[str]],

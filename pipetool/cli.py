@@ -110,6 +110,21 @@ def _progress(total: int, label: str):
                     console=console, transient=True, disable=not console.is_terminal)
 
 
+BACKENDS = ("local", "ray")
+_BACKEND_HELP = ("local (this machine's processes) or ray (tasks on a Ray cluster: pip install 'pipetool[ray]'; "
+                 "see --address).")
+_ADDRESS_HELP = ("With --backend ray: auto (the cluster `ray start` runs here, or RAY_ADDRESS) or HOST:PORT of a "
+                 "cluster's head; default: a new Ray instance on this machine, for this run only.")
+
+
+def _backend(backend: str, address: Optional[str]) -> str:
+    if backend not in BACKENDS:
+        raise UsageError(f"--backend: {backend!r} is not one of {', '.join(BACKENDS)}")
+    if address is not None and backend != "ray":
+        raise UsageError("--address: only with --backend ray")
+    return backend
+
+
 @app.command()
 @_guard
 def gen(
@@ -131,6 +146,8 @@ def gen(
     drain_slope: float = typer.Option(GenConfig.drain_slope, "--drain-slope", min=0.0, max=1.0,
                                       help="With --pipes > 1: min_slope of the drainage pipes (0: none)."),
     prefix: str = typer.Option("room", "--prefix", help="File names are PREFIX_0000.yaml, ..."),
+    backend: str = typer.Option("local", "--backend", help=_BACKEND_HELP),
+    address: Optional[str] = typer.Option(None, "--address", help=_ADDRESS_HELP),
 ) -> None:
     """Generate random rooms after the paper's rules (5-10 m by 5-10 m, 2.8-4 m high, beams and columns)."""
     from .generate import generate_room
@@ -147,7 +164,11 @@ def gen(
         raise OutputError(f"{out}: exists and is not a folder")
     with _progress(n, "gen") as bar:
         task = bar.add_task("gen", total=n)
-        for i in range(n):
+        if _backend(backend, address) == "ray":
+            from .cluster import gen_rooms_ray
+
+            gen_rooms_ray(n, seed, cfg, prefix, out, address, advance=lambda k: bar.advance(task, k))
+        for i in range(n if backend == "local" else 0):
             name = f"{prefix}_{i:04d}"
             save_scene(generate_room(seed, i, cfg, name=name), out / f"{name}.yaml")
             bar.advance(task)
@@ -174,7 +195,11 @@ def route(
                                          "else the shipped pipetool/models/drl-PRESET.zip."),
     out: Optional[Path] = typer.Option(None, "--out", help="Layout file for one scene (default: standard "
                                        "output), or a folder where x.yaml gives x.layout.yaml."),
-    jobs: int = typer.Option(1, "--jobs", min=1, help="Worker processes for many scenes."),
+    jobs: int = typer.Option(1, "--jobs", min=1, help="Worker processes for many scenes (--backend local)."),
+    backend: str = typer.Option("local", "--backend", help="Where the scenes are routed: " + _BACKEND_HELP),
+    address: Optional[str] = typer.Option(None, "--address", help=_ADDRESS_HELP),
+    resume: bool = typer.Option(False, "--resume", help="Skip each scene whose layout in --out was routed on "
+                                "this very scene file (its hash) with the same --method and --weights."),
     beam: int = typer.Option(DEFAULT_BEAM, "--beam", help="With --method drl: routes kept side by side at each "
                              "step (1: the policy's greedy rollout)."),
     topk: int = typer.Option(DEFAULT_TOPK, "--topk", help="With --method drl: the policy's likeliest moves each "
@@ -187,9 +212,13 @@ def route(
                              "improved; a lower bound beside the cost), or auto: exact up to 4 terminals."),
 ) -> None:
     """Route every pipe of each scene with the exact minimum-cost search. Exit 3 if some pipe failed."""
-    from .batch import layout_targets, route_files
+    from .batch import layout_targets, route_files, up_to_date
 
     entry = method_entry(method)
+    if _backend(backend, address) == "ray" and jobs != 1:
+        raise UsageError("--jobs: only with --backend local (Ray uses the cluster's CPUs)")
+    if resume and out is None:
+        raise UsageError("--resume: needs --out (the layouts to check)")
     if model is not None and entry.exact:
         raise UsageError("--model: only with --method drl")
     if entry.exact and fallback is not None:
@@ -207,10 +236,27 @@ def route(
         _err(f"warning: {solver.model} was trained for --weights {trained}; its routes are scored with "
              f"{weights}, which it did not learn")
     targets = layout_targets(scenes, out)
-    with _progress(len(scenes), f"route {method}") as bar:
-        task = bar.add_task("route", total=len(scenes))
-        results = route_files([str(s) for s in scenes], solver, w, targets, jobs,
-                              advance=lambda: bar.advance(task), raise_errors=_state["debug"])
+    names = [str(s) for s in scenes]
+    done = {}
+    if resume:
+        for i, (s, t) in enumerate(zip(names, targets)):
+            r = up_to_date(s, t, solver.name, w)
+            if r is not None:
+                done[i] = r
+        if done:
+            _err(f"--resume: {len(done)} of {len(names)} layout(s) already up to date, not routed again")
+    with _progress(len(scenes) - len(done), f"route {method}") as bar:
+        task = bar.add_task("route", total=len(scenes) - len(done))
+        if backend == "ray":
+            from .cluster import route_files_ray
+
+            results = route_files_ray(names, solver, w, targets, address, advance=lambda: bar.advance(task),
+                                      done=done)
+        else:
+            todo = [i for i in range(len(names)) if i not in done]
+            fresh = iter(route_files([names[i] for i in todo], solver, w, [targets[i] for i in todo], jobs,
+                                     advance=lambda: bar.advance(task), raise_errors=_state["debug"]))
+            results = [done[i] if i in done else next(fresh) for i in range(len(names))]
     bad_input = False
     times, failed, total = [], 0, 0
     for r in results:
@@ -255,6 +301,8 @@ def score(
     scene: Optional[Path] = typer.Option(None, "--scene", help="Score against this scene file instead of the "
                                          "one the layout names (one layout only)."),
     per_route: bool = typer.Option(True, "--routes/--no-routes", help="Include the per-route rows (tables, CSV)."),
+    backend: str = typer.Option("local", "--backend", help="Where the layouts are scored: " + _BACKEND_HELP),
+    address: Optional[str] = typer.Option(None, "--address", help=_ADDRESS_HELP),
 ) -> None:
     """Re-validate layouts against their scenes, recompute the metrics, print per-route rows and Table 2."""
     from .scoring import aggregate, score_layout, scores_csv, scores_json, scores_tables
@@ -264,8 +312,16 @@ def score(
     if scene is not None and len(layouts) > 1:
         raise UsageError("--scene: only with a single layout")
     scores = []
-    for p in layouts:
-        scores.extend(score_layout(str(p), str(scene) if scene else None))
+    if _backend(backend, address) == "ray":
+        from .cluster import score_files_ray
+
+        with _progress(len(layouts), "score") as bar:
+            task = bar.add_task("score", total=len(layouts))
+            scores = score_files_ray([str(p) for p in layouts], str(scene) if scene else None, address,
+                                     advance=lambda: bar.advance(task))
+    else:
+        for p in layouts:
+            scores.extend(score_layout(str(p), str(scene) if scene else None))
     rows = aggregate(scores)
     if as_json:
         typer.echo(scores_json(scores, rows))
@@ -320,8 +376,15 @@ def train(
     resume: Optional[Path] = typer.Option(None, "--resume", help="Continue PPO from a checkpoint (.ckpt.zip) "
                                           "for --timesteps more steps, keeping its evaluation history; --weights, "
                                           "--net, --drop and --elbow-reward must be the checkpoint's."),
+    envs: int = typer.Option(TrainConfig.n_envs, "--envs", min=1, max=1024, help="Environments PPO steps together "
+                             "(local: in this process; ray: one Ray actor each)."),
+    backend: str = typer.Option("local", "--backend", help="Where training runs: local, or ray (PPO's "
+                                "environments in Ray actors, the warm start's data collected by Ray tasks; "
+                                "pip install 'pipetool[ray]'; see --address)."),
+    address: Optional[str] = typer.Option(None, "--address", help=_ADDRESS_HELP),
 ) -> None:
     """Train the learned router: behaviour cloning and DAgger on the exact router, then masked PPO."""
+    _backend(backend, address)
     if weights not in PRESETS:
         raise UsageError(f"--weights: {weights!r} is not a preset ({', '.join(PRESETS)})")
     if net == "paper":
@@ -350,7 +413,7 @@ def train(
                       dagger_rounds=dagger_rounds, dagger_rooms=dagger_rooms, elbow_reward=elbow_reward,
                       drop=tuple(drop), eval_every=eval_every, eval_rooms=eval_rooms, learning_rate=learning_rate,
                       gamma=gamma, ent_coef=ent_coef, clip_range=clip_range, checkpoint_every=checkpoint_every,
-                      rooms=rooms)
+                      rooms=rooms, n_envs=envs)
     out = out or Path("models") / f"drl-{weights}.zip"
     with _progress(max(timesteps, 2), "train PPO") as bar:
         task = bar.add_task("train", total=timesteps)
@@ -359,7 +422,7 @@ def train(
             bar.update(task, completed=done)
 
         meta = run_training(cfg, out, resume=resume, log=lambda line: bar.console.print(line, markup=False),
-                            progress=progress)
+                            progress=progress, backend=backend, address=address)
     fe = meta["final_eval"]
     _err(f"wrote {out} (selected at {meta['selected_at_timesteps']:,} PPO steps): success {fe['success_rate']:.0%}, "
          f"cost x{fe['cost_ratio'] or float('nan'):.3f} of A* on {eval_rooms} evaluation rooms, "

@@ -496,8 +496,12 @@ def scene_from_dict(doc: Any, path: str = "<scene>", sha: Optional[str] = None) 
 
 def load_scene(path) -> Scene:
     """Read and validate a scene file; `Scene.sha256` is the hash of its bytes."""
-    data = read_bytes(path)
-    return scene_from_dict(parse_yaml(data, str(path)), str(path), hashlib.sha256(data).hexdigest())
+    return scene_from_bytes(read_bytes(path), str(path))
+
+
+def scene_from_bytes(data: bytes, path: str) -> Scene:
+    """A scene file's bytes, read elsewhere (by a Ray driver for its workers), validated as load_scene does."""
+    return scene_from_dict(parse_yaml(data, path), path, hashlib.sha256(data).hexdigest())
 
 
 def _num(v: float) -> float:

@@ -37,9 +37,12 @@ def score_layout(layout_path: str, scene_path: Optional[str] = None) -> list[Rou
     return score_routes(layout_scene(layout, layout_path, scene_path), layout, layout_path)
 
 
-def score_routes(scene: Scene, layout: Layout, layout_path: str = "<layout>") -> list[RouteScore]:
+def score_routes(scene: Scene, layout: Layout, layout_path: str = "<layout>",
+                 problems_of: Optional[SceneProblems] = None) -> list[RouteScore]:
+    """Score a layout's routes on its scene; `problems_of`, the scene's SceneProblems where already built (a
+    Ray worker gets it from the object store, shared by every layout of that scene), is only read."""
     ids = [p.id for p in scene.pipes]
-    problems_of = SceneProblems(scene)
+    problems_of = problems_of or SceneProblems(scene)
     index = {p.id: n for n, p in enumerate(scene.pipes)}
     ports_by_id = {p.id: problems_of.ports[n] for n, p in enumerate(scene.pipes)}
     order = [r.pipe for r in layout.routes if r.pipe in ports_by_id]

@@ -3,6 +3,8 @@ from __future__ import annotations
 import os
 
 os.environ.setdefault("PYOPENGL_PLATFORM", "osmesa")  # before any test module imports pyrender or OpenGL
+# Test clusters' nodes, and their drivers, on the loopback address only (Ray reads this when it is imported).
+os.environ["RAY_ENABLE_WINDOWS_OR_OSX_CLUSTER"] = "0"
 
 from pathlib import Path  # noqa: E402
 
@@ -48,3 +50,24 @@ class Run:
 @pytest.fixture
 def cli() -> Run:
     return Run()
+
+
+@pytest.fixture(scope="session")
+def ray_cluster():
+    """A real two-node Ray cluster on this machine (ray.cluster_utils.Cluster: a head and a worker node, one CPU
+    each, on the loopback address), with this process connected as its driver; shut down after the session.
+    Tests that use it are marked xdist_group("ray"), so one test worker starts it."""
+    ray = pytest.importorskip("ray", reason="Ray is not installed (make installs pipetool[ray])")
+    from ray.cluster_utils import Cluster
+
+    os.environ.setdefault("RAY_DEDUP_LOGS", "0")
+    cluster = Cluster(initialize_head=True, head_node_args={"num_cpus": 1, "node_ip_address": "127.0.0.1",
+                                                            "include_dashboard": False})
+    cluster.add_node(num_cpus=1, node_ip_address="127.0.0.1")
+    cluster.wait_for_nodes()
+    ray.init(address=cluster.address, log_to_driver=False, _node_ip_address="127.0.0.1")
+    try:
+        yield cluster
+    finally:
+        ray.shutdown()
+        cluster.shutdown()

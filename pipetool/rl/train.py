@@ -97,12 +97,12 @@ def _collect(args) -> tuple[np.ndarray, np.ndarray, np.ndarray, int, int]:
     Returns (obs, masks, expert moves, rooms, rooms where the driver reached the end).
     """
     seeds, cfg, policy, eps, stage = args
-    rng = np.random.default_rng(seeds[0])
     w = cfg.weights()  # the expert minimizes the cost the reward is derived from
     _, we, _, _ = integer_weights(w)
     obs, masks, acts = [], [], []
     reached = 0
     for seed in seeds:
+        rng = np.random.default_rng(seed)  # per room, so the data does not depend on how rooms are split up
         task = RoutingTask.for_pipe(train_room(cfg.rooms, int(seed), stage), 0, cfg.drop)
         # The expert's field ignores a minimum slope (its max_run): where the mask forces a move down, the
         # label is the best of what is allowed.
@@ -136,13 +136,25 @@ def _collect(args) -> tuple[np.ndarray, np.ndarray, np.ndarray, int, int]:
             np.array(acts, dtype=np.int64), len(seeds), reached)
 
 
+def _collect_task(seeds, cfg, policy, eps, stage):
+    """_collect as a Ray task: Ray resolves the policy's object-store reference only in top-level arguments."""
+    return _collect((seeds, cfg, policy, eps, stage))
+
+
 def collect(n_rooms: int, cfg: TrainConfig, rng: np.random.Generator, policy: Optional[NumpyPolicy], eps: float,
-            workers: int = 2, stage: float = 1.0):
-    """_collect over n_rooms fresh rooms (at curriculum `stage`), split across worker processes (the
-    expert's field is the cost)."""
+            workers: int = 2, stage: float = 1.0, ray=None):
+    """_collect over n_rooms fresh rooms (at curriculum `stage`), split across worker processes, or with
+    `ray` (connected) across Ray tasks, 4 per CPU of the cluster (the expert's field is the cost). The same
+    rooms and labels either way."""
     seeds = rng.integers(2**31 - 1, size=n_rooms)
+    if ray is not None:
+        workers = 4 * max(1, int(ray.cluster_resources().get("CPU", 1)))
     chunks = [(c, cfg, policy, eps, stage) for c in np.array_split(seeds, max(1, min(workers, n_rooms))) if len(c)]
-    if workers > 1 and len(chunks) > 1:
+    if ray is not None:
+        task = ray.remote(num_cpus=1, max_retries=3)(_collect_task)
+        pol = ray.put(policy)  # once, not with every task
+        parts = ray.get([task.remote(c, cfg, pol, eps, stage) for c, cfg, _, eps, stage in chunks])
+    elif workers > 1 and len(chunks) > 1:
         from ..workers import worker_pool  # workers that die with this process and leave Ctrl-C to it
 
         with worker_pool(len(chunks)) as pool:
@@ -442,7 +454,23 @@ def _machine() -> dict:
 
 
 def train(cfg: TrainConfig, out: Path, resume: Optional[Path] = None,
-          log: Callable[[str], None] = print, progress: Optional[Callable[[int, int], None]] = None) -> dict:
+          log: Callable[[str], None] = print, progress: Optional[Callable[[int, int], None]] = None,
+          backend: str = "local", address: Optional[str] = None) -> dict:
+    """`_train` on this machine (backend local: cfg.n_envs environments stepped in this process, the warm
+    start's data collected by 2 worker processes), or with backend ray on a Ray cluster (pipetool.cluster.session
+    with `address`): the environments in Ray actors (rayenv.RayVecEnv) and the collection in Ray tasks. Both
+    train on the same rooms with the same seeds."""
+    if backend == "local":
+        return _train(cfg, out, resume, log, progress, None)
+    from ..cluster import session
+
+    check_writable(Path(out))
+    with session(address) as ray:
+        return _train(cfg, out, resume, log, progress, ray)
+
+
+def _train(cfg: TrainConfig, out: Path, resume: Optional[Path], log: Callable[[str], None],
+           progress: Optional[Callable[[int, int], None]], ray) -> dict:
     """Train and write `out` (a pipetool/model-2 zip holding its metadata), a readable copy of the metadata
     (.yaml) and the evaluation log (.log.csv). Returns the metadata.
 
@@ -475,7 +503,12 @@ def train(cfg: TrainConfig, out: Path, resume: Optional[Path] = None,
             return env
         return f
 
-    venv = DummyVecEnv([make(i) for i in range(cfg.n_envs)])
+    if ray is None:
+        venv = DummyVecEnv([make(i) for i in range(cfg.n_envs)])
+    else:
+        from .rayenv import RayVecEnv
+
+        venv = RayVecEnv([make(i) for i in range(cfg.n_envs)])
     evalset = EvalSet.build(cfg.eval_rooms, cfg.preset, cfg.drop, rooms=cfg.rooms)
     model = _new_model(cfg, venv)
     rows: list[dict] = []
@@ -510,7 +543,7 @@ def train(cfg: TrainConfig, out: Path, resume: Optional[Path] = None,
     if resumed is None:
         if cfg.bc_rooms:
             t = time.perf_counter()
-            obs, masks, acts, _ = collect(cfg.bc_rooms, cfg, rng, None, 0.0, stage=0.0)
+            obs, masks, acts, _ = collect(cfg.bc_rooms, cfg, rng, None, 0.0, stage=0.0, ray=ray)
             log(f"warm start: {len(acts):,} A* moves from {cfg.bc_rooms} rooms in {time.perf_counter() - t:.0f} s")
             behaviour_clone(model, (obs, masks, acts), cfg, cfg.bc_epochs, log)
             record("bc", 0, NumpyPolicy.from_sb3(model, cfg.preset, cfg.drop))
@@ -518,7 +551,7 @@ def train(cfg: TrainConfig, out: Path, resume: Optional[Path] = None,
                 t = time.perf_counter()
                 pol = NumpyPolicy.from_sb3(model, cfg.preset, cfg.drop)
                 o2, m2, a2, ok = collect(cfg.dagger_rooms, cfg, rng, pol, cfg.dagger_eps,
-                                         stage=(k + 1) / cfg.dagger_rounds)
+                                         stage=(k + 1) / cfg.dagger_rounds, ray=ray)
                 obs, masks, acts = np.concatenate([obs, o2]), np.concatenate([masks, m2]), np.concatenate([acts, a2])
                 log(f"dagger round {k + 1}/{cfg.dagger_rounds}: policy reached the end in {ok:.0%} of "
                     f"{cfg.dagger_rooms} rooms, +{len(a2):,} labelled states in {time.perf_counter() - t:.0f} s")
