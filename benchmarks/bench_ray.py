@@ -1,8 +1,8 @@
 """`make bench-ray`: what Ray costs on this machine, and what a cluster would give.
 
 1. Routing 200 paper rooms (gen --seed 2024, the rooms of make reproduce), as fresh `pipetool route` processes:
-   --jobs 1, --jobs 2, --backend ray connected to a running cluster (`ray start --head` on this machine, 2 CPUs,
-   the way a cluster is used), and --backend ray alone (it starts and stops a Ray instance for the run). Each
+   --jobs 1, --jobs 2, --backend ray connected to a running cluster (a head node of 2 CPUs on this machine,
+   started as `ray start --head` starts one, the way a cluster is used), and --backend ray alone (it starts and stops a Ray instance for the run). Each
    --repeats times, in turn, the median kept. Ray's overhead is its median over --jobs 2's. The layouts of every
    run are checked equal, apart from their time fields.
 2. Training throughput: MaskablePPO's steps per second (the training config, 2 environments) with the
@@ -31,7 +31,6 @@ os.environ.setdefault("NUMBA_NUM_THREADS", "1")
 ROOT = Path(__file__).resolve().parents[1]
 BIN = Path(sys.executable).parent
 PIPETOOL = str(BIN / "pipetool")
-RAY = str(BIN / "ray")
 RESULTS = ROOT / "benchmarks" / "results"
 
 
@@ -55,14 +54,13 @@ def untimed(folder: Path) -> dict:
     return out
 
 
-def start_head(tmp: Path) -> str:
-    port = 6390
-    subprocess.run([RAY, "stop", "--force"], capture_output=True)
-    p = subprocess.run([RAY, "start", "--head", "--node-ip-address", "127.0.0.1", f"--port={port}", "--num-cpus",
-                        "2", "--include-dashboard", "false", "--disable-usage-stats"], capture_output=True, text=True)
-    if p.returncode != 0:
-        sys.exit(f"ray start failed:\n{p.stderr[-2000:]}")
-    return f"127.0.0.1:{port}"
+def start_head():
+    """A running one-node cluster of 2 CPUs, as `ray start --head` makes one, of this process's own (stopping
+    it stops only its processes, not other Ray instances on the machine)."""
+    from ray.cluster_utils import Cluster
+
+    return Cluster(initialize_head=True, head_node_args={"num_cpus": 2, "node_ip_address": "127.0.0.1",
+                                                         "include_dashboard": False})
 
 
 def bench_route(n: int, repeats: int, methods: list[str]) -> dict:
@@ -72,7 +70,8 @@ def bench_route(n: int, repeats: int, methods: list[str]) -> dict:
         scenes = tmp / "scenes"
         run([PIPETOOL, "gen", "--n", str(n), "--seed", "2024", "--out", str(scenes)])
         files = sorted(str(p) for p in scenes.glob("*.yaml"))
-        address = start_head(tmp)
+        head = start_head()
+        address = head.address
         try:
             for method in methods:
                 variants = {
@@ -103,13 +102,13 @@ def bench_route(n: int, repeats: int, methods: list[str]) -> dict:
                 if not same:
                     sys.exit(f"{method}: the layouts differ between backends")
         finally:
-            subprocess.run([RAY, "stop", "--force"], capture_output=True)
+            head.shutdown()
     return out
 
 
 def bench_training(steps: int) -> dict:
-    """PPO steps/s with 2 envs, local against Ray actors, and the warm start's collection, on the training
-    config (seeded as training seeds them)."""
+    """PPO steps/s with 2 and 8 envs, local against Ray actors, and the warm start's collection, on the
+    training config (seeded as training seeds them)."""
     from dataclasses import replace
 
     import numpy as np

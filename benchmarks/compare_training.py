@@ -110,7 +110,8 @@ def main() -> None:
     if args.only is not None and not args.summary:
         resume = OUT / "warm.ckpt.zip" if args.only == "warm+ppo" else None  # the warm start on disk
         train(VARIANTS[args.only], OUT / f"{args.only}.zip", resume=resume,
-              log=lambda line: print(f"[{args.only}] {line}", flush=True), backend="local")
+              log=lambda line: print(f"[{args.only}] {line}", flush=True), backend=args.backend,
+              address=args.address or None)
     elif not args.summary:  # warm+ppo continues from warm's checkpoint: the same warm start, once
         train_variants({n: Variant(c, "warm" if n == "warm+ppo" else None) for n, c in VARIANTS.items()}, OUT,
                        args.backend, args.address or None, log=lambda line: print(line, flush=True),

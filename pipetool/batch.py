@@ -90,10 +90,13 @@ def route_rows(layout) -> tuple:
 
 def up_to_date(scene_path: str, out: Optional[str], method: str, weights: Weights) -> Optional[SceneResult]:
     """For --resume: the SceneResult of the layout already at `out` when it was routed on these very scene
-    bytes (its scene_sha256), with this method and these weights; None when it must be routed (missing,
-    unreadable, or routed otherwise). A scene that cannot be read is routed, so that its error is reported."""
+    bytes (its scene_sha256), with this method and these weights, by this pipetool version; None when it must be
+    routed (missing, unreadable, or routed otherwise). The solver's other options (a model, the beam, the
+    fallback, the tree method) are not in the layout, so not compared. A scene that cannot be read is routed, so
+    that its error is reported."""
     import hashlib
 
+    from . import __version__
     from .fileio import parse_yaml, read_bytes
     from .layout import load_layout
 
@@ -103,7 +106,7 @@ def up_to_date(scene_path: str, out: Optional[str], method: str, weights: Weight
         data = read_bytes(scene_path)
         layout = load_layout(out)
         if (layout.scene_sha256 != hashlib.sha256(data).hexdigest() or layout.method != method
-                or layout.weights.as_dict() != weights.as_dict()):
+                or layout.weights.as_dict() != weights.as_dict() or layout.pipetool_version != __version__):
             return None
         doc = parse_yaml(data, scene_path)
     except PipetoolError:

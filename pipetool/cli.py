@@ -199,7 +199,8 @@ def route(
     backend: str = typer.Option("local", "--backend", help="Where the scenes are routed: " + _BACKEND_HELP),
     address: Optional[str] = typer.Option(None, "--address", help=_ADDRESS_HELP),
     resume: bool = typer.Option(False, "--resume", help="Skip each scene whose layout in --out was routed on "
-                                "this very scene file (its hash) with the same --method and --weights."),
+                                "this very scene file (its hash) with the same --method, --weights and pipetool "
+                                "version (not compared: --model, --beam, --topk, --fallback, --tree)."),
     beam: int = typer.Option(DEFAULT_BEAM, "--beam", help="With --method drl: routes kept side by side at each "
                              "step (1: the policy's greedy rollout)."),
     topk: int = typer.Option(DEFAULT_TOPK, "--topk", help="With --method drl: the policy's likeliest moves each "
@@ -377,7 +378,8 @@ def train(
                                           "for --timesteps more steps, keeping its evaluation history; --weights, "
                                           "--net, --drop and --elbow-reward must be the checkpoint's."),
     envs: int = typer.Option(TrainConfig.n_envs, "--envs", min=1, max=1024, help="Environments PPO steps together "
-                             "(local: in this process; ray: one Ray actor each)."),
+                             "(local: in this process; ray: in Ray actors, one per CPU of the cluster, each "
+                             "stepping its share)."),
     backend: str = typer.Option("local", "--backend", help="Where training runs: local, or ray (PPO's "
                                 "environments in Ray actors, the warm start's data collected by Ray tasks; "
                                 "pip install 'pipetool[ray]'; see --address)."),

@@ -88,6 +88,12 @@ def _cpus(ray) -> int:
     return max(1, int(ray.cluster_resources().get("CPU", 1)))
 
 
+def _gave_up(e: Exception) -> PipetoolError:
+    first = (str(e).strip().splitlines() or [type(e).__name__])[0]
+    return PipetoolError(f"the Ray task failed {RETRIES + 1} times, its worker or node dying "
+                         f"({type(e).__name__}: {first[:200]})")
+
+
 def _run(ray, fn, args: Sequence[tuple], on_done: Callable[[int, object], None], name: str) -> None:
     """Run fn(*args[i]) as Ray tasks, at most WINDOW per CPU in flight, and call on_done(i, result) as each
     returns, in the order they finish. A task that still fails after RETRIES re-runs gives on_done(i, error)
@@ -111,11 +117,15 @@ def _run(ray, fn, args: Sequence[tuple], on_done: Callable[[int, object], None],
                 try:
                     result = ray.get(ref)
                 except ray.exceptions.RayTaskError as e:
-                    raise e.as_instanceof_cause() from None
+                    cause = getattr(e, "cause", None)
+                    if isinstance(cause, PipetoolError):
+                        result = cause
+                    elif isinstance(cause, ray.exceptions.RayError):  # an input task it needed failed for good
+                        result = _gave_up(cause)
+                    else:  # a bug in pipetool: its traceback, as the local run shows it
+                        raise e.as_instanceof_cause() from None
                 except ray.exceptions.RayError as e:  # the worker or node died more than RETRIES times
-                    first = (str(e).strip().splitlines() or [type(e).__name__])[0]
-                    result = PipetoolError(f"the Ray task failed {RETRIES + 1} times ({type(e).__name__}: "
-                                           f"{first[:200]})")
+                    result = _gave_up(e)
                 on_done(i, result)
     except BaseException:
         for ref in pending:
@@ -138,9 +148,11 @@ def _route_task(scene_path: str, data: bytes, solver, weights, out: Optional[str
 
 
 def route_files_ray(scenes: Sequence[str], solver, weights, targets: Sequence[Optional[str]], address: Optional[str],
-                    advance: Optional[Callable[[], None]] = None, done: Optional[dict] = None) -> list:
+                    advance: Optional[Callable[[], None]] = None, done: Optional[dict] = None,
+                    on_result: Optional[Callable[[object], None]] = None) -> list:
     """batch.route_files on Ray: one task per scene; the driver writes each layout atomically as it returns.
-    `done` maps scene index -> SceneResult of scenes skipped (route --resume). Results in the scenes' order."""
+    `done` maps scene index -> SceneResult of scenes skipped (route --resume). Results in the scenes' order;
+    on_result(SceneResult) is called as each scene is done (after its layout is written)."""
     from dataclasses import replace
 
     from .batch import SceneResult
@@ -167,12 +179,19 @@ def route_files_ray(scenes: Sequence[str], solver, weights, targets: Sequence[Op
         if isinstance(r, PipetoolError):
             r = SceneResult(scenes[i], error=f"{scenes[i]}: {r}", code=r.exit_code)
         elif r.error is None and targets[i] is not None:
-            write_atomic(targets[i], r.text)
-            r = replace(r, out=targets[i], text=None)
+            try:
+                write_atomic(targets[i], r.text)
+                r = replace(r, out=targets[i], text=None)
+            except PipetoolError as e:  # as the local run: that scene's error, the others still written
+                r = SceneResult(scenes[i], error=str(e), code=e.exit_code)
         results[i] = r
+        if on_result:
+            on_result(r)
         if advance:
             advance()
 
+    if not todo:  # all resumed, or unreadable: no cluster needed
+        return results
     with session(address) as ray:
         ref = ray.put(solver)  # once: every task reads it from the object store
         _run(ray, _route_task, [(s, data, ref, weights, targets[i]) for i, (s, data) in zip(todo, args)],
@@ -241,17 +260,18 @@ def score_files_ray(layouts: Sequence[str], scene_path: Optional[str], address: 
         if advance:
             advance()
 
-    with session(address) as ray:
-        prepared: dict = {}
-        for _, _, spath in parsed:
-            if spath not in prepared:
-                try:
-                    prepared[spath] = ray.remote(num_cpus=1, max_retries=RETRIES)(_prepare_task).remote(
-                        read_bytes(spath), spath)
-                except PipetoolError as e:
-                    prepared[spath] = ray.put(e)
-        _run(ray, _score_task, [(lay, layouts[i], spath, prepared[spath]) for i, lay, spath in parsed],
-             on_done, "score")
+    if parsed:
+        with session(address) as ray:
+            prepared: dict = {}
+            prepare = ray.remote(num_cpus=1, max_retries=RETRIES)(_prepare_task)
+            for _, _, spath in parsed:
+                if spath not in prepared:
+                    try:
+                        prepared[spath] = prepare.remote(read_bytes(spath), spath)
+                    except PipetoolError as e:
+                        prepared[spath] = ray.put(e)
+            _run(ray, _score_task, [(lay, layouts[i], spath, prepared[spath]) for i, lay, spath in parsed],
+                 on_done, "score")
     if errors:
         raise errors[min(errors)]
     return [s for r in results for s in r]

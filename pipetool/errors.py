@@ -22,6 +22,9 @@ class InputError(PipetoolError):
         one = lambda t: t.replace("\r", "\\r").replace("\n", "\\n")  # noqa: E731
         super().__init__("\n".join(f"{one(self.path)}: {one(p)}" for p in self.problems))
 
+    def __reduce__(self):  # pickled back from a Ray worker: rebuilt from its own arguments
+        return type(self), (self.path, self.problems)
+
 
 class OutputError(PipetoolError):
     """An output could not be written (nothing was left half-written)."""

@@ -59,10 +59,10 @@ def test_route_on_two_nodes_matches_the_local_run(ray_cluster, scenes, local_lay
     assert not list(out.glob(".*")), "no temp file left behind"
 
 
-def test_a_node_killed_mid_run_loses_nothing(ray_cluster, scenes, local_layouts, tmp_path):
-    """A third node joins; once tasks have finished on it, it is removed (its raylet and workers killed) with
-    tasks still in flight. Ray re-runs them on the other nodes: all 20 layouts are written, whole and equal to
-    the local run's."""
+def test_a_node_killed_mid_run_loses_nothing(ray_cluster, scenes, local_layouts, tmp_path, capfd):
+    """A third node joins; once routes have come back from it, it is removed (its raylet and workers killed)
+    with routes still in flight there. Ray re-runs them on the other nodes (and says so): all 60 layouts are
+    written, whole and equal to the local run's."""
     from pipetool.batch import layout_targets
     from pipetool.cluster import route_files_ray
     from pipetool.methods import make_solver
@@ -86,18 +86,22 @@ def test_a_node_killed_mid_run_loses_nothing(ray_cluster, scenes, local_layouts,
     out = tmp_path / "ray"
     targets = [str(out / f"{i:02d}_{Path(s).stem}.layout.yaml") for i, s in enumerate(names)]
     out.mkdir()
-    state = {"done": 0, "removed_at": None}
+    state = {"done": 0, "there": 0, "removed_at": None}
 
-    def advance():
+    def on_result(r):
         state["done"] += 1
-        if state["removed_at"] is None and state["done"] >= 12:
+        state["there"] += r.node == doomed
+        if state["removed_at"] is None and state["there"] >= 2 and state["done"] >= 6:
             state["removed_at"] = state["done"]
             ray_cluster.remove_node(extra)
 
+    capfd.readouterr()
     results = route_files_ray(names, make_solver("astar"), PRESETS["length+elbow+install"], targets,
-                              ray_cluster.address, advance=advance)
-    assert state["removed_at"] is not None and state["removed_at"] < len(names)
+                              ray_cluster.address, on_result=on_result)
+    assert state["removed_at"] is not None and state["removed_at"] < len(names) - 10, state
     assert all(r.error is None for r in results), [r.error for r in results if r.error]
+    said = capfd.readouterr()
+    assert "will be retried" in said.out + said.err, "no route was re-run: the node had none in flight"
     assert not any(n["NodeID"] == doomed and n["Alive"] for n in ray.nodes())
     ran_there = sum(r.node == doomed for r in results)
     assert ran_there >= 1, "no task ran on the node before it was removed: the test proved nothing"
@@ -155,14 +159,30 @@ def test_score_and_gen_match_the_local_run(ray_cluster, scenes, local_layouts, t
     there = cli("score", *layouts, "--json", "--backend", "ray", "--address", ray_cluster.address)
     assert here.exit_code == there.exit_code == 0, there.output
     assert json.loads(there.stdout) == json.loads(here.stdout)
-    # A tampered layout is refused by both, with the same first error.
+    # Bad input is refused by both with the same one-line error: a tampered route, a scene changed since it was
+    # routed, a scene that no longer parses (errors raised in the workers come back whole).
+    import shutil
+
     doc = yaml.safe_load(layouts[0].read_text())
     doc["routes"][0]["cells"][1][2] += 1
     broken = tmp_path / "broken.layout.yaml"
     broken.write_text(yaml.safe_dump(doc))
-    here = cli("score", broken, layouts[1], "--json")
-    there = cli("score", broken, layouts[1], "--json", "--backend", "ray", "--address", ray_cluster.address)
-    assert here.exit_code == there.exit_code == 1
+    scene = tmp_path / "moved.yaml"
+    shutil.copy(doc["scene"], scene)
+    doc = yaml.safe_load(layouts[1].read_text())
+    doc["scene"] = str(scene)
+    changed = tmp_path / "changed.layout.yaml"
+    changed.write_text(yaml.safe_dump(doc))
+    for case, edit in (("tampered", None), ("changed", "\n# edited\n"), ("unparsable", "pipes: [\n")):
+        if edit:
+            scene.write_text(scene.read_text() + edit)
+        target = broken if case == "tampered" else changed
+        here = cli("score", target, layouts[2], "--json")
+        there = cli("score", target, layouts[2], "--json", "--backend", "ray", "--address", ray_cluster.address)
+        assert here.exit_code == there.exit_code == 1, (case, there.output)
+        errors = lambda r: [line for line in r.output.splitlines() if line.startswith("Error:")]  # noqa: E731
+        assert errors(there) == errors(here) and errors(here), (case, there.output)
+        assert "Traceback" not in there.output and "Ray" not in there.output, case
     g1, g2 = tmp_path / "g1", tmp_path / "g2"
     assert cli("gen", "--n", 30, "--seed", 5, "--out", g1).exit_code == 0
     r = cli("gen", "--n", 30, "--seed", 5, "--out", g2, "--backend", "ray", "--address", ray_cluster.address)

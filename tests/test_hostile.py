@@ -195,11 +195,12 @@ def _start_jobs(tmp_path: Path, scenes: list[str]):
     p = subprocess.Popen([*PIPETOOL, "route", *scenes, "--jobs", "2", "--out", str(out)], stderr=subprocess.PIPE,
                          text=True, start_new_session=True,
                          preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
-    deadline = time.time() + 60
+    deadline = time.time() + 180  # a loaded machine (a CI run beside other work) took over 60 s for the first
     while time.time() < deadline and not (out.exists() and any(out.iterdir()) and len(_children(p.pid)) >= 2):
         time.sleep(0.1)
     workers = _children(p.pid)
     assert len(workers) >= 2 and p.poll() is None, "the run ended before the test could stop it"
+    assert out.exists() and any(out.iterdir()), "no layout written in 180 s"
     return p, workers, out
 
 

@@ -28,6 +28,10 @@ from stable_baselines3.common.vec_env.util import dict_to_obs, obs_space_info
 MASKS = "action_masks"
 
 
+class EnvActorDied(RuntimeError):
+    """An actor of a RayVecEnv died: its envs' rollouts are gone."""
+
+
 def _worker_class() -> type:
     """The actor class: a list of environments, each stepped the way DummyVecEnv steps it, their action masks
     sent along with the observations. It is made inside this function, and refers to nothing of this module, so
@@ -224,7 +228,7 @@ class RayVecEnv(VecEnv):
                     dead.append(a)
             which = "; ".join(f"env{'s' if len(self.groups[a]) > 1 else ''} "
                               f"{', '.join(str(i) for i in self.groups[a])} (actor {a})" for a in dead) or "?"
-            raise RuntimeError(f"RayVecEnv: the Ray actor of {which} died ({type(err).__name__}); the rollout "
+            raise EnvActorDied(f"RayVecEnv: the Ray actor of {which} died ({type(err).__name__}); the rollout "
                                "cannot go on, restart training from its last checkpoint") from err
 
     def _warn_if_stuck(self, refs: list, after_s: float = 60.0) -> None:

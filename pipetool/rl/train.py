@@ -102,7 +102,9 @@ def _collect(args) -> tuple[np.ndarray, np.ndarray, np.ndarray, int, int]:
     obs, masks, acts = [], [], []
     reached = 0
     for seed in seeds:
-        rng = np.random.default_rng(seed)  # per room, so the data does not depend on how rooms are split up
+        # Per room, so the data does not depend on how the rooms are split up (2 processes, or Ray tasks), and
+        # apart from the stream that draws the room. (Until issue 16 it was one stream per chunk of rooms.)
+        rng = np.random.default_rng(np.random.SeedSequence([int(seed), 1]))
         task = RoutingTask.for_pipe(train_room(cfg.rooms, int(seed), stage), 0, cfg.drop)
         # The expert's field ignores a minimum slope (its max_run): where the mask forces a move down, the
         # label is the best of what is allowed.
@@ -581,8 +583,17 @@ def _train(cfg: TrainConfig, out: Path, resume: Optional[Path], log: Callable[[s
             return True
 
     t_ppo = time.perf_counter()
-    if cfg.timesteps > 0:
-        model.learn(total_timesteps=cfg.timesteps, callback=Hooks(), reset_num_timesteps=resumed is None)
+    try:
+        if cfg.timesteps > 0:
+            model.learn(total_timesteps=cfg.timesteps, callback=Hooks(), reset_num_timesteps=resumed is None)
+    except Exception as e:
+        if ray is None or type(e).__name__ != "EnvActorDied":
+            raise
+        from ..errors import PipetoolError
+
+        raise PipetoolError(f"{e}: the last checkpoint is {ckpt}; continue with --resume {ckpt}") from None
+    finally:
+        venv.close()  # the actors (Ray) go now, not when this process disconnects
     ppo_s = time.perf_counter() - t_ppo
     last = record("final", int(model.num_timesteps), NumpyPolicy.from_sb3(model, cfg.preset, cfg.drop))
     save_checkpoint()  # the last state, to resume from

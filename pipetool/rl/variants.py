@@ -69,7 +69,7 @@ def train_variants(variants: dict[str, Variant], folder: Path, backend: str = "l
     if backend == "local":
         for name, v in variants.items():
             start = ckpt_path(folder / f"{v.resume_from}.zip") if v.resume_from else None
-            train(v.cfg, folder / f"{name}.zip", resume=start, log=lambda line, n=name: log(f"[{name}] {line}"))
+            train(v.cfg, folder / f"{name}.zip", resume=start, log=lambda line, n=name: log(f"[{n}] {line}"))
         return
     from ..cluster import RETRIES, session
 
