@@ -150,8 +150,8 @@ def gen(
     address: Optional[str] = typer.Option(None, "--address", help=_ADDRESS_HELP),
 ) -> None:
     """Generate random rooms after the paper's rules (5-10 m by 5-10 m, 2.8-4 m high, beams and columns)."""
-    from .generate import generate_room
-    from .scene import save_scene
+    from .fileio import write_atomic
+    from .generate import room_files
 
     if not _plain_name(prefix):
         raise UsageError(f"--prefix: {excerpt(prefix)} must be a plain file name part: no '/', '\\', '..', "
@@ -168,10 +168,10 @@ def gen(
             from .cluster import gen_rooms_ray
 
             gen_rooms_ray(n, seed, cfg, prefix, out, address, advance=lambda k: bar.advance(task, k))
-        for i in range(n if backend == "local" else 0):
-            name = f"{prefix}_{i:04d}"
-            save_scene(generate_room(seed, i, cfg, name=name), out / f"{name}.yaml")
-            bar.advance(task)
+        else:
+            for name, text in room_files(seed, range(n), cfg, prefix):
+                write_atomic(out / f"{name}.yaml", text)
+                bar.advance(task)
     _err(f"wrote {n} scene(s) to {out}/")
 
 
@@ -246,18 +246,22 @@ def route(
                 done[i] = r
         if done:
             _err(f"--resume: {len(done)} of {len(names)} layout(s) already up to date, not routed again")
-    with _progress(len(scenes) - len(done), f"route {method}") as bar:
-        task = bar.add_task("route", total=len(scenes) - len(done))
-        if backend == "ray":
+    todo = [i for i in range(len(names)) if i not in done]
+    with _progress(len(todo), f"route {method}") as bar:
+        task = bar.add_task("route", total=len(todo))
+        scenes_todo, targets_todo = [names[i] for i in todo], [targets[i] for i in todo]
+        if not todo:
+            fresh = []
+        elif backend == "ray":
             from .cluster import route_files_ray
 
-            results = route_files_ray(names, solver, w, targets, address, advance=lambda: bar.advance(task),
-                                      done=done)
+            fresh = route_files_ray(scenes_todo, solver, w, targets_todo, address,
+                                    on_result=lambda r: bar.advance(task))
         else:
-            todo = [i for i in range(len(names)) if i not in done]
-            fresh = iter(route_files([names[i] for i in todo], solver, w, [targets[i] for i in todo], jobs,
-                                     advance=lambda: bar.advance(task), raise_errors=_state["debug"]))
-            results = [done[i] if i in done else next(fresh) for i in range(len(names))]
+            fresh = route_files(scenes_todo, solver, w, targets_todo, jobs, advance=lambda: bar.advance(task),
+                                raise_errors=_state["debug"])
+    fresh = iter(fresh)
+    results = [done[i] if i in done else next(fresh) for i in range(len(names))]
     bad_input = False
     times, failed, total = [], 0, 0
     for r in results:

@@ -148,31 +148,29 @@ def _route_task(scene_path: str, data: bytes, solver, weights, out: Optional[str
 
 
 def route_files_ray(scenes: Sequence[str], solver, weights, targets: Sequence[Optional[str]], address: Optional[str],
-                    advance: Optional[Callable[[], None]] = None, done: Optional[dict] = None,
                     on_result: Optional[Callable[[object], None]] = None) -> list:
     """batch.route_files on Ray: one task per scene; the driver writes each layout atomically as it returns.
-    `done` maps scene index -> SceneResult of scenes skipped (route --resume). Results in the scenes' order;
-    on_result(SceneResult) is called as each scene is done (after its layout is written)."""
+    Results in the scenes' order; on_result(SceneResult) is called as each scene is done (after its layout is
+    written)."""
     from dataclasses import replace
 
     from .batch import SceneResult
     from .fileio import read_bytes, write_atomic
 
-    done = dict(done or {})
-    results: list = [done.get(i) for i in range(len(scenes))]
+    results: list = [None] * len(scenes)
+
+    def finish(i: int, r) -> None:
+        results[i] = r
+        if on_result:
+            on_result(r)
+
     todo, args = [], []
-    for i, (s, t) in enumerate(zip(scenes, targets)):
-        if results[i] is not None:
-            continue
+    for i, s in enumerate(scenes):
         try:
-            data = read_bytes(s)  # read here: the workers need no access to the driver's files
+            args.append((s, read_bytes(s)))  # read here: the workers need no access to the driver's files
+            todo.append(i)
         except PipetoolError as e:
-            results[i] = SceneResult(s, error=str(e), code=e.exit_code)
-            if advance:
-                advance()
-            continue
-        todo.append(i)
-        args.append((s, data))
+            finish(i, SceneResult(s, error=str(e), code=e.exit_code))
 
     def on_done(j: int, r) -> None:
         i = todo[j]
@@ -184,18 +182,13 @@ def route_files_ray(scenes: Sequence[str], solver, weights, targets: Sequence[Op
                 r = replace(r, out=targets[i], text=None)
             except PipetoolError as e:  # as the local run: that scene's error, the others still written
                 r = SceneResult(scenes[i], error=str(e), code=e.exit_code)
-        results[i] = r
-        if on_result:
-            on_result(r)
-        if advance:
-            advance()
+        finish(i, r)
 
-    if not todo:  # all resumed, or unreadable: no cluster needed
-        return results
-    with session(address) as ray:
-        ref = ray.put(solver)  # once: every task reads it from the object store
-        _run(ray, _route_task, [(s, data, ref, weights, targets[i]) for i, (s, data) in zip(todo, args)],
-             on_done, "route")
+    if todo:  # else every scene was unreadable: no cluster needed
+        with session(address) as ray:
+            ref = ray.put(solver)  # once: every task reads it from the object store
+            _run(ray, _route_task, [(s, data, ref, weights, targets[i]) for i, (s, data) in zip(todo, args)],
+                 on_done, "route")
     return results
 
 
@@ -208,12 +201,9 @@ def _prepare_task(data: bytes, scene_path: str):
     from .scene import scene_from_bytes
 
     try:
-        problems = SceneProblems(scene_from_bytes(data, scene_path))
+        return SceneProblems(scene_from_bytes(data, scene_path)).build_shared()
     except PipetoolError as e:
         return e
-    for fp in set(problems.fps):
-        problems._shared(fp)
-    return problems
 
 
 def _score_task(layout, layout_path: str, scene_path: str, problems):
@@ -234,19 +224,14 @@ def score_files_ray(layouts: Sequence[str], scene_path: Optional[str], address: 
     """scoring.score_layout over many layouts on Ray: one task per scene builds its grids and fields into the
     object store, one task per layout scores against them. RouteScores in the layouts' order; the first bad
     layout's error is raised after all have run, as the local run raises it."""
-    from .errors import InputError
-    from .fileio import excerpt, read_bytes
-    from .layout import _exists, load_layout, resolve_scene_path
+    from .fileio import read_bytes
+    from .layout import existing_scene_path, load_layout
 
     parsed, errors = [], {}
     for i, p in enumerate(layouts):
         try:
             lay = load_layout(p)
-            spath = scene_path or str(resolve_scene_path(lay, p))
-            if not _exists(Path(spath)):  # as layout.layout_scene says it
-                raise InputError(p, f"scene: {excerpt(lay.scene)} not found (looked in the working directory "
-                                    f"and beside the layout)")
-            parsed.append((i, lay, spath))
+            parsed.append((i, lay, str(existing_scene_path(lay, p, scene_path))))
         except PipetoolError as e:
             errors[i] = e
     results: list = [None] * len(layouts)
@@ -280,14 +265,9 @@ def score_files_ray(layouts: Sequence[str], scene_path: Optional[str], address: 
 # --- gen -----------------------------------------------------------------------------------------------------
 
 def _gen_task(seed: int, indices: Sequence[int], cfg, prefix: str) -> list[tuple[str, str]]:
-    from .generate import generate_room
-    from .scene import dump_scene
+    from .generate import room_files
 
-    out = []
-    for i in indices:
-        name = f"{prefix}_{i:04d}"
-        out.append((name, dump_scene(generate_room(seed, i, cfg, name=name))))
-    return out
+    return list(room_files(seed, indices, cfg, prefix))
 
 
 def gen_rooms_ray(n: int, seed: int, cfg, prefix: str, folder, address: Optional[str],

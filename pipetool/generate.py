@@ -155,6 +155,16 @@ def _ports_fit(scene: Scene, blocked, pipe: Pipe) -> bool:
     return not (forbidden[ports[0].ijk] or forbidden[ports[1].ijk])
 
 
+def room_files(seed: int, indices, cfg: GenConfig, prefix: str):
+    """(name, scene file text) of each room index of the series `seed`, named PREFIX_0000 and so on: what
+    `pipetool gen` writes, locally or from Ray tasks."""
+    from .scene import dump_scene
+
+    for i in indices:
+        name = f"{prefix}_{i:04d}"
+        yield name, dump_scene(generate_room(seed, i, cfg, name=name))
+
+
 def generate_room(seed: int, index: int, cfg: GenConfig = GenConfig(), name: str | None = None) -> Scene:
     """Room `index` of the series `seed`: the same pair always gives the same room, whatever n is."""
     from scipy import ndimage

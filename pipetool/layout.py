@@ -256,13 +256,19 @@ def check_scene(layout: Layout, layout_path: str, scene: Scene, scene_path: Opti
                                       f"{', '.join(scene.supports)}; route it again")
 
 
-def layout_scene(layout: Layout, layout_path: str, scene_path: Optional[str] = None) -> Scene:
-    """The scene a layout was routed on (`scene_path`, else the one it names), checked with check_scene: the
-    one place score, render and export load it."""
+def existing_scene_path(layout: Layout, layout_path: str, scene_path: Optional[str] = None) -> Path:
+    """`scene_path`, else the scene file the layout names (resolve_scene_path); an InputError if it is not there."""
     spath = Path(scene_path) if scene_path else resolve_scene_path(layout, layout_path)
     if not _exists(spath):
         raise InputError(layout_path, f"scene: {excerpt(layout.scene)} not found (looked in the working directory "
                                       f"and beside the layout)")
+    return spath
+
+
+def layout_scene(layout: Layout, layout_path: str, scene_path: Optional[str] = None) -> Scene:
+    """The scene a layout was routed on (`scene_path`, else the one it names), checked with check_scene: the
+    one place score, render and export load it."""
+    spath = existing_scene_path(layout, layout_path, scene_path)
     scene = load_scene(spath)
     check_scene(layout, layout_path, scene, str(spath))
     return scene

@@ -154,6 +154,13 @@ class SceneProblems:
         self._memo: OrderedDict[int, dict] = OrderedDict()
         self._zones: dict[Footprint, tuple] = {}
 
+    def build_shared(self) -> "SceneProblems":
+        """Build every footprint's grid and installation field now (they are otherwise made when first asked
+        for): before this object is sent to where many layouts read it."""
+        for fp in set(self.fps):
+            self._shared(fp)
+        return self
+
     def _shared(self, fp: Footprint) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """The footprint's grid before any port, its support cells and its d (computed once)."""
         if fp not in self._d_of:

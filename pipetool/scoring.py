@@ -40,7 +40,8 @@ def score_layout(layout_path: str, scene_path: Optional[str] = None) -> list[Rou
 def score_routes(scene: Scene, layout: Layout, layout_path: str = "<layout>",
                  problems_of: Optional[SceneProblems] = None) -> list[RouteScore]:
     """Score a layout's routes on its scene; `problems_of`, the scene's SceneProblems where already built (a
-    Ray worker gets it from the object store, shared by every layout of that scene), is only read."""
+    Ray worker gets it from the object store, its grids and fields shared read-only by every layout of that
+    scene)."""
     ids = [p.id for p in scene.pipes]
     problems_of = problems_of or SceneProblems(scene)
     index = {p.id: n for n, p in enumerate(scene.pipes)}

@@ -13,7 +13,7 @@ from typing import Callable, Optional
 
 import numpy as np
 
-from ..errors import InputError, OutputError
+from ..errors import InputError, OutputError, PipetoolError
 from ..fileio import temp_beside, write_atomic
 from ..generate import generate_room
 from ..objective import PRESETS, cost_of, elbows, install_sum, integer_weights, moves
@@ -582,15 +582,16 @@ def _train(cfg: TrainConfig, out: Path, resume: Optional[Path], log: Callable[[s
                 self.next_ckpt += cfg.checkpoint_every
             return True
 
+    died: tuple = ()
+    if ray is not None:
+        from .rayenv import EnvActorDied
+
+        died = (EnvActorDied,)
     t_ppo = time.perf_counter()
     try:
         if cfg.timesteps > 0:
             model.learn(total_timesteps=cfg.timesteps, callback=Hooks(), reset_num_timesteps=resumed is None)
-    except Exception as e:
-        if ray is None or type(e).__name__ != "EnvActorDied":
-            raise
-        from ..errors import PipetoolError
-
+    except died as e:
         raise PipetoolError(f"{e}: the last checkpoint is {ckpt}; continue with --resume {ckpt}") from None
     finally:
         venv.close()  # the actors (Ray) go now, not when this process disconnects
