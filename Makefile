@@ -23,7 +23,7 @@ METHODS := dijkstra astar drl
 RUNS := $(foreach m,$(METHODS),$(foreach w,$(PRESETS),$(m)__$(w)))
 .SECONDEXPANSION:
 
-.PHONY: help setup test bench bench-ray bench-drl bench-multi bench-networks demo-networks bench-ifc bench-storey demo-ifc compare-training reproduce clean train ablations
+.PHONY: help setup browser test bench bench-ray bench-view view-screenshot bench-drl bench-multi bench-networks demo-networks bench-ifc bench-storey demo-ifc compare-training reproduce clean train ablations
 
 # $(call apt,PACKAGES): install Debian packages, with sudo when not root.
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
@@ -51,7 +51,14 @@ $(GLTF_VALIDATOR):
 	npm install --silent --no-audit --no-fund --prefix build/node gltf-validator@2.0.0-dev.3.10 || \
 	  echo "note: could not install gltf-validator with npm; the glTF validator tests will be skipped" >&2
 
-test: $(STAMP) $(GLTF_VALIDATOR)  ## run the test suite
+# Chromium for the HTML view's browser tests: Debian's chromium package (playwright drives it and downloads no
+# browser); where apt cannot install it, the browser tests are skipped with a note.
+browser:
+	@command -v chromium >/dev/null || command -v chromium-browser >/dev/null || \
+	  { command -v apt-get >/dev/null && $(call apt,chromium); } || \
+	  echo "note: could not install chromium with apt; the HTML view's browser tests will be skipped" >&2
+
+test: $(STAMP) $(GLTF_VALIDATOR) browser  ## run the test suite
 	$(PY) -m pytest -n $(TEST_JOBS) --dist loadgroup
 
 bench: $(STAMP)  ## benchmarks: A*/Dijkstra medians on 100 rooms, a scipy baseline, scaling, start-up; rendering
@@ -73,6 +80,10 @@ bench-ifc: $(STAMP)  ## importing a storey of the shared office model: time and 
 bench-ray: $(STAMP)  ## Ray's overhead: 200 paper rooms with --backend ray against --jobs 2 and 1; PPO with 2 envs in Ray actors against local
 	$(PY) benchmarks/bench_ray.py
 
+# LAYOUT=FILE: a routed layout of bench-storey's 100-pipe storey, to skip routing it again (about 17 minutes).
+bench-view: $(STAMP) browser  ## the HTML view: size, time to write and to open in Chromium; a paper room and a 100-pipe storey
+	$(PY) benchmarks/bench_view.py $(if $(LAYOUT),--layout $(LAYOUT))
+
 STOREY_PIPES ?= 10,100,300
 bench-storey: $(STAMP)  ## 10, 100 and 300 pipes across Level 2 of the office model, and one 1 % drainage pipe (fresh processes)
 	$(PY) benchmarks/bench_storey.py --pipes $(STOREY_PIPES)
@@ -89,7 +100,7 @@ demo-networks: $(STAMP)  ## route three branched networks in a generated room, s
 # `make demo-ifc`: a real building, in and out. Outputs under DEMO; the picture goes to renders/.
 IFC_MODEL ?= ../shared/data/ifc/hhs-office-construction.ifc
 DEMO ?= demo
-demo-ifc: $(STAMP)  ## import Level 2 of the shared office model, route 10 pipes with astar, export them into a copy, render
+demo-ifc: $(STAMP)  ## import Level 2 of the shared office model, route 10 pipes with astar, export them into a copy, render (PNG and HTML view)
 	@test -f $(IFC_MODEL) || { echo "error: $(IFC_MODEL) not found (set IFC_MODEL=...)" >&2; exit 1; }
 	@mkdir -p $(DEMO) renders
 	$(PIPETOOL) import $(IFC_MODEL) --storey "Level 2" --ports examples/hhs-office-level2-ports.yaml --out $(DEMO)/level2.yaml
@@ -97,6 +108,12 @@ demo-ifc: $(STAMP)  ## import Level 2 of the shared office model, route 10 pipes
 	$(PIPETOOL) score $(DEMO)/level2.layout.yaml
 	$(PIPETOOL) export $(DEMO)/level2.layout.yaml --ifc $(DEMO)/hhs-office-with-pipes.ifc --into $(IFC_MODEL)
 	$(PIPETOOL) render $(DEMO)/level2.layout.yaml --out renders/ifc-demo.png --view top --size 1400x1150 --labels --title "HHS office, Level 2: 10 pipes routed with A*, coloured by system"
+	$(PIPETOOL) render $(DEMO)/level2.layout.yaml --out renders/ifc-demo.html --title "HHS office, Level 2: 10 pipes routed with A*"
+
+# The README's screenshot of the HTML view (headless Chromium): `make demo-ifc` first writes renders/ifc-demo.html.
+view-screenshot: $(STAMP) browser  ## renders/ifc-demo-view.png, the README's screenshot of renders/ifc-demo.html with a pipe clicked
+	@test -f renders/ifc-demo.html || { echo "error: renders/ifc-demo.html not found (run make demo-ifc)" >&2; exit 1; }
+	$(PY) benchmarks/screenshot_view.py renders/ifc-demo.html renders/ifc-demo-view.png --zoom 14 --pipe dra1
 
 compare-training: $(STAMP)  ## warm start alone, warm start + PPO and PPO from scratch, judged on the hold-out families
 	$(PY) benchmarks/compare_training.py $(RAY_OPTS)
@@ -135,6 +152,7 @@ $(RENDERS)/table2.md: $(DONE)
 $(RENDERS)/figure2.png: $(wildcard pipetool/models/*.log.csv pipetool/models/ablations/*.log.csv models/*.log.csv models/ablations/*.log.csv) | $(SETUP)
 	$(PIPETOOL) report figure2 --out $@
 
+# figure3.png, one PNG per method and constraint, and figure3.html: the room in the interactive view.
 $(RENDERS)/figure3.png: $(DONE)
 	$(PIPETOOL) report figure3 --layouts $(LAYOUTS) --out $(RENDERS)
 
@@ -145,4 +163,4 @@ reproduce: $(RENDERS)/table2.md $(RENDERS)/figure2.png $(RENDERS)/figure3.png  #
 	@cat $(RENDERS)/table2.md
 
 clean:  ## remove generated scenes, layouts and renders (keeps .venv and models)
-	rm -rf $(SCENES) $(LAYOUTS) $(RENDERS)/table2.* $(RENDERS)/routes.csv $(RENDERS)/figure*.png $(RENDERS)/room_*.png $(DEMO)
+	rm -rf $(SCENES) $(LAYOUTS) $(RENDERS)/table2.* $(RENDERS)/routes.csv $(RENDERS)/figure*.png $(RENDERS)/figure3.html $(RENDERS)/room_*.png $(DEMO)

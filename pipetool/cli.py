@@ -451,26 +451,35 @@ def _size(text: str) -> tuple[int, int]:
 def render(
     files: List[Path] = typer.Argument(..., help="Layouts of one scene (several are overlaid, one colour each), "
                                                  "or a scene."),
-    out: Path = typer.Option(..., "--out", help="FILE.png (headless render) or FILE.glb (3D model)."),
+    out: Path = typer.Option(..., "--out", help="FILE.png (headless render), FILE.glb (3D model) or FILE.html "
+                                                "(interactive 3D view in one file: opens offline in a browser)."),
     size: str = typer.Option("1280x960", "--size", help="PNG size, WIDTHxHEIGHT."),
-    view: str = typer.Option("iso", "--view", help="iso, top, front or side."),
-    title: Optional[str] = typer.Option(None, "--title", help="A line of text at the top of the PNG."),
+    view: str = typer.Option("iso", "--view", help="iso, top, front or side (the HTML view's first one)."),
+    title: Optional[str] = typer.Option(None, "--title", help="A line of text at the top of the PNG or HTML view."),
     pipe_labels: bool = typer.Option(False, "--labels", help="Tag each pipe of the (first) layout with its id, on "
                                                              "its longest run that has room (PNG; clearest with "
                                                              "--view top)."),
+    simplify: bool = typer.Option(False, "--simplify", help="Coarser pipes (8 sides, plainer elbows), for a "
+                                                            "smaller GLB or HTML view of a large storey."),
+    max_mb: float = typer.Option(10.0, "--max-mb", min=0.1, help="The HTML view's size cap in MB: above it nothing "
+                                                                 "is written (try --simplify)."),
 ) -> None:
     """Draw a scene and its pipes: obstacles by kind; one layout's pipes coloured by system, several layouts a
-    colour each; a legend; the room framed to fill the picture."""
+    colour each; a legend; the room framed to fill the picture. FILE.html is the same model as FILE.glb in a
+    page that needs no server or network: orbit, pan and zoom, preset views, toggles per layout, system and
+    obstacle kind, and each pipe's metrics on hover or click."""
     from .errors import InputError
     from .fileio import parse_yaml, read_bytes
     from .layout import check_scene, layout_scene, load_layout
     from .scene import load_scene
     from .scoring import score_routes
 
-    if out.suffix.lower() not in (".png", ".glb"):
-        raise UsageError(f"--out: {out} must end in .png or .glb")
-    if pipe_labels and out.suffix.lower() == ".glb":
-        raise UsageError("--labels: only a PNG has labels; a GLB names each pipe's node instead")
+    kind = out.suffix.lower()
+    if kind not in (".png", ".glb", ".html"):
+        raise UsageError(f"--out: {out} must end in .png, .glb or .html")
+    if pipe_labels and kind != ".png":
+        raise UsageError("--labels: only a PNG has labels; a GLB names each pipe's node, and the HTML view shows "
+                         "a pipe's id on hover")
     if view not in ("iso", "top", "front", "side"):
         raise UsageError(f"--view: {view!r} is not one of iso, top, front, side")
     wh = _size(size)
@@ -486,10 +495,12 @@ def render(
     if scene is None:
         f, lay = layouts[0]
         scene = layout_scene(lay, str(f))
+    scores = []
     for f, lay in layouts:
         check_scene(lay, str(f), scene)
         # Draw only what `score` accepts: the same re-validation, so a picture never shows an invalid layout.
-        problems = [p for sc in score_routes(scene, lay, str(f)) if sc.status == "invalid" for p in sc.problems]
+        scores.append(score_routes(scene, lay, str(f)))
+        problems = [p for sc in scores[-1] if sc.status == "invalid" for p in sc.problems]
         if problems:
             raise InputError(str(f), problems + ["(render draws only layouts that `pipetool score` accepts)"])
     same_weights = len({tuple(lay.weights.as_dict().values()) for _, lay in layouts}) <= 1
@@ -499,9 +510,16 @@ def render(
         labels = [f"{lab} [{f.name}]" for lab, (f, _) in zip(labels, layouts)]
     from .render import build_model, render_png, save_glb
 
-    model, legend = build_model(scene, [lay for _, lay in layouts], labels)
-    if out.suffix.lower() == ".glb":
+    model, legend = build_model(scene, [lay for _, lay in layouts], labels, simplify=simplify)
+    if kind == ".glb":
         save_glb(model, out)
+    elif kind == ".html":
+        from .viewer import write_view
+
+        n = write_view(out, model, scene, [lay for _, lay in layouts], labels, [str(f) for f, _ in layouts], scores,
+                       title, view, simplify, max_mb)
+        _err(f"wrote {out} ({n / 1e6:.1f} MB; opens in a browser from the file alone)")
+        return
     else:
         render_png(model, legend, scene.room, out, wh, view, title, pipe_labels)
     _err(f"wrote {out}")
@@ -661,7 +679,8 @@ def report_figure3(
     from .report import figure3
 
     name = figure3(layouts, out)
-    _err(f"wrote {out}/figure3.png and one PNG per method and constraint of {name}")
+    _err(f"wrote {out}/figure3.png, one PNG per method and constraint of {name}, and {out}/figure3.html (every "
+         f"method's route in the interactive view)")
 
 
 def run() -> None:

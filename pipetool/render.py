@@ -77,18 +77,24 @@ def _box(lo, hi, colour):
     return m
 
 
-def _pipe_mesh(points: Sequence, radius: float, colour):
+#: Mesh detail: cylinder sides and elbow-sphere subdivisions, by default and with --simplify (a 100-pipe storey's
+#: HTML view in under its 10 MB cap).
+DETAIL = {False: (16, 2), True: (8, 1)}
+
+
+def _pipe_mesh(points: Sequence, radius: float, colour, simplify: bool = False):
     """Cylinders along a polyline with a sphere (the elbow fitting) at every bend."""
     import trimesh
 
+    sections, subdivisions = DETAIL[simplify]
     parts = []
     pts = [np.asarray(p, float) for p in points]
     for a, b in zip(pts, pts[1:]):
         if np.linalg.norm(b - a) < 1e-9:
             continue
-        parts.append(trimesh.creation.cylinder(radius=radius, segment=np.stack([a, b]), sections=16))
+        parts.append(trimesh.creation.cylinder(radius=radius, segment=np.stack([a, b]), sections=sections))
     for p in pts[1:-1]:
-        s = trimesh.creation.icosphere(subdivisions=2, radius=radius * 1.35)
+        s = trimesh.creation.icosphere(subdivisions=subdivisions, radius=radius * 1.35)
         s.apply_translation(p)
         parts.append(s)
     m = trimesh.util.concatenate(parts)
@@ -96,10 +102,10 @@ def _pipe_mesh(points: Sequence, radius: float, colour):
     return m
 
 
-def _marker(p, radius, colour):
+def _marker(p, radius, colour, subdivisions: int = 2):
     import trimesh
 
-    m = trimesh.creation.icosphere(subdivisions=2, radius=radius)
+    m = trimesh.creation.icosphere(subdivisions=subdivisions, radius=radius)
     m.apply_translation(np.asarray(p, float))
     m.visual.face_colors = colour
     return m
@@ -112,22 +118,31 @@ class Legend:
 
 
 def build_model(scene: Scene, layouts: Sequence[Layout] = (), labels: Optional[Sequence[str]] = None,
-                walls: bool = True, by_system: Optional[bool] = None):
+                walls: bool = True, by_system: Optional[bool] = None, simplify: bool = False):
     """A trimesh.Scene in metres: one named node per obstacle (obstacle_N_kind) and per routed pipe
-    (pipe_LABEL_ID), the floor, translucent walls, and start/end markers. Returns (scene, legend)."""
+    (pipe_LABEL_ID), the floor, translucent walls, and start/end markers; `simplify`, coarser pipes (DETAIL).
+    Returns (scene, legend). The scene's metadata["nodes"] says what each node is (NodeInfo, by node name)."""
     import trimesh
 
     X, Y, Z = scene.room
     t = 0.02
     ts = trimesh.Scene()
-    ts.add_geometry(_box((0, 0, -t), (X, Y, 0), FLOOR_COLOUR), node_name="floor", geom_name="floor")
+    nodes: dict[str, dict] = {}
+
+    def add(name: str, mesh, group: str, **info) -> None:
+        ts.add_geometry(mesh, node_name=name, geom_name=name)
+        nodes[name] = {"group": group, "rgba": [int(v) for v in mesh.visual.face_colors[0]], **info}
+
+    add("floor", _box((0, 0, -t), (X, Y, 0), FLOOR_COLOUR), "floor")
     if walls:  # thin and translucent, so that they do not hide the inside
         for name, lo, hi in (("wall_x0", (-t, 0, 0), (0, Y, Z)), ("wall_x1", (X, 0, 0), (X + t, Y, Z)),
                              ("wall_y0", (0, -t, 0), (X, 0, Z)), ("wall_y1", (0, Y, 0), (X, Y + t, Z))):
-            ts.add_geometry(_box(lo, hi, WALL_COLOUR), node_name=name, geom_name=name)
+            add(name, _box(lo, hi, WALL_COLOUR), "room")
     for n, o in enumerate(scene.obstacles):
-        name = f"obstacle_{n}_{o.kind}"
-        ts.add_geometry(_box(o.min, o.max, _kind_colour(o)), node_name=name, geom_name=name)
+        role = o.extra.get("role")
+        kind = f"{o.kind}/{role}" if f"{o.kind}/{role}" in KIND_COLOURS else o.kind
+        add(f"obstacle_{n}_{o.kind}", _box(o.min, o.max, _kind_colour(o)), "obstacle", kind=kind, index=n,
+            extra={k: v for k, v in o.extra.items() if isinstance(v, (str, int, float, bool))})
     labels = list(labels) if labels else [lay.method for lay in layouts]
     pipes = {p.id: p for p in scene.pipes}
     legend = [Legend("start", START_COLOUR), Legend("end", END_COLOUR)] if scene.pipes else []
@@ -151,13 +166,13 @@ def build_model(scene: Scene, layouts: Sequence[Layout] = (), labels: Optional[S
                 continue
             pipe = pipes.get(r.pipe)
             radius = 0.5 * (pipe.diameter if pipe else 0.1) * widen
-            name = f"pipe_{label}_{r.pipe}"
-            own = SYSTEM_COLOURS[pipe.system if pipe else "other"] if by_system else colour
-            mesh = trimesh.util.concatenate([_pipe_mesh(pts, radius, own) for pts in lines])
-            ts.add_geometry(mesh, node_name=name, geom_name=name)
+            system = pipe.system if pipe else "other"
+            own = SYSTEM_COLOURS[system] if by_system else colour
+            mesh = trimesh.util.concatenate([_pipe_mesh(pts, radius, own, simplify) for pts in lines])
+            add(f"pipe_{label}_{r.pipe}", mesh, "pipe", layout=k, pipe=r.pipe, system=system)
             for i, at in enumerate(tee_points(r, scene.cell)):
-                tee = f"tee_{label}_{r.pipe}_{i}"
-                ts.add_geometry(_box(at - 1.6 * radius, at + 1.6 * radius, TEE_COLOUR), node_name=tee, geom_name=tee)
+                add(f"tee_{label}_{r.pipe}_{i}", _box(at - 1.6 * radius, at + 1.6 * radius, TEE_COLOUR), "tee",
+                    layout=k, pipe=r.pipe, system=system)
                 has_tees = True
             if k == 0:
                 runs = sorted(((np.asarray(a, float), np.asarray(b, float)) for pts in lines for a, b in zip(pts, pts[1:])),
@@ -182,7 +197,8 @@ def build_model(scene: Scene, layouts: Sequence[Layout] = (), labels: Optional[S
         for tag, pts, colour in (("start", starts, START_COLOUR), ("end", ends, END_COLOUR)):
             for i, pt in enumerate(pts):
                 name = f"{tag}_{p.id}" + (f"_{i}" if len(pts) > 1 else "")
-                ts.add_geometry(_marker(pt, 0.12, colour), node_name=name, geom_name=name)
+                add(name, _marker(pt, 0.12, colour, DETAIL[simplify][1]), "port", pipe=p.id, end=tag)
+    ts.metadata["nodes"] = nodes
     return ts, legend
 
 
@@ -199,6 +215,8 @@ def tee_points(r, cell: float) -> list:
 
 
 ISO_DIRECTIONS = [(sx, sy * 1.3, 0.5) for sx, sy in ((1, -1), (-1, -1), (1, 1), (-1, 1))]
+#: From the room towards the eye (Z-up), for the other preset views; iso picks one of ISO_DIRECTIONS.
+VIEW_DIRECTIONS = {"top": (0.0, -1e-3, 1.0), "front": (0.0, -1.0, 0.15), "side": (1.0, 0.0, 0.15)}
 
 
 def _visible(eye: np.ndarray, points: np.ndarray, boxes: np.ndarray) -> int:
@@ -222,8 +240,7 @@ def camera_pose(room, view: str, yfov: float, aspect: float, direction=None, mar
     X, Y, Z = room
     corners = np.array([[x, y, z] for x in (0, X) for y in (0, Y) for z in (0, Z)], dtype=float)
     if direction is None:
-        direction = {"iso": ISO_DIRECTIONS[0], "top": (0.0, -1e-3, 1.0), "front": (0.0, -1.0, 0.15),
-                     "side": (1.0, 0.0, 0.15)}[view]
+        direction = ISO_DIRECTIONS[0] if view == "iso" else VIEW_DIRECTIONS[view]
     d = np.asarray(direction, dtype=float) / np.linalg.norm(direction)
     forward = -d
     right = np.cross(forward, [0.0, 0.0, 1.0])
@@ -290,11 +307,19 @@ YFOV = math.radians(25)  # narrow: a far eye, so little perspective distortion o
 def choose_pose(model, room, view: str, size) -> np.ndarray:
     """The camera: for iso, the corner of the four that sees the most of the pipes past the obstacles."""
     w, h = size
-    if view != "iso" or model.metadata.get("pipe_points") is None:
+    if view != "iso":
         return camera_pose(room, view, YFOV, w / h)
+    return camera_pose(room, view, YFOV, w / h, iso_direction(model, room, w / h))
+
+
+def iso_direction(model, room, aspect: float = 4 / 3) -> tuple:
+    """Of the four iso corners (ISO_DIRECTIONS), the one whose eye sees the most of the pipes past the
+    obstacles (the first where there are no pipes)."""
+    if model.metadata.get("pipe_points") is None:
+        return ISO_DIRECTIONS[0]
     pts, boxes = model.metadata["pipe_points"], model.metadata["boxes"]
-    poses = [camera_pose(room, view, YFOV, w / h, dvec) for dvec in ISO_DIRECTIONS]
-    return poses[int(np.argmax([_visible(p[:3, 3], pts, boxes) for p in poses]))]
+    poses = [camera_pose(room, "iso", YFOV, aspect, dvec) for dvec in ISO_DIRECTIONS]
+    return ISO_DIRECTIONS[int(np.argmax([_visible(p[:3, 3], pts, boxes) for p in poses]))]
 
 
 def _font_px(size) -> int:

@@ -171,8 +171,9 @@ def typical_room(layout_dir: Path, preset: str = "length+elbow+install") -> str:
 
 def figure3(layout_dir: Path, out_dir: Path, presets=tuple(PRESETS), methods=METHOD_NAMES,
             size=(1280, 960)) -> str:
-    """renders/figure3.png (DRL against A* in a typical room) and one PNG per method and constraint. Returns
-    the room's name."""
+    """renders/figure3.png (DRL against A* in a typical room), one PNG per method and constraint, and
+    figure3.html: the room with every method's route under the main constraint, a toggle each, in the
+    interactive view. Returns the room's name."""
     from .layout import check_scene, layout_scene, load_layout
     from .render import build_model, choose_pose, render_image, render_png, save_png, view_size
 
@@ -205,4 +206,13 @@ def figure3(layout_dir: Path, out_dir: Path, presets=tuple(PRESETS), methods=MET
     for (m, w), layout in lay.items():
         model, legend = build_model(scene, [layout], [f"{_label(m)} ({w})"], by_system=False)
         render_png(model, legend, scene.room, out_dir / f"{name}_{m}_{w}.png", size, "iso", f"{name}: {m}, {w}")
+    from .viewer import write_view
+
+    order = sorted(methods, key=lambda m: (m != "drl", m != "astar"))  # as the figure: DRL, then A*
+    trio = [lay[m, main] for m in order]
+    labels = [_label(m) for m in order]
+    model, _ = build_model(scene, trio, labels)
+    write_view(out_dir / "figure3.html", model, scene, trio, labels,
+               [str(layout_dir / f"{m}__{main}" / f"{name}.layout.yaml") for m in order],
+               title=f"Figure 3's room, {name}: {', '.join(labels)} ({main})")
     return name

@@ -158,7 +158,7 @@ def test_overlay_and_glb_round_trip(cli, routed, tmp_path):
 def test_render_errors(cli, routed, write_yaml, tmp_path):
     p, a, _ = routed
     r = cli("render", a, "--out", tmp_path / "x.jpg")
-    assert r.exit_code == 2 and r.stderr == f"Error: --out: {tmp_path / 'x.jpg'} must end in .png or .glb\n"
+    assert r.exit_code == 2 and r.stderr == f"Error: --out: {tmp_path / 'x.jpg'} must end in .png, .glb or .html\n"
     for size in ("big", "160x120", "319x240", "320x239"):
         r = cli("render", a, "--out", tmp_path / "x.png", "--size", size)
         assert r.exit_code == 2 and "320 to 8192 wide and 240 to 8192 high" in r.stderr, size

@@ -35,6 +35,10 @@ def test_reproduce_smoke(tmp_path):
     assert (renders / "figure2.png").stat().st_size > 10_000
     assert (renders / "figure3.png").stat().st_size > 10_000
     assert len(list(renders.glob("room_*_*.png"))) == 9
+    # The Figure 3 room in the interactive view, every method's route under the main constraint.
+    view = (renders / "figure3.html").read_text()
+    room = next(renders.glob("room_*_drl_length.png")).name[: -len("_drl_length.png")]
+    assert f"Figure 3's room, {room}: DRL, A*, Dijkstra (length+elbow+install)" in view
     again = subprocess.run(["make", "-n", *args[1:]], capture_output=True, text=True, timeout=60)
     assert again.returncode == 0
     assert "pipetool" not in again.stdout, again.stdout  # nothing to regenerate: only the final `cat`

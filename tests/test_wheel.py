@@ -58,6 +58,8 @@ def test_the_wheel_ships_the_models_as_data(installed):
     for preset in ("length", "length+elbow", "length+elbow+install"):
         assert f"pipetool/models/drl-{preset}.zip" in names
     assert not [n for n in names if n.startswith(("tests/", "benchmarks/"))]
+    for part in ("three.bundle.min.js", "THREE-LICENSE", "viewer.js", "viewer.css", "__init__.py"):
+        assert f"pipetool/viewer/{part}" in names
 
 
 def test_installed_wheel_runs_outside_the_checkout(installed):
@@ -75,3 +77,8 @@ def test_installed_wheel_runs_outside_the_checkout(installed):
     assert "routed 1/1 pipe(s)" in r.stderr
     r = _run(installed, "score", "drl.layout.yaml", "--json")
     assert r.returncode == 0 and '"status": "routed"' in r.stdout
+    # The HTML view's parts (three.js, its licence, the viewer's script and style) are package data.
+    r = _run(installed, "render", "drl.layout.yaml", "--out", "view.html")
+    assert r.returncode == 0, r.stderr
+    page = (installed / "work" / "view.html").read_text()
+    assert "PIPETOOL_THREE" in page and "pipetoolViewer" in page and "Permission is hereby granted" in page
