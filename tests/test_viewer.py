@@ -284,7 +284,11 @@ def test_switching_a_system_off_takes_its_colour_out_of_the_picture(page):
 def test_a_scene_alone_and_two_overlaid_layouts_open_cleanly(browser, files):
     d, cli = files["dir"], Run()
     assert cli("route", d / "room.yaml", "--method", "dijkstra", "--out", d / "dij.layout.yaml").exit_code == 3
-    for args, out in (((d / "room.yaml",), "scene.html"), ((files["layout"], d / "dij.layout.yaml"), "two.html")):
+    # A scene whose name and pipe id would end the page's scripts, or add markup, if they were pasted in.
+    hostile = {**ROOM, "name": "<!--</script><img src=x onerror=alert(1)>",
+               "pipes": [{**ROOM["pipes"][0], "id": "w1</script><b>"}]}
+    (d / "hostile.yaml").write_text(yaml.safe_dump(hostile, sort_keys=False))
+    for args, out in (((d / "hostile.yaml",), "scene.html"), ((files["layout"], d / "dij.layout.yaml"), "two.html")):
         r = cli("render", *args, "--out", d / out, "--view", "top")
         assert r.exit_code == 0, r.output
     pg = browser.new_page(viewport=VIEWPORT)
@@ -297,6 +301,9 @@ def test_a_scene_alone_and_two_overlaid_layouts_open_cleanly(browser, files):
         assert pg.evaluate("pipetoolViewer.view") == "top"  # --view picks the first view
         names = [nd["name"] for nd in pg.evaluate("pipetoolViewer.nodes()")]
         assert "obstacle_0_column" in names and not [n for n in names if n.startswith("pipe_")]
+        assert "start_w1</script><b>" in names  # the GLB's node, named as the scene names the pipe
+        assert pg.text_content("#panel h1") == hostile["name"] and pg.title() == hostile["name"]
+        assert pg.locator("img, #panel b").count() == 0  # text, never markup
         pg.goto((d / "two.html").as_uri())
         pg.wait_for_selector("html[data-ready]", timeout=30_000)
         labels = pg.locator("#legend input[data-key^='layout:']").count()

@@ -28,9 +28,9 @@ _CSP = ("default-src 'none'; script-src 'unsafe-inline'; style-src 'unsafe-inlin
 
 
 def _json_script(doc) -> str:
-    """JSON that can sit inside <script>...</script>: no '</' that could close it early ('<\\/' is the same
-    JSON string)."""
-    return json.dumps(doc, separators=(",", ":"), allow_nan=False).replace("</", "<\\/")
+    """JSON that can sit inside <script>...</script> whatever the names in it say: every '<' written as the
+    same JSON string's \\u003c, so that no '</script' or '<!--' can end or change the element."""
+    return json.dumps(doc, separators=(",", ":"), allow_nan=False).replace("<", "\\u003c")
 
 
 def _code(name: str) -> str:
