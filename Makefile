@@ -54,7 +54,7 @@ $(GLTF_VALIDATOR):
 # Chromium for the HTML view's browser tests: Debian's chromium package (playwright drives it and downloads no
 # browser); where apt cannot install it, the browser tests are skipped with a note.
 browser:
-	@command -v chromium >/dev/null || command -v chromium-browser >/dev/null || \
+	@command -v chromium >/dev/null || \
 	  { command -v apt-get >/dev/null && $(call apt,chromium); } || \
 	  echo "note: could not install chromium with apt; the HTML view's browser tests will be skipped" >&2
 

@@ -17,8 +17,10 @@ Chromium (Debian's chromium, driven by playwright), timing the page until its fi
 from __future__ import annotations
 
 import argparse
+import base64
 import json
 import os
+import re
 import shutil
 import statistics
 import subprocess
@@ -68,10 +70,9 @@ def _write(layouts: list[Path], out: Path, simplify: bool) -> dict:
         t0 = time.perf_counter()
         subprocess.run(args + (["--simplify"] if simplify else []), check=True, capture_output=True)
         times.append(time.perf_counter() - t0)
-    glb = out.with_suffix(".glb")
-    subprocess.run([str(PIPETOOL), "render", *map(str, layouts), "--out", str(glb)] + (["--simplify"] if simplify else []),
-                   check=True, capture_output=True)
-    return {"simplify": simplify, "html_mb": out.stat().st_size / 1e6, "glb_mb": glb.stat().st_size / 1e6,
+    page = out.read_text()
+    glb = base64.b64decode(re.search(r'id="pipetool-glb">(.*?)</script>', page, re.S).group(1))  # what --out x.glb writes
+    return {"simplify": simplify, "html_mb": out.stat().st_size / 1e6, "glb_mb": len(glb) / 1e6,
             "under_cap": out.stat().st_size <= CAP_MB * 1e6, "write_median_s": statistics.median(times),
             "write_s": times}
 
@@ -95,7 +96,7 @@ def main() -> None:
     ap.add_argument("--layout", type=Path, help="a routed layout of the 100-pipe storey, to skip routing it")
     ap.add_argument("--skip-storey", action="store_true")
     args = ap.parse_args()
-    exe = os.environ.get("PIPETOOL_CHROMIUM") or shutil.which("chromium") or shutil.which("chromium-browser")
+    exe = os.environ.get("PIPETOOL_CHROMIUM") or shutil.which("chromium")
     results = {"cap_mb": CAP_MB, "cores": os.cpu_count(), "chromium": None, "subjects": []}
     with tempfile.TemporaryDirectory() as tmp:
         tmp = Path(tmp)

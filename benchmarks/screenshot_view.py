@@ -24,7 +24,7 @@ def main() -> None:
     ap.add_argument("--zoom", type=int, default=0, help="scroll steps towards the room's centre")
     ap.add_argument("--size", default="1400x860")
     args = ap.parse_args()
-    exe = os.environ.get("PIPETOOL_CHROMIUM") or shutil.which("chromium") or shutil.which("chromium-browser")
+    exe = os.environ.get("PIPETOOL_CHROMIUM") or shutil.which("chromium")
     if not exe:
         sys.exit("error: no Chromium (install Debian's chromium package, or set PIPETOOL_CHROMIUM)")
     from PIL import Image

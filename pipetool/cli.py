@@ -508,6 +508,8 @@ def render(
               for _, lay in layouts]
     if len(set(labels)) < len(labels):
         labels = [f"{lab} [{f.name}]" for lab, (f, _) in zip(labels, layouts)]
+    if len(set(labels)) < len(labels):  # the same file name in two folders, or one file twice
+        labels = [f"{lab} ({n + 1})" for n, lab in enumerate(labels)]
     from .render import build_model, render_png, save_glb
 
     model, legend = build_model(scene, [lay for _, lay in layouts], labels, simplify=simplify)

@@ -77,8 +77,8 @@ def _box(lo, hi, colour):
     return m
 
 
-#: Mesh detail: cylinder sides and elbow-sphere subdivisions, by default and with --simplify (a 100-pipe storey's
-#: HTML view in under its 10 MB cap).
+#: Mesh detail: cylinder sides and elbow-sphere subdivisions, by default and with --simplify (fewer triangles
+#: for a large storey's GLB or HTML view; `make bench-view` measures both).
 DETAIL = {False: (16, 2), True: (8, 1)}
 
 
@@ -130,6 +130,8 @@ def build_model(scene: Scene, layouts: Sequence[Layout] = (), labels: Optional[S
     nodes: dict[str, dict] = {}
 
     def add(name: str, mesh, group: str, **info) -> None:
+        if name in nodes:  # such as two layouts of one label: each node keeps a name of its own
+            name += f"~{sum(n.split('~')[0] == name for n in nodes) + 1}"
         ts.add_geometry(mesh, node_name=name, geom_name=name)
         nodes[name] = {"group": group, "rgba": [int(v) for v in mesh.visual.face_colors[0]], **info}
 
@@ -142,7 +144,8 @@ def build_model(scene: Scene, layouts: Sequence[Layout] = (), labels: Optional[S
         role = o.extra.get("role")
         kind = f"{o.kind}/{role}" if f"{o.kind}/{role}" in KIND_COLOURS else o.kind
         add(f"obstacle_{n}_{o.kind}", _box(o.min, o.max, _kind_colour(o)), "obstacle", kind=kind, index=n,
-            extra={k: v for k, v in o.extra.items() if isinstance(v, (str, int, float, bool))})
+            extra={k: v for k, v in o.extra.items()
+                   if isinstance(v, (str, int, bool)) or isinstance(v, float) and math.isfinite(v)})
     labels = list(labels) if labels else [lay.method for lay in layouts]
     pipes = {p.id: p for p in scene.pipes}
     legend = [Legend("start", START_COLOUR), Legend("end", END_COLOUR)] if scene.pipes else []
@@ -197,7 +200,8 @@ def build_model(scene: Scene, layouts: Sequence[Layout] = (), labels: Optional[S
         for tag, pts, colour in (("start", starts, START_COLOUR), ("end", ends, END_COLOUR)):
             for i, pt in enumerate(pts):
                 name = f"{tag}_{p.id}" + (f"_{i}" if len(pts) > 1 else "")
-                add(name, _marker(pt, 0.12, colour, DETAIL[simplify][1]), "port", pipe=p.id, end=tag)
+                add(name, _marker(pt, 0.12, colour, DETAIL[simplify][1]), "port", pipe=p.id, end=tag,
+                    system=p.system)
     ts.metadata["nodes"] = nodes
     return ts, legend
 
@@ -438,9 +442,51 @@ Z_UP_TO_Y_UP = [-0.7071067811865476, 0.0, 0.0, 0.7071067811865476]
 _ARRAY_BUFFER, _ELEMENT_ARRAY_BUFFER = 34962, 34963
 
 
+_UINT16, _UINT32 = 5123, 5125
+
+
+def _narrow_indices(doc: dict, data: bytes) -> bytes:
+    """Write 32-bit index accessors that need no more as 16-bit (every mesh of under 65,535 vertices, which is
+    nearly all of them): the index data is most of a model's bytes. Returns the new BIN data, the
+    bufferViews laid out afresh (4-byte aligned) in their order."""
+    import numpy as np
+
+    views = doc.get("bufferViews", [])
+    shared: dict[int, int] = {}
+    for a in doc.get("accessors", []):
+        if "bufferView" in a:
+            shared[a["bufferView"]] = shared.get(a["bufferView"], 0) + 1
+    payload: dict[int, bytes] = {}
+    for mesh in doc.get("meshes", []):
+        for prim in mesh.get("primitives", []):
+            a = doc["accessors"][prim["indices"]] if "indices" in prim else None
+            if a is None or a["componentType"] != _UINT32 or "bufferView" not in a:
+                continue
+            v = a["bufferView"]
+            if shared[v] != 1 or "byteStride" in views[v] or v in payload:
+                continue
+            idx = np.frombuffer(data, dtype="<u4", count=a["count"], offset=views[v].get("byteOffset", 0) + a.get("byteOffset", 0))
+            if idx.size and int(idx.max()) < 65535:  # 65,535 itself is reserved (glTF 2.0: not the type's maximum)
+                payload[v] = idx.astype("<u2").tobytes()
+                a["componentType"] = _UINT16
+                a.pop("byteOffset", None)
+    out = bytearray()
+    for i, v in enumerate(views):
+        start = v.get("byteOffset", 0)
+        chunk = payload.get(i, data[start:start + v["byteLength"]])
+        out += b"\0" * (-len(out) % 4)
+        v["byteOffset"], v["byteLength"] = len(out), len(chunk)
+        out += chunk
+    out += b"\0" * (-len(out) % 4)
+    if doc.get("buffers"):
+        doc["buffers"][0]["byteLength"] = len(out)
+    return bytes(out)
+
+
 def glb_bytes(model) -> bytes:
-    """The model as GLB (trimesh's export), made Y-up with a root node and with every vertex and index
-    bufferView's `target` set, which glTF viewers and the Khronos validator expect."""
+    """The model as GLB (trimesh's export), made Y-up with a root node, with every vertex and index
+    bufferView's `target` set, which glTF viewers and the Khronos validator expect, and with 16-bit indices
+    wherever they suffice."""
     import json
     import struct
 
@@ -448,7 +494,11 @@ def glb_bytes(model) -> bytes:
     magic, version, _ = struct.unpack_from("<III", data, 0)
     n, kind = struct.unpack_from("<II", data, 12)
     doc = json.loads(data[20:20 + n])
-    rest = data[20 + n:]  # the BIN chunk, as it is
+    bin_len, bin_kind = struct.unpack_from("<II", data, 20 + n)
+    if len(doc.get("buffers", [])) != 1:  # trimesh writes one buffer, the BIN chunk
+        raise RenderError(f"render: the GLB exporter wrote {len(doc.get('buffers', []))} buffers, not one")
+    payload = _narrow_indices(doc, data[28 + n:28 + n + bin_len])
+    rest = struct.pack("<II", len(payload), bin_kind) + payload
     uses: dict[int, set[int]] = {}
     for mesh in doc.get("meshes", []):
         for prim in mesh.get("primitives", []):

@@ -52,9 +52,20 @@ def test_glb_is_y_up_with_buffer_view_targets(glb):
             for acc in prim["attributes"].values():
                 assert doc["bufferViews"][doc["accessors"][acc]["bufferView"]]["target"] == 34962
             assert doc["bufferViews"][doc["accessors"][prim["indices"]]["bufferView"]]["target"] == 34963
+            assert doc["accessors"][prim["indices"]]["componentType"] == 5123  # 16-bit: every mesh here is small
     # Read back with the root's rotation applied: the 0.5 m room height runs along +y and its 0.6 m depth along
     # -z (the port markers stick out of the room along x only).
     scene = trimesh.load(glb, force="scene")
+    # The same meshes as trimesh's own export, whose indices are 32-bit.
+    from pipetool.layout import layout_scene, load_layout
+    from pipetool.render import build_model
+
+    lay = load_layout(glb.with_name("l.layout.yaml"))
+    raw = trimesh.load(trimesh.util.wrap_as_stream(build_model(layout_scene(lay, str(glb)), [lay])[0].export(
+        file_type="glb")), file_type="glb", force="scene")
+    assert set(raw.geometry) == set(scene.geometry)
+    for name, mesh in raw.geometry.items():
+        assert np.array_equal(mesh.faces, scene.geometry[name].faces), name
     lo, hi = scene.bounds
     assert np.allclose([lo[1], hi[1], lo[2], hi[2]], [0.0, 0.5, -0.6, 0.0], atol=0.03)
 

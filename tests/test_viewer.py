@@ -39,7 +39,7 @@ ROOM = {
     ],
     "pipes": [
         {"id": "w1", "start": [0.0, 0.8, 1.2], "end": [2.5, 3.0, 1.2], "diameter": 0.1, "system": "water"},
-        {"id": "s1", "start": [4.0, 0.9, 1.8], "end": [1.0, 0.0, 1.8], "diameter": 0.1, "system": "sprinkler"},
+        {"id": "s1", "start": [4.0, 0.9, 1.8], "end": [1.0, 0.0, 1.8], "diameter": 0.15, "system": "sprinkler"},
         {"id": "g1", "start": [4.0, 2.0, 0.3], "end": [3.65, 0.0, 0.3], "diameter": 0.05, "system": "gas"},
     ],
 }
@@ -52,7 +52,8 @@ def files(tmp_path_factory) -> dict:
     d = tmp_path_factory.mktemp("view")
     (d / "room.yaml").write_text(yaml.safe_dump(ROOM, sort_keys=False))
     cli = Run()
-    r = cli("route", d / "room.yaml", "--out", d / "room.layout.yaml")
+    # Length alone: the two routes differ in length, elbows, installation distance and cost (and diameter).
+    r = cli("route", d / "room.yaml", "--weights", "length", "--out", d / "room.layout.yaml")
     assert r.exit_code == 3, r.output  # g1 fails
     for out in ("view.html", "view.glb"):
         r = cli("render", d / "room.layout.yaml", "--out", d / out)
@@ -116,7 +117,7 @@ def test_simplify_makes_a_smaller_model(files, tmp_path):
 # ---- in a real browser ----
 
 def _chromium() -> str:
-    exe = os.environ.get("PIPETOOL_CHROMIUM") or shutil.which("chromium") or shutil.which("chromium-browser")
+    exe = os.environ.get("PIPETOOL_CHROMIUM") or shutil.which("chromium")
     if not exe:
         pytest.skip("no Chromium on this machine: `make test` installs Debian's chromium package with apt, and "
                     "could not here (set PIPETOOL_CHROMIUM to a Chromium to use)")
@@ -145,10 +146,15 @@ def page(browser, files):
     pg.on("pageerror", lambda e: pg.log.append(("pageerror", str(e))))
     pg.on("request", lambda r: pg.requests.append(r.url))
     pg.on("requestfailed", lambda r: pg.log.append(("requestfailed", r.url)))
-    pg.goto(files["html"].as_uri())
-    pg.wait_for_selector("html[data-ready]", timeout=30_000)
+    _open(pg, files["html"])
     yield pg
     pg.close()
+
+
+def _open(pg, path: Path) -> None:
+    pg.goto(path.as_uri())
+    pg.wait_for_selector("html[data-ready], html[data-error]", timeout=30_000)
+    assert pg.get_attribute("html", "data-error") is None, pg.get_attribute("html", "data-error")
 
 
 def _shot(page) -> np.ndarray:
@@ -225,17 +231,40 @@ def test_each_preset_view_shows_the_pipes_where_the_camera_sees_them(page, files
         inside = img[int(box["y"]):int(box["y"] + box["height"]), int(box["x"]):int(box["x"] + box["width"])]
         not_white = (inside.min(axis=2) < 235).mean()
         assert not_white > 0.2, f"{view}: {not_white:.0%} of the picture drawn"
+        # The camera looks from where the preset says: known corners of the room fall where they should, and
+        # all eight inside the picture.
+        at = [(x, y, z) for x in (0, 4) for y in (0, 3) for z in (0, 2.4)]
+        c = dict(zip(at, page.evaluate("pts => pipetoolViewer.toScreen(pts)", [list(a) for a in at])))
+        for x, y, _ in c.values():
+            assert box["x"] <= x <= box["x"] + box["width"] and box["y"] <= y <= box["y"] + box["height"], view
+        left_of = lambda a, b: c[a][0] < c[b][0]  # noqa: E731
+        above = lambda a, b: c[a][1] < c[b][1]  # noqa: E731
+        if view == "top":  # x to the right, y up the picture
+            assert left_of((0, 0, 0), (4, 0, 0)) and above((0, 3, 0), (0, 0, 0))
+        elif view == "front":  # from -y: x to the right, z up
+            assert left_of((0, 0, 0), (4, 0, 0)) and above((0, 0, 2.4), (0, 0, 0))
+        elif view == "side":  # from +x: y to the right, z up
+            assert left_of((4, 0, 0), (4, 3, 0)) and above((4, 0, 2.4), (4, 0, 0))
         for pipe, system in (("w1", "water"), ("s1", "sprinkler")):
             mask = _hue_mask(img, HUES[system])
             assert mask.sum() > 150, f"{view}: {pipe} ({system}) {mask.sum()} px"
             seen = _seen(page, img, mask, runs[pipe])
             assert len(seen) >= len(runs[pipe]) // 3, f"{view}: {pipe} seen at {len(seen)} of {len(runs[pipe])} points"
-    # The views differ: each is its own camera.
-    poses = set()
-    for view in ("iso", "top", "front", "side"):
-        page.click(f"#views button[data-view={view}]")
-        poses.add(tuple(round(v, 3) for v in page.evaluate("pipetoolViewer.toScreen([[0, 0, 0], [4, 3, 2.4]])")[1]))
-    assert len(poses) == 4
+    # A resize frames the preset view again; a click keeps it, and a drag leaves it.
+    page.set_viewport_size({"width": 800, "height": 700})
+    page.wait_for_timeout(150)
+    box = page.locator("#view").bounding_box()
+    for x, y, _ in page.evaluate("pipetoolViewer.toScreen([[0, 0, 0], [4, 3, 2.4], [4, 0, 0], [0, 3, 2.4]])"):
+        assert box["x"] <= x <= box["x"] + box["width"] and box["y"] <= y <= box["y"] + box["height"]
+    page.set_viewport_size(VIEWPORT)
+    page.wait_for_timeout(150)
+    page.mouse.click(box["x"] + 5, box["y"] + 5)
+    assert page.evaluate("pipetoolViewer.view") == "side"
+    page.mouse.move(box["x"] + 100, box["y"] + 100)
+    page.mouse.down()
+    page.mouse.move(box["x"] + 180, box["y"] + 130, steps=4)
+    page.mouse.up()
+    assert page.evaluate("pipetoolViewer.view") is None and page.locator("#views button.on").count() == 0
 
 
 def test_clicking_a_pipe_shows_its_id_and_metrics(page, files):
@@ -243,17 +272,20 @@ def test_clicking_a_pipe_shows_its_id_and_metrics(page, files):
     img = _shot(page)
     runs = _runs(files)
     metrics = {r["pipe"]: r for r in files["score"]["routes"] if r["status"] == "routed"}
+    # The two pipes differ in every figure shown, so that one's figures cannot pass for the other's.
+    assert all(metrics["w1"][k] != metrics["s1"][k] for k in ("length_m", "elbows", "install_m", "cost"))
     for pipe, system in (("w1", "water"), ("s1", "sprinkler")):
         x, y = _seen(page, img, _hue_mask(img, HUES[system], tol=8), runs[pipe], r=0)[0]
         page.mouse.move(x, y)
         page.wait_for_selector("#tip:not([hidden])")
         m = metrics[pipe]
+        mm = {"w1": "100 mm", "s1": "150 mm"}[pipe]
         assert page.text_content("#tip") == (
-            f"Pipe {pipe} · system {system} · diameter 100 mm · length {m['length_m']:.2f} m · elbows {m['elbows']} · "
+            f"Pipe {pipe} · system {system} · diameter {mm} · length {m['length_m']:.2f} m · elbows {m['elbows']} · "
             f"installation distance {m['install_m']:.3f} m · cost {m['cost']:.2f}")
         page.mouse.click(x, y)
         field = lambda name: page.text_content(f"#info [data-field={name}]")  # noqa: E731
-        assert field("id") == pipe and field("system") == system and field("diameter") == "100 mm"
+        assert field("id") == pipe and field("system") == system and field("diameter") == mm
         assert field("length") == f"{m['length_m']:.2f} m" and field("elbows") == str(m["elbows"])
         assert field("installation-distance") == f"{m['install_m']:.3f} m" and field("cost") == f"{m['cost']:.2f}"
     # The failed pipe is listed with its reason.
@@ -279,38 +311,93 @@ def test_switching_a_system_off_takes_its_colour_out_of_the_picture(page):
     assert not any(v for k, v in vis.items() if k.startswith("pipe_"))
     page.check("input[data-key='kind:equipment']")
     page.check("input[data-key='layout:0']")
+    # Zoomed far out, the room is small but still drawn (the clipping planes follow the eye).
+    box = page.locator("#view").bounding_box()
+    page.mouse.move(box["x"] + box["width"] / 2, box["y"] + box["height"] / 2)
+    for _ in range(30):
+        page.mouse.wheel(0, 100)
+        page.wait_for_timeout(20)
+    far = _shot(page)
+    assert 0 < _hue_mask(far, HUES["water"]).sum() < 0.5 * _hue_mask(before, HUES["water"]).sum()
+    assert page.text_content("#tip") == "" or page.is_hidden("#tip")
+    page.click("#views button[data-view=iso]")
 
 
-def test_a_scene_alone_and_two_overlaid_layouts_open_cleanly(browser, files):
-    d, cli = files["dir"], Run()
-    assert cli("route", d / "room.yaml", "--method", "dijkstra", "--out", d / "dij.layout.yaml").exit_code == 3
-    # A scene whose name and pipe id would end the page's scripts, or add markup, if they were pasted in.
-    hostile = {**ROOM, "name": "<!--</script><img src=x onerror=alert(1)>",
-               "pipes": [{**ROOM["pipes"][0], "id": "w1</script><b>"}]}
-    (d / "hostile.yaml").write_text(yaml.safe_dump(hostile, sort_keys=False))
-    for args, out in (((d / "hostile.yaml",), "scene.html"), ((files["layout"], d / "dij.layout.yaml"), "two.html")):
-        r = cli("render", *args, "--out", d / out, "--view", "top")
-        assert r.exit_code == 0, r.output
+def test_a_non_finite_obstacle_field_is_left_out_not_a_traceback(files, tmp_path):
+    room = {**ROOM, "obstacles": [{**ROOM["obstacles"][0], "weight": float("nan"), "tag": "C1"}]}
+    (tmp_path / "nan.yaml").write_text(yaml.safe_dump(room, sort_keys=False))
+    r = Run()("render", tmp_path / "nan.yaml", "--out", tmp_path / "nan.html")
+    assert r.exit_code == 0, r.output
+    meta, _ = _embedded((tmp_path / "nan.html").read_text())
+    assert meta["nodes"]["obstacle_0_column"]["extra"] == {"tag": "C1"}
+
+
+def _page(browser, path: Path):
     pg = browser.new_page(viewport=VIEWPORT)
-    log = []
-    pg.on("console", lambda m: log.append((m.type, m.text)) if m.type == "error" else None)
-    pg.on("pageerror", lambda e: log.append(("pageerror", str(e))))
+    pg.errors = []
+    pg.on("console", lambda m: pg.errors.append(m.text) if m.type == "error" else None)
+    pg.on("pageerror", lambda e: pg.errors.append(str(e)))
+    _open(pg, path)
+    return pg
+
+
+def test_names_that_look_like_markup_stay_text(browser, files):
+    d, cli = files["dir"], Run()
+    bad = "<!--</script><img src=x onerror=alert(1)>"
+    hostile = {**ROOM, "name": bad,
+               "obstacles": [{**o, "note": bad} if o["kind"] == "equipment" else o for o in ROOM["obstacles"]],
+               "pipes": [*ROOM["pipes"][:2], {**ROOM["pipes"][2], "id": "g1</script><b>"}]}
+    (d / "hostile.yaml").write_text(yaml.safe_dump(hostile, sort_keys=False))
+    assert cli("route", d / "hostile.yaml", "--out", d / "hostile.layout.yaml").exit_code == 3
+    title = "</title><script>alert(2)</script>"
+    r = cli("render", d / "hostile.layout.yaml", "--out", d / "hostile.html", "--title", title, "--view", "top")
+    assert r.exit_code == 0, r.output
+    pg = _page(browser, d / "hostile.html")
     try:
-        pg.goto((d / "scene.html").as_uri())
-        pg.wait_for_selector("html[data-ready]", timeout=30_000)
         assert pg.evaluate("pipetoolViewer.view") == "top"  # --view picks the first view
-        names = [nd["name"] for nd in pg.evaluate("pipetoolViewer.nodes()")]
-        assert "obstacle_0_column" in names and not [n for n in names if n.startswith("pipe_")]
-        assert "start_w1</script><b>" in names  # the GLB's node, named as the scene names the pipe
-        assert pg.text_content("#panel h1") == hostile["name"] and pg.title() == hostile["name"]
-        assert pg.locator("img, #panel b").count() == 0  # text, never markup
-        pg.goto((d / "two.html").as_uri())
-        pg.wait_for_selector("html[data-ready]", timeout=30_000)
-        labels = pg.locator("#legend input[data-key^='layout:']").count()
-        assert labels == 2 and pg.text_content("#failed h2") == "Failed pipes (2)"
-        pg.uncheck("input[data-key='layout:1']")
-        vis = {nd["name"]: nd["visible"] for nd in pg.evaluate("pipetoolViewer.nodes()")}
-        assert vis["pipe_astar_w1"] and not vis["pipe_dijkstra_w1"]
+        assert pg.title() == title and pg.text_content("#panel h1") == title
+        reason = yaml.safe_load((d / "hostile.layout.yaml").read_text())["routes"][2]["reason"]
+        assert pg.text_content("#failed li") == f"g1</script><b> (astar, gas): {reason}"
+        # Click the equipment box (seen from above) for what the scene says of it.
+        (x, y, _), = pg.evaluate("pipetoolViewer.toScreen([[0.3, 2.65, 0.6]])")
+        pg.mouse.click(x, y)
+        assert pg.text_content("#info h2") == "Obstacle 2" and pg.text_content("#info [data-field=note]") == bad
+        assert pg.locator("img, script:not([id]):not([type])").count() == 2  # the two inline scripts, no more
+        assert pg.locator("img").count() == 0 and pg.errors == []
     finally:
         pg.close()
-    assert log == []
+
+
+def test_overlaid_layouts_have_a_toggle_each_and_the_first_is_picked_where_they_coincide(browser, files):
+    d, cli = files["dir"], Run()
+    assert cli("route", d / "room.yaml", "--method", "dijkstra", "--weights", "length+elbow",
+               "--out", d / "dij.layout.yaml").exit_code == 3
+    r = cli("render", files["layout"], d / "dij.layout.yaml", "--out", d / "two.html")
+    assert r.exit_code == 0, r.output
+    # One layout given twice: the same routes, two layouts of one label made distinct.
+    r = cli("render", files["layout"], files["layout"], "--out", d / "twice.html", "--view", "top")
+    assert r.exit_code == 0, r.output
+    pg = _page(browser, d / "two.html")
+    try:
+        legend = [t.strip() for t in pg.locator("#legend label:has(input[data-key^='layout:'])").all_text_contents()]
+        assert legend == ["astar (length)1/3", "dijkstra (length+elbow)1/3"] or legend == [
+            "astar (length)2/3", "dijkstra (length+elbow)2/3"], legend
+        assert pg.text_content("#failed h2") == "Failed pipes (2)"
+        pg.uncheck("input[data-key='layout:1']")
+        vis = {nd["name"]: nd["visible"] for nd in pg.evaluate("pipetoolViewer.nodes()")}
+        assert vis["pipe_astar (length)_w1"] and not vis["pipe_dijkstra (length+elbow)_w1"]
+        assert pg.errors == []
+    finally:
+        pg.close()
+    pg = _page(browser, d / "twice.html")
+    try:
+        names = [nd["name"] for nd in pg.evaluate("pipetoolViewer.nodes()")]
+        assert {"pipe_astar [room.layout.yaml] (1)_w1", "pipe_astar [room.layout.yaml] (2)_w1"} <= set(names)
+        # Where the second layout's sleeve wraps the first's pipe, a click on the pipe's axis picks the first.
+        points = pg.evaluate("pts => pipetoolViewer.toScreen(pts)", _runs(files)["w1"])
+        picks = [pg.evaluate(f"pipetoolViewer.pick({x}, {y})") for x, y, _ in points]
+        assert picks.count("pipe_astar [room.layout.yaml] (1)_w1") >= len(picks) // 2, picks
+        assert "pipe_astar [room.layout.yaml] (2)_w1" not in picks, picks
+        assert pg.errors == []
+    finally:
+        pg.close()

@@ -71,12 +71,15 @@ def view_meta(model, scene: Scene, layouts: Sequence[Layout], labels: Sequence[s
             kinds[info["kind"]] = kinds.get(info["kind"], 0) + 1
     kind_rgba = {name: info["rgba"] for name, info in nodes.items() if info["group"] == "obstacle"}
     return {
-        "format": "pipetool/view-1", "pipetool": __version__, "title": title, "scene": scene.name,
+        "format": "pipetool/view-1", "pipetool": __version__, "scene": scene.name,
+        "title": title or (f"{scene.name}: {', '.join(labels)}" if labels else scene.name),
         "room": list(scene.room), "cell": scene.cell, "yfov_deg": round(YFOV * 180 / 3.141592653589793, 6),
         "views": {"iso": list(iso_direction(model, scene.room)), **{k: list(v) for k, v in VIEW_DIRECTIONS.items()}},
         "first_view": first_view, "by_system": by_system,
         "layouts": [{"label": label, "file": f, "method": lay.method,
                      "weights": lay.weights.preset or "custom",
+                     "legend": label if (lay.weights.preset or "custom") in label
+                     else f"{label} ({lay.weights.preset or 'custom'})",
                      "rgba": None if by_system else list(PIPE_COLOURS[k % len(PIPE_COLOURS)])}
                     for k, (lay, label, f) in enumerate(zip(layouts, labels, files))],
         "systems": [{"name": s, "rgba": list(SYSTEM_COLOURS[s])} for s in systems],
@@ -94,7 +97,7 @@ def view_html(model, meta: dict) -> bytes:
     three, js, css = _code("three.bundle.min.js"), _code("viewer.js"), _code("viewer.css")
     licence = (HERE / "THREE-LICENSE").read_text(encoding="utf-8").replace("--", "- -")
     glb = base64.b64encode(glb_bytes(model)).decode("ascii")
-    title = meta["title"] or f"{meta['scene']}: {', '.join(lay['label'] for lay in meta['layouts']) or 'scene'}"
+    title = meta["title"]
     page = (
         "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
         f"<meta http-equiv=\"Content-Security-Policy\" content=\"{_CSP}\">\n"

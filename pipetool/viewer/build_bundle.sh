@@ -3,7 +3,7 @@
 # GLTFLoader, bundled by esbuild into one classic script that sets globalThis.PIPETOOL_THREE = {THREE,
 # OrbitControls, GLTFLoader}, so that an HTML file can inline it and work from file:// with no request to any
 # host (GLTFLoader.parse reads the embedded GLB; its load(), which fetches, is never called).
-# For issue 17's viewer (`pipetool render --out view.html`), which does not exist yet. Needs node and npm.
+# For the HTML view (`pipetool render --out view.html`, pipetool/viewer/). Needs node and npm.
 set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
 work="$(mktemp -d)"

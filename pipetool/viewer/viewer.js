@@ -64,6 +64,15 @@
   const roomCorners = [];
   for (const x of [0, X]) for (const y of [0, Y]) for (const z of [0, Z]) roomCorners.push(yUp([x, y, z]));
 
+  const diag = Math.hypot(X, Y, Z);
+  function clip() {
+    // Near and far planes around the room from wherever the eye is (zooming out must not clip it away).
+    const d = camera.position.distanceTo(controls.target);
+    camera.near = Math.max(d / 1000, 0.005);
+    camera.far = d + 2 * diag;
+    camera.updateProjectionMatrix();
+  }
+
   let view = "iso";
   function frame(name) {
     // The eye on the preset's direction, as near as it can be with the whole room in the picture (3 % margin).
@@ -78,27 +87,35 @@
       const depth = rel.dot(forward);
       dist = Math.max(dist, Math.abs(rel.dot(right)) / tx - depth, Math.abs(rel.dot(up)) / ty - depth);
     }
-    const diag = Math.hypot(X, Y, Z);
-    camera.near = Math.max(dist / 1000, 0.005);
-    camera.far = dist + 4 * diag;
     camera.position.copy(roomCentre).addScaledVector(forward, -dist);
-    camera.updateProjectionMatrix();
     controls.target.copy(roomCentre);
     controls.maxDistance = 20 * (dist + diag);
     controls.update();
+    clip();
     view = name;
     for (const b of document.querySelectorAll("#views button")) b.classList.toggle("on", b.dataset.view === name);
     render();
   }
-  controls.addEventListener("start", () => {
-    view = null;
-    for (const b of document.querySelectorAll("#views button")) b.classList.remove("on");
+  // A drag or a scroll that moves the camera leaves the preset view (a plain click, which also starts the
+  // controls, does not); the tooltip and the hover glow belong to where the pointer was.
+  let moving = false;
+  controls.addEventListener("start", () => { moving = true; });
+  controls.addEventListener("end", () => { moving = false; });
+  controls.addEventListener("change", () => {
+    clip();
+    tip.hidden = true;
+    if (hovered && hovered !== selected) glow(hovered, false);
+    hovered = null;
+    if (moving || view === null) {
+      view = null;
+      for (const b of document.querySelectorAll("#views button")) b.classList.remove("on");
+    }
   });
 
   function resize() {
-    const w = stage.clientWidth, h = stage.clientHeight;
+    const w = Math.max(stage.clientWidth, 1), h = Math.max(stage.clientHeight, 1);
     renderer.setSize(w, h, false);
-    camera.aspect = w / Math.max(h, 1);
+    camera.aspect = w / h;
     camera.updateProjectionMatrix();
     if (view) frame(view); else render();
   }
@@ -108,7 +125,6 @@
   const objects = [];      // {object, name, info, keys}
   const hidden = new Set();  // legend keys switched off
   const pickable = [];
-  const pipeRows = new Map(meta.pipes.filter((p) => p.node).map((p) => [p.node, p]));
 
   function keysOf(info) {
     switch (info.group) {
@@ -116,7 +132,7 @@
       case "obstacle": return [`kind:${info.kind}`];
       case "room": return ["room:walls"];
       case "floor": return ["room:floor"];
-      case "port": return ["room:ports"];
+      case "port": return ["room:ports", `system:${info.system}`];
       default: return [];
     }
   }
@@ -159,7 +175,7 @@
   }
 
   // ---- panel: title, views, legend, details, failed pipes ----
-  const title = meta.title || `${meta.scene}`;
+  const title = meta.title;
   document.title = title;
   const views = el("div", { id: "views" });
   for (const name of ["iso", "top", "front", "side"]) {
@@ -180,7 +196,7 @@
   const legend = el("div", { class: "legend", id: "legend" });
   if (meta.layouts.length) {
     legend.append(el("h2", { text: meta.layouts.length > 1 ? "Layouts" : "Layout" }));
-    meta.layouts.forEach((lay, k) => legend.append(toggle(`layout:${k}`, `${lay.label} (${lay.weights})`, lay.rgba,
+    meta.layouts.forEach((lay, k) => legend.append(toggle(`layout:${k}`, lay.legend, lay.rgba,
       `${routedIn(k)}/${ofLayout(k)}`)));
   }
   if (meta.systems.length) {
@@ -256,8 +272,15 @@
     const r = canvas.getBoundingClientRect();
     const ndc = new THREE.Vector2(((clientX - r.left) / r.width) * 2 - 1, -((clientY - r.top) / r.height) * 2 + 1);
     raycaster.setFromCamera(ndc, camera);
-    const hit = raycaster.intersectObjects(pickable.filter((o) => o.visible), false)[0];
-    return hit ? hit.object.userData.pipetool : null;
+    const hits = raycaster.intersectObjects(pickable.filter((o) => o.visible), false);
+    if (!hits.length) return null;
+    // Overlaid layouts: a later layout's sleeve wraps an earlier one's route of the same pipe where the two
+    // coincide. Of that pipe's routes the ray meets just behind the first hit, the earliest layout's is meant.
+    const first = hits[0].object.userData.pipetool;
+    if (first.info.group !== "pipe" && first.info.group !== "tee") return first;
+    const near = hits.filter((h) => h.distance < hits[0].distance + 0.5).map((h) => h.object.userData.pipetool)
+      .filter((e) => e.info.group === first.info.group && e.info.pipe === first.info.pipe);
+    return near.reduce((a, b) => (b.info.layout < a.info.layout ? b : a), first);
   }
   let down = null, hoverAt = null;
   canvas.addEventListener("pointerdown", (e) => { down = [e.clientX, e.clientY]; });
@@ -274,8 +297,9 @@
       if (entry !== hovered) { if (hovered !== selected) glow(hovered, false); hovered = entry; glow(hovered, true); render(); }
       if (!entry) { tip.hidden = true; return; }
       const { heading, rows } = details(entry);
-      const brief = rows.filter(([k]) => ["system", "diameter", "length", "elbows", "installation distance", "cost",
-        "kind"].includes(k)).map(([k, v]) => `${k} ${v}`);
+      const shown = ["system", "diameter", "length", "elbows", "installation distance", "cost", "kind"];
+      if (meta.layouts.length > 1) shown.unshift("layout");
+      const brief = rows.filter(([k]) => shown.includes(k)).map(([k, v]) => `${k} ${v ?? "–"}`);
       tip.textContent = [heading, ...brief].join(" · ");
       tip.hidden = false;
       const r = stage.getBoundingClientRect();
