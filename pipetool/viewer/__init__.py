@@ -9,13 +9,14 @@ from __future__ import annotations
 import base64
 import html
 import json
+import math
 from pathlib import Path
 from typing import Optional, Sequence
 
 from .. import __version__
 from ..fileio import write_atomic
 from ..layout import Layout
-from ..render import (KIND_COLOURS, PIPE_COLOURS, SYSTEM_COLOURS, VIEW_DIRECTIONS, YFOV, RenderError, glb_bytes,
+from ..render import (PIPE_COLOURS, SYSTEM_COLOURS, VIEW_DIRECTIONS, YFOV, RenderError, glb_bytes,
                       iso_direction)
 from ..scene import Scene
 from ..scoring import RouteScore, score_routes
@@ -65,15 +66,14 @@ def view_meta(model, scene: Scene, layouts: Sequence[Layout], labels: Sequence[s
                     row[key] = getattr(r, key)
             pipes.append(row)
     systems = sorted({row["system"] for row in pipes if row["node"]}, key=list(SYSTEM_COLOURS).index)
-    kinds: dict[str, int] = {}
+    kinds: dict[str, dict] = {}  # per obstacle kind: how many, and the colour they are drawn in
     for info in nodes.values():
         if info["group"] == "obstacle":
-            kinds[info["kind"]] = kinds.get(info["kind"], 0) + 1
-    kind_rgba = {name: info["rgba"] for name, info in nodes.items() if info["group"] == "obstacle"}
+            kinds.setdefault(info["kind"], {"name": info["kind"], "count": 0, "rgba": info["rgba"]})["count"] += 1
     return {
         "format": "pipetool/view-1", "pipetool": __version__, "scene": scene.name,
         "title": title or (f"{scene.name}: {', '.join(labels)}" if labels else scene.name),
-        "room": list(scene.room), "cell": scene.cell, "yfov_deg": round(YFOV * 180 / 3.141592653589793, 6),
+        "room": list(scene.room), "cell": scene.cell, "yfov_deg": round(math.degrees(YFOV), 6),
         "views": {"iso": list(iso_direction(model, scene.room)), **{k: list(v) for k, v in VIEW_DIRECTIONS.items()}},
         "first_view": first_view, "by_system": by_system,
         "layouts": [{"label": label, "file": f, "method": lay.method,
@@ -83,10 +83,7 @@ def view_meta(model, scene: Scene, layouts: Sequence[Layout], labels: Sequence[s
                      "rgba": None if by_system else list(PIPE_COLOURS[k % len(PIPE_COLOURS)])}
                     for k, (lay, label, f) in enumerate(zip(layouts, labels, files))],
         "systems": [{"name": s, "rgba": list(SYSTEM_COLOURS[s])} for s in systems],
-        "kinds": [{"name": kind, "count": n,
-                   "rgba": list(KIND_COLOURS.get(kind, next(v for nm, v in kind_rgba.items()
-                                                            if nodes[nm]["kind"] == kind)))}
-                  for kind, n in sorted(kinds.items())],
+        "kinds": [kinds[k] for k in sorted(kinds)],
         "nodes": nodes,
         "pipes": pipes,
     }
