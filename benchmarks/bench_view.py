@@ -29,6 +29,8 @@ import tempfile
 import time
 from pathlib import Path
 
+import yaml
+
 ROOT = Path(__file__).resolve().parents[1]
 MODEL = ROOT.parent / "shared" / "data" / "ifc" / "hhs-office-construction.ifc"
 PIPETOOL = Path(sys.executable).with_name("pipetool")
@@ -114,8 +116,6 @@ def main() -> None:
             browser = pw.chromium.launch(executable_path=exe, args=["--enable-unsafe-swiftshader"])
             results["chromium"] = browser.version
         for name, layouts in subjects:
-            import yaml
-
             doc = yaml.safe_load(layouts[0].read_text())
             routed = sum(r["status"] == "routed" for r in doc["routes"])
             subject = {"subject": name, "pipes": len(doc["routes"]), "routed": routed, "variants": []}

@@ -62,9 +62,14 @@ class RenderError(PipetoolError):
     pass
 
 
+def _kind_key(o) -> str:
+    """An obstacle's key in KIND_COLOURS and the legend: its kind, or kind/role where that has a colour."""
+    with_role = f"{o.kind}/{o.extra.get('role')}"
+    return with_role if with_role in KIND_COLOURS else o.kind
+
+
 def _kind_colour(o) -> tuple[int, int, int, int]:
-    role = o.extra.get("role")
-    return KIND_COLOURS.get(f"{o.kind}/{role}", KIND_COLOURS.get(o.kind, KIND_COLOURS["other"]))
+    return KIND_COLOURS.get(_kind_key(o), KIND_COLOURS["other"])
 
 
 def _box(lo, hi, colour):
@@ -130,8 +135,8 @@ def build_model(scene: Scene, layouts: Sequence[Layout] = (), labels: Optional[S
     nodes: dict[str, dict] = {}
 
     def add(name: str, mesh, group: str, **info) -> None:
-        if name in nodes:  # such as two layouts of one label: each node keeps a name of its own
-            name += f"~{sum(n.split('~')[0] == name for n in nodes) + 1}"
+        if name in nodes:  # such as a port named like another pipe's: each node keeps a name of its own
+            name = next(f"{name}~{i}" for i in range(2, len(nodes) + 3) if f"{name}~{i}" not in nodes)
         ts.add_geometry(mesh, node_name=name, geom_name=name)
         nodes[name] = {"group": group, "rgba": [int(v) for v in mesh.visual.face_colors[0]], **info}
 
@@ -141,9 +146,7 @@ def build_model(scene: Scene, layouts: Sequence[Layout] = (), labels: Optional[S
                              ("wall_y0", (0, -t, 0), (X, 0, Z)), ("wall_y1", (0, Y, 0), (X, Y + t, Z))):
             add(name, _box(lo, hi, WALL_COLOUR), "room")
     for n, o in enumerate(scene.obstacles):
-        role = o.extra.get("role")
-        kind = f"{o.kind}/{role}" if f"{o.kind}/{role}" in KIND_COLOURS else o.kind
-        add(f"obstacle_{n}_{o.kind}", _box(o.min, o.max, _kind_colour(o)), "obstacle", kind=kind, index=n,
+        add(f"obstacle_{n}_{o.kind}", _box(o.min, o.max, _kind_colour(o)), "obstacle", kind=_kind_key(o), index=n,
             extra={k: v for k, v in o.extra.items()
                    if isinstance(v, (str, int, bool)) or isinstance(v, float) and math.isfinite(v)})
     labels = list(labels) if labels else [lay.method for lay in layouts]
@@ -154,6 +157,9 @@ def build_model(scene: Scene, layouts: Sequence[Layout] = (), labels: Optional[S
     if by_system:
         systems = {pipes[r.pipe].system for r in layouts[0].routes if r.routed and r.pipe in pipes}
         legend += [Legend(s, SYSTEM_COLOURS[s]) for s in SYSTEM_COLOURS if s in systems]
+    ts.metadata["by_system"] = by_system
+    ts.metadata["layout_rgba"] = [None if by_system else list(PIPE_COLOURS[k % len(PIPE_COLOURS)])
+                                  for k in range(len(layouts))]  # each layout's colour, where it has one
     tags = []  # for --labels: per pipe of the first layout, its id and its runs' midpoints, longest first
     has_tees = False
     for k, (lay, label) in enumerate(zip(layouts, labels)):
@@ -449,8 +455,6 @@ def _narrow_indices(doc: dict, data: bytes) -> bytes:
     """Write 32-bit index accessors that need no more as 16-bit (every mesh of under 65,535 vertices, which is
     nearly all of them): the index data is most of a model's bytes. Returns the new BIN data, the
     bufferViews laid out afresh (4-byte aligned) in their order."""
-    import numpy as np
-
     views = doc.get("bufferViews", [])
     shared: dict[int, int] = {}
     for a in doc.get("accessors", []):

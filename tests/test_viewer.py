@@ -8,7 +8,6 @@ and metrics on the page, and a system switched off gone from the picture."""
 from __future__ import annotations
 
 import base64
-import colorsys
 import io
 import json
 import os
@@ -64,6 +63,11 @@ def files(tmp_path_factory) -> dict:
             "score": json.loads(r.stdout)}
 
 
+def _glb_json(glb: bytes) -> dict:
+    n, _ = struct.unpack_from("<II", glb, 12)
+    return json.loads(glb[20:20 + n])
+
+
 def _embedded(html: str) -> tuple[dict, bytes]:
     meta = re.search(r'<script type="application/json" id="pipetool-meta">(.*?)</script>', html, re.S).group(1)
     glb = re.search(r'<script type="application/octet-stream" id="pipetool-glb">(.*?)</script>', html, re.S).group(1)
@@ -90,8 +94,7 @@ def test_the_file_embeds_the_glb_and_scores_metrics_and_asks_for_nothing(files):
                 m["length_m"], m["elbows"], m["install_m"], m["cost"])
     assert [p["id"] for p in meta["pipes"] if p["status"] == "failed"] == ["g1"]
     # Every mesh node of the GLB is described.
-    n, _ = struct.unpack_from("<II", glb, 12)
-    doc = json.loads(glb[20:20 + n])
+    doc = _glb_json(glb)
     assert {nd["name"] for nd in doc["nodes"] if "mesh" in nd} == set(meta["nodes"])
 
 
@@ -172,15 +175,13 @@ def _shot(page) -> np.ndarray:
 
 def _hue_mask(img: np.ndarray, hue: float, tol: float = 12.0) -> np.ndarray:
     """Pixels of that hue (degrees), saturated and not dark: a pipe of that colour, however it is lit."""
-    f = img.reshape(-1, 3) / 255.0
-    mx, mn = f.max(axis=1), f.min(axis=1)
+    f = img.astype(float) / 255.0
+    r, g, b = f[..., 0], f[..., 1], f[..., 2]
+    mx, mn = f.max(axis=2), f.min(axis=2)
+    d = np.maximum(mx - mn, 1e-9)
+    h = np.where(mx == r, ((g - b) / d) % 6, np.where(mx == g, (b - r) / d + 2, (r - g) / d + 4)) * 60  # HSV hue
     sat = np.where(mx > 0, (mx - mn) / np.maximum(mx, 1e-9), 0)
-    h = np.array([colorsys.rgb_to_hsv(*px)[0] * 360 for px in f[sat > 0.45]])
-    mask = np.zeros(len(f), bool)
-    if len(h):
-        d = np.abs((h - hue + 180) % 360 - 180)
-        mask[np.flatnonzero(sat > 0.45)[d < tol]] = True
-    return (mask & (mx > 0.25)).reshape(img.shape[:2])
+    return (sat > 0.45) & (mx > 0.25) & (np.abs((h - hue + 180) % 360 - 180) < tol)
 
 
 def _runs(files) -> dict:
@@ -209,9 +210,7 @@ def test_it_opens_from_the_file_alone_with_no_error_and_no_request(page, files):
     assert page.requests == [files["html"].as_uri()]
     assert page.get_attribute("html", "data-error") is None
     # The same model as the GLB: every mesh node, with its vertex count.
-    glb = files["glb"].read_bytes()
-    n, _ = struct.unpack_from("<II", glb, 12)
-    doc = json.loads(glb[20:20 + n])
+    doc = _glb_json(files["glb"].read_bytes())
     want = {nd["name"]: doc["accessors"][doc["meshes"][nd["mesh"]]["primitives"][0]["attributes"]["POSITION"]]["count"]
             for nd in doc["nodes"] if "mesh" in nd}
     got = {nd["name"]: nd["vertices"] for nd in page.evaluate("pipetoolViewer.nodes()")}

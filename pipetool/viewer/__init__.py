@@ -16,7 +16,7 @@ from typing import Optional, Sequence
 from .. import __version__
 from ..fileio import write_atomic
 from ..layout import Layout
-from ..render import (PIPE_COLOURS, SYSTEM_COLOURS, VIEW_DIRECTIONS, YFOV, RenderError, glb_bytes,
+from ..render import (SYSTEM_COLOURS, VIEW_DIRECTIONS, YFOV, RenderError, glb_bytes,
                       iso_direction)
 from ..scene import Scene
 from ..scoring import RouteScore, score_routes
@@ -42,8 +42,7 @@ def _code(name: str) -> str:
 
 
 def view_meta(model, scene: Scene, layouts: Sequence[Layout], labels: Sequence[str], files: Sequence[str],
-              scores: Sequence[Sequence[RouteScore]], title: Optional[str], by_system: bool,
-              first_view: str = "iso") -> dict:
+              scores: Sequence[Sequence[RouteScore]], title: Optional[str], first_view: str = "iso") -> dict:
     """What the page needs besides the geometry: each glTF node's role (by name, from build_model), each pipe's
     metrics as `pipetool score` computes them, the legend's entries and the preset views' directions."""
     nodes = model.metadata["nodes"]
@@ -57,7 +56,7 @@ def view_meta(model, scene: Scene, layouts: Sequence[Layout], labels: Sequence[s
             m = score_of[r.pipe].metrics if r.pipe in score_of else None
             row = {"layout": k, "id": r.pipe, "system": p.system if p else "other",
                    "diameter": p.diameter if p else None, "status": r.status, "reason": r.reason,
-                   "node": node_of.get((k, r.pipe)), "network": bool(p and p.network)}
+                   "node": node_of.get((k, r.pipe))}
             if m is not None:
                 row.update(length_m=m.length_m, elbows=m.elbows, install_m=m.install_m, cost=m.cost,
                            tees=m.tees)
@@ -73,15 +72,15 @@ def view_meta(model, scene: Scene, layouts: Sequence[Layout], labels: Sequence[s
     return {
         "format": "pipetool/view-1", "pipetool": __version__, "scene": scene.name,
         "title": title or (f"{scene.name}: {', '.join(labels)}" if labels else scene.name),
-        "room": list(scene.room), "cell": scene.cell, "yfov_deg": round(math.degrees(YFOV), 6),
+        "room": list(scene.room), "yfov_deg": round(math.degrees(YFOV), 6),
         "views": {"iso": list(iso_direction(model, scene.room)), **{k: list(v) for k, v in VIEW_DIRECTIONS.items()}},
-        "first_view": first_view, "by_system": by_system,
+        "first_view": first_view, "by_system": model.metadata["by_system"],
         "layouts": [{"label": label, "file": f, "method": lay.method,
                      "weights": lay.weights.preset or "custom",
                      "legend": label if (lay.weights.preset or "custom") in label
                      else f"{label} ({lay.weights.preset or 'custom'})",
-                     "rgba": None if by_system else list(PIPE_COLOURS[k % len(PIPE_COLOURS)])}
-                    for k, (lay, label, f) in enumerate(zip(layouts, labels, files))],
+                     "rgba": rgba}
+                    for lay, label, f, rgba in zip(layouts, labels, files, model.metadata["layout_rgba"])],
         "systems": [{"name": s, "rgba": list(SYSTEM_COLOURS[s])} for s in systems],
         "kinds": [kinds[k] for k in sorted(kinds)],
         "nodes": nodes,
@@ -119,8 +118,7 @@ def write_view(out: Path, model, scene: Scene, layouts: Sequence[Layout], labels
     try. Returns the page's size in bytes."""
     if scores is None:
         scores = [score_routes(scene, lay, f) for lay, f in zip(layouts, files)]
-    meta = view_meta(model, scene, layouts, labels, [Path(f).name for f in files], scores, title,
-                     by_system=len(layouts) == 1, first_view=first_view)
+    meta = view_meta(model, scene, layouts, labels, [Path(f).name for f in files], scores, title, first_view)
     page = view_html(model, meta)
     if len(page) > cap_mb * 1e6:
         hint = "raise --max-mb, or show fewer layouts" if simplified else "try --simplify, or raise --max-mb"

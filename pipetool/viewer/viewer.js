@@ -210,8 +210,10 @@
     legend.append(el("h2", { text: "Obstacles" }));
     for (const k of meta.kinds) legend.append(toggle(`kind:${k.name}`, k.name, k.rgba, k.count));
   }
-  legend.append(el("h2", { text: "Room" }), toggle("room:walls", "walls", [200, 210, 225]),
-    toggle("room:floor", "floor", [215, 212, 205]), toggle("room:ports", "start / end", [30, 190, 60]));
+  const drawn = (match) => (Object.values(meta.nodes).find(match) || {}).rgba;  // a node's colour, as drawn
+  legend.append(el("h2", { text: "Room" }), toggle("room:walls", "walls", drawn((i) => i.group === "room")),
+    toggle("room:floor", "floor", drawn((i) => i.group === "floor")),
+    toggle("room:ports", "start / end", drawn((i) => i.group === "port" && i.end === "start")));
 
   const info = el("section", { id: "info" }, el("h2", { text: "Selected" }),
     el("div", { class: "empty", text: "Hover or click a pipe." }));
