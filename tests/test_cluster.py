@@ -59,19 +59,18 @@ def test_route_on_two_nodes_matches_the_local_run(ray_cluster, scenes, local_lay
     assert not list(out.glob(".*")), "no temp file left behind"
 
 
-def test_a_node_killed_mid_run_loses_nothing(ray_cluster, scenes, local_layouts, tmp_path, capfd):
-    """A third node joins; once routes have come back from it, it is removed (its raylet and workers killed)
-    with routes still in flight there. Ray re-runs them on the other nodes (and says so): all 60 layouts are
-    written, whole and equal to the local run's."""
-    from pipetool.batch import layout_targets
+def _route_and_kill_a_node(ray_cluster, scenes, out: Path, capfd):
+    """Route 60 scenes on the cluster with a third node, and remove that node (its raylet and workers killed)
+    once routes have come back from it. Returns what Ray printed, the run's state and results, the inputs and
+    targets, and the removed node's id."""
     from pipetool.cluster import route_files_ray
     from pipetool.methods import make_solver
     from pipetool.objective import PRESETS
+    from ray.util.scheduling_strategies import NodeAffinitySchedulingStrategy
 
     extra = ray_cluster.add_node(num_cpus=1, node_ip_address="127.0.0.1")
     ray_cluster.wait_for_nodes()
     doomed = extra.node_id
-    from ray.util.scheduling_strategies import NodeAffinitySchedulingStrategy
 
     @ray.remote(num_cpus=1)
     def warm():  # start the node's worker and its imports, so that it takes tasks from the first
@@ -83,7 +82,6 @@ def test_a_node_killed_mid_run_loses_nothing(ray_cluster, scenes, local_layouts,
     there = warm.options(scheduling_strategy=NodeAffinitySchedulingStrategy(doomed, soft=False)).remote()
     assert ray.get(there, timeout=60) == doomed
     names = [str(s) for s in scenes] * 3  # 60 tasks, so that many are in flight when the node goes
-    out = tmp_path / "ray"
     targets = [str(out / f"{i:02d}_{Path(s).stem}.layout.yaml") for i, s in enumerate(names)]
     out.mkdir()
     state = {"done": 0, "there": 0, "removed_at": None}
@@ -98,16 +96,28 @@ def test_a_node_killed_mid_run_loses_nothing(ray_cluster, scenes, local_layouts,
     capfd.readouterr()
     results = route_files_ray(names, make_solver("astar"), PRESETS["length+elbow+install"], targets,
                               ray_cluster.address, on_result=on_result)
-    assert state["removed_at"] is not None and state["removed_at"] < len(names) - 10, state
-    assert all(r.error is None for r in results), [r.error for r in results if r.error]
-    said = capfd.readouterr()
+    return capfd.readouterr(), state, results, names, targets, doomed
+
+
+def test_a_node_killed_mid_run_loses_nothing(ray_cluster, scenes, local_layouts, tmp_path, capfd):
+    """A third node joins; once routes have come back from it, it is removed (its raylet and workers killed)
+    with routes still in flight there. Ray re-runs them on the other nodes (and says so): all 60 layouts are
+    written, whole and equal to the local run's. A paper room's route takes milliseconds, so the node can
+    happen to be between two routes when it goes: then a fresh node is tried, up to three in all."""
+    for attempt in range(3):
+        out = tmp_path / f"ray{attempt}"
+        said, state, results, names, targets, doomed = _route_and_kill_a_node(ray_cluster, scenes, out, capfd)
+        assert state["removed_at"] is not None and state["removed_at"] < len(names) - 10, state
+        assert all(r.error is None for r in results), [r.error for r in results if r.error]
+        for i, s in enumerate(names):
+            assert _untimed(Path(targets[i])) == _untimed(local_layouts / (Path(s).stem + ".layout.yaml"))
+        assert {p.name for p in out.iterdir()} == {Path(t).name for t in targets}
+        assert not any(n["NodeID"] == doomed and n["Alive"] for n in ray.nodes())
+        if "will be retried" in said.out + said.err:
+            break
     assert "will be retried" in said.out + said.err, "no route was re-run: the node had none in flight"
-    assert not any(n["NodeID"] == doomed and n["Alive"] for n in ray.nodes())
     ran_there = sum(r.node == doomed for r in results)
     assert ran_there >= 1, "no task ran on the node before it was removed: the test proved nothing"
-    for i, s in enumerate(names):
-        assert _untimed(Path(targets[i])) == _untimed(local_layouts / (Path(s).stem + ".layout.yaml"))
-    assert {p.name for p in out.iterdir()} == {Path(t).name for t in targets}
 
 
 def test_resume_skips_what_is_up_to_date(ray_cluster, scenes, local_layouts, tmp_path, cli):
