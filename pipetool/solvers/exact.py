@@ -15,6 +15,7 @@ from ..grid import Port
 from ..objective import Weights, integer_weights, level_runs
 from ..problem import PipeProblem, RouteResult
 from ..scene import FREE
+from .corridor import corridor_search, plan_fields
 from .search import MAX_BUCKET_BITS, cell_cost_to_go, elbow_table, forward_cost_to_go, search, slope_search
 
 _NO_LIMIT = np.int64(1) << np.int64(62)
@@ -76,6 +77,16 @@ def _warm(dtype: type = np.int32) -> None:
         cell_cost_to_go(enter.ravel(), enter.shape, 3 * 9 + 4, 1 * 9 + 4, 2, np.zeros(enter.size, dtype=dtype), banned)
 
 
+@functools.lru_cache(maxsize=None)
+def _warm_corridor() -> None:
+    """Load the large-grid search's kernel (solvers.corridor), only needed on grids over CORRIDOR_CELLS."""
+    enter = np.full((5, 3, 3), -1, dtype=np.int32)
+    enter[1:4, 1, 1] = 1
+    plans = plan_fields(enter, 1 * 9 + 4, 0, 1, 2)
+    corridor_search(enter.ravel(), enter.shape, 1 * 9 + 4, 0, 3 * 9 + 4, 0, 1, 1, elbow_table(), 3, True,
+                    _NO_LIMIT, -1, _NO_LIMIT, plans, _NO_LIMIT)
+
+
 def _cost_to_go(enter, shape, e, end_heading, wl, we, table, bits, dtype, max_enter, bound=None) -> np.ndarray:
     """The run-limited search's heuristic (see forward_cost_to_go): a backward drainage search from the end,
     complete, or with `bound` (a forward cost the searches are not expected to exceed) stopped where it can
@@ -131,6 +142,15 @@ def _warm_slope(dtype: type) -> None:
 CELL_H_FIRST = 2_000_000
 CELL_H_MIN_BUDGET = 20_000
 CELL_H_BUDGET_DIV = 8
+#: A* on a grid of more than CORRIDOR_CELLS cells (with its border; a room of the paper has at most about
+#: 430 k) is solvers.corridor's, whose work follows the route; on smaller grids the room search, whose ties
+#: the paper's Table 2 records.
+CORRIDOR_CELLS = 500_000
+#: Its backward search, once it has reached the start, is resumed for the forward one's questions until it
+#: has closed this many more states, plus this many per cell between the ports (a deterministic budget: past
+#: it the forward search takes a looser bound, and stays exact).
+CORRIDOR_RESUME = 20_000
+CORRIDOR_RESUME_PER_CELL = 20
 
 
 def _work(nstate: int, dtype) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -197,7 +217,19 @@ def find_route(free: np.ndarray, d: np.ndarray, start: Port, end: Port, weights:
     cells = int(np.prod(shape))
     big = cells > CELL_H_FIRST
     hcell = _NO_HCELL
-    if bool(heuristic) and big and banned == 4:
+    emax = wl + wi * dmax + xmax
+    # The corridor search's queues: f rises over one push by less than 3 (entering cost + elbow).
+    cbits = max(int(3 * (emax + we) + 1).bit_length(), 1)
+    if bool(heuristic) and cells > CORRIDOR_CELLS and max_run is None and cbits <= MAX_BUCKET_BITS:
+        tw = time.perf_counter()
+        _warm_corridor()
+        t0 += time.perf_counter() - tw
+        pbits = max(int(emax + we + 1).bit_length(), 1)
+        plans = plan_fields(enter, s, start.heading, we, pbits)
+        resume = CORRIDOR_RESUME + CORRIDOR_RESUME_PER_CELL * int(np.abs(np.subtract(start.ijk, end.ijk)).sum())
+        cost, path, expanded, _, _ = corridor_search(enter.ravel(), shape, s, start.heading, e, end.heading, wl, we,
+                                                     table, cbits, True, klimit, banned, _NO_LIMIT, plans, resume)
+    elif bool(heuristic) and big and banned == 4:
         hcell = np.empty(cells, dtype=dtype)
         cell_cost_to_go(enter.ravel(), shape, e, s, max(int(wl + wi * dmax + xmax + 1).bit_length(), 1), hcell, 4)
         cell_h = True

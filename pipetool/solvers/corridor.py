@@ -1,0 +1,632 @@
+"""A* on (cell, heading) whose work grows with the route, not with the grid: the search for large grids.
+
+Two things make the room search (search.search) cost the whole grid on a storey: its heuristic (Manhattan
+moves and elbows) misses every detour through a wall's opening, so it expands millions of states; and its
+state arrays span the grid, so each state it touches first faults a fresh page in.
+
+Here the heuristic is the exact cell-level cost-to-go H(c), the least sum of entering costs from c to the
+end with headings ignored, computed on demand by a backward A* from the end towards the start that is
+resumed whenever the forward search asks for a cell it has not closed yet (Reverse Resumable A*, Silver,
+"Cooperative pathfinding", AIIDE 2005). H is the exact cost of a relaxation (no headings, no elbows), so it
+is admissible and consistent; adding w_elbow x the fewest elbows still needed in empty space (the room
+search's table) keeps it so, each part bounding its own share of the cost. The forward search then expands
+little more than the states on near-optimal routes, and the backward one the cells of a cell-level A*.
+
+Both searches keep their per-state and per-cell values in bricks of 4 x 4 x 4 cells, allocated from one
+growing pool when first touched: memory follows the corridor the searches explore, and it is dense.
+
+Costs and conventions are search.search's: integer entering costs (-1 blocked) on a grid with a blocked
+one-cell border, flat indices, headings 0..5 (+x -x +y -y +z -z), FREE for a free start or end heading.
+"""
+
+from __future__ import annotations
+
+from ..jit import numba
+import numpy as np
+
+from ..scene import FREE
+from .search import _heap_pop, _heap_push
+
+FROM_START = 6
+BRICK = 4
+"""Cells per brick side: a brick holds 64 cells, 384 states."""
+
+
+@numba.njit(cache=True, inline="always")
+def _brick(i, j, k, by, bz):
+    return ((i >> 2) * by + (j >> 2)) * bz + (k >> 2)
+
+
+@numba.njit(cache=True, inline="always")
+def _local(i, j, k):
+    return ((i & 3) << 4) | ((j & 3) << 2) | (k & 3)
+
+
+@numba.njit(cache=True, inline="always")
+def _axis_elbows(dx, dy, dz, a, s0):
+    """The fewest elbows of a route from the start (moving along axis s0, or -1 for a free start) to a cell
+    displaced (dx, dy, dz) from it that arrives there moving along axis a, in empty space and with reversals
+    along an axis free: one straight segment per axis used, the axes with a displacement and a, a last."""
+    used = (1 if dx != 0 else 0) | (2 if dy != 0 else 0) | (4 if dz != 0 else 0) | (1 << a)
+    n = (used & 1) + ((used >> 1) & 1) + ((used >> 2) & 1)
+    if s0 < 0 or ((used >> s0) & 1 and (s0 != a or n == 1)):
+        return n - 1
+    return n
+
+
+@numba.njit(cache=True, nogil=True)
+def _grow64(a, n):
+    b = np.zeros(n, dtype=np.int64)
+    b[:a.size] = a
+    return b
+
+
+@numba.njit(cache=True, nogil=True)
+def _grow32(a, n):
+    b = np.zeros(n, dtype=np.int32)
+    b[:a.size] = a
+    return b
+
+
+@numba.njit(cache=True, nogil=True)
+def _grow8(a, n):
+    b = np.zeros(n, dtype=np.int8)
+    b[:a.size] = a
+    return b
+
+
+@numba.njit(cache=True, nogil=True)
+def line_mins(enter, shape):
+    """The cheapest entering cost along each line of the bordered grid, -1 where the whole line is blocked:
+    (nx2 * ny2) along z, (nx2 * nz2) along y, (ny2 * nz2) along x, each indexed by the two other coordinates
+    in order. One pass over the grid."""
+    nx2, ny2, nz2 = shape
+    mxy = np.full(nx2 * ny2, -1, dtype=np.int64)
+    mxz = np.full(nx2 * nz2, -1, dtype=np.int64)
+    myz = np.full(ny2 * nz2, -1, dtype=np.int64)
+    c = 0
+    for i in range(nx2):
+        for j in range(ny2):
+            for k in range(nz2):
+                e = np.int64(enter[c])
+                c += 1
+                if e < 0:
+                    continue
+                a = i * ny2 + j
+                if mxy[a] < 0 or e < mxy[a]:
+                    mxy[a] = e
+                a = i * nz2 + k
+                if mxz[a] < 0 or e < mxz[a]:
+                    mxz[a] = e
+                a = j * nz2 + k
+                if myz[a] < 0 or e < myz[a]:
+                    myz[a] = e
+    return mxy, mxz, myz
+
+
+@numba.njit(cache=True, nogil=True)
+def plane_field(linemin, n1, n2, src, first, we, bits):
+    """(n1 * n2 * 2) int64: on one projection of the grid (a plane of n1 x n2 lines, line (u1, u2) at
+    u1 * n2 + u2, `linemin` its cheapest entering cost or -1), for each line and in-plane axis a (0: the
+    first, 1: the second), the least cost of a path from line src whose last move is along a, entering each
+    line at its cheapest cost and paying we for each change of axis; -1 where no path reaches the line.
+    first: the in-plane axis the start heads along (0 or 1; -1 when it heads out of the plane or is free).
+
+    A route's moves in the plane's two axes trace such a path on the projection, each entering a cell no
+    cheaper than its line's cheapest and each change between those axes an elbow at least, while its moves
+    across the plane only add cost: so this bounds the cost of every route to any cell of a line, and as the
+    exact cost on a relaxed graph it is consistent. bits: the bucket queue's size (2^bits buckets, more than
+    an entering cost plus an elbow)."""
+    n = n1 * n2
+    out = np.full(n * 2, -1, dtype=np.int64)
+    closed = np.zeros(n * 2, dtype=np.bool_)
+    nbuck = 1 << bits
+    mask = nbuck - 1
+    head = np.full(nbuck, -1, dtype=np.int64)
+    cap = 1024
+    pool_s = np.empty(cap, dtype=np.int64)
+    pool_g = np.empty(cap, dtype=np.int64)
+    pool_n = np.empty(cap, dtype=np.int64)
+    pcount = 0
+    for a in range(2):
+        g0 = np.int64(we) if first >= 0 and first != a else np.int64(0)
+        out[src * 2 + a] = g0
+        pool_s[pcount] = src * 2 + a
+        pool_g[pcount] = g0
+        pool_n[pcount] = head[g0 & mask]
+        head[g0 & mask] = pcount
+        pcount += 1
+    free_node = -1
+    live = 2
+    cur = np.int64(0)
+    while live > 0:
+        node = head[cur & mask]
+        if node == -1:
+            cur += 1
+            continue
+        head[cur & mask] = pool_n[node]
+        us = pool_s[node]
+        g = pool_g[node]
+        pool_n[node] = free_node
+        free_node = node
+        live -= 1
+        if closed[us] or g != out[us]:
+            continue
+        closed[us] = True
+        u = us >> 1
+        ua = us & 1
+        u1 = u // n2
+        u2 = u - u1 * n2
+        for q in range(4):
+            if q == 0:
+                if u1 + 1 >= n1:
+                    continue
+                v = u + n2
+            elif q == 1:
+                if u1 == 0:
+                    continue
+                v = u - n2
+            elif q == 2:
+                if u2 + 1 >= n2:
+                    continue
+                v = u + 1
+            else:
+                if u2 == 0:
+                    continue
+                v = u - 1
+            if linemin[v] < 0:
+                continue
+            va = q >> 1
+            vs = v * 2 + va
+            if closed[vs]:
+                continue
+            g2 = g + linemin[v] + (we if va != ua else 0)
+            if out[vs] >= 0 and out[vs] <= g2:
+                continue
+            out[vs] = g2
+            if free_node != -1:
+                node = free_node
+                free_node = pool_n[node]
+            else:
+                if pcount == cap:
+                    cap *= 2
+                    pool_s = _grow64(pool_s, cap)
+                    pool_g = _grow64(pool_g, cap)
+                    pool_n = _grow64(pool_n, cap)
+                node = pcount
+                pcount += 1
+            pool_s[node] = vs
+            pool_g[node] = g2
+            pool_n[node] = head[g2 & mask]
+            head[g2 & mask] = node
+            live += 1
+    return out
+
+
+def plan_fields(enter: np.ndarray, start: int, h0: int, we: int, bits: int) -> np.ndarray:
+    """The backward search's bounds from the start (`plane_field`), stacked as one int64 array: the plan (xy)
+    with elbows, the elevations xz and yz with elbows, and the plan without elbows; offsets in that order
+    are 0, 2 nx2 ny2, 2 nx2 ny2 + 2 nx2 nz2 and that plus 2 ny2 nz2. enter: the bordered (nx2, ny2, nz2)
+    grid of entering costs; start: its flat index; h0: the start heading (search's numbering) or FREE."""
+    nx2, ny2, nz2 = enter.shape
+    mxy, mxz, myz = line_mins(enter.ravel(), enter.shape)
+    i, r = divmod(start, ny2 * nz2)
+    j, k = divmod(r, nz2)
+    ax = -1 if h0 == FREE else h0 >> 1
+    first = {2: 0 if ax == 0 else 1 if ax == 1 else -1,   # xy: x, y
+             1: 0 if ax == 0 else 1 if ax == 2 else -1,   # xz: x, z
+             0: 0 if ax == 1 else 1 if ax == 2 else -1}   # yz: y, z
+    return np.concatenate([plane_field(mxy, nx2, ny2, i * ny2 + j, first[2], we, bits),
+                           plane_field(mxz, nx2, nz2, i * nz2 + k, first[1], we, bits),
+                           plane_field(myz, ny2, nz2, j * nz2 + k, first[0], we, bits),
+                           plane_field(mxy, nx2, ny2, i * ny2 + j, first[2], 0, bits)])
+
+
+@numba.njit(cache=True, inline="always")
+def _plane_bound(field, at, col, a):
+    """A plane field's bound for a route arriving at a cell of line col along in-plane axis a (0 or 1), or
+    across the plane (a = 2: after its last in-plane move, along either axis); -1 where unreachable."""
+    if a == 2:
+        p0 = field[at + col * 2]
+        p1 = field[at + col * 2 + 1]
+        if p0 < 0 or (p1 >= 0 and p1 < p0):
+            return p1
+        return p0
+    return field[at + col * 2 + a]
+
+
+@numba.njit(cache=True, inline="always")
+def _start_bound(plans, ny2, nz2, oxz, oyz, o0, i, j, k, a, dx, dy, dz, s0, wl, we):
+    """The backward search's heuristic: a consistent lower bound on the cost of every route from the start
+    to cell (i, j, k), displaced (dx, dy, dz) from it, arriving along axis a; -1 where no route from the start
+    reaches the cell. The largest of four bounds, each consistent: each projection with elbows plus
+    w_length x the moves across it, and the plan without elbows plus the elbows the displacement needs
+    (_axis_elbows) and the vertical moves."""
+    p = _plane_bound(plans, 0, i * ny2 + j, a if a < 2 else 2)
+    if p < 0:
+        return -1
+    best = p + wl * abs(dz)
+    p = _plane_bound(plans, oxz, i * nz2 + k, 0 if a == 0 else 1 if a == 2 else 2)
+    if p < 0:
+        return -1
+    p += wl * abs(dy)
+    if p > best:
+        best = p
+    p = _plane_bound(plans, oyz, j * nz2 + k, 0 if a == 1 else 1 if a == 2 else 2)
+    if p < 0:
+        return -1
+    p += wl * abs(dx)
+    if p > best:
+        best = p
+    p = _plane_bound(plans, o0, i * ny2 + j, 2) + we * _axis_elbows(dx, dy, dz, a, s0) + wl * abs(dz)
+    if p > best:
+        best = p
+    return best
+
+
+@numba.njit(cache=True, nogil=True)
+def _bw_run(enter, shape, start, s0, wl, we, banned, plans, by, bz, bslot, bg, nbk, bhead, bp_s, bp_g, bp_n, bpc,
+            bfree, blive, bcur, closed, want, max_closed):
+    """The backward A* over (cell, axis) states, resumed until it closes state `want` (cell * 3 + axis; -1: any
+    state of the start cell), runs dry or has closed max_closed states in all. Its state is passed in and
+    returned: (bg, nbk, bp_s, bp_g, bp_n, bpc, bfree, blive, bcur, closed, found). bg holds H3 per brick slot
+    with search.search's encoding (-(H3 + 1) closed, H3 + 1 queued, 0 never reached); bslot and bhead are
+    updated in place. Every state whose f is below bcur is closed."""
+    nx2, ny2, nz2 = shape
+    syz = ny2 * nz2
+    off = np.array([syz, -syz, nz2, -nz2, 1, -1], dtype=np.int64)
+    di = np.array([1, -1, 0, 0, 0, 0], dtype=np.int64)
+    dj = np.array([0, 0, 1, -1, 0, 0], dtype=np.int64)
+    dk = np.array([0, 0, 0, 0, 1, -1], dtype=np.int64)
+    si = start // syz
+    sj = (start - si * syz) // nz2
+    sk = start - si * syz - sj * nz2
+    oxz = 2 * nx2 * ny2
+    oyz = oxz + 2 * nx2 * nz2
+    o0 = oyz + 2 * ny2 * nz2
+    bmask = bhead.size - 1
+    while blive > 0 and closed < max_closed:
+        node = bhead[bcur & bmask]
+        if node == -1:
+            bcur += 1
+            continue
+        bhead[bcur & bmask] = bp_n[node]
+        us = bp_s[node]
+        gu = bp_g[node]
+        bp_n[node] = bfree
+        bfree = node
+        blive -= 1
+        u = us // 3
+        ua = us - u * 3
+        ui = u // syz
+        uj = (u - ui * syz) // nz2
+        uk = u - ui * syz - uj * nz2
+        ub = bslot[_brick(ui, uj, uk, by, bz)] * 192 + _local(ui, uj, uk) * 3 + ua
+        if bg[ub] != gu + 1:
+            continue  # closed already, or a stale entry
+        bg[ub] = -(gu + 1)
+        closed += 1
+        found = us == want or (want < 0 and u == start)
+        # Predecessors: v = u - step(q) for the two headings q of axis ua, then any axis at v.
+        gv0 = gu + np.int64(enter[u])  # the forward move into u pays entering u
+        for q in range(2 * ua, 2 * ua + 2):
+            if q == banned:
+                continue
+            v = u - off[q]
+            if enter[v] < 0:
+                continue
+            vi = ui - di[q]
+            vj = uj - dj[q]
+            vk = uk - dk[q]
+            if _plane_bound(plans, 0, vi * ny2 + vj, 2) < 0:
+                continue  # no route from the start passes there
+            vb = _brick(vi, vj, vk, by, bz)
+            vs = bslot[vb]
+            if vs < 0:
+                if nbk * 192 == bg.size:
+                    bg = _grow64(bg, 2 * bg.size)
+                vs = nbk
+                bslot[vb] = nbk
+                nbk += 1
+            vbase = vs * 192 + _local(vi, vj, vk) * 3
+            for va in range(3):
+                gv = gv0 + (we if va != ua else 0)
+                vx = vbase + va
+                ov = bg[vx]
+                if ov < 0 or (ov > 0 and ov - 1 <= gv):
+                    continue
+                hb = _start_bound(plans, ny2, nz2, oxz, oyz, o0, vi, vj, vk, va, vi - si, vj - sj, vk - sk, s0, wl, we)
+                if hb < 0:
+                    continue  # no route from the start arrives there along that axis
+                bg[vx] = gv + 1
+                fv = gv + hb
+                if bfree != -1:
+                    bn = bfree
+                    bfree = bp_n[bn]
+                else:
+                    if bpc == bp_s.size:
+                        bp_s = _grow64(bp_s, 2 * bpc)
+                        bp_g = _grow64(bp_g, 2 * bpc)
+                        bp_n = _grow64(bp_n, 2 * bpc)
+                    bn = bpc
+                    bpc += 1
+                bp_s[bn] = v * 3 + va
+                bp_g[bn] = gv
+                bp_n[bn] = bhead[fv & bmask]
+                bhead[fv & bmask] = bn
+                blive += 1
+        if found:
+            return bg, nbk, bp_s, bp_g, bp_n, bpc, bfree, blive, bcur, closed, True
+    return bg, nbk, bp_s, bp_g, bp_n, bpc, bfree, blive, bcur, closed, False
+
+
+@numba.njit(cache=True, nogil=True)
+def corridor_search(enter, shape, start, h0, end, hr, wl, we, table, bbits, tiebreak, limit, banned,
+                    max_expanded, plans, max_closed):
+    """The minimum-cost route from start to end (flat indices into the bordered grid `enter` of `shape`).
+
+    h0: the start heading or FREE; hr: the end's required heading or FREE. table: search.elbow_table().
+    bbits: the backward bucket queue has 2^bbits buckets (more than the rise of its f over one push).
+    tiebreak: among equal-cost arrivals at a state keep the one with fewer elbows. limit: give up once f
+    exceeds it. banned: a heading no move may take (+z, 4, for drainage), or -1. max_expanded: give up after
+    that many expansions (cost -2). plans: `plan_fields` from the start. max_closed: the backward search stops after closing that many states (a smaller budget only
+    loosens the heuristic).
+
+    Phase 1 runs the backward A* over (cell, axis) states (H3, the cost-to-go with reversals along an axis
+    free: a relaxation) from the end until it closes the start cell, at f = F; every state of f below F is
+    then closed with its exact H3. Phase 2 is A* over (cell, heading) from the start with the heuristic
+    h(c, m) = H3(c, axis m) where that is known, else the larger of F - hb(c, axis m) (hb the backward
+    search's consistent bound from the start, and a state left open has H3 + hb >= F) and the room search's
+    Manhattan and elbow bound. Each is a consistent lower bound on the cost-to-go, and so is h, whichever
+    states phase 1 closed (see the module's notes).
+
+    Returns (cost, path of flat indices from start to end, states expanded, states the backward search
+    closed, bricks allocated); cost -1 when no route costs at most `limit`."""
+    nx2, ny2, nz2 = shape
+    syz = ny2 * nz2
+    off = np.array([syz, -syz, nz2, -nz2, 1, -1], dtype=np.int64)
+    di = np.array([1, -1, 0, 0, 0, 0], dtype=np.int64)
+    dj = np.array([0, 0, 1, -1, 0, 0], dtype=np.int64)
+    dk = np.array([0, 0, 0, 0, 1, -1], dtype=np.int64)
+    bx = (nx2 + 3) >> 2
+    by = (ny2 + 3) >> 2
+    bz = (nz2 + 3) >> 2
+    si = start // syz
+    sj = (start - si * syz) // nz2
+    sk = start - si * syz - sj * nz2
+    ei = end // syz
+    ej = (end - ei * syz) // nz2
+    ek = end - ei * syz - ej * nz2
+    s0 = -1 if h0 == FREE else h0 >> 1
+    big = np.int64(1) << np.int64(62)
+
+    oxz = 2 * nx2 * ny2
+    oyz = oxz + 2 * nx2 * nz2
+    o0 = oyz + 2 * ny2 * nz2
+    # The backward search, started at the end along each axis: H3 = 0, or an elbow where the end wants another.
+    bslot = np.full(bx * by * bz, -1, dtype=np.int32)
+    bg = np.zeros(256 * 192, dtype=np.int64)
+    nbk = 1
+    bslot[_brick(ei, ej, ek, by, bz)] = 0
+    bhead = np.full(1 << bbits, -1, dtype=np.int64)
+    bmask = bhead.size - 1
+    bp_s = np.empty(1024, dtype=np.int64)
+    bp_g = np.empty(1024, dtype=np.int64)
+    bp_n = np.empty(1024, dtype=np.int64)
+    bcur = big
+    bpc = 0
+    for q in range(3):
+        g0 = np.int64(0) if hr == FREE or (hr >> 1) == q else np.int64(we)
+        hb = _start_bound(plans, ny2, nz2, oxz, oyz, o0, ei, ej, ek, q, ei - si, ej - sj, ek - sk, s0, wl, we)
+        if hb < 0:
+            continue  # no route from the start arrives there along that axis
+        bg[_local(ei, ej, ek) * 3 + q] = g0 + 1
+        f0 = g0 + hb
+        bp_s[bpc] = end * 3 + q
+        bp_g[bpc] = g0
+        bp_n[bpc] = bhead[f0 & bmask]
+        bhead[f0 & bmask] = bpc
+        bpc += 1
+        if f0 < bcur:
+            bcur = f0
+    bfree = -1
+    blive = bpc
+    closed_b = 0
+    # Phase 1: until the start cell is closed (or it cannot reach the end).
+    bg, nbk, bp_s, bp_g, bp_n, bpc, bfree, blive, bcur, closed_b, found = _bw_run(
+        enter, shape, start, s0, wl, we, banned, plans, by, bz, bslot, bg, nbk, bhead, bp_s, bp_g, bp_n, bpc, bfree,
+        blive, bcur, closed_b, -1, big)
+    if not found:
+        return -1, np.empty(0, dtype=np.int64), 0, closed_b, nbk
+    # Then resumed on demand, until it has closed max_closed more; F is frozen then.
+    budget = closed_b + max_closed
+    frozen = False
+    F = bcur
+
+    # Forward states: g + 1 queued, -(g + 1) closed, 0 never reached; par the predecessor heading; el elbows.
+    fslot = np.full(bx * by * bz, -1, dtype=np.int32)
+    fcap = 256
+    fg = np.zeros(fcap * 384, dtype=np.int64)
+    fpar = np.zeros(fcap * 384, dtype=np.int8)
+    fel = np.zeros(fcap * 384, dtype=np.int32)
+    nf = 0
+    # A binary heap by (f, then larger g): h mixes exact values with bounds, so f can rise by much in a push.
+    cap = 1024
+    hf = np.empty(cap, dtype=np.int64)
+    hg = np.empty(cap, dtype=np.int64)
+    hs = np.empty(cap, dtype=np.int64)
+    live = 0
+    goal = 6 * nx2 * syz
+    goal_cost = big
+    goal_h = -1
+    goal_e = 0
+    expanded = 0
+
+    # The start as a pseudo-state expanded first: its moves are the seeds.
+    s = -1
+    cell = start
+    hd = h0
+    gs = np.int64(0)
+    els = 0
+    ci = si
+    cj = sj
+    ck = sk
+    while True:
+        if cell == end and s >= 0:
+            if hr == FREE or hd == hr:
+                t = 0
+            elif hd == (hr ^ 1):
+                t = -1  # entering the end against its heading would need a U-turn
+            else:
+                t = we
+            if t >= 0:
+                e2 = els + (1 if hr != FREE and hd != hr else 0)
+                if gs + t < goal_cost or (tiebreak and gs + t == goal_cost and e2 < goal_e):
+                    better = gs + t < goal_cost
+                    goal_cost = gs + t
+                    goal_h = hd
+                    goal_e = e2
+                    if better:
+                        if live == hf.size:
+                            hf = _grow64(hf, 2 * live)
+                            hg = _grow64(hg, 2 * live)
+                            hs = _grow64(hs, 2 * live)
+                        _heap_push(hf, hg, hs, live, goal_cost, goal_cost, goal)
+                        live += 1
+        else:
+            for m in range(6):
+                if m == banned or (hd != FREE and m == (hd ^ 1)):
+                    continue
+                nb = cell + off[m]
+                c = np.int64(enter[nb])
+                if c < 0 or nb == start:
+                    continue
+                ni = ci + di[m]
+                nj = cj + dj[m]
+                nk = ck + dk[m]
+                bk = _brick(ni, nj, nk, by, bz)
+                sl = fslot[bk]
+                if sl < 0:
+                    if nf == fcap:
+                        fcap *= 2
+                        fg = _grow64(fg, fcap * 384)
+                        fpar = _grow8(fpar, fcap * 384)
+                        fel = _grow32(fel, fcap * 384)
+                    sl = nf
+                    fslot[bk] = nf
+                    nf += 1
+                idx = sl * 384 + _local(ni, nj, nk) * 6 + m
+                old = fg[idx]
+                if old < 0:
+                    continue
+                turn = hd != FREE and m != hd
+                g2 = gs + c + (we if turn else 0)
+                e2 = els + (1 if turn else 0)
+                if old > 0 and g2 > old - 1:
+                    continue
+                if old > 0 and g2 == old - 1:
+                    if tiebreak and e2 < fel[idx]:
+                        fpar[idx] = hd if s >= 0 else FROM_START
+                        fel[idx] = e2
+                    continue
+                na = m >> 1
+                bkb = bslot[bk]
+                hv = bg[bkb * 192 + _local(ni, nj, nk) * 3 + na] if bkb >= 0 else np.int64(0)
+                if hv >= 0 and not frozen:
+                    bg, nbk, bp_s, bp_g, bp_n, bpc, bfree, blive, bcur, closed_b, found = _bw_run(
+                        enter, shape, start, s0, wl, we, banned, plans, by, bz, bslot, bg, nbk, bhead, bp_s, bp_g,
+                        bp_n, bpc, bfree, blive, bcur, closed_b, nb * 3 + na, budget)
+                    if found:
+                        hv = bg[bslot[bk] * 192 + _local(ni, nj, nk) * 3 + na]
+                    elif blive == 0:
+                        continue  # the backward search ran dry: no route from there
+                    else:
+                        frozen = True  # out of budget: from here on the bound F - hb for what is not closed
+                        F = bcur
+                if hv < 0:
+                    h = -hv - 1
+                else:
+                    dx = ei - ni
+                    dy = ej - nj
+                    dz = ek - nk
+                    code = (((dx > 0) - (dx < 0)) + 1) * 9 + (((dy > 0) - (dy < 0)) + 1) * 3 + ((dz > 0) - (dz < 0)) + 1
+                    h = wl * (abs(dx) + abs(dy) + abs(dz)) + we * table[code, m, hr]
+                    hb = _start_bound(plans, ny2, nz2, oxz, oyz, o0, ni, nj, nk, na, ni - si, nj - sj, nk - sk, s0,
+                                      wl, we)
+                    if hb >= 0 and F - hb > h:
+                        h = F - hb
+                f = g2 + h
+                if f > limit:
+                    continue
+                fg[idx] = g2 + 1
+                fpar[idx] = hd if s >= 0 else FROM_START
+                fel[idx] = e2
+                if live == hf.size:
+                    hf = _grow64(hf, 2 * live)
+                    hg = _grow64(hg, 2 * live)
+                    hs = _grow64(hs, 2 * live)
+                _heap_push(hf, hg, hs, live, f, g2, nb * 6 + m)
+                live += 1
+        # The next state to expand.
+        s = -1
+        while live > 0:
+            f, st = _heap_pop(hf, hg, hs, live)
+            live -= 1
+            if f > limit or f > goal_cost:
+                break
+            if st == goal:
+                break  # the first goal off the queue has the least cost
+            cell = st // 6
+            m = st - cell * 6
+            ci = cell // syz
+            cj = (cell - ci * syz) // nz2
+            ck = cell - ci * syz - cj * nz2
+            idx = fslot[_brick(ci, cj, ck, by, bz)] * 384 + _local(ci, cj, ck) * 6 + m
+            v = fg[idx]
+            if v < 0:
+                continue  # a stale entry
+            fg[idx] = -v
+            s = st
+            hd = m
+            gs = v - 1
+            els = fel[idx]
+            break
+        if s < 0:
+            break
+        expanded += 1
+        if expanded > max_expanded:
+            return -2, np.empty(0, dtype=np.int64), expanded, closed_b, nf + nbk
+
+    if goal_h < 0:
+        return -1, np.empty(0, dtype=np.int64), expanded, closed_b, nf + nbk
+    # Walk back: the predecessor of (cell, h) is cell - step(h), with the heading stored in par.
+    n = 1
+    cell = end
+    hd = goal_h
+    while True:
+        ci = cell // syz
+        cj = (cell - ci * syz) // nz2
+        ck = cell - ci * syz - cj * nz2
+        p = fpar[fslot[_brick(ci, cj, ck, by, bz)] * 384 + _local(ci, cj, ck) * 6 + hd]
+        n += 1
+        if p == FROM_START:
+            break
+        cell -= off[hd]
+        hd = p
+    path = np.empty(n, dtype=np.int64)
+    cell = end
+    hd = goal_h
+    i = n - 1
+    while True:
+        path[i] = cell
+        i -= 1
+        ci = cell // syz
+        cj = (cell - ci * syz) // nz2
+        ck = cell - ci * syz - cj * nz2
+        p = fpar[fslot[_brick(ci, cj, ck, by, bz)] * 384 + _local(ci, cj, ck) * 6 + hd]
+        if p == FROM_START:
+            break
+        cell -= off[hd]
+        hd = p
+    path[0] = start
+    return goal_cost, path, expanded, closed_b, nf + nbk

@@ -1,0 +1,119 @@
+"""The large-grid search (solvers.corridor): exact against brute force and Dijkstra, on grids small enough to
+check, by lowering the size at which find_route takes it; and on a scale scene against the room search."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from pipetool.grid import Port, install_field
+from pipetool.objective import PRESETS, Weights, elbows, install_sum, integer_weights, moves, route_problems
+from pipetool.solvers import exact
+from pipetool.solvers.exact import find_route
+
+from test_search import brute_force, random_case
+
+SCALE = Path(__file__).resolve().parents[2] / "shared" / "data" / "scale"
+
+
+@pytest.fixture(params=[0, 10**9], ids=["frozen", "on-demand"])
+def corridor_everywhere(monkeypatch, request):
+    """find_route's A* takes the corridor search on every grid, its backward search stopping right after it
+    reaches the start, or answering every question."""
+    monkeypatch.setattr(exact, "CORRIDOR_CELLS", 0)
+    monkeypatch.setattr(exact, "CORRIDOR_RESUME", request.param)
+    monkeypatch.setattr(exact, "CORRIDOR_RESUME_PER_CELL", 0)
+
+
+def _check(cells, start, end, usable, d, w, cost, extra=None):
+    assert route_problems(cells, start, end, usable) == []
+    wl, we, wi, _ = integer_weights(w)
+    got = wl * moves(cells) + we * elbows(cells, start.heading, end.heading) + wi * install_sum(cells, d)
+    if extra is not None:
+        got += int(extra[tuple(cells[1:].T)].sum())
+    assert got == cost
+
+
+@pytest.mark.parametrize("shape", [(4, 3, 1), (3, 3, 2), (4, 2, 2), (5, 3, 1)])
+def test_matches_brute_force_on_tiny_grids(shape, corridor_everywhere):
+    rng = np.random.default_rng(100 + sum(shape))
+    weights = list(PRESETS.values()) + [Weights(0.3, 2.0, 0.7), Weights(1.0, 0.25, 1.5)]
+    checked = 0
+    for _ in range(40):
+        blocked, start, end = random_case(rng, shape)
+        d = install_field(blocked)
+        for w in weights:
+            want, _ = brute_force(~blocked, d, start, end, w)
+            got = find_route(~blocked, d, start, end, w, True)
+            assert got.cost == want, (shape, w, start, end)
+            if want is not None:
+                checked += 1
+                _check(got.cells, start, end, ~blocked, d, w, want)
+    assert checked > 100
+
+
+@settings(max_examples=80, deadline=None)
+@given(seed=st.integers(0, 10**6), preset=st.sampled_from(list(PRESETS) + ["odd"]),
+       clutter=st.floats(0.0, 0.45), congested=st.booleans(), no_up=st.booleans(),
+       resume=st.sampled_from([0, 5, 10**9]))
+def test_equals_dijkstra_on_random_grids(seed, preset, clutter, congested, no_up, resume):
+    """Walls with openings, random clutter, negotiation's extra costs, drainage that never rises: the
+    corridor search's cost is Dijkstra's, and its route is valid and costs what it says; whether its backward
+    search answers every question (resume unbounded) or stops right after reaching the start (0)."""
+    rng = np.random.default_rng(seed)
+    shape = tuple(int(v) for v in rng.integers(3, 12, size=3))
+    blocked = rng.random(shape) < clutter
+    for _ in range(int(rng.integers(0, 3))):  # a wall across x with one opening
+        x = int(rng.integers(1, shape[0] - 1)) if shape[0] > 2 else 0
+        hole = tuple(int(rng.integers(0, n)) for n in shape[1:])
+        blocked[x] = True
+        blocked[x, hole[0], hole[1]] = False
+    start = Port(tuple(int(rng.integers(0, n)) for n in shape), int(rng.integers(7)))
+    end = Port(tuple(int(rng.integers(0, n)) for n in shape), int(rng.integers(7)))
+    if start.ijk == end.ijk:
+        return
+    blocked[start.ijk] = blocked[end.ijk] = False
+    w = PRESETS[preset] if preset in PRESETS else Weights(0.7, 3.3, 0.45)
+    d = install_field(blocked)
+    extra = rng.integers(0, 40, size=shape).astype(np.int64) if congested else None
+    want = find_route(~blocked, d, start, end, w, False, no_up=no_up, extra=extra)
+    with pytest.MonkeyPatch.context() as mp:
+        mp.setattr(exact, "CORRIDOR_CELLS", 0)
+        mp.setattr(exact, "CORRIDOR_RESUME", resume)
+        mp.setattr(exact, "CORRIDOR_RESUME_PER_CELL", 0)
+        got = find_route(~blocked, d, start, end, w, True, no_up=no_up, extra=extra)
+        assert got.cost == want.cost
+        if got.cost is not None:
+            _check(got.cells, start, end, ~blocked, d, w, got.cost, extra)
+            if no_up:
+                assert (np.diff(got.cells[:, 2]) <= 0).all()
+            # A limit at the optimum finds it; one below proves there is none.
+            limit = got.cost
+            assert find_route(~blocked, d, start, end, w, True, no_up=no_up, extra=extra, limit=limit).cost == limit
+            assert find_route(~blocked, d, start, end, w, True, no_up=no_up, extra=extra, limit=limit - 1).cells is None
+
+
+def test_scale_room_against_the_room_search():
+    """The 1 M-cell scale room: the same optimum as the room search, expanding little more than the route."""
+    from pipetool.objective import parse_weights
+    from pipetool.problem import SceneProblems
+    from pipetool.scene import load_scene
+
+    path = SCALE / "box1M_1.yaml"
+    if not path.exists():
+        pytest.skip(f"{path} not found (../shared/data beside the checkout)")
+    problem = SceneProblems(load_scene(path)).problem(0)
+    w = parse_weights("length=1,elbow=5,install=0")
+    args = (problem.usable, problem.d, problem.start, problem.end, w, True)
+    big = find_route(*args)
+    assert problem.usable.size > exact.CORRIDOR_CELLS
+    with pytest.MonkeyPatch.context() as mp:
+        mp.setattr(exact, "CORRIDOR_CELLS", 10**12)
+        room = find_route(*args)
+    assert big.cost == room.cost == 287
+    assert big.expanded < 2 * len(big.cells) < room.expanded / 100
+    _check(big.cells, problem.start, problem.end, problem.usable, problem.d, w, big.cost)
