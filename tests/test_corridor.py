@@ -11,7 +11,8 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from pipetool.grid import Port, install_field
-from pipetool.objective import PRESETS, Weights, elbows, install_sum, integer_weights, moves, route_problems
+from pipetool.objective import (PRESETS, Weights, elbows, install_sum, integer_weights, level_runs, moves,
+                                route_problems)
 from pipetool.solvers import exact
 from pipetool.solvers.exact import find_route
 
@@ -59,11 +60,12 @@ def test_matches_brute_force_on_tiny_grids(shape, corridor_everywhere):
 @settings(max_examples=80, deadline=None)
 @given(seed=st.integers(0, 10**6), preset=st.sampled_from(list(PRESETS) + ["odd"]),
        clutter=st.floats(0.0, 0.45), congested=st.booleans(), no_up=st.booleans(),
-       resume=st.sampled_from([0, 5, 10**9]))
-def test_equals_dijkstra_on_random_grids(seed, preset, clutter, congested, no_up, resume):
+       resume=st.sampled_from([0, 5, 10**9]), max_run=st.sampled_from([None, None, 1, 2, 4]))
+def test_equals_dijkstra_on_random_grids(seed, preset, clutter, congested, no_up, resume, max_run):
     """Walls with openings, random clutter, negotiation's extra costs, drainage that never rises: the
     corridor search's cost is Dijkstra's, and its route is valid and costs what it says; whether its backward
-    search answers every question (resume unbounded) or stops right after reaching the start (0)."""
+    search answers every question (resume unbounded) or stops right after reaching the start (0). With
+    max_run (drainage with a min_slope), the run-limited search's."""
     rng = np.random.default_rng(seed)
     shape = tuple(int(v) for v in rng.integers(3, 12, size=3))
     blocked = rng.random(shape) < clutter
@@ -80,21 +82,25 @@ def test_equals_dijkstra_on_random_grids(seed, preset, clutter, congested, no_up
     w = PRESETS[preset] if preset in PRESETS else Weights(0.7, 3.3, 0.45)
     d = install_field(blocked)
     extra = rng.integers(0, 40, size=shape).astype(np.int64) if congested else None
-    want = find_route(~blocked, d, start, end, w, False, no_up=no_up, extra=extra)
+    no_up = no_up or max_run is not None
+    kw = dict(no_up=no_up, extra=extra, max_run=max_run)
+    want = find_route(~blocked, d, start, end, w, False, **kw)
     with pytest.MonkeyPatch.context() as mp:
         mp.setattr(exact, "CORRIDOR_CELLS", 0)
         mp.setattr(exact, "CORRIDOR_RESUME", resume)
         mp.setattr(exact, "CORRIDOR_RESUME_PER_CELL", 0)
-        got = find_route(~blocked, d, start, end, w, True, no_up=no_up, extra=extra)
+        got = find_route(~blocked, d, start, end, w, True, **kw)
         assert got.cost == want.cost
         if got.cost is not None:
             _check(got.cells, start, end, ~blocked, d, w, got.cost, extra)
             if no_up:
                 assert (np.diff(got.cells[:, 2]) <= 0).all()
+            if max_run is not None:
+                assert max(level_runs(got.cells)) <= max_run
             # A limit at the optimum finds it; one below proves there is none.
             limit = got.cost
-            assert find_route(~blocked, d, start, end, w, True, no_up=no_up, extra=extra, limit=limit).cost == limit
-            assert find_route(~blocked, d, start, end, w, True, no_up=no_up, extra=extra, limit=limit - 1).cells is None
+            assert find_route(~blocked, d, start, end, w, True, limit=limit, **kw).cost == limit
+            assert find_route(~blocked, d, start, end, w, True, limit=limit - 1, **kw).cells is None
 
 
 def test_scale_room_against_the_room_search():

@@ -76,20 +76,19 @@ def _grow8(a, n):
 
 
 @numba.njit(cache=True, nogil=True)
-def line_mins(enter, shape):
-    """The cheapest entering cost along each line of the bordered grid, -1 where the whole line is blocked:
-    (nx2 * ny2) along z, (nx2 * nz2) along y, (ny2 * nz2) along x, each indexed by the two other coordinates
-    in order. One pass over the grid."""
+def line_mins(enter, shape, klo, khi):
+    """The cheapest entering cost along each line of the bordered grid, counting only levels klo..khi, -1
+    where the whole line is blocked: (nx2 * ny2) along z, (nx2 * nz2) along y, (ny2 * nz2) along x, each
+    indexed by the two other coordinates in order. One pass over the grid."""
     nx2, ny2, nz2 = shape
     mxy = np.full(nx2 * ny2, -1, dtype=np.int64)
     mxz = np.full(nx2 * nz2, -1, dtype=np.int64)
     myz = np.full(ny2 * nz2, -1, dtype=np.int64)
-    c = 0
     for i in range(nx2):
         for j in range(ny2):
-            for k in range(nz2):
-                e = np.int64(enter[c])
-                c += 1
+            c = (i * ny2 + j) * nz2
+            for k in range(klo, khi + 1):
+                e = np.int64(enter[c + k])
                 if e < 0:
                     continue
                 a = i * ny2 + j
@@ -203,15 +202,18 @@ def plane_field(linemin, n1, n2, src, first, we, bits):
     return out
 
 
-def plan_fields(enter: np.ndarray, start: int, h0: int, we: int, bits: int) -> np.ndarray:
+def plan_fields(enter: np.ndarray, start: int, h0: int, we: int, bits: int, end: int = -1) -> np.ndarray:
     """The backward search's bounds from the start (`plane_field`), stacked as one int64 array: the plan (xy)
     with elbows, the elevations xz and yz with elbows, and the plan without elbows; offsets in that order
     are 0, 2 nx2 ny2, 2 nx2 ny2 + 2 nx2 nz2 and that plus 2 ny2 nz2. enter: the bordered (nx2, ny2, nz2)
-    grid of entering costs; start: its flat index; h0: the start heading (search's numbering) or FREE."""
+    grid of entering costs; start: its flat index; h0: the start heading (search's numbering) or FREE.
+    end (flat), for drainage: a route that never rises stays between the end's level and the start's, so
+    only those levels count."""
     nx2, ny2, nz2 = enter.shape
-    mxy, mxz, myz = line_mins(enter.ravel(), enter.shape)
     i, r = divmod(start, ny2 * nz2)
     j, k = divmod(r, nz2)
+    klo, khi = (0, nz2 - 1) if end < 0 else (end % nz2, k)
+    mxy, mxz, myz = line_mins(enter.ravel(), enter.shape, klo, khi)
     ax = -1 if h0 == FREE else h0 >> 1
     first = {2: 0 if ax == 0 else 1 if ax == 1 else -1,   # xy: x, y
              1: 0 if ax == 0 else 1 if ax == 2 else -1,   # xz: x, z
@@ -220,6 +222,21 @@ def plan_fields(enter: np.ndarray, start: int, h0: int, we: int, bits: int) -> n
                            plane_field(mxz, nx2, nz2, i * nz2 + k, first[1], we, bits),
                            plane_field(myz, ny2, nz2, j * nz2 + k, first[0], we, bits),
                            plane_field(mxy, nx2, ny2, i * ny2 + j, first[2], 0, bits)])
+
+
+def plan_from_end(enter: np.ndarray, start: int, end: int, hr: int, we: int, bits: int):
+    """The plan (`plane_field` on the xy projection) from a drainage route's end, over the levels between the
+    end's and the start's, for `slope_corridor`: (field, linemin). field[col * 2 + a] is the least cost of a
+    path on the plan from the end back to column col whose last move (the route's first from col) is along
+    horizontal axis a, charging each column entered on the way back its cheapest cell (linemin) and each
+    change of axis an elbow, the route arriving at the end along hr's axis for free. A route from col pays
+    that minus linemin[col], plus linemin at the end's column, at least."""
+    nx2, ny2, nz2 = enter.shape
+    i, r = divmod(end, ny2 * nz2)
+    j, k = divmod(r, nz2)
+    mxy, _, _ = line_mins(enter.ravel(), enter.shape, k, start % nz2)
+    first = 0 if hr in (0, 1) else 1 if hr in (2, 3) else -1
+    return plane_field(mxy, nx2, ny2, i * ny2 + j, first, we, bits), mxy
 
 
 @numba.njit(cache=True, inline="always")
@@ -381,7 +398,8 @@ def corridor_search(enter, shape, start, h0, end, hr, wl, we, table, bbits, tieb
     states phase 1 closed (see the module's notes).
 
     Returns (cost, path of flat indices from start to end, states expanded, states the backward search
-    closed, bricks allocated); cost -1 when no route costs at most `limit`."""
+    closed, bricks allocated, and the backward search as it was left: bg, bslot, its f frontier F and whether
+    it ran dry, for `slope_corridor`); cost -1 when no route costs at most `limit`."""
     nx2, ny2, nz2 = shape
     syz = ny2 * nz2
     off = np.array([syz, -syz, nz2, -nz2, 1, -1], dtype=np.int64)
@@ -437,7 +455,7 @@ def corridor_search(enter, shape, start, h0, end, hr, wl, we, table, bbits, tieb
         enter, shape, start, s0, wl, we, banned, plans, by, bz, bslot, bg, nbk, bhead, bp_s, bp_g, bp_n, bpc, bfree,
         blive, bcur, closed_b, -1, big)
     if not found:
-        return -1, np.empty(0, dtype=np.int64), 0, closed_b, nbk
+        return -1, np.empty(0, dtype=np.int64), 0, closed_b, nbk, bg, bslot, bcur, True
     # Then resumed on demand, until it has closed max_closed more; F is frozen then.
     budget = closed_b + max_closed
     frozen = False
@@ -595,10 +613,10 @@ def corridor_search(enter, shape, start, h0, end, hr, wl, we, table, bbits, tieb
             break
         expanded += 1
         if expanded > max_expanded:
-            return -2, np.empty(0, dtype=np.int64), expanded, closed_b, nf + nbk
+            return -2, np.empty(0, dtype=np.int64), expanded, closed_b, nf + nbk, bg, bslot, bcur, blive == 0
 
     if goal_h < 0:
-        return -1, np.empty(0, dtype=np.int64), expanded, closed_b, nf + nbk
+        return -1, np.empty(0, dtype=np.int64), expanded, closed_b, nf + nbk, bg, bslot, bcur, blive == 0
     # Walk back: the predecessor of (cell, h) is cell - step(h), with the heading stored in par.
     n = 1
     cell = end
@@ -629,4 +647,247 @@ def corridor_search(enter, shape, start, h0, end, hr, wl, we, table, bbits, tieb
         cell -= off[hd]
         hd = p
     path[0] = start
-    return goal_cost, path, expanded, closed_b, nf + nbk
+    return goal_cost, path, expanded, closed_b, nf + nbk, bg, bslot, bcur, blive == 0
+
+
+@numba.njit(cache=True, inline="always")
+def _descents(hxy, r, m, max_run, hr):
+    """The elbows the forced descents add to those of a route's plan: with hxy level cells still to go (at
+    least) and r of the max_run allowed used since the last move down, the route needs S further descents,
+    S >= (hxy - (max_run - r)) / max_run. Each has two elbows, of which the plan counts at most one (the
+    change of horizontal axis across it, if any); a route heading down (m = 5) that must still run level or
+    end level also turns out of its descent, which the plan does not count. Consistent on labels (cell,
+    heading, run) beside the plan's bound from the end (see slope_corridor)."""
+    need = hxy - (max_run - r)
+    segs = (need + max_run - 1) // max_run if need > 0 else 0
+    if m == 5 and (hxy > 0 or (hr != FREE and hr < 4)):
+        segs += 1
+    return segs
+
+
+@numba.njit(cache=True, inline="always")
+def _drop_elbows(hxy, r, m, max_run):
+    """The fewest elbows still needed for the drops a run limit forces: with hxy level cells still to go (at
+    least), r of the max_run allowed used since the last move down, and heading m, the route needs S further
+    separate descents, S >= (hxy - (max_run - r)) / max_run; each costs an elbow into it and one out of it,
+    but the last may end the route (heading down), and a route heading down (m = 5, in a descent) leaves it
+    first. Consistent on labels (cell, heading, run): a move cuts this by no more than the elbow it pays."""
+    need = hxy - (max_run - r)
+    if need <= 0:
+        return 0
+    segs = (need + max_run - 1) // max_run
+    return 2 * segs if m == 5 else 2 * segs - 1
+
+
+@numba.njit(cache=True, nogil=True)
+def slope_corridor(enter, shape, start, h0, end, hr, wl, we, table, max_run, limit, plans, bg, bslot, F, dry, pend,
+                   lmin):
+    """search.slope_search on a large grid: drainage that never rises and runs at most max_run cells level
+    between two moves down, over labels (cell, heading, run), guided by what `corridor_search` left of its
+    backward drainage search (bg, bslot, F, dry).
+
+    The heuristic is the larger of two consistent bounds: that of the drainage route without the run limit
+    (which relaxes this one: the exact H3 where the backward search closed the state, else the larger of
+    F - hb and the Manhattan and elbow bound), and w_length x Manhattan plus w_elbow x the larger of the
+    elbows an empty room needs and those the forced descents need (_drop_elbows). A label that would need
+    more descents than the levels it still has to fall is dropped. The second bound depends on the run, so a
+    label is dominated by one settled earlier at its (cell, heading) that runs no longer and cost no more
+    (each state keeps one such label). A third bound, consistent on labels: the plan from the end
+    (`plan_from_end`: pend, lmin), the levels still to fall, and the elbows the descents add (_descents). Labels are queued in a binary heap by f, then the larger g. Returns
+    (cost, path, labels expanded); cost -1 when there is no route within `limit`."""
+    nx2, ny2, nz2 = shape
+    syz = ny2 * nz2
+    off = np.array([syz, -syz, nz2, -nz2, 1, -1], dtype=np.int64)
+    by = (ny2 + 3) >> 2
+    bz = (nz2 + 3) >> 2
+    bx = (nx2 + 3) >> 2
+    si = start // syz
+    sj = (start - si * syz) // nz2
+    sk = start - si * syz - sj * nz2
+    ei = end // syz
+    ej = (end - ei * syz) // nz2
+    ek = end - ei * syz - ej * nz2
+    s0 = -1 if h0 == FREE else h0 >> 1
+    oxz = 2 * nx2 * ny2
+    oyz = oxz + 2 * nx2 * nz2
+    o0 = oyz + 2 * ny2 * nz2
+    lend = lmin[ei * ny2 + ej]
+    # Per state, one settled label's run and cost (run max_run + 1: none yet), in bricks.
+    rslot = np.full(bx * by * bz, -1, dtype=np.int32)
+    rbest = np.full(256 * 384, max_run + 1, dtype=np.int32)
+    gbest = np.zeros(256 * 384, dtype=np.int64)
+    nr = 0
+    cap = 1024
+    lab_s = np.empty(cap, dtype=np.int64)
+    lab_r = np.empty(cap, dtype=np.int32)
+    lab_g = np.empty(cap, dtype=np.int64)
+    lab_p = np.empty(cap, dtype=np.int64)
+    nlab = 0
+    hf = np.empty(cap, dtype=np.int64)
+    hg = np.empty(cap, dtype=np.int64)
+    hs = np.empty(cap, dtype=np.int64)
+    live = 0
+    expanded = 0
+    goal = -1
+    goal_cost = -1
+    cell = start
+    hd = h0
+    run = 0
+    gs = np.int64(0)
+    cur = -1
+    while True:
+        at_end = cell == end and cur >= 0
+        if at_end and hd == (hr ^ 1) and hr != FREE:
+            pushes = 0  # entering the end against its heading would need a U-turn
+        else:
+            pushes = 1 if at_end else 6
+        for m in range(pushes):
+            if at_end:
+                s2 = -1  # the end as a label of its own, queued at its final cost: the first off the queue wins
+                r2 = 0
+                g2 = gs + (0 if hr == FREE or hd == hr else we)
+                f = g2
+            else:
+                if m == 4 or (hd != FREE and m == (hd ^ 1)):
+                    continue
+                nb = cell + off[m]
+                c = enter[nb]
+                if c < 0 or nb == start:
+                    continue
+                r2 = 0 if m == 5 else run + 1
+                if r2 > max_run:
+                    continue
+                g2 = gs + c + (we if hd != FREE and m != hd else 0)
+                ni = nb // syz
+                nj = (nb - ni * syz) // nz2
+                nk = nb - ni * syz - nj * nz2
+                bk = _brick(ni, nj, nk, by, bz)
+                sl = rslot[bk]
+                if sl >= 0:
+                    ix = sl * 384 + _local(ni, nj, nk) * 6 + m
+                    if rbest[ix] <= r2 and gbest[ix] <= g2:
+                        continue  # a label settled there already runs no longer, and cost no more
+                s2 = nb * 6 + m
+                if nb == end:
+                    hh = np.int64(0 if hr == FREE or m == hr else we)
+                else:
+                    dx = ei - ni
+                    dy = ej - nj
+                    dz = ek - nk
+                    drops = _drop_elbows(abs(dx) + abs(dy), r2, m, max_run)
+                    if drops > 0 and (drops + 1) // 2 > -dz:
+                        continue  # more descents needed than levels left to fall
+                    code = (((dx > 0) - (dx < 0)) + 1) * 9 + (((dy > 0) - (dy < 0)) + 1) * 3 \
+                        + ((dz > 0) - (dz < 0)) + 1
+                    el = table[code, m, hr]
+                    manh = wl * (abs(dx) + abs(dy) + abs(dz))
+                    hh = manh + we * (el if el > drops else drops)
+                    # The plan from the end (entering costs and changes of horizontal axis), the levels still to
+                    # fall, and the elbows the descents add to the plan's.
+                    col = ni * ny2 + nj
+                    p0 = pend[col * 2]
+                    p1 = pend[col * 2 + 1]
+                    if m < 4:  # heading along a horizontal axis: turning to the other costs an elbow
+                        if m >= 2:
+                            p0, p1 = p1, p0
+                        if p1 >= 0 and (p0 < 0 or p1 + we < p0):
+                            p0 = p1 + we
+                    elif p0 < 0 or (p1 >= 0 and p1 < p0):
+                        p0 = p1
+                    if p0 < 0:
+                        continue  # the end cannot be reached on the plan from there
+                    pe = p0 - lmin[col] + lend + wl * abs(dz) + we * _descents(abs(dx) + abs(dy), r2, m, max_run, hr)
+                    if pe > hh:
+                        hh = pe
+                    bkb = bslot[bk]
+                    hv = bg[bkb * 192 + _local(ni, nj, nk) * 3 + (m >> 1)] if bkb >= 0 else np.int64(0)
+                    if hv < 0:
+                        if -hv - 1 > hh:
+                            hh = -hv - 1
+                    elif dry:
+                        continue  # the backward search closed every state that can reach the end
+                    else:
+                        hb = _start_bound(plans, ny2, nz2, oxz, oyz, o0, ni, nj, nk, m >> 1, ni - si, nj - sj,
+                                          nk - sk, s0, wl, we)
+                        if hb >= 0 and F - hb > hh:
+                            hh = F - hb
+                f = g2 + hh
+                if f > limit:
+                    continue
+            if nlab == lab_s.size:
+                n2 = 2 * nlab
+                lab_s = _grow64(lab_s, n2)
+                lab_r = _grow32(lab_r, n2)
+                lab_g = _grow64(lab_g, n2)
+                lab_p = _grow64(lab_p, n2)
+            lab_s[nlab] = s2
+            lab_r[nlab] = r2
+            lab_g[nlab] = g2
+            lab_p[nlab] = cur
+            if live == hf.size:
+                hf = _grow64(hf, 2 * live)
+                hg = _grow64(hg, 2 * live)
+                hs = _grow64(hs, 2 * live)
+            _heap_push(hf, hg, hs, live, f, g2, nlab)
+            live += 1
+            nlab += 1
+        # The next label that is not dominated.
+        found = False
+        while live > 0:
+            f, lab = _heap_pop(hf, hg, hs, live)
+            live -= 1
+            s = lab_s[lab]
+            if s < 0:
+                goal = lab
+                goal_cost = lab_g[lab]
+                break
+            c2 = s // 6
+            m2 = s - c2 * 6
+            ci = c2 // syz
+            cj = (c2 - ci * syz) // nz2
+            ck = c2 - ci * syz - cj * nz2
+            bk = _brick(ci, cj, ck, by, bz)
+            sl = rslot[bk]
+            if sl < 0:
+                if nr * 384 == rbest.size:
+                    old = rbest
+                    rbest = np.full(2 * old.size, max_run + 1, dtype=np.int32)
+                    rbest[:old.size] = old
+                    gbest = _grow64(gbest, 2 * old.size)
+                sl = nr
+                rslot[bk] = nr
+                nr += 1
+            ix = sl * 384 + _local(ci, cj, ck) * 6 + m2
+            r1 = lab_r[lab]
+            g1 = lab_g[lab]
+            if rbest[ix] <= r1 and gbest[ix] <= g1:
+                continue
+            if r1 < rbest[ix] or (r1 == rbest[ix] and g1 < gbest[ix]):
+                rbest[ix] = r1
+                gbest[ix] = g1
+            found = True
+            break
+        if goal >= 0 or not found:
+            break
+        expanded += 1
+        cur = lab
+        cell = s // 6
+        hd = s - cell * 6
+        run = lab_r[lab]
+        gs = lab_g[lab]
+    if goal < 0:
+        return -1, np.empty(0, dtype=np.int64), expanded
+    n = 1
+    lab = lab_p[goal]
+    while lab >= 0:
+        n += 1
+        lab = lab_p[lab]
+    path = np.empty(n, dtype=np.int64)
+    path[0] = start
+    lab = lab_p[goal]
+    i = n - 1
+    while lab >= 0:
+        path[i] = lab_s[lab] // 6
+        i -= 1
+        lab = lab_p[lab]
+    return goal_cost, path, expanded

@@ -15,7 +15,7 @@ from ..grid import Port
 from ..objective import Weights, integer_weights, level_runs
 from ..problem import PipeProblem, RouteResult
 from ..scene import FREE
-from .corridor import corridor_search, plan_fields
+from .corridor import corridor_search, plan_fields, plan_from_end, slope_corridor
 from .search import MAX_BUCKET_BITS, cell_cost_to_go, elbow_table, forward_cost_to_go, search, slope_search
 
 _NO_LIMIT = np.int64(1) << np.int64(62)
@@ -78,13 +78,36 @@ def _warm(dtype: type = np.int32) -> None:
 
 
 @functools.lru_cache(maxsize=None)
-def _warm_corridor() -> None:
-    """Load the large-grid search's kernel (solvers.corridor), only needed on grids over CORRIDOR_CELLS."""
+def _warm_corridor(slope: bool = False) -> None:
+    """Load the large-grid search's kernels (solvers.corridor), only needed on grids over CORRIDOR_CELLS; with
+    slope, the run-limited one too."""
     enter = np.full((5, 3, 3), -1, dtype=np.int32)
     enter[1:4, 1, 1] = 1
     plans = plan_fields(enter, 1 * 9 + 4, 0, 1, 2)
-    corridor_search(enter.ravel(), enter.shape, 1 * 9 + 4, 0, 3 * 9 + 4, 0, 1, 1, elbow_table(), 3, True,
-                    _NO_LIMIT, -1, _NO_LIMIT, plans, _NO_LIMIT)
+    got = corridor_search(enter.ravel(), enter.shape, 1 * 9 + 4, 0, 3 * 9 + 4, 0, 1, 1, elbow_table(), 3, True,
+                          _NO_LIMIT, -1, _NO_LIMIT, plans, _NO_LIMIT)
+    if slope:
+        slope_corridor(enter.ravel(), enter.shape, 1 * 9 + 4, 0, 3 * 9 + 4, 0, 1, 1, elbow_table(), 5, _NO_LIMIT,
+                       plans, got[5], got[6], got[7], got[8], *plan_from_end(enter, 1 * 9 + 4, 3 * 9 + 4, 0, 1, 2))
+
+
+def _corridor_route(enter, s, e, start: Port, end: Port, wl: int, we: int, emax: int, bits: int, klimit, banned: int,
+                    max_run: Optional[int]):
+    """find_route on a grid over CORRIDOR_CELLS: solvers.corridor's search, and for drainage whose route runs
+    level too long its run-limited search on what the first left. Returns (cost, path, expanded)."""
+    shape = enter.shape
+    table = elbow_table()
+    plans = plan_fields(enter, s, start.heading, we, max(int(emax + we + 1).bit_length(), 1), e if banned == 4 else -1)
+    resume = CORRIDOR_RESUME + CORRIDOR_RESUME_PER_CELL * int(np.abs(np.subtract(start.ijk, end.ijk)).sum())
+    cost, path, expanded, _, _, bg, bslot, front, dry = corridor_search(
+        enter.ravel(), shape, s, start.heading, e, end.heading, wl, we, table, bits, True, klimit, banned, _NO_LIMIT,
+        plans, resume)
+    if max_run is not None and cost >= 0 and max(level_runs(_cells(path, shape[1], shape[2]))) > max_run:
+        pend, lmin = plan_from_end(enter, s, e, end.heading, we, max(int(emax + we + 1).bit_length(), 1))
+        cost, path, more = slope_corridor(enter.ravel(), shape, s, start.heading, e, end.heading, wl, we, table,
+                                          int(max_run), klimit, plans, bg, bslot, front, dry, pend, lmin)
+        expanded += more
+    return cost, path, expanded
 
 
 def _cost_to_go(enter, shape, e, end_heading, wl, we, table, bits, dtype, max_enter, bound=None) -> np.ndarray:
@@ -204,77 +227,75 @@ def find_route(free: np.ndarray, d: np.ndarray, start: Port, end: Port, weights:
     e = ((end.ijk[0] + 1) * ny2 + end.ijk[1] + 1) * nz2 + end.ijk[2] + 1
     klimit = _NO_LIMIT if limit is None else np.int64(limit - wi * int(d[start.ijk]))
     banned = 4 if no_up or max_run is not None else -1
-    # With installation costs (or negotiation's) the elbow heuristic misses most of the cost still to come:
-    # A* can also take the cell-level cost-to-go, a backward Dijkstra over cells (no headings) towards the
-    # start. That search settles every cell cheaper than the start, which on a storey costs far more than the
-    # A* it guides: on a grid of more than CELL_H_FIRST cells A* first goes without it, and takes it only past
-    # a budget of expansions (a deterministic rule, so the same problem always gets the same route).
-    # Drainage on such a grid takes a cell field of its own from the start, the drainage route's (never
-    # rising): far tighter than the others', and the run-limited search below reuses it.
-    cell_h = bool(heuristic) and (wi * dmax + xmax) > 0
-    expanded = 0
-    cost = -2
     cells = int(np.prod(shape))
-    big = cells > CELL_H_FIRST
-    hcell = _NO_HCELL
     emax = wl + wi * dmax + xmax
     # The corridor search's queues: f rises over one push by less than 3 (entering cost + elbow).
     cbits = max(int(3 * (emax + we) + 1).bit_length(), 1)
-    if bool(heuristic) and cells > CORRIDOR_CELLS and max_run is None and cbits <= MAX_BUCKET_BITS:
+    if bool(heuristic) and cells > CORRIDOR_CELLS and cbits <= MAX_BUCKET_BITS:
         tw = time.perf_counter()
-        _warm_corridor()
+        _warm_corridor(max_run is not None)
         t0 += time.perf_counter() - tw
-        pbits = max(int(emax + we + 1).bit_length(), 1)
-        plans = plan_fields(enter, s, start.heading, we, pbits)
-        resume = CORRIDOR_RESUME + CORRIDOR_RESUME_PER_CELL * int(np.abs(np.subtract(start.ijk, end.ijk)).sum())
-        cost, path, expanded, _, _ = corridor_search(enter.ravel(), shape, s, start.heading, e, end.heading, wl, we,
-                                                     table, cbits, True, klimit, banned, _NO_LIMIT, plans, resume)
-    elif bool(heuristic) and big and banned == 4:
-        hcell = np.empty(cells, dtype=dtype)
-        cell_cost_to_go(enter.ravel(), shape, e, s, max(int(wl + wi * dmax + xmax + 1).bit_length(), 1), hcell, 4)
-        cell_h = True
-    elif cell_h and big:
-        budget = max(CELL_H_MIN_BUDGET, cells // CELL_H_BUDGET_DIV)
-        dist, par, el = _work(nstate, dtype)
-        cost, path, expanded = search(enter.ravel(), shape, s, start.heading, e, end.heading, wl, we, True, table,
-                                      _bucket_bits(wl, we, wi, dmax, table, xmax), dist, par, el, True, klimit,
-                                      banned, _NO_HCELL, np.int64(budget))
-    if cost == -2:  # no budget, or over it
-        if cell_h and hcell is _NO_HCELL:
-            hcell = np.empty(int(np.prod(shape)), dtype=dtype)
-            cell_cost_to_go(enter.ravel(), shape, e, s, max(int(wl + wi * dmax + xmax + 1).bit_length(), 1), hcell,
-                            -1)
-        dist, par, el = _work(nstate, dtype)
-        cost, path, more = search(enter.ravel(), shape, s, start.heading, e, end.heading, wl, we, bool(heuristic),
-                                  table, _bucket_bits(wl, we, wi, dmax, table, xmax, cell_h), dist, par, el, True,
-                                  klimit, banned, hcell, _NO_LIMIT)
-        expanded += more
-    dist = par = el = None  # before a run-limited search: it has arrays of its own
-    runs = level_runs(_cells(path, ny2, nz2)) if max_run is not None and cost >= 0 else [0]
-    if max(runs) > (max_run or 0):
-        tw = time.perf_counter()
-        _warm_slope(dtype)  # compiling or loading these kernels is start-up too
-        t0 += time.perf_counter() - tw
-        # The route without the run limit runs too long level: search again with the limit, guided by the
-        # exact cost-to-go without it (from slope_h, else on this grid).
-        # A bound for the backward search: the unlimited route's cost plus two elbows for each drop the run
-        # limit needs beyond the unlimited route's (each drop turns down and back), two drops to spare, and
-        # some moves; or the caller's limit.
-        extra_drops = sum(max(0, -(-r // max(max_run, 1)) - 1) for r in runs)
-        bound = int(min(klimit, cost + 2 * we * (extra_drops + 2) + 20 * wl))
-        bits = _bucket_bits(wl, we, wi, dmax, table, xmax)
-        if big and heuristic:  # the drainage cell field from above
-            hfield = _NO_HCELL
-        else:
-            hcell = _NO_HCELL
-            hfield = slope_h(bound) if slope_h is not None else _cost_to_go(enter, shape, e, end.heading, wl, we,
-                                                                            table, bits, dtype, wl + wi * dmax + xmax,
-                                                                            bound)
-        # On a storey, a bucket queue (the cell field's f rises by at most an edge and an entering cost).
-        sbits = _bucket_bits(wl, we, wi, dmax, table, xmax, True) if big and heuristic else 0
-        cost, path, more = slope_search(enter.ravel(), shape, s, start.heading, e, end.heading, we, hfield,
-                                        int(max_run), klimit, wl, table, hcell, sbits)
-        expanded += more
+        cost, path, expanded = _corridor_route(enter, s, e, start, end, wl, we, emax, cbits, klimit, banned, max_run)
+    else:
+        # With installation costs (or negotiation's) the elbow heuristic misses most of the cost still to come:
+        # A* can also take the cell-level cost-to-go, a backward Dijkstra over cells (no headings) towards the
+        # start. That search settles every cell cheaper than the start, which on a storey costs far more than the
+        # A* it guides: on a grid of more than CELL_H_FIRST cells A* first goes without it, and takes it only past
+        # a budget of expansions (a deterministic rule, so the same problem always gets the same route).
+        # Drainage on such a grid takes a cell field of its own from the start, the drainage route's (never
+        # rising): far tighter than the others', and the run-limited search below reuses it.
+        cell_h = bool(heuristic) and (wi * dmax + xmax) > 0
+        expanded = 0
+        cost = -2
+        cells = int(np.prod(shape))
+        big = cells > CELL_H_FIRST
+        hcell = _NO_HCELL
+        if bool(heuristic) and big and banned == 4:
+            hcell = np.empty(cells, dtype=dtype)
+            cell_cost_to_go(enter.ravel(), shape, e, s, max(int(wl + wi * dmax + xmax + 1).bit_length(), 1), hcell, 4)
+            cell_h = True
+        elif cell_h and big:
+            budget = max(CELL_H_MIN_BUDGET, cells // CELL_H_BUDGET_DIV)
+            dist, par, el = _work(nstate, dtype)
+            cost, path, expanded = search(enter.ravel(), shape, s, start.heading, e, end.heading, wl, we, True, table,
+                                          _bucket_bits(wl, we, wi, dmax, table, xmax), dist, par, el, True, klimit,
+                                          banned, _NO_HCELL, np.int64(budget))
+        if cost == -2:  # no budget, or over it
+            if cell_h and hcell is _NO_HCELL:
+                hcell = np.empty(int(np.prod(shape)), dtype=dtype)
+                cell_cost_to_go(enter.ravel(), shape, e, s, max(int(wl + wi * dmax + xmax + 1).bit_length(), 1), hcell,
+                                -1)
+            dist, par, el = _work(nstate, dtype)
+            cost, path, more = search(enter.ravel(), shape, s, start.heading, e, end.heading, wl, we, bool(heuristic),
+                                      table, _bucket_bits(wl, we, wi, dmax, table, xmax, cell_h), dist, par, el, True,
+                                      klimit, banned, hcell, _NO_LIMIT)
+            expanded += more
+        dist = par = el = None  # before a run-limited search: it has arrays of its own
+        runs = level_runs(_cells(path, ny2, nz2)) if max_run is not None and cost >= 0 else [0]
+        if max(runs) > (max_run or 0):
+            tw = time.perf_counter()
+            _warm_slope(dtype)  # compiling or loading these kernels is start-up too
+            t0 += time.perf_counter() - tw
+            # The route without the run limit runs too long level: search again with the limit, guided by the
+            # exact cost-to-go without it (from slope_h, else on this grid).
+            # A bound for the backward search: the unlimited route's cost plus two elbows for each drop the run
+            # limit needs beyond the unlimited route's (each drop turns down and back), two drops to spare, and
+            # some moves; or the caller's limit.
+            extra_drops = sum(max(0, -(-r // max(max_run, 1)) - 1) for r in runs)
+            bound = int(min(klimit, cost + 2 * we * (extra_drops + 2) + 20 * wl))
+            bits = _bucket_bits(wl, we, wi, dmax, table, xmax)
+            if big and heuristic:  # the drainage cell field from above
+                hfield = _NO_HCELL
+            else:
+                hcell = _NO_HCELL
+                hfield = slope_h(bound) if slope_h is not None else _cost_to_go(enter, shape, e, end.heading, wl, we,
+                                                                                table, bits, dtype, wl + wi * dmax + xmax,
+                                                                                bound)
+            # On a storey, a bucket queue (the cell field's f rises by at most an edge and an entering cost).
+            sbits = _bucket_bits(wl, we, wi, dmax, table, xmax, True) if big and heuristic else 0
+            cost, path, more = slope_search(enter.ravel(), shape, s, start.heading, e, end.heading, we, hfield,
+                                            int(max_run), klimit, wl, table, hcell, sbits)
+            expanded += more
     elapsed = time.perf_counter() - t0
     if cost < 0:
         return RouteResult(None, None, elapsed, int(expanded))
