@@ -27,7 +27,6 @@ def corridor_everywhere(monkeypatch, request):
     reaches the start, or answering every question."""
     monkeypatch.setattr(exact, "CORRIDOR_CELLS", 0)
     monkeypatch.setattr(exact, "CORRIDOR_RESUME", request.param)
-    monkeypatch.setattr(exact, "CORRIDOR_RESUME_PER_CELL", 0)
 
 
 def _check(cells, start, end, usable, d, w, cost, extra=None):
@@ -88,7 +87,6 @@ def test_equals_dijkstra_on_random_grids(seed, preset, clutter, congested, no_up
     with pytest.MonkeyPatch.context() as mp:
         mp.setattr(exact, "CORRIDOR_CELLS", 0)
         mp.setattr(exact, "CORRIDOR_RESUME", resume)
-        mp.setattr(exact, "CORRIDOR_RESUME_PER_CELL", 0)
         got = find_route(~blocked, d, start, end, w, True, **kw)
         assert got.cost == want.cost
         if got.cost is not None:

@@ -240,6 +240,14 @@ def plan_from_end(enter: np.ndarray, start: int, end: int, hr: int, we: int, bit
 
 
 @numba.njit(cache=True, inline="always")
+def _min_known(a, b):
+    """The smaller of two field values, -1 standing for unknown (unreachable)."""
+    if a < 0 or (b >= 0 and b < a):
+        return b
+    return a
+
+
+@numba.njit(cache=True, inline="always")
 def _plane_bound(field, at, col, a):
     """A plane field's bound for a route arriving at a cell of line col along in-plane axis a (0 or 1), or
     across the plane (a = 2: after its last in-plane move, along either axis); -1 where unreachable."""
@@ -345,16 +353,38 @@ def _bw_run(enter, shape, start, s0, wl, we, banned, plans, by, bz, bslot, bg, n
                 vs = nbk
                 bslot[vb] = nbk
                 nbk += 1
+                bg[vs * 192:(vs + 1) * 192] = 0  # the pool may be a reused workspace
             vbase = vs * 192 + _local(vi, vj, vk) * 3
+            # The projections' values at v, read once for its three axes (see _start_bound).
+            cxy = (vi * ny2 + vj) * 2
+            cxz = oxz + (vi * nz2 + vk) * 2
+            cyz = oyz + (vj * nz2 + vk) * 2
+            p0 = _min_known(plans[o0 + cxy], plans[o0 + cxy + 1])
+            dxv = abs(vi - si)
+            dyv = abs(vj - sj)
+            dzv = abs(vk - sk)
             for va in range(3):
                 gv = gv0 + (we if va != ua else 0)
                 vx = vbase + va
                 ov = bg[vx]
                 if ov < 0 or (ov > 0 and ov - 1 <= gv):
                     continue
-                hb = _start_bound(plans, ny2, nz2, oxz, oyz, o0, vi, vj, vk, va, vi - si, vj - sj, vk - sk, s0, wl, we)
-                if hb < 0:
+                if va == 0:
+                    pxy = plans[cxy]
+                    pxz = plans[cxz]
+                    pyz = _min_known(plans[cyz], plans[cyz + 1])
+                elif va == 1:
+                    pxy = plans[cxy + 1]
+                    pxz = _min_known(plans[cxz], plans[cxz + 1])
+                    pyz = plans[cyz]
+                else:
+                    pxy = _min_known(plans[cxy], plans[cxy + 1])
+                    pxz = plans[cxz + 1]
+                    pyz = plans[cyz + 1]
+                if pxy < 0 or pxz < 0 or pyz < 0:
                     continue  # no route from the start arrives there along that axis
+                hb = max(pxy + wl * dzv, pxz + wl * dyv, pyz + wl * dxv,
+                         p0 + we * _axis_elbows(vi - si, vj - sj, vk - sk, va, s0) + wl * dzv)
                 bg[vx] = gv + 1
                 fv = gv + hb
                 if bfree != -1:
@@ -377,9 +407,40 @@ def _bw_run(enter, shape, start, s0, wl, we, banned, plans, by, bz, bslot, bg, n
     return bg, nbk, bp_s, bp_g, bp_n, bpc, bfree, blive, bcur, closed, False
 
 
+def workspace() -> tuple:
+    """Fresh work arrays for corridor_search (it grows them as it needs)."""
+    return (np.zeros(256 * 192, dtype=np.int64), np.empty(1024, dtype=np.int64), np.empty(1024, dtype=np.int64),
+            np.empty(1024, dtype=np.int64), np.zeros(256 * 384, dtype=np.int64), np.zeros(256 * 384, dtype=np.int8),
+            np.zeros(256 * 384, dtype=np.int32))
+
+
+@numba.njit(cache=True, inline="always")
+def _fwd_bound(bg, bslot, bk, i, j, k, m, hr, ei, ej, ek, si, sj, sk, s0, wl, we, table, plans, ny2, nz2, oxz, oyz,
+               o0, front):
+    """The forward search's heuristic for state (cell (i, j, k), heading m) with the backward search as it is
+    now: H3(cell, axis m) where it is closed; else the larger of the Manhattan and elbow bound and front - hb
+    (front: every backward state whose f is below it is closed, and an open one has H3 + hb >= front); -1
+    where the backward search ran dry (front < 0) without closing it: it cannot reach the end."""
+    bkb = bslot[bk]
+    hv = bg[bkb * 192 + _local(i, j, k) * 3 + (m >> 1)] if bkb >= 0 else np.int64(0)
+    if hv < 0:
+        return -hv - 1
+    if front < 0:
+        return np.int64(-1)
+    dx = ei - i
+    dy = ej - j
+    dz = ek - k
+    code = (((dx > 0) - (dx < 0)) + 1) * 9 + (((dy > 0) - (dy < 0)) + 1) * 3 + ((dz > 0) - (dz < 0)) + 1
+    h = wl * (abs(dx) + abs(dy) + abs(dz)) + we * table[code, m, hr]
+    hb = _start_bound(plans, ny2, nz2, oxz, oyz, o0, i, j, k, m >> 1, i - si, j - sj, k - sk, s0, wl, we)
+    if hb >= 0 and front - hb > h:
+        h = front - hb
+    return h
+
+
 @numba.njit(cache=True, nogil=True)
 def corridor_search(enter, shape, start, h0, end, hr, wl, we, table, bbits, tiebreak, limit, banned,
-                    max_expanded, plans, max_closed):
+                    max_expanded, plans, max_closed, ws):
     """The minimum-cost route from start to end (flat indices into the bordered grid `enter` of `shape`).
 
     h0: the start heading or FREE; hr: the end's required heading or FREE. table: search.elbow_table().
@@ -399,7 +460,9 @@ def corridor_search(enter, shape, start, h0, end, hr, wl, we, table, bbits, tieb
 
     Returns (cost, path of flat indices from start to end, states expanded, states the backward search
     closed, bricks allocated, and the backward search as it was left: bg, bslot, its f frontier F and whether
-    it ran dry, for `slope_corridor`); cost -1 when no route costs at most `limit`."""
+    it ran dry, for `slope_corridor`; and the work arrays, for the next search); cost -1 when no route costs
+    at most `limit`. ws: the work arrays (bg, bp_s, bp_g, bp_n, fg, fpar, fel) of an earlier search, or
+    `workspace()`: reused, their contents are not read, and pages already touched fault no more."""
     nx2, ny2, nz2 = shape
     syz = ny2 * nz2
     off = np.array([syz, -syz, nz2, -nz2, 1, -1], dtype=np.int64)
@@ -423,14 +486,15 @@ def corridor_search(enter, shape, start, h0, end, hr, wl, we, table, bbits, tieb
     o0 = oyz + 2 * ny2 * nz2
     # The backward search, started at the end along each axis: H3 = 0, or an elbow where the end wants another.
     bslot = np.full(bx * by * bz, -1, dtype=np.int32)
-    bg = np.zeros(256 * 192, dtype=np.int64)
+    bg = ws[0]
     nbk = 1
     bslot[_brick(ei, ej, ek, by, bz)] = 0
+    bg[:192] = 0
     bhead = np.full(1 << bbits, -1, dtype=np.int64)
     bmask = bhead.size - 1
-    bp_s = np.empty(1024, dtype=np.int64)
-    bp_g = np.empty(1024, dtype=np.int64)
-    bp_n = np.empty(1024, dtype=np.int64)
+    bp_s = ws[1]
+    bp_g = ws[2]
+    bp_n = ws[3]
     bcur = big
     bpc = 0
     for q in range(3):
@@ -455,20 +519,16 @@ def corridor_search(enter, shape, start, h0, end, hr, wl, we, table, bbits, tieb
         enter, shape, start, s0, wl, we, banned, plans, by, bz, bslot, bg, nbk, bhead, bp_s, bp_g, bp_n, bpc, bfree,
         blive, bcur, closed_b, -1, big)
     if not found:
-        return -1, np.empty(0, dtype=np.int64), 0, closed_b, nbk, bg, bslot, bcur, True
-    # Then resumed on demand, until it has closed max_closed more; F is frozen then.
-    budget = closed_b + max_closed
-    frozen = False
-    F = bcur
-
-    # Forward states: g + 1 queued, -(g + 1) closed, 0 never reached; par the predecessor heading; el elbows.
+        return (-1, np.empty(0, dtype=np.int64), 0, closed_b, nbk, bg, bslot, bcur, True,
+                (bg, bp_s, bp_g, bp_n, ws[4], ws[5], ws[6]))
+    # Forward states: g + 1 open, -(g + 1) closed, 0 never reached; par the predecessor heading; el elbows.
     fslot = np.full(bx * by * bz, -1, dtype=np.int32)
-    fcap = 256
-    fg = np.zeros(fcap * 384, dtype=np.int64)
-    fpar = np.zeros(fcap * 384, dtype=np.int8)
-    fel = np.zeros(fcap * 384, dtype=np.int32)
+    fg = ws[4]
+    fpar = ws[5]
+    fel = ws[6]
+    fcap = fg.size // 384
     nf = 0
-    # A binary heap by (f, then larger g): h mixes exact values with bounds, so f can rise by much in a push.
+    # A binary heap by (key, then larger g); an entry is stale unless its g is its state's open g.
     cap = 1024
     hf = np.empty(cap, dtype=np.int64)
     hg = np.empty(cap, dtype=np.int64)
@@ -533,50 +593,29 @@ def corridor_search(enter, shape, start, h0, end, hr, wl, we, table, bbits, tieb
                     sl = nf
                     fslot[bk] = nf
                     nf += 1
+                    fg[sl * 384:(sl + 1) * 384] = 0  # the pool may be a reused workspace
+                    fel[sl * 384:(sl + 1) * 384] = 0
                 idx = sl * 384 + _local(ni, nj, nk) * 6 + m
                 old = fg[idx]
-                if old < 0:
-                    continue
+                known = old - 1 if old > 0 else -old - 1  # the best g found so far (closed or open)
                 turn = hd != FREE and m != hd
                 g2 = gs + c + (we if turn else 0)
                 e2 = els + (1 if turn else 0)
-                if old > 0 and g2 > old - 1:
+                if old != 0 and g2 > known:
                     continue
-                if old > 0 and g2 == old - 1:
-                    if tiebreak and e2 < fel[idx]:
+                if old != 0 and g2 == known:
+                    if tiebreak and old > 0 and e2 < fel[idx]:
                         fpar[idx] = hd if s >= 0 else FROM_START
                         fel[idx] = e2
                     continue
-                na = m >> 1
-                bkb = bslot[bk]
-                hv = bg[bkb * 192 + _local(ni, nj, nk) * 3 + na] if bkb >= 0 else np.int64(0)
-                if hv >= 0 and not frozen:
-                    bg, nbk, bp_s, bp_g, bp_n, bpc, bfree, blive, bcur, closed_b, found = _bw_run(
-                        enter, shape, start, s0, wl, we, banned, plans, by, bz, bslot, bg, nbk, bhead, bp_s, bp_g,
-                        bp_n, bpc, bfree, blive, bcur, closed_b, nb * 3 + na, budget)
-                    if found:
-                        hv = bg[bslot[bk] * 192 + _local(ni, nj, nk) * 3 + na]
-                    elif blive == 0:
-                        continue  # the backward search ran dry: no route from there
-                    else:
-                        frozen = True  # out of budget: from here on the bound F - hb for what is not closed
-                        F = bcur
-                if hv < 0:
-                    h = -hv - 1
-                else:
-                    dx = ei - ni
-                    dy = ej - nj
-                    dz = ek - nk
-                    code = (((dx > 0) - (dx < 0)) + 1) * 9 + (((dy > 0) - (dy < 0)) + 1) * 3 + ((dz > 0) - (dz < 0)) + 1
-                    h = wl * (abs(dx) + abs(dy) + abs(dz)) + we * table[code, m, hr]
-                    hb = _start_bound(plans, ny2, nz2, oxz, oyz, o0, ni, nj, nk, na, ni - si, nj - sj, nk - sk, s0,
-                                      wl, we)
-                    if hb >= 0 and F - hb > h:
-                        h = F - hb
+                h = _fwd_bound(bg, bslot, bk, ni, nj, nk, m, hr, ei, ej, ek, si, sj, sk, s0, wl, we, table, plans,
+                               ny2, nz2, oxz, oyz, o0, bcur if blive > 0 else -1)
+                if h < 0:
+                    continue  # the backward search closed every state that can reach the end, not this one
                 f = g2 + h
                 if f > limit:
                     continue
-                fg[idx] = g2 + 1
+                fg[idx] = g2 + 1  # opened, or reopened with a cheaper g
                 fpar[idx] = hd if s >= 0 else FROM_START
                 fel[idx] = e2
                 if live == hf.size:
@@ -585,7 +624,8 @@ def corridor_search(enter, shape, start, h0, end, hr, wl, we, table, bbits, tieb
                     hs = _grow64(hs, 2 * live)
                 _heap_push(hf, hg, hs, live, f, g2, nb * 6 + m)
                 live += 1
-        # The next state to expand.
+        # The next state to expand: its key is re-evaluated with what the backward search knows now (after up
+        # to `max_closed` more of its steps towards this state), and put back if that raised it.
         s = -1
         while live > 0:
             f, st = _heap_pop(hf, hg, hs, live)
@@ -599,24 +639,46 @@ def corridor_search(enter, shape, start, h0, end, hr, wl, we, table, bbits, tieb
             ci = cell // syz
             cj = (cell - ci * syz) // nz2
             ck = cell - ci * syz - cj * nz2
-            idx = fslot[_brick(ci, cj, ck, by, bz)] * 384 + _local(ci, cj, ck) * 6 + m
+            bk = _brick(ci, cj, ck, by, bz)
+            idx = fslot[bk] * 384 + _local(ci, cj, ck) * 6 + m
             v = fg[idx]
-            if v < 0:
-                continue  # a stale entry
+            if v <= 0:
+                continue  # closed already: a stale entry, or one of a state reopened and expanded since
+            gcur = v - 1
+            bkb = bslot[bk]
+            if blive > 0 and (bkb < 0 or bg[bkb * 192 + _local(ci, cj, ck) * 3 + (m >> 1)] >= 0):
+                bg, nbk, bp_s, bp_g, bp_n, bpc, bfree, blive, bcur, closed_b, found = _bw_run(
+                    enter, shape, start, s0, wl, we, banned, plans, by, bz, bslot, bg, nbk, bhead, bp_s, bp_g, bp_n,
+                    bpc, bfree, blive, bcur, closed_b, cell * 3 + (m >> 1), closed_b + max_closed)
+            h = _fwd_bound(bg, bslot, bk, ci, cj, ck, m, hr, ei, ej, ek, si, sj, sk, s0, wl, we, table, plans, ny2,
+                           nz2, oxz, oyz, o0, bcur if blive > 0 else -1)
+            if h < 0:
+                fg[idx] = -v  # it cannot reach the end
+                continue
+            if gcur + h > f:  # the bound rose since this entry was made (or g fell): queue it again
+                if live == hf.size:
+                    hf = _grow64(hf, 2 * live)
+                    hg = _grow64(hg, 2 * live)
+                    hs = _grow64(hs, 2 * live)
+                _heap_push(hf, hg, hs, live, gcur + h, gcur, st)
+                live += 1
+                continue
             fg[idx] = -v
             s = st
             hd = m
-            gs = v - 1
+            gs = gcur
             els = fel[idx]
             break
         if s < 0:
             break
         expanded += 1
         if expanded > max_expanded:
-            return -2, np.empty(0, dtype=np.int64), expanded, closed_b, nf + nbk, bg, bslot, bcur, blive == 0
+            return (-2, np.empty(0, dtype=np.int64), expanded, closed_b, nf + nbk, bg, bslot, bcur, blive == 0,
+                    (bg, bp_s, bp_g, bp_n, fg, fpar, fel))
 
     if goal_h < 0:
-        return -1, np.empty(0, dtype=np.int64), expanded, closed_b, nf + nbk, bg, bslot, bcur, blive == 0
+        return (-1, np.empty(0, dtype=np.int64), expanded, closed_b, nf + nbk, bg, bslot, bcur, blive == 0,
+                (bg, bp_s, bp_g, bp_n, fg, fpar, fel))
     # Walk back: the predecessor of (cell, h) is cell - step(h), with the heading stored in par.
     n = 1
     cell = end
@@ -647,7 +709,8 @@ def corridor_search(enter, shape, start, h0, end, hr, wl, we, table, bbits, tieb
         cell -= off[hd]
         hd = p
     path[0] = start
-    return goal_cost, path, expanded, closed_b, nf + nbk, bg, bslot, bcur, blive == 0
+    return (goal_cost, path, expanded, closed_b, nf + nbk, bg, bslot, bcur, blive == 0,
+            (bg, bp_s, bp_g, bp_n, fg, fpar, fel))
 
 
 @numba.njit(cache=True, inline="always")

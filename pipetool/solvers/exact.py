@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import functools
+import threading
 import time
 from dataclasses import dataclass
 from typing import Callable, ClassVar, Optional
@@ -15,7 +16,7 @@ from ..grid import Port
 from ..objective import Weights, integer_weights, level_runs
 from ..problem import PipeProblem, RouteResult
 from ..scene import FREE
-from .corridor import corridor_search, plan_fields, plan_from_end, slope_corridor
+from .corridor import corridor_search, plan_fields, plan_from_end, slope_corridor, workspace
 from .search import MAX_BUCKET_BITS, cell_cost_to_go, elbow_table, forward_cost_to_go, search, slope_search
 
 _NO_LIMIT = np.int64(1) << np.int64(62)
@@ -85,10 +86,14 @@ def _warm_corridor(slope: bool = False) -> None:
     enter[1:4, 1, 1] = 1
     plans = plan_fields(enter, 1 * 9 + 4, 0, 1, 2)
     got = corridor_search(enter.ravel(), enter.shape, 1 * 9 + 4, 0, 3 * 9 + 4, 0, 1, 1, elbow_table(), 3, True,
-                          _NO_LIMIT, -1, _NO_LIMIT, plans, _NO_LIMIT)
+                          _NO_LIMIT, -1, _NO_LIMIT, plans, _NO_LIMIT, workspace())
     if slope:
         slope_corridor(enter.ravel(), enter.shape, 1 * 9 + 4, 0, 3 * 9 + 4, 0, 1, 1, elbow_table(), 5, _NO_LIMIT,
                        plans, got[5], got[6], got[7], got[8], *plan_from_end(enter, 1 * 9 + 4, 3 * 9 + 4, 0, 1, 2))
+
+
+_WORK = threading.local()
+"""Per thread, the corridor search's work arrays of its last search: a storey's searches reuse them."""
 
 
 def _corridor_route(enter, s, e, start: Port, end: Port, wl: int, we: int, emax: int, bits: int, klimit, banned: int,
@@ -98,10 +103,10 @@ def _corridor_route(enter, s, e, start: Port, end: Port, wl: int, we: int, emax:
     shape = enter.shape
     table = elbow_table()
     plans = plan_fields(enter, s, start.heading, we, max(int(emax + we + 1).bit_length(), 1), e if banned == 4 else -1)
-    resume = CORRIDOR_RESUME + CORRIDOR_RESUME_PER_CELL * int(np.abs(np.subtract(start.ijk, end.ijk)).sum())
-    cost, path, expanded, _, _, bg, bslot, front, dry = corridor_search(
+    ws = getattr(_WORK, "ws", None) or workspace()
+    cost, path, expanded, _, _, bg, bslot, front, dry, _WORK.ws = corridor_search(
         enter.ravel(), shape, s, start.heading, e, end.heading, wl, we, table, bits, True, klimit, banned, _NO_LIMIT,
-        plans, resume)
+        plans, CORRIDOR_RESUME, ws)
     if max_run is not None and cost >= 0 and max(level_runs(_cells(path, shape[1], shape[2]))) > max_run:
         pend, lmin = plan_from_end(enter, s, e, end.heading, we, max(int(emax + we + 1).bit_length(), 1))
         cost, path, more = slope_corridor(enter.ravel(), shape, s, start.heading, e, end.heading, wl, we, table,
@@ -169,11 +174,10 @@ CELL_H_BUDGET_DIV = 8
 #: 430 k) is solvers.corridor's, whose work follows the route; on smaller grids the room search, whose ties
 #: the paper's Table 2 records.
 CORRIDOR_CELLS = 500_000
-#: Its backward search, once it has reached the start, is resumed for the forward one's questions until it
-#: has closed this many more states, plus this many per cell between the ports (a deterministic budget: past
-#: it the forward search takes a looser bound, and stays exact).
-CORRIDOR_RESUME = 20_000
-CORRIDOR_RESUME_PER_CELL = 20
+#: Its backward search, once it has reached the start, is resumed by at most this many steps each time the
+#: forward one is about to expand a state it has not closed (a deterministic budget: the forward search then
+#: takes a looser bound for that state, and stays exact).
+CORRIDOR_RESUME = 64
 
 
 def _work(nstate: int, dtype) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
