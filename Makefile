@@ -61,8 +61,9 @@ browser:
 test: $(STAMP) $(GLTF_VALIDATOR) browser  ## run the test suite
 	$(PY) -m pytest -n $(TEST_JOBS) --dist loadgroup
 
-bench: $(STAMP)  ## benchmarks: A*/Dijkstra medians on 100 rooms, a scipy baseline, scaling, start-up; rendering
+bench: $(STAMP)  ## benchmarks: A*/Dijkstra on 100 rooms, a scipy baseline, scaling, start-up; the scale scenes; rendering
 	$(PY) benchmarks/bench_core.py
+	$(PY) benchmarks/bench_scale.py $(if $(BASELINE),--baseline $(BASELINE))
 	$(PY) benchmarks/bench_render.py
 
 bench-drl: $(STAMP)  ## the shipped models on the hold-out families (100 rooms each) and 10-pipe rooms, against A*; renders/drl-holdout.png
