@@ -35,7 +35,7 @@ TARGETS = {"box1M_1": (None, None, 287), "box1M_10": (None, None, None), "box8M_
 PEER = {"box1M_1": (344, 0.46), "box1M_10": (3848, 3.6), "box8M_1": (687, 2.5), "box8M_10": (7421, 4.3)}
 
 
-def _route(scene: Path, out: Path, env: dict) -> tuple[float, float]:
+def _route(scene: Path, out: Path, env: dict, cwd: Path) -> tuple[float, float]:
     """(process seconds, peak resident MiB) of one `pipetool route`."""
     code = ("import resource, subprocess, sys, time; t = time.perf_counter(); "
             "r = subprocess.run(sys.argv[1:]); "
@@ -43,16 +43,16 @@ def _route(scene: Path, out: Path, env: dict) -> tuple[float, float]:
             "sys.exit(r.returncode)")
     cmd = [sys.executable, "-c", code, sys.executable, "-m", "pipetool", "route", str(scene), "--method", "astar",
            "--weights", WEIGHTS, "--out", str(out)]
-    r = subprocess.run(cmd, env=env, capture_output=True, text=True, cwd=ROOT)
+    r = subprocess.run(cmd, env=env, capture_output=True, text=True, cwd=cwd)
     if r.returncode not in (0, 3):
         raise SystemExit(f"route {scene.name} failed: {r.stderr.strip().splitlines()[-1:]}")
     wall, rss = r.stdout.split()
     return float(wall), float(rss)
 
 
-def _score(layout: Path, env: dict) -> dict:
+def _score(layout: Path, env: dict, cwd: Path) -> dict:
     r = subprocess.run([sys.executable, "-m", "pipetool", "score", str(layout), "--json"], env=env,
-                       capture_output=True, text=True, cwd=ROOT)
+                       capture_output=True, text=True, cwd=cwd)
     doc = json.loads(r.stdout)
     routes = doc["routes"]
     return {"routed": sum(x["status"] == "routed" for x in routes), "pipes": len(routes),
@@ -63,13 +63,15 @@ def _score(layout: Path, env: dict) -> dict:
 
 def measure(scene: Path, runs: int, code: Path | None, tmp: Path) -> dict:
     env = dict(os.environ)
-    if code is not None:
+    cwd = ROOT
+    if code is not None:  # `python -m` puts its working directory first on the path
         env["PYTHONPATH"] = str(code)
+        cwd = code
     walls, rsss, searches, got = [], [], [], None
     for i in range(runs):
         out = tmp / f"{scene.stem}_{i}.layout.yaml"
-        wall, rss = _route(scene, out, env)
-        got = _score(out, env)
+        wall, rss = _route(scene, out, env, cwd)
+        got = _score(out, env, cwd)
         walls.append(wall)
         rsss.append(rss)
         searches.append(statistics.median(got["search_s"]))

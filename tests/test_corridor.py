@@ -59,12 +59,14 @@ def test_matches_brute_force_on_tiny_grids(shape, corridor_everywhere):
 @settings(max_examples=80, deadline=None)
 @given(seed=st.integers(0, 10**6), preset=st.sampled_from(list(PRESETS) + ["odd"]),
        clutter=st.floats(0.0, 0.45), congested=st.booleans(), no_up=st.booleans(),
-       resume=st.sampled_from([0, 5, 10**9]), max_run=st.sampled_from([None, None, 1, 2, 4]))
-def test_equals_dijkstra_on_random_grids(seed, preset, clutter, congested, no_up, resume, max_run):
+       resume=st.sampled_from([0, 5, 10**9]), max_run=st.sampled_from([None, None, 1, 2, 4]),
+       first=st.sampled_from([1, 10**9, 10**9]))
+def test_equals_dijkstra_on_random_grids(seed, preset, clutter, congested, no_up, resume, max_run, first):
     """Walls with openings, random clutter, negotiation's extra costs, drainage that never rises: the
     corridor search's cost is Dijkstra's, and its route is valid and costs what it says; whether its backward
     search answers every question (resume unbounded) or stops right after reaching the start (0). With
-    max_run (drainage with a min_slope), the run-limited search's."""
+    max_run (drainage with a min_slope), the run-limited search's. With first = 1 the corridor gives up at
+    once and the room search routes."""
     rng = np.random.default_rng(seed)
     shape = tuple(int(v) for v in rng.integers(3, 12, size=3))
     blocked = rng.random(shape) < clutter
@@ -87,6 +89,7 @@ def test_equals_dijkstra_on_random_grids(seed, preset, clutter, congested, no_up
     with pytest.MonkeyPatch.context() as mp:
         mp.setattr(exact, "CORRIDOR_CELLS", 0)
         mp.setattr(exact, "CORRIDOR_RESUME", resume)
+        mp.setattr(exact, "CORRIDOR_FIRST", first)
         got = find_route(~blocked, d, start, end, w, True, **kw)
         assert got.cost == want.cost
         if got.cost is not None:

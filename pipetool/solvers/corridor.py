@@ -440,14 +440,15 @@ def _fwd_bound(bg, bslot, bk, i, j, k, m, hr, ei, ej, ek, si, sj, sk, s0, wl, we
 
 @numba.njit(cache=True, nogil=True)
 def corridor_search(enter, shape, start, h0, end, hr, wl, we, table, bbits, tiebreak, limit, banned,
-                    max_expanded, plans, max_closed, ws):
+                    max_expanded, plans, max_closed, ws, first_closed):
     """The minimum-cost route from start to end (flat indices into the bordered grid `enter` of `shape`).
 
     h0: the start heading or FREE; hr: the end's required heading or FREE. table: search.elbow_table().
     bbits: the backward bucket queue has 2^bbits buckets (more than the rise of its f over one push).
     tiebreak: among equal-cost arrivals at a state keep the one with fewer elbows. limit: give up once f
     exceeds it. banned: a heading no move may take (+z, 4, for drainage), or -1. max_expanded: give up after
-    that many expansions (cost -2). plans: `plan_fields` from the start. max_closed: the backward search stops after closing that many states (a smaller budget only
+    that many expansions (cost -2). first_closed: give up (cost -3) if the backward search has not reached
+    the start after closing that many states. plans: `plan_fields` from the start. max_closed: the backward search stops after closing that many states (a smaller budget only
     loosens the heuristic).
 
     Phase 1 runs the backward A* over (cell, axis) states (H3, the cost-to-go with reversals along an axis
@@ -517,10 +518,10 @@ def corridor_search(enter, shape, start, h0, end, hr, wl, we, table, bbits, tieb
     # Phase 1: until the start cell is closed (or it cannot reach the end).
     bg, nbk, bp_s, bp_g, bp_n, bpc, bfree, blive, bcur, closed_b, found = _bw_run(
         enter, shape, start, s0, wl, we, banned, plans, by, bz, bslot, bg, nbk, bhead, bp_s, bp_g, bp_n, bpc, bfree,
-        blive, bcur, closed_b, -1, big)
+        blive, bcur, closed_b, -1, first_closed)
     if not found:
-        return (-1, np.empty(0, dtype=np.int64), 0, closed_b, nbk, bg, bslot, bcur, True,
-                (bg, bp_s, bp_g, bp_n, ws[4], ws[5], ws[6]))
+        return (-1 if blive == 0 else -3, np.empty(0, dtype=np.int64), 0, closed_b, nbk, bg, bslot, bcur,
+                blive == 0, (bg, bp_s, bp_g, bp_n, ws[4], ws[5], ws[6]))
     # Forward states: g + 1 open, -(g + 1) closed, 0 never reached; par the predecessor heading; el elbows.
     fslot = np.full(bx * by * bz, -1, dtype=np.int32)
     fg = ws[4]

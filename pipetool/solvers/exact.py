@@ -86,7 +86,7 @@ def _warm_corridor(slope: bool = False) -> None:
     enter[1:4, 1, 1] = 1
     plans = plan_fields(enter, 1 * 9 + 4, 0, 1, 2)
     got = corridor_search(enter.ravel(), enter.shape, 1 * 9 + 4, 0, 3 * 9 + 4, 0, 1, 1, elbow_table(), 3, True,
-                          _NO_LIMIT, -1, _NO_LIMIT, plans, _NO_LIMIT, workspace())
+                          _NO_LIMIT, -1, _NO_LIMIT, plans, _NO_LIMIT, workspace(), _NO_LIMIT)
     if slope:
         slope_corridor(enter.ravel(), enter.shape, 1 * 9 + 4, 0, 3 * 9 + 4, 0, 1, 1, elbow_table(), 5, _NO_LIMIT,
                        plans, got[5], got[6], got[7], got[8], *plan_from_end(enter, 1 * 9 + 4, 3 * 9 + 4, 0, 1, 2))
@@ -99,14 +99,17 @@ _WORK = threading.local()
 def _corridor_route(enter, s, e, start: Port, end: Port, wl: int, we: int, emax: int, bits: int, klimit, banned: int,
                     max_run: Optional[int]):
     """find_route on a grid over CORRIDOR_CELLS: solvers.corridor's search, and for drainage whose route runs
-    level too long its run-limited search on what the first left. Returns (cost, path, expanded)."""
+    level too long its run-limited search on what the first left. Returns (cost, path, expanded), or None when
+    the corridor's backward search gave up (CORRIDOR_FIRST) and the room search is to be used."""
     shape = enter.shape
     table = elbow_table()
     plans = plan_fields(enter, s, start.heading, we, max(int(emax + we + 1).bit_length(), 1), e if banned == 4 else -1)
     ws = getattr(_WORK, "ws", None) or workspace()
     cost, path, expanded, _, _, bg, bslot, front, dry, _WORK.ws = corridor_search(
         enter.ravel(), shape, s, start.heading, e, end.heading, wl, we, table, bits, True, klimit, banned, _NO_LIMIT,
-        plans, CORRIDOR_RESUME, ws)
+        plans, CORRIDOR_RESUME, ws, CORRIDOR_FIRST)
+    if cost == -3:
+        return None
     if max_run is not None and cost >= 0 and max(level_runs(_cells(path, shape[1], shape[2]))) > max_run:
         pend, lmin = plan_from_end(enter, s, e, end.heading, we, max(int(emax + we + 1).bit_length(), 1))
         cost, path, more = slope_corridor(enter.ravel(), shape, s, start.heading, e, end.heading, wl, we, table,
@@ -178,6 +181,10 @@ CORRIDOR_CELLS = 500_000
 #: forward one is about to expand a state it has not closed (a deterministic budget: the forward search then
 #: takes a looser bound for that state, and stays exact).
 CORRIDOR_RESUME = 64
+#: A backward search that has closed this many states without reaching the start gives up, and the room search
+#: routes the pipe: on an open floor with installation costs its bounds miss most of the elbows a route along
+#: the structure makes, and it would close most of the grid (11.7 M states on the 50 m floor).
+CORRIDOR_FIRST = 3_000_000
 
 
 def _work(nstate: int, dtype) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -239,7 +246,11 @@ def find_route(free: np.ndarray, d: np.ndarray, start: Port, end: Port, weights:
         tw = time.perf_counter()
         _warm_corridor(max_run is not None)
         t0 += time.perf_counter() - tw
-        cost, path, expanded = _corridor_route(enter, s, e, start, end, wl, we, emax, cbits, klimit, banned, max_run)
+        got = _corridor_route(enter, s, e, start, end, wl, we, emax, cbits, klimit, banned, max_run)
+    else:
+        got = None
+    if got is not None:
+        cost, path, expanded = got
     else:
         # With installation costs (or negotiation's) the elbow heuristic misses most of the cost still to come:
         # A* can also take the cell-level cost-to-go, a backward Dijkstra over cells (no headings) towards the
