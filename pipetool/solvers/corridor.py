@@ -291,10 +291,11 @@ def _start_bound(plans, ny2, nz2, oxz, oyz, o0, i, j, k, a, dx, dy, dz, s0, wl, 
 
 @numba.njit(cache=True, nogil=True)
 def _bw_run(enter, shape, start, s0, wl, we, banned, plans, by, bz, bslot, bg, nbk, bhead, bp_s, bp_g, bp_n, bpc,
-            bfree, blive, bcur, closed, want, max_closed):
+            bfree, blive, bcur, closed, want, max_closed, fstop):
     """The backward A* over (cell, axis) states, resumed until it closes state `want` (cell * 3 + axis; -1: any
     state of the start cell), runs dry or has closed max_closed states in all. Its state is passed in and
-    returned: (bg, nbk, bp_s, bp_g, bp_n, bpc, bfree, blive, bcur, closed, found). bg holds H3 per brick slot
+    returned: (bg, nbk, bp_s, bp_g, bp_n, bpc, bfree, blive, bcur, closed, found). It also stops once its f
+    frontier passes fstop. bg holds H3 per brick slot
     with search.search's encoding (-(H3 + 1) closed, H3 + 1 queued, 0 never reached); bslot and bhead are
     updated in place. Every state whose f is below bcur is closed."""
     nx2, ny2, nz2 = shape
@@ -314,6 +315,8 @@ def _bw_run(enter, shape, start, s0, wl, we, banned, plans, by, bz, bslot, bg, n
         node = bhead[bcur & bmask]
         if node == -1:
             bcur += 1
+            if bcur > fstop:
+                break
             continue
         bhead[bcur & bmask] = bp_n[node]
         us = bp_s[node]
@@ -518,9 +521,11 @@ def corridor_search(enter, shape, start, h0, end, hr, wl, we, table, bbits, tieb
     # Phase 1: until the start cell is closed (or it cannot reach the end).
     bg, nbk, bp_s, bp_g, bp_n, bpc, bfree, blive, bcur, closed_b, found = _bw_run(
         enter, shape, start, s0, wl, we, banned, plans, by, bz, bslot, bg, nbk, bhead, bp_s, bp_g, bp_n, bpc, bfree,
-        blive, bcur, closed_b, -1, first_closed)
+        blive, bcur, closed_b, -1, first_closed, limit)
     if not found:
-        return (-1 if blive == 0 else -3, np.empty(0, dtype=np.int64), 0, closed_b, nbk, bg, bslot, bcur,
+        # Dry: no route; past the limit: none within it (the start's f is its cost-to-go, below every route's
+        # cost); else out of budget.
+        return (-1 if blive == 0 or bcur > limit else -3, np.empty(0, dtype=np.int64), 0, closed_b, nbk, bg, bslot, bcur,
                 blive == 0, (bg, bp_s, bp_g, bp_n, ws[4], ws[5], ws[6]))
     # Forward states: g + 1 open, -(g + 1) closed, 0 never reached; par the predecessor heading; el elbows.
     fslot = np.full(bx * by * bz, -1, dtype=np.int32)
@@ -650,7 +655,7 @@ def corridor_search(enter, shape, start, h0, end, hr, wl, we, table, bbits, tieb
             if blive > 0 and (bkb < 0 or bg[bkb * 192 + _local(ci, cj, ck) * 3 + (m >> 1)] >= 0):
                 bg, nbk, bp_s, bp_g, bp_n, bpc, bfree, blive, bcur, closed_b, found = _bw_run(
                     enter, shape, start, s0, wl, we, banned, plans, by, bz, bslot, bg, nbk, bhead, bp_s, bp_g, bp_n,
-                    bpc, bfree, blive, bcur, closed_b, cell * 3 + (m >> 1), closed_b + max_closed)
+                    bpc, bfree, blive, bcur, closed_b, cell * 3 + (m >> 1), closed_b + max_closed, big)
             h = _fwd_bound(bg, bslot, bk, ci, cj, ck, m, hr, ei, ej, ek, si, sj, sk, s0, wl, we, table, plans, ny2,
                            nz2, oxz, oyz, o0, bcur if blive > 0 else -1)
             if h < 0:
