@@ -152,6 +152,18 @@ def main() -> None:
                       f"negotiation iterations {r['iterations']}; "
                       + ", ".join(f"{k} {v:.1f} s" for k, v in r["phases_s"].items()), flush=True)
     out = ROOT / "benchmarks" / "results" / "bench_storey.json"
+    # Runs of pipe counts not measured this time are kept from the file, marked with the date they were.
+    if out.exists():
+        try:
+            old = json.loads(out.read_text())
+        except ValueError:
+            old = {}
+        done = {r["pipes"] for r in results["runs"]}
+        for r in old.get("runs", []):
+            if r.get("pipes") not in done:
+                r.setdefault("measured", old.get("date", "an earlier run"))
+                results["runs"].append(r)
+    results["date"] = time.strftime("%Y-%m-%d")
     out.write_text(json.dumps(results, indent=2) + "\n")
     print(f"wrote {out}")
 

@@ -26,6 +26,7 @@ def corridor_everywhere(monkeypatch, request):
     """find_route's A* takes the corridor search on every grid, its backward search stopping right after it
     reaches the start, or answering every question."""
     monkeypatch.setattr(exact, "CORRIDOR_CELLS", 0)
+    monkeypatch.setattr(exact, "CORRIDOR_INSTALL", True)
     monkeypatch.setattr(exact, "CORRIDOR_RESUME", request.param)
 
 
@@ -88,6 +89,7 @@ def test_equals_dijkstra_on_random_grids(seed, preset, clutter, congested, no_up
     want = find_route(~blocked, d, start, end, w, False, **kw)
     with pytest.MonkeyPatch.context() as mp:
         mp.setattr(exact, "CORRIDOR_CELLS", 0)
+        mp.setattr(exact, "CORRIDOR_INSTALL", True)
         mp.setattr(exact, "CORRIDOR_RESUME", resume)
         mp.setattr(exact, "CORRIDOR_FIRST", first)
         got = find_route(~blocked, d, start, end, w, True, **kw)

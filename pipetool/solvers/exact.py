@@ -185,6 +185,9 @@ CORRIDOR_RESUME = 64
 #: routes the pipe: on an open floor with installation costs its bounds miss most of the elbows a route along
 #: the structure makes, and it would close most of the grid (11.7 M states on the 50 m floor).
 CORRIDOR_FIRST = 3_000_000
+#: The corridor search also with an installation term (tests): by default such routes take the room search,
+#: but for drainage with a min_slope.
+CORRIDOR_INSTALL = False
 
 
 def _work(nstate: int, dtype) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -242,7 +245,11 @@ def find_route(free: np.ndarray, d: np.ndarray, start: Port, end: Port, weights:
     emax = wl + wi * dmax + xmax
     # The corridor search's queues: f rises over one push by less than 3 (entering cost + elbow).
     cbits = max(int(3 * (emax + we) + 1).bit_length(), 1)
-    if bool(heuristic) and cells > CORRIDOR_CELLS and cbits <= MAX_BUCKET_BITS:
+    # The corridor search where its bounds are strong: without an installation term, and for drainage with a
+    # min_slope (its run-limited search). With installation costs the route follows the structure and bends
+    # where the projections cannot see; there the room search's cell-level field is the stronger guide.
+    corridor = wi == 0 or max_run is not None or CORRIDOR_INSTALL
+    if bool(heuristic) and cells > CORRIDOR_CELLS and cbits <= MAX_BUCKET_BITS and corridor:
         tw = time.perf_counter()
         _warm_corridor(max_run is not None)
         t0 += time.perf_counter() - tw
