@@ -9,7 +9,7 @@ from typing import Optional
 import numpy as np
 
 from .errors import UsageError
-from .scene import DEFAULT_CELL, Obstacle, Pipe, Scene, point_cell
+from .scene import DEFAULT_CELL, FREE, Obstacle, Pipe, Scene, point_cell
 
 CELL = DEFAULT_CELL
 MAX_ATTEMPTS = 50
@@ -153,6 +153,36 @@ def _ports_fit(scene: Scene, blocked, pipe: Pipe) -> bool:
     ports = pipe_ports(one, pipe)
     forbidden = forbidden_cells(blocked, footprint(pipe, scene.cell), ports, [])
     return not (forbidden[ports[0].ijk] or forbidden[ports[1].ijk])
+
+
+def _ports_joined(scene: Scene, blocked, pipe: Pipe, cache: dict) -> bool:
+    """True when the pipe's ports lie in one free region of the grid grown for its body and clearance, so that
+    it has a route alone (ignoring drainage's rules): not only on the bare grid, whose gaps may be too narrow
+    for the body. A face port's cell lies in its wall's grown band; the region is the first free cell inward
+    from it. `cache` keeps each footprint's labelled regions (one labelling of the storey per footprint)."""
+    from scipy import ndimage
+
+    from .grid import STEP, pipe_ports
+    from .occupancy import footprint, forbidden_cells
+
+    fp = footprint(pipe, scene.cell)
+    if fp not in cache:
+        cache[fp] = ndimage.label(~forbidden_cells(blocked, fp, (), []))[0]
+    labels = cache[fp]
+    one = Scene(scene.name, scene.room, scene.obstacles, (pipe,), scene.cell)
+    found = []
+    for port, inward in zip(pipe_ports(one, pipe), (1, -1)):
+        ijk = np.array(port.ijk)
+        label = 0
+        for _ in range(fp.k + fp.gap + 2):
+            if not all(0 <= ijk[a] < labels.shape[a] for a in range(3)):
+                break
+            label = int(labels[tuple(ijk)])
+            if label or port.heading == FREE:
+                break
+            ijk = ijk + inward * STEP[port.heading]
+        found.append(label)
+    return found[0] != 0 and found[0] == found[1]
 
 
 def room_files(seed: int, indices, cfg: GenConfig, prefix: str):
@@ -332,6 +362,7 @@ def storey_pipes(scene: Scene, n: int, seed: int = 0, drainage: float = 0.2,
     columns = [o for o in scene.obstacles if o.kind == "column"
                and all(0 < o.min[a] and o.max[a] < scene.room[a] for a in (0, 1))]
     span = (nx + ny) / 2
+    grown_labels: dict = {}  # per footprint, the free regions of the grid grown for its body and clearance
     pipes: list[Pipe] = []
     used: list[tuple[int, int, int]] = []
     tries = 0
@@ -363,7 +394,7 @@ def storey_pipes(scene: Scene, n: int, seed: int = 0, drainage: float = 0.2,
             slope = drain_slope
         pipe = Pipe(id=f"{system[:3]}{len(pipes) + 1}", start=a, end=b, diameter=diameter, system=system,
                     clearance=0.05 if system == "heating" else 0.0, min_slope=slope, start_dir=sd, end_dir=ed)
-        if not _ports_fit(scene, blocked, pipe):
+        if not _ports_fit(scene, blocked, pipe) or not _ports_joined(scene, blocked, pipe, grown_labels):
             continue
         used += [ca, cb]
         pipes.append(pipe)
