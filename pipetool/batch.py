@@ -57,11 +57,12 @@ def layout_targets(scenes: Sequence[Path], out: Optional[Path]) -> list[Optional
 
 
 def route_file(scene_path: str, solver: Solver, weights: Weights, out: Optional[str],
-               raise_errors: bool = False, data: Optional[bytes] = None, write: bool = True) -> SceneResult:
+               raise_errors: bool = False, data: Optional[bytes] = None, write: bool = True,
+               progress: Optional[Callable] = None) -> SceneResult:
     """Route one scene file and write its layout atomically to `out` (None: return it as text). A bad file is
     a SceneResult with its error, unless raise_errors. Runs in worker processes too: a Ray worker gets the
     scene's bytes (`data`, read by the driver) and returns the layout as text (`write` False) for the driver
-    to write."""
+    to write. progress: router.Progress, for this scene's pipes."""
     from .fileio import dump_yaml, read_bytes
     from .layout import layout_to_dict, save_layout
     from .router import route_scene
@@ -69,7 +70,8 @@ def route_file(scene_path: str, solver: Solver, weights: Weights, out: Optional[
 
     try:
         scene = scene_from_bytes(read_bytes(scene_path) if data is None else data, scene_path)
-        layout = route_scene(scene, solver, weights, scene_path)
+        layout = route_scene(scene, solver, weights, scene_path,
+                             progress=progress(scene) if progress is not None else None)
         text = None
         if out is None or not write:
             text = dump_yaml(layout_to_dict(layout))
@@ -117,14 +119,15 @@ def up_to_date(scene_path: str, out: Optional[str], method: str, weights: Weight
 
 def route_files(scenes: Sequence[str], solver: Solver, weights: Weights, targets: Sequence[Optional[str]],
                 jobs: int = 1, advance: Optional[Callable[[], None]] = None,
-                raise_errors: bool = False) -> list[SceneResult]:
+                raise_errors: bool = False, progress: Optional[Callable] = None) -> list[SceneResult]:
     """Route each scene to its target, with `jobs` worker processes for more than one; results in the scenes'
-    order. `advance` is called as each scene finishes."""
+    order. `advance` is called as each scene finishes. progress(scene) -> a router.Progress for that scene's
+    pipes, or None; in this process only (jobs 1)."""
     jobs = max(1, min(jobs, len(scenes)))
     results: list[SceneResult] = []
     if jobs == 1:
         for s, t in zip(scenes, targets):
-            results.append(route_file(str(s), solver, weights, t, raise_errors))
+            results.append(route_file(str(s), solver, weights, t, raise_errors, progress=progress))
             if advance:
                 advance()
         return results

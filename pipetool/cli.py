@@ -110,6 +110,64 @@ def _progress(total: int, label: str):
                     console=console, transient=True, disable=not console.is_terminal)
 
 
+#: A scene of more than this many pipes, routed alone in this process, shows a bar per phase and a line as
+#: each pipe is placed.
+PIPE_PROGRESS = 10
+
+
+class _PipeProgress:
+    """router.Progress for one scene: a bar over the pipes of each phase (on a terminal), and a line on standard
+    error as each pipe is placed in routing order."""
+
+    def __init__(self, scene) -> None:
+        from rich.console import Console
+        from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
+
+        self.name = scene.name
+        self.console = Console(stderr=True)
+        self.bar = Progress(TextColumn("{task.description}"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn(),
+                            console=self.console, transient=True, disable=not self.console.is_terminal)
+        self.phase, self.task = None, None
+
+    def __call__(self, phase, done, total, pipe, cost, seconds) -> None:
+        if phase != self.phase:
+            if self.task is None:
+                self.bar.start()
+            else:
+                self.bar.remove_task(self.task)
+            self.phase, self.task = phase, self.bar.add_task(f"{self.name}: {phase}", total=total)
+        self.bar.update(self.task, completed=done, total=total)
+        if phase == "in order" and pipe is not None:
+            line = printable(f"{self.name}: pipe {pipe}: placed in order {done}/{total}, cost "
+                             f"{cost:g} ({seconds * 1000:.0f} ms)" if cost is not None else
+                             f"{self.name}: pipe {pipe}: placed in order {done}/{total}")
+            if self.console.is_terminal:
+                self.bar.console.print(line, markup=False, highlight=False)
+            else:
+                _err(line)
+
+    def close(self) -> None:
+        if self.task is not None:
+            self.bar.stop()
+
+
+class _PipeProgresses:
+    """route_files' progress: a _PipeProgress for each scene of more than PIPE_PROGRESS pipes."""
+
+    def __init__(self) -> None:
+        self.open: list[_PipeProgress] = []
+
+    def __call__(self, scene):
+        if len(scene.pipes) <= PIPE_PROGRESS:
+            return None
+        self.open.append(_PipeProgress(scene))
+        return self.open[-1]
+
+    def close(self) -> None:
+        for p in self.open:
+            p.close()
+
+
 BACKENDS = ("local", "ray")
 _BACKEND_HELP = ("local (this machine's processes) or ray (tasks on a Ray cluster: pip install 'pipetool[ray]'; "
                  "see --address).")
@@ -258,8 +316,13 @@ def route(
             fresh = route_files_ray(scenes_todo, solver, w, targets_todo, address,
                                     on_result=lambda r: bar.advance(task))
         else:
-            fresh = route_files(scenes_todo, solver, w, targets_todo, jobs, advance=lambda: bar.advance(task),
-                                raise_errors=_state["debug"])
+            pipes = _PipeProgresses() if len(scenes_todo) == 1 else None
+            try:
+                fresh = route_files(scenes_todo, solver, w, targets_todo, jobs, advance=lambda: bar.advance(task),
+                                    raise_errors=_state["debug"], progress=pipes)
+            finally:
+                if pipes is not None:
+                    pipes.close()
     fresh = iter(fresh)
     results = [done[i] if i in done else next(fresh) for i in range(len(names))]
     bad_input = False

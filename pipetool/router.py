@@ -11,7 +11,7 @@ from __future__ import annotations
 import os
 from concurrent.futures import FIRST_COMPLETED, ThreadPoolExecutor, wait
 from dataclasses import replace
-from typing import Optional, Sequence
+from typing import Callable, Optional, Sequence
 
 import numpy as np
 
@@ -121,8 +121,15 @@ def check_memory(scene: Scene, where: str) -> None:
                             f"available; use a coarser cell or a smaller room (an import's --cell or --region)")
 
 
+#: What route_scene tells a `progress` callback: (phase, pipes done in it, pipes in it, the pipe just done or
+#: None, its cost in the metrics' unit or None, its search seconds). Phases: "lone routes", "in order",
+#: "negotiation", "rip-up".
+Progress = Callable[[str, int, int, Optional[str], Optional[float], float], None]
+
+
 def route_scene(scene: Scene, solver: Solver, weights: Weights, scene_path: str,
-                order: Optional[Sequence[int]] = None, negotiation: bool = True) -> Layout:
+                order: Optional[Sequence[int]] = None, negotiation: bool = True,
+                progress: Optional[Progress] = None) -> Layout:
     """A layout with one route per pipe, listed in routing order (occupancy.routing_order: drainage, then
     larger diameters, then higher priority, then file order). A pipe that cannot be routed is marked failed
     with the reason; the others are still routed. `solver` (pipetool.solvers.Solver; methods.make_solver) routes
@@ -132,7 +139,8 @@ def route_scene(scene: Scene, solver: Solver, weights: Weights, scene_path: str,
     below; in order, a pipe whose lone route is still free keeps it. When the order leaves pipes out,
     negotiation reroutes them (`negotiate`). Then rip-up for cost: the pipe furthest above its bound takes its
     lone route and the pipes in its way are rerouted around it, kept when the total cost falls.
-    `order` (pipe indices) with negotiation=False gives plain sequential routing, for comparisons."""
+    `order` (pipe indices) with negotiation=False gives plain sequential routing, for comparisons.
+    `progress` (Progress) is called as each pipe of each phase is done, on this thread."""
     check_memory(scene, scene_path)
     prep = SceneProblems(scene)
     seq = routing_order(scene.pipes) if order is None else [int(n) for n in order]
@@ -145,8 +153,9 @@ def route_scene(scene: Scene, solver: Solver, weights: Weights, scene_path: str,
         reason = _port_problem(prep, n, [])
         if reason:
             reasons[n] = reason
+    tell = _teller(scene, weights, progress)
     if coordinate:
-        solo = _solo_routes(prep, [n for n in seq if n not in reasons], weights, solver)
+        solo = _solo_routes(prep, [n for n in seq if n not in reasons], weights, solver, tell)
         for n, res in solo.items():
             spent[n] += res.time_s
     placed: list[tuple[np.ndarray, Footprint]] = []
@@ -155,19 +164,20 @@ def route_scene(scene: Scene, solver: Solver, weights: Weights, scene_path: str,
     ahead = _Ahead(prep, solver, weights) if coordinate else None
     laid_by: dict[int, tuple[str, Optional[str]]] = {}
     try:
-        _in_order(prep, seq, solver, weights, solo, reasons, by_order, placed, paths, spent, ahead, bounds, laid_by)
+        _in_order(prep, seq, solver, weights, solo, reasons, by_order, placed, paths, spent, ahead, bounds, laid_by,
+                  tell)
     finally:
         if ahead is not None:
             ahead.close()
     iterations = None
     if coordinate and by_order:
         iterations, paths, failed = negotiate(prep, seq, [n for n in seq if n not in reasons or n in by_order],
-                                              paths, weights, solver, spent)
+                                              paths, weights, solver, spent, tell=tell)
         for n in by_order:
             reasons.pop(n, None)
         reasons.update(failed)
     if coordinate:
-        _ripup(prep, seq, paths, solo, weights, solver, spent)
+        _ripup(prep, seq, paths, solo, weights, solver, spent, tell)
     routes = []
     unit = float(integer_weights(weights)[3])  # an integer cost unit, in the metrics' cost
     says_router = getattr(solver, "fallback", None) is not None  # then every route says who laid it
@@ -193,6 +203,20 @@ def route_scene(scene: Scene, solver: Solver, weights: Weights, scene_path: str,
                                        else None)))
     return Layout(scene=scene_path, scene_sha256=scene.sha256 or "", method=solver.name, weights=weights,
                   routes=tuple(routes), iterations=iterations, supports=scene.supports)
+
+
+def _teller(scene: Scene, weights: Weights, progress: Optional[Progress]):
+    """tell(phase, done, total, n, result): progress's call for pipe n (or None) with its result's cost in the
+    metrics' unit; a no-op without progress."""
+    if progress is None:
+        return lambda *a: None
+    unit = float(integer_weights(weights)[3])
+
+    def tell(phase: str, done: int, total: int, n: Optional[int] = None, res=None) -> None:
+        cost = getattr(res, "cost", None)
+        progress(phase, done, total, None if n is None else scene.pipes[n].id,
+                 None if cost is None else round(cost * unit, 6), float(getattr(res, "time_s", 0.0) or 0.0))
+    return tell
 
 
 def _network_route(prep: SceneProblems, n: int, cells, weights: Weights, spent: float, unit: float, lone,
@@ -225,7 +249,8 @@ def workers() -> int:
     return max(1, min(cores, MAX_THREADS))
 
 
-def _solo_routes(prep: SceneProblems, todo: Sequence[int], weights: Weights, solver: Solver) -> dict:
+def _solo_routes(prep: SceneProblems, todo: Sequence[int], weights: Weights, solver: Solver,
+                 tell=lambda *a: None) -> dict:
     """Each pipe's route alone (its lower bound), on `workers()` threads: the search kernels release the GIL,
     and each problem is built here, just before its search, so that only as many pipes' arrays are alive
     as there are searches running. The results do not depend on the threads."""
@@ -234,6 +259,7 @@ def _solo_routes(prep: SceneProblems, todo: Sequence[int], weights: Weights, sol
     if threads <= 1:
         for n in todo:
             out[n] = solver.solve(prep.problem(n), weights)
+            tell("lone routes", len(out), len(todo), n, out[n])
         return out
     with ThreadPoolExecutor(threads) as pool:
         running: dict = {}
@@ -241,15 +267,19 @@ def _solo_routes(prep: SceneProblems, todo: Sequence[int], weights: Weights, sol
             if len(running) >= threads:
                 done, _ = wait(running, return_when=FIRST_COMPLETED)
                 for f in done:
-                    out[running.pop(f)] = f.result()
+                    m = running.pop(f)
+                    out[m] = f.result()
+                    tell("lone routes", len(out), len(todo), m, out[m])
             running[pool.submit(solver.solve, prep.problem(n), weights)] = n
-        for f in running:
-            out[running[f]] = f.result()
+        for f in list(running):
+            m = running[f]
+            out[m] = f.result()
+            tell("lone routes", len(out), len(todo), m, out[m])
     return out
 
 
 def _in_order(prep: SceneProblems, seq, solver: Solver, weights: Weights, solo, reasons, by_order, placed, paths,
-              spent, ahead, bounds: dict, laid_by: dict) -> None:
+              spent, ahead, bounds: dict, laid_by: dict, tell=lambda *a: None) -> None:
     """The routes in order, in place: each pipe on the grid of those placed before it (its lone route where
     that is still free). laid_by[n]: (method, why) where another method than the solver's laid pipe n."""
     for i, n in enumerate(seq):
@@ -291,6 +321,7 @@ def _in_order(prep: SceneProblems, seq, solver: Solver, weights: Weights, solo, 
         placed.append((res.cells, prep.fps[n]))
         if getattr(res, "router", None):
             laid_by[n] = (res.router, res.note)
+        tell("in order", i + 1, len(seq), n, res)
 
 
 class _Ahead:
@@ -398,7 +429,8 @@ def _int_cost(prep: SceneProblems, n: int, cells: np.ndarray, weights: Weights) 
     return int_route_cost(weights, cells, ports[0], ports[1], prep.d[n])
 
 
-def _ripup(prep: SceneProblems, seq, paths, solo, weights: Weights, solver: Solver, spent) -> None:
+def _ripup(prep: SceneProblems, seq, paths, solo, weights: Weights, solver: Solver, spent,
+           tell=lambda *a: None) -> None:
     """Rip-up for cost, in place. A pipe above its lone-route bound takes its lone route, and the pipes it would
     meet are rerouted in routing order around everything else; the change is kept when the total cost falls.
     Pipes are tried by excess over their bound, largest first, in rounds until a round changes nothing, at
@@ -420,6 +452,7 @@ def _ripup(prep: SceneProblems, seq, paths, solo, weights: Weights, solver: Solv
             if len(blockers) > MAX_BLOCKERS:
                 continue
             tries += 1
+            tell("rip-up", tries, MAX_RIPUPS, q, None)
             trial, tcost = dict(paths), dict(cost)
             trial[q], tcost[q] = target, solo[q].cost
             for m in blockers:
@@ -450,7 +483,7 @@ def _ripup(prep: SceneProblems, seq, paths, solo, weights: Weights, solver: Solv
 
 
 def negotiate(prep: SceneProblems, seq, pending, paths, weights: Weights, solver: Solver, spent,
-              max_iterations: int = 40) -> tuple[int, dict, dict[int, str]]:
+              max_iterations: int = 40, tell=lambda *a: None) -> tuple[int, dict, dict[int, str]]:
     """Negotiated rip-up and reroute, after PathFinder. Starting from the routes laid in order, the pending
     pipes that are unrouted or in conflict are routed again with the others as soft obstacles, whose cost
     grows with each iteration (present congestion) and with the history of each contested cell, until no two
@@ -464,13 +497,15 @@ def negotiate(prep: SceneProblems, seq, pending, paths, weights: Weights, solver
     present = 0.5
     iterations, conflicts = 0, {}
     for iterations in range(1, max_iterations + 1):
-        for n in [n for n in order if paths[n] is None or n in conflicts]:
+        redo = [n for n in order if paths[n] is None or n in conflicts]
+        for k, n in enumerate(redo):
             occ = zone_count([(paths[m], prep.fps[m]) for m in order if m != n and paths[m] is not None],
                              prep.fps[n], shape)
             extra = np.rint(wl * (20 * present * occ + 5 * history)).astype(np.int64)
             res = _find(prep, n, prep.hard[n], weights, solver, extra=extra)
             spent[n] += res.time_s
             paths[n] = res.cells
+            tell(f"negotiation {iterations}", k + 1, len(redo), n, res)
         conflicts = _conflicts(order, paths, prep.fps, shape)
         if not conflicts:
             break

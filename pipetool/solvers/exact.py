@@ -185,8 +185,8 @@ CORRIDOR_RESUME = 64
 #: routes the pipe: on an open floor with installation costs its bounds miss most of the elbows a route along
 #: the structure makes, and it would close most of the grid (11.7 M states on the 50 m floor).
 CORRIDOR_FIRST = 3_000_000
-#: The corridor search also with an installation term (tests): by default such routes take the room search,
-#: but for drainage with a min_slope.
+#: The corridor search also with an installation term (tests, and a choice to make per scene some day): by
+#: default such routes take the room search.
 CORRIDOR_INSTALL = False
 
 
@@ -245,10 +245,11 @@ def find_route(free: np.ndarray, d: np.ndarray, start: Port, end: Port, weights:
     emax = wl + wi * dmax + xmax
     # The corridor search's queues: f rises over one push by less than 3 (entering cost + elbow).
     cbits = max(int(3 * (emax + we) + 1).bit_length(), 1)
-    # The corridor search where its bounds are strong: without an installation term, and for drainage with a
-    # min_slope (its run-limited search). With installation costs the route follows the structure and bends
-    # where the projections cannot see; there the room search's cell-level field is the stronger guide.
-    corridor = wi == 0 or max_run is not None or CORRIDOR_INSTALL
+    # The corridor search where its bounds are strong: without an installation term. With installation costs
+    # the route follows the structure and bends where the projections cannot see; there the room search's
+    # cell-level field is the stronger guide (and its run-limited drainage search is faster, though on a
+    # storey not always exact: see the README).
+    corridor = wi == 0 or CORRIDOR_INSTALL
     if bool(heuristic) and cells > CORRIDOR_CELLS and cbits <= MAX_BUCKET_BITS and corridor:
         tw = time.perf_counter()
         _warm_corridor(max_run is not None)
