@@ -9,7 +9,7 @@ from typing import Optional
 import numpy as np
 
 from .errors import UsageError
-from .scene import DEFAULT_CELL, FREE, Obstacle, Pipe, Scene, point_cell
+from .scene import DEFAULT_CELL, Obstacle, Pipe, Scene, point_cell
 
 CELL = DEFAULT_CELL
 MAX_ATTEMPTS = 50
@@ -158,31 +158,38 @@ def _ports_fit(scene: Scene, blocked, pipe: Pipe) -> bool:
 def _ports_joined(scene: Scene, blocked, pipe: Pipe, cache: dict) -> bool:
     """True when the pipe's ports lie in one free region of the grid grown for its body and clearance, so that
     it has a route alone (ignoring drainage's rules): not only on the bare grid, whose gaps may be too narrow
-    for the body. A face port's cell lies in its wall's grown band; the region is the first free cell inward
-    from it. `cache` keeps each footprint's labelled regions (one labelling of the storey per footprint)."""
+    for the body. A face port's cell lies in its wall's grown band, which the router carves open near the port
+    (occupancy.carve): its regions are those its carved neighbourhood reaches. `cache` keeps each footprint's
+    grown grid and labelled regions (one labelling of the storey per footprint)."""
     from scipy import ndimage
 
-    from .grid import STEP, pipe_ports
-    from .occupancy import footprint, forbidden_cells
+    from .grid import pipe_ports, scene_supports
+    from .occupancy import carve, footprint, grown_parts
 
     fp = footprint(pipe, scene.cell)
     if fp not in cache:
-        cache[fp] = ndimage.label(~forbidden_cells(blocked, fp, (), []))[0]
-    labels = cache[fp]
+        if fp.k == 1 and fp.gap == 0:
+            grown = None
+            forbidden = blocked
+        else:
+            support, faces = scene_supports(scene)
+            grown = grown_parts(blocked, fp, support & blocked, faces)
+            forbidden = grown.forbidden
+        cache[fp] = (grown, ndimage.label(~forbidden)[0])
+    grown, labels = cache[fp]
     one = Scene(scene.name, scene.room, scene.obstacles, (pipe,), scene.cell)
-    found = []
-    for port, inward in zip(pipe_ports(one, pipe), (1, -1)):
-        ijk = np.array(port.ijk)
-        label = 0
-        for _ in range(fp.k + fp.gap + 2):
-            if not all(0 <= ijk[a] < labels.shape[a] for a in range(3)):
-                break
-            label = int(labels[tuple(ijk)])
-            if label or port.heading == FREE:
-                break
-            ijk = ijk + inward * STEP[port.heading]
-        found.append(label)
-    return found[0] != 0 and found[0] == found[1]
+    regions = []
+    for port in pipe_ports(one, pipe):
+        if grown is None or port.face is None:
+            regions.append({int(labels[port.ijk])} - {0})
+            continue
+        forbidden, _, boxes = carve(grown, fp, (port,))
+        lo, hi = boxes[0]
+        box = tuple(slice(max(0, a - 1), min(n, b + 1)) for a, b, n in zip(lo, hi, labels.shape))
+        near, _ = ndimage.label(~forbidden[box])
+        at = near[tuple(c - s.start for c, s in zip(port.ijk, box))]
+        regions.append(set(np.unique(labels[box][near == at]).tolist()) - {0} if at else set())
+    return bool(regions[0] & regions[1])
 
 
 def room_files(seed: int, indices, cfg: GenConfig, prefix: str):

@@ -4,16 +4,16 @@ Two things make the room search (search.search) cost the whole grid on a storey:
 moves and elbows) misses every detour through a wall's opening, so it expands millions of states; and its
 state arrays span the grid, so each state it touches first faults a fresh page in.
 
-Here the heuristic is the exact cell-level cost-to-go H(c), the least sum of entering costs from c to the
-end with headings ignored, computed on demand by a backward A* from the end towards the start that is
-resumed whenever the forward search asks for a cell it has not closed yet (Reverse Resumable A*, Silver,
-"Cooperative pathfinding", AIIDE 2005). H is the exact cost of a relaxation (no headings, no elbows), so it
-is admissible and consistent; adding w_elbow x the fewest elbows still needed in empty space (the room
-search's table) keeps it so, each part bounding its own share of the cost. The forward search then expands
-little more than the states on near-optimal routes, and the backward one the cells of a cell-level A*.
+Here the heuristic comes from a backward A* from the end over (cell, axis) states: H3, the exact cost-to-go
+of a relaxation in which a pipe may reverse along an axis for free, where it has closed a state, and a bound
+from its frontier elsewhere (see corridor_search). It is resumed towards the states the forward search is
+about to expand, in the manner of Reverse Resumable A* (Silver, "Cooperative pathfinding", AIIDE 2005), but
+by a bounded number of steps each time: the forward search re-evaluates bounds and reopens states, so it is
+exact with any of them. The backward search is guided by three projections of the grid from the start
+(plan_fields), which see the detours through walls' openings.
 
-Both searches keep their per-state and per-cell values in bricks of 4 x 4 x 4 cells, allocated from one
-growing pool when first touched: memory follows the corridor the searches explore, and it is dense.
+Both searches keep their per-state values in bricks of 4 x 4 x 4 cells, allocated from one growing pool when
+first touched: memory follows the corridor the searches explore, and it is dense.
 
 Costs and conventions are search.search's: integer entering costs (-1 blocked) on a grid with a blocked
 one-cell border, flat indices, headings 0..5 (+x -x +y -y +z -z), FREE for a free start or end heading.
@@ -25,7 +25,7 @@ from ..jit import numba
 import numpy as np
 
 from ..scene import FREE
-from .search import _heap_pop, _heap_push
+from .search import _heap_pop, _heap_push, label_path
 
 FROM_START = 6
 BRICK = 4
@@ -55,22 +55,9 @@ def _axis_elbows(dx, dy, dz, a, s0):
 
 
 @numba.njit(cache=True, nogil=True)
-def _grow64(a, n):
-    b = np.zeros(n, dtype=np.int64)
-    b[:a.size] = a
-    return b
-
-
-@numba.njit(cache=True, nogil=True)
-def _grow32(a, n):
-    b = np.zeros(n, dtype=np.int32)
-    b[:a.size] = a
-    return b
-
-
-@numba.njit(cache=True, nogil=True)
-def _grow8(a, n):
-    b = np.zeros(n, dtype=np.int8)
+def _grow(a, n):
+    """a copied into a zeroed array of n items of its dtype."""
+    b = np.zeros(n, dtype=a.dtype)
     b[:a.size] = a
     return b
 
@@ -189,9 +176,9 @@ def plane_field(linemin, n1, n2, src, first, we, bits):
             else:
                 if pcount == cap:
                     cap *= 2
-                    pool_s = _grow64(pool_s, cap)
-                    pool_g = _grow64(pool_g, cap)
-                    pool_n = _grow64(pool_n, cap)
+                    pool_s = _grow(pool_s, cap)
+                    pool_g = _grow(pool_g, cap)
+                    pool_n = _grow(pool_n, cap)
                 node = pcount
                 pcount += 1
             pool_s[node] = vs
@@ -352,7 +339,7 @@ def _bw_run(enter, shape, start, s0, wl, we, banned, plans, by, bz, bslot, bg, n
             vs = bslot[vb]
             if vs < 0:
                 if nbk * 192 == bg.size:
-                    bg = _grow64(bg, 2 * bg.size)
+                    bg = _grow(bg, 2 * bg.size)
                 vs = nbk
                 bslot[vb] = nbk
                 nbk += 1
@@ -395,9 +382,9 @@ def _bw_run(enter, shape, start, s0, wl, we, banned, plans, by, bz, bslot, bg, n
                     bfree = bp_n[bn]
                 else:
                     if bpc == bp_s.size:
-                        bp_s = _grow64(bp_s, 2 * bpc)
-                        bp_g = _grow64(bp_g, 2 * bpc)
-                        bp_n = _grow64(bp_n, 2 * bpc)
+                        bp_s = _grow(bp_s, 2 * bpc)
+                        bp_g = _grow(bp_g, 2 * bpc)
+                        bp_n = _grow(bp_n, 2 * bpc)
                     bn = bpc
                     bpc += 1
                 bp_s[bn] = v * 3 + va
@@ -450,23 +437,26 @@ def corridor_search(enter, shape, start, h0, end, hr, wl, we, table, bbits, tieb
     bbits: the backward bucket queue has 2^bbits buckets (more than the rise of its f over one push).
     tiebreak: among equal-cost arrivals at a state keep the one with fewer elbows. limit: give up once f
     exceeds it. banned: a heading no move may take (+z, 4, for drainage), or -1. max_expanded: give up after
-    that many expansions (cost -2). first_closed: give up (cost -3) if the backward search has not reached
-    the start after closing that many states. plans: `plan_fields` from the start. max_closed: the backward search stops after closing that many states (a smaller budget only
-    loosens the heuristic).
+    that many expansions (cost -2). plans: `plan_fields` from the start. max_closed: the backward search's
+    steps each time the forward search is about to expand a state it has not closed (fewer only loosen the
+    bound). ws: the work arrays (bg, bp_s, bp_g, bp_n, fg, fpar, fel) of an earlier search, or `workspace()`:
+    their contents are not read, and pages already touched fault no more. first_closed: give up (cost -3)
+    if the backward search has not reached the start after closing that many states.
 
-    Phase 1 runs the backward A* over (cell, axis) states (H3, the cost-to-go with reversals along an axis
-    free: a relaxation) from the end until it closes the start cell, at f = F; every state of f below F is
-    then closed with its exact H3. Phase 2 is A* over (cell, heading) from the start with the heuristic
-    h(c, m) = H3(c, axis m) where that is known, else the larger of F - hb(c, axis m) (hb the backward
-    search's consistent bound from the start, and a state left open has H3 + hb >= F) and the room search's
-    Manhattan and elbow bound. Each is a consistent lower bound on the cost-to-go, and so is h, whichever
-    states phase 1 closed (see the module's notes).
+    The backward A* over (cell, axis) states (H3, the cost-to-go with reversals along an axis free: a
+    relaxation) runs from the end until it closes the start cell. The forward A* over (cell, heading) then
+    takes h(c, m) = H3(c, axis m) where the backward search has closed that state, else the larger of the
+    room search's Manhattan and elbow bound and front - hb(c, axis m), front being the backward search's f
+    frontier (every state below it is closed) and hb its consistent bound from the start (an open state has
+    H3 + hb >= front): all lower bounds on the cost to go. As a state comes off the queue the backward search
+    is resumed by up to max_closed steps towards it and its bound re-evaluated; a state whose key rose goes
+    back in, and states that get cheaper are reopened, so the first goal off the queue is optimal whatever
+    the backward search closed.
 
     Returns (cost, path of flat indices from start to end, states expanded, states the backward search
-    closed, bricks allocated, and the backward search as it was left: bg, bslot, its f frontier F and whether
+    closed, bricks allocated, and the backward search as it was left: bg, bslot, its f frontier and whether
     it ran dry, for `slope_corridor`; and the work arrays, for the next search); cost -1 when no route costs
-    at most `limit`. ws: the work arrays (bg, bp_s, bp_g, bp_n, fg, fpar, fel) of an earlier search, or
-    `workspace()`: reused, their contents are not read, and pages already touched fault no more."""
+    at most `limit`."""
     nx2, ny2, nz2 = shape
     syz = ny2 * nz2
     off = np.array([syz, -syz, nz2, -nz2, 1, -1], dtype=np.int64)
@@ -525,8 +515,9 @@ def corridor_search(enter, shape, start, h0, end, hr, wl, we, table, bbits, tieb
     if not found:
         # Dry: no route; past the limit: none within it (the start's f is its cost-to-go, below every route's
         # cost); else out of budget.
-        return (-1 if blive == 0 or bcur > limit else -3, np.empty(0, dtype=np.int64), 0, closed_b, nbk, bg, bslot, bcur,
-                blive == 0, (bg, bp_s, bp_g, bp_n, ws[4], ws[5], ws[6]))
+        code = -1 if blive == 0 or bcur > limit else -3
+        return (code, np.empty(0, dtype=np.int64), 0, closed_b, nbk, bg, bslot, bcur, blive == 0,
+                (bg, bp_s, bp_g, bp_n, ws[4], ws[5], ws[6]))
     # Forward states: g + 1 open, -(g + 1) closed, 0 never reached; par the predecessor heading; el elbows.
     fslot = np.full(bx * by * bz, -1, dtype=np.int32)
     fg = ws[4]
@@ -572,9 +563,9 @@ def corridor_search(enter, shape, start, h0, end, hr, wl, we, table, bbits, tieb
                     goal_e = e2
                     if better:
                         if live == hf.size:
-                            hf = _grow64(hf, 2 * live)
-                            hg = _grow64(hg, 2 * live)
-                            hs = _grow64(hs, 2 * live)
+                            hf = _grow(hf, 2 * live)
+                            hg = _grow(hg, 2 * live)
+                            hs = _grow(hs, 2 * live)
                         _heap_push(hf, hg, hs, live, goal_cost, goal_cost, goal)
                         live += 1
         else:
@@ -593,9 +584,9 @@ def corridor_search(enter, shape, start, h0, end, hr, wl, we, table, bbits, tieb
                 if sl < 0:
                     if nf == fcap:
                         fcap *= 2
-                        fg = _grow64(fg, fcap * 384)
-                        fpar = _grow8(fpar, fcap * 384)
-                        fel = _grow32(fel, fcap * 384)
+                        fg = _grow(fg, fcap * 384)
+                        fpar = _grow(fpar, fcap * 384)
+                        fel = _grow(fel, fcap * 384)
                     sl = nf
                     fslot[bk] = nf
                     nf += 1
@@ -625,9 +616,9 @@ def corridor_search(enter, shape, start, h0, end, hr, wl, we, table, bbits, tieb
                 fpar[idx] = hd if s >= 0 else FROM_START
                 fel[idx] = e2
                 if live == hf.size:
-                    hf = _grow64(hf, 2 * live)
-                    hg = _grow64(hg, 2 * live)
-                    hs = _grow64(hs, 2 * live)
+                    hf = _grow(hf, 2 * live)
+                    hg = _grow(hg, 2 * live)
+                    hs = _grow(hs, 2 * live)
                 _heap_push(hf, hg, hs, live, f, g2, nb * 6 + m)
                 live += 1
         # The next state to expand: its key is re-evaluated with what the backward search knows now (after up
@@ -663,9 +654,9 @@ def corridor_search(enter, shape, start, h0, end, hr, wl, we, table, bbits, tieb
                 continue
             if gcur + h > f:  # the bound rose since this entry was made (or g fell): queue it again
                 if live == hf.size:
-                    hf = _grow64(hf, 2 * live)
-                    hg = _grow64(hg, 2 * live)
-                    hs = _grow64(hs, 2 * live)
+                    hf = _grow(hf, 2 * live)
+                    hg = _grow(hg, 2 * live)
+                    hs = _grow(hs, 2 * live)
                 _heap_push(hf, hg, hs, live, gcur + h, gcur, st)
                 live += 1
                 continue
@@ -762,8 +753,9 @@ def slope_corridor(enter, shape, start, h0, end, hr, wl, we, table, max_run, lim
     more descents than the levels it still has to fall is dropped. The second bound depends on the run, so a
     label is dominated by one settled earlier at its (cell, heading) that runs no longer and cost no more
     (each state keeps one such label). A third bound, consistent on labels: the plan from the end
-    (`plan_from_end`: pend, lmin), the levels still to fall, and the elbows the descents add (_descents). Labels are queued in a binary heap by f, then the larger g. Returns
-    (cost, path, labels expanded); cost -1 when there is no route within `limit`."""
+    (`plan_from_end`: pend, lmin), the levels still to fall, and the elbows the descents add (_descents).
+    Labels are queued in a binary heap by f, then the larger g. Returns (cost, path, labels expanded); cost
+    -1 when there is no route within `limit`."""
     nx2, ny2, nz2 = shape
     syz = ny2 * nz2
     off = np.array([syz, -syz, nz2, -nz2, 1, -1], dtype=np.int64)
@@ -885,18 +877,18 @@ def slope_corridor(enter, shape, start, h0, end, hr, wl, we, table, max_run, lim
                     continue
             if nlab == lab_s.size:
                 n2 = 2 * nlab
-                lab_s = _grow64(lab_s, n2)
-                lab_r = _grow32(lab_r, n2)
-                lab_g = _grow64(lab_g, n2)
-                lab_p = _grow64(lab_p, n2)
+                lab_s = _grow(lab_s, n2)
+                lab_r = _grow(lab_r, n2)
+                lab_g = _grow(lab_g, n2)
+                lab_p = _grow(lab_p, n2)
             lab_s[nlab] = s2
             lab_r[nlab] = r2
             lab_g[nlab] = g2
             lab_p[nlab] = cur
             if live == hf.size:
-                hf = _grow64(hf, 2 * live)
-                hg = _grow64(hg, 2 * live)
-                hs = _grow64(hs, 2 * live)
+                hf = _grow(hf, 2 * live)
+                hg = _grow(hg, 2 * live)
+                hs = _grow(hs, 2 * live)
             _heap_push(hf, hg, hs, live, f, g2, nlab)
             live += 1
             nlab += 1
@@ -922,7 +914,7 @@ def slope_corridor(enter, shape, start, h0, end, hr, wl, we, table, max_run, lim
                     old = rbest
                     rbest = np.full(2 * old.size, max_run + 1, dtype=np.int32)
                     rbest[:old.size] = old
-                    gbest = _grow64(gbest, 2 * old.size)
+                    gbest = _grow(gbest, 2 * old.size)
                 sl = nr
                 rslot[bk] = nr
                 nr += 1
@@ -946,17 +938,4 @@ def slope_corridor(enter, shape, start, h0, end, hr, wl, we, table, max_run, lim
         gs = lab_g[lab]
     if goal < 0:
         return -1, np.empty(0, dtype=np.int64), expanded
-    n = 1
-    lab = lab_p[goal]
-    while lab >= 0:
-        n += 1
-        lab = lab_p[lab]
-    path = np.empty(n, dtype=np.int64)
-    path[0] = start
-    lab = lab_p[goal]
-    i = n - 1
-    while lab >= 0:
-        path[i] = lab_s[lab] // 6
-        i -= 1
-        lab = lab_p[lab]
-    return goal_cost, path, expanded
+    return goal_cost, label_path(lab_p, lab_s, goal, start), expanded

@@ -563,6 +563,13 @@ def slope_search(enter, shape, start, h0, end, hr, we, hfield, max_run, limit, w
         gs = lab_g[lab]
     if goal < 0:
         return -1, np.empty(0, dtype=np.int64), expanded
+    return goal_cost, label_path(lab_p, lab_s, goal, start), expanded
+
+
+@numba.njit(cache=True, nogil=True)
+def label_path(lab_p, lab_s, goal, start):
+    """The cells of a label search's route (flat indices, start first): the states of the labels from goal's
+    parent back, lab_p each label's parent (-1 for the start) and lab_s its state (cell * 6 + heading)."""
     n = 1
     lab = lab_p[goal]
     while lab >= 0:
@@ -576,7 +583,7 @@ def slope_search(enter, shape, start, h0, end, hr, we, hfield, max_run, limit, w
         path[i] = lab_s[lab] // 6
         i -= 1
         lab = lab_p[lab]
-    return goal_cost, path, expanded
+    return path
 
 
 @numba.njit(cache=True, nogil=True)
