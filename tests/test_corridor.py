@@ -58,7 +58,7 @@ def test_matches_brute_force_on_tiny_grids(shape, corridor_everywhere):
 
 
 @settings(max_examples=80, deadline=None)
-@given(seed=st.integers(0, 10**6), preset=st.sampled_from(list(PRESETS) + ["odd"]),
+@given(seed=st.integers(0, 10**6), preset=st.sampled_from(list(PRESETS) + ["odd", "cheap elbows", "cheaper"]),
        clutter=st.floats(0.0, 0.45), congested=st.booleans(), no_up=st.booleans(),
        resume=st.sampled_from([0, 5, 10**9]), max_run=st.sampled_from([None, None, 1, 2, 4]),
        first=st.sampled_from([1, 10**9, 10**9]))
@@ -81,7 +81,9 @@ def test_equals_dijkstra_on_random_grids(seed, preset, clutter, congested, no_up
     if start.ijk == end.ijk:
         return
     blocked[start.ijk] = blocked[end.ijk] = False
-    w = PRESETS[preset] if preset in PRESETS else Weights(0.7, 3.3, 0.45)
+    # Cheap elbows against length: the backward queue's f rises by several entering costs over one push.
+    w = PRESETS.get(preset) or {"odd": Weights(0.7, 3.3, 0.45), "cheap elbows": Weights(0.9, 0.1, 0.0),
+                                "cheaper": Weights(1.0, 0.025, 0.0)}[preset]
     d = install_field(blocked)
     extra = rng.integers(0, 40, size=shape).astype(np.int64) if congested else None
     no_up = no_up or max_run is not None
@@ -126,3 +128,27 @@ def test_scale_room_against_the_room_search():
     assert big.cost == room.cost == 287
     assert big.expanded < 2 * len(big.cells) < room.expanded / 100
     _check(big.cells, problem.start, problem.end, problem.usable, problem.d, w, big.cost)
+
+
+def test_cheap_elbows_keep_the_backward_queue_exact(corridor_everywhere):
+    """With elbows cheap against length the backward search's f rises by several entering costs over one
+    push (its bound from the start goes round through a neighbouring line of a projection): a bucket queue
+    sized for less aliased, and these cases, found by a random search, got routes 1-2 units too dear."""
+    checked = 0
+    for seed in (1, 2):
+        rng = np.random.default_rng(seed)
+        while checked < 25 * seed:
+            shape = tuple(int(v) for v in rng.integers(4, 16, size=3))
+            blocked = rng.random(shape) < rng.uniform(0, 0.35)
+            start = Port(tuple(int(rng.integers(0, k)) for k in shape), int(rng.integers(7)))
+            end = Port(tuple(int(rng.integers(0, k)) for k in shape), int(rng.integers(7)))
+            if start.ijk == end.ijk:
+                continue
+            blocked[start.ijk] = blocked[end.ijk] = False
+            w = [Weights(0.9, 0.1, 0.0), Weights(1.0, 0.025, 0.0), Weights(0.7, 0.3, 0.0)][int(rng.integers(3))]
+            d = install_field(blocked)
+            with pytest.MonkeyPatch.context() as mp:
+                mp.setattr(exact, "CORRIDOR_CELLS", 10**12)
+                want = find_route(~blocked, d, start, end, w, False).cost
+            assert find_route(~blocked, d, start, end, w, True).cost == want, (seed, shape, start, end, w)
+            checked += 1

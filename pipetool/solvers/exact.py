@@ -243,8 +243,10 @@ def find_route(free: np.ndarray, d: np.ndarray, start: Port, end: Port, weights:
     banned = 4 if no_up or max_run is not None else -1
     cells = int(np.prod(shape))
     emax = wl + wi * dmax + xmax
-    # The corridor search's queues: f rises over one push by less than 3 (entering cost + elbow).
-    cbits = max(int(3 * (emax + we) + 1).bit_length(), 1)
+    # The corridor search's backward queue: over one push f rises by the entering cost and an elbow, and its
+    # bound from the start by at most 3 entering costs, 2 elbows and a length unit (a projection reached
+    # along another axis goes round through a neighbouring line), so by less than 6 (entering cost + elbow).
+    cbits = max(int(6 * (emax + we) + 1).bit_length(), 1)
     # The corridor search where its bounds are strong: without an installation term. With installation costs
     # the route follows the structure and bends where the projections cannot see; there the room search's
     # cell-level field is the stronger guide (and its run-limited drainage search is faster, though on a
