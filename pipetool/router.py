@@ -51,15 +51,16 @@ BYTES_PER_CELL_THICK = 40
 
 def memory_needed(scene: Scene) -> int:
     """Bytes route_scene needs at its peak for this scene, estimated before anything is allocated."""
-    from .solvers.tree import network_bytes_per_cell  # only for networks; it imports the search kernels
-
     nx, ny, nz = scene.shape
+    networks = [p for p in scene.pipes if p.network]
+    if networks:  # the tree module (and its kernels' module) only for a scene that has networks
+        from .solvers.tree import network_bytes_per_cell
     fps = {footprint(p, scene.cell) for p in scene.pipes}
     searches = max(1, min(workers(), len(scene.pipes)))
     slope = any(p.max_run is not None for p in scene.pipes)
     per_cell = ((BYTES_PER_CELL + (BYTES_PER_CELL_SLOPE if slope else 0)
-                 + max((network_bytes_per_cell(len(p.terminals), nx * ny * nz) for p in scene.pipes if p.network),
-                       default=0)) * searches
+                 + max((network_bytes_per_cell(len(p.terminals), nx * ny * nz) for p in networks), default=0))
+                * searches
                 + BYTES_PER_CELL_PER_FOOTPRINT * max(0, len(fps) - 1)
                 + (BYTES_PER_CELL_THICK if any(f.k > 1 or f.gap for f in fps) else 0))
     return nx * ny * nz * per_cell

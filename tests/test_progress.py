@@ -49,3 +49,16 @@ def test_cli_prints_a_line_as_each_pipe_is_placed(write_yaml, tmp_path):
             assert len(final) == 12 and max(placed) < min(final)
         else:
             assert not placed
+
+
+def test_no_network_kernels_for_a_scene_without_networks(write_yaml, tmp_path):
+    """Routing pipes only never imports the tree search (its module and its kernels' module)."""
+    scene = write_yaml(_doc(3), "s3.yaml")
+    code = ("import sys; from pipetool.cli import run; sys.argv = ['pipetool', 'route', sys.argv[1], '--out', "
+            "sys.argv[2]]\ntry:\n    run()\nexcept SystemExit as e:\n    assert not e.code, e.code\n"
+            "print(sorted(m for m in sys.modules if m.startswith('pipetool.solvers.')))")
+    r = subprocess.run([sys.executable, "-c", code, str(scene), str(tmp_path / "s3.layout.yaml")],
+                       capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    loaded = r.stdout.strip().splitlines()[-1]
+    assert "pipetool.solvers.exact" in loaded and "tree" not in loaded, loaded
