@@ -152,3 +152,32 @@ def test_cheap_elbows_keep_the_backward_queue_exact(corridor_everywhere):
                 want = find_route(~blocked, d, start, end, w, False).cost
             assert find_route(~blocked, d, start, end, w, True).cost == want, (seed, shape, start, end, w)
             checked += 1
+
+
+def test_storey_drainage_rules_are_exact(monkeypatch):
+    """The room search's rules for grids over CELL_H_FIRST cells, lowered to every grid: drainage there is
+    guided by the never-rising route's cell field, which over a move down can rise by far more than one
+    entering cost. A bucket queue sized for one aliased, and these cases (found by a random search against
+    Dijkstra) got routes a third too dear; every one must now cost Dijkstra's."""
+    monkeypatch.setattr(exact, "CELL_H_FIRST", 0)
+    checked = 0
+    for seed, cases in ((1, 600), (2, 1200)):
+        rng = np.random.default_rng(seed)
+        n = 0
+        while n < cases:
+            shape = tuple(int(v) for v in rng.integers(3, 12, size=3))
+            blocked = rng.random(shape) < rng.uniform(0, 0.4)
+            start = Port(tuple(int(rng.integers(0, k)) for k in shape), int(rng.integers(7)))
+            end = Port(tuple(int(rng.integers(0, k)) for k in shape), int(rng.integers(7)))
+            if start.ijk == end.ijk or start.ijk[2] < end.ijk[2]:
+                continue
+            blocked[start.ijk] = blocked[end.ijk] = False
+            w = list(PRESETS.values())[int(rng.integers(3))]
+            d = install_field(blocked)
+            max_run = [None, 1, 2, 3][int(rng.integers(4))]
+            want = find_route(~blocked, d, start, end, w, False, no_up=True, max_run=max_run).cost
+            got = find_route(~blocked, d, start, end, w, True, no_up=True, max_run=max_run).cost
+            assert got == want, (seed, n, shape, start, end, w, max_run)
+            n += 1
+            checked += want is not None
+    assert checked > 500

@@ -275,10 +275,20 @@ def find_route(free: np.ndarray, d: np.ndarray, start: Port, end: Port, weights:
         cells = int(np.prod(shape))
         big = cells > CELL_H_FIRST
         hcell = _NO_HCELL
-        if bool(heuristic) and big and banned == 4:
+        # The drainage field is of a directed graph (no move up): over a move down it can rise by up to its largest
+        # value (the start's, which every cell it did not settle gets), not by one entering cost, so the searches
+        # it guides size their bucket queues for that. (Sized for an entering cost, the queue aliased, and a
+        # storey's 1 % drainage route came out 8 % above its optimum.)
+        directed = bool(heuristic) and big and banned == 4
+        dbits = 0
+        if directed:
             hcell = np.empty(cells, dtype=dtype)
             cell_cost_to_go(enter.ravel(), shape, e, s, max(int(wl + wi * dmax + xmax + 1).bit_length(), 1), hcell, 4)
             cell_h = True
+            emax_t = int(table[table < 99].max())
+            spread = (wl + we + wi * dmax + xmax) + max(wl, int(hcell[s])) + we * emax_t + 1
+            dbits = int(spread).bit_length()
+            dbits = dbits if dbits <= MAX_BUCKET_BITS else 0
         elif cell_h and big:
             budget = max(CELL_H_MIN_BUDGET, cells // CELL_H_BUDGET_DIV)
             dist, par, el = _work(nstate, dtype)
@@ -292,8 +302,8 @@ def find_route(free: np.ndarray, d: np.ndarray, start: Port, end: Port, weights:
                                 -1)
             dist, par, el = _work(nstate, dtype)
             cost, path, more = search(enter.ravel(), shape, s, start.heading, e, end.heading, wl, we, bool(heuristic),
-                                      table, _bucket_bits(wl, we, wi, dmax, table, xmax, cell_h), dist, par, el, True,
-                                      klimit, banned, hcell, _NO_LIMIT)
+                                      table, dbits if directed else _bucket_bits(wl, we, wi, dmax, table, xmax, cell_h),
+                                      dist, par, el, True, klimit, banned, hcell, _NO_LIMIT)
             expanded += more
         dist = par = el = None  # before a run-limited search: it has arrays of its own
         runs = level_runs(_cells(path, ny2, nz2)) if max_run is not None and cost >= 0 else [0]
@@ -316,8 +326,7 @@ def find_route(free: np.ndarray, d: np.ndarray, start: Port, end: Port, weights:
                 hfield = slope_h(bound) if slope_h is not None else _cost_to_go(enter, shape, e, end.heading, wl, we,
                                                                                 table, bits, dtype, wl + wi * dmax + xmax,
                                                                                 bound)
-            # On a storey, a bucket queue (the cell field's f rises by at most an edge and an entering cost).
-            sbits = _bucket_bits(wl, we, wi, dmax, table, xmax, True) if big and heuristic else 0
+            sbits = dbits  # on a storey the drainage field guides it (see `directed` above)
             cost, path, more = slope_search(enter.ravel(), shape, s, start.heading, e, end.heading, we, hfield,
                                             int(max_run), klimit, wl, table, hcell, sbits)
             expanded += more
