@@ -32,6 +32,28 @@ BRICK = 4
 """Cells per brick side: a brick holds 64 cells, 384 states."""
 
 
+_DI = np.array([1, -1, 0, 0, 0, 0], dtype=np.int64)
+_DJ = np.array([0, 0, 1, -1, 0, 0], dtype=np.int64)
+_DK = np.array([0, 0, 0, 0, 1, -1], dtype=np.int64)
+"""Each heading's step in i, j and k (compiled in as constants)."""
+
+
+@numba.njit(cache=True, inline="always")
+def _ijk(c, syz, nz2):
+    """(i, j, k) of flat index c on a grid whose (j, k) planes hold syz cells, nz2 per row."""
+    i = c // syz
+    j = (c - i * syz) // nz2
+    return i, j, c - i * syz - j * nz2
+
+
+@numba.njit(cache=True, inline="always")
+def _plane_offsets(nx2, ny2, nz2):
+    """Where plan_fields' xz, yz and plan-without-elbows fields start in its stacked array."""
+    oxz = 2 * nx2 * ny2
+    oyz = oxz + 2 * nx2 * nz2
+    return oxz, oyz, oyz + 2 * ny2 * nz2
+
+
 @numba.njit(cache=True, inline="always")
 def _brick(i, j, k, by, bz):
     return ((i >> 2) * by + (j >> 2)) * bz + (k >> 2)
@@ -277,8 +299,8 @@ def _start_bound(plans, ny2, nz2, oxz, oyz, o0, i, j, k, a, dx, dy, dz, s0, wl, 
 
 
 @numba.njit(cache=True, nogil=True)
-def _bw_run(enter, shape, start, s0, wl, we, banned, plans, by, bz, bslot, bg, nbk, bhead, bp_s, bp_g, bp_n, bpc,
-            bfree, blive, bcur, closed, want, max_closed, fstop):
+def _bw_run(enter, shape, off, start, s0, wl, we, banned, plans, by, bz, bslot, bg, nbk, bhead, bp_s, bp_g, bp_n,
+            bpc, bfree, blive, bcur, closed, want, max_closed, fstop):
     """The backward A* over (cell, axis) states, resumed until it closes state `want` (cell * 3 + axis; -1: any
     state of the start cell), runs dry or has closed max_closed states in all. Its state is passed in and
     returned: (bg, nbk, bp_s, bp_g, bp_n, bpc, bfree, blive, bcur, closed, found). It also stops once its f
@@ -287,16 +309,8 @@ def _bw_run(enter, shape, start, s0, wl, we, banned, plans, by, bz, bslot, bg, n
     updated in place. Every state whose f is below bcur is closed."""
     nx2, ny2, nz2 = shape
     syz = ny2 * nz2
-    off = np.array([syz, -syz, nz2, -nz2, 1, -1], dtype=np.int64)
-    di = np.array([1, -1, 0, 0, 0, 0], dtype=np.int64)
-    dj = np.array([0, 0, 1, -1, 0, 0], dtype=np.int64)
-    dk = np.array([0, 0, 0, 0, 1, -1], dtype=np.int64)
-    si = start // syz
-    sj = (start - si * syz) // nz2
-    sk = start - si * syz - sj * nz2
-    oxz = 2 * nx2 * ny2
-    oyz = oxz + 2 * nx2 * nz2
-    o0 = oyz + 2 * ny2 * nz2
+    si, sj, sk = _ijk(start, syz, nz2)
+    oxz, oyz, o0 = _plane_offsets(nx2, ny2, nz2)
     bmask = bhead.size - 1
     while blive > 0 and closed < max_closed:
         node = bhead[bcur & bmask]
@@ -330,9 +344,9 @@ def _bw_run(enter, shape, start, s0, wl, we, banned, plans, by, bz, bslot, bg, n
             v = u - off[q]
             if enter[v] < 0:
                 continue
-            vi = ui - di[q]
-            vj = uj - dj[q]
-            vk = uk - dk[q]
+            vi = ui - _DI[q]
+            vj = uj - _DJ[q]
+            vk = uk - _DK[q]
             if _plane_bound(plans, 0, vi * ny2 + vj, 2) < 0:
                 continue  # no route from the start passes there
             vb = _brick(vi, vj, vk, by, bz)
@@ -460,24 +474,14 @@ def corridor_search(enter, shape, start, h0, end, hr, wl, we, table, bbits, tieb
     nx2, ny2, nz2 = shape
     syz = ny2 * nz2
     off = np.array([syz, -syz, nz2, -nz2, 1, -1], dtype=np.int64)
-    di = np.array([1, -1, 0, 0, 0, 0], dtype=np.int64)
-    dj = np.array([0, 0, 1, -1, 0, 0], dtype=np.int64)
-    dk = np.array([0, 0, 0, 0, 1, -1], dtype=np.int64)
     bx = (nx2 + 3) >> 2
     by = (ny2 + 3) >> 2
     bz = (nz2 + 3) >> 2
-    si = start // syz
-    sj = (start - si * syz) // nz2
-    sk = start - si * syz - sj * nz2
-    ei = end // syz
-    ej = (end - ei * syz) // nz2
-    ek = end - ei * syz - ej * nz2
+    si, sj, sk = _ijk(start, syz, nz2)
+    ei, ej, ek = _ijk(end, syz, nz2)
     s0 = -1 if h0 == FREE else h0 >> 1
     big = np.int64(1) << np.int64(62)
-
-    oxz = 2 * nx2 * ny2
-    oyz = oxz + 2 * nx2 * nz2
-    o0 = oyz + 2 * ny2 * nz2
+    oxz, oyz, o0 = _plane_offsets(nx2, ny2, nz2)
     # The backward search, started at the end along each axis: H3 = 0, or an elbow where the end wants another.
     bslot = np.full(bx * by * bz, -1, dtype=np.int32)
     bg = ws[0]
@@ -510,7 +514,7 @@ def corridor_search(enter, shape, start, h0, end, hr, wl, we, table, bbits, tieb
     closed_b = 0
     # Phase 1: until the start cell is closed (or it cannot reach the end).
     bg, nbk, bp_s, bp_g, bp_n, bpc, bfree, blive, bcur, closed_b, found = _bw_run(
-        enter, shape, start, s0, wl, we, banned, plans, by, bz, bslot, bg, nbk, bhead, bp_s, bp_g, bp_n, bpc, bfree,
+        enter, shape, off, start, s0, wl, we, banned, plans, by, bz, bslot, bg, nbk, bhead, bp_s, bp_g, bp_n, bpc, bfree,
         blive, bcur, closed_b, -1, first_closed, limit)
     if not found:
         # Dry: no route; past the limit: none within it (the start's f is its cost-to-go, below every route's
@@ -576,9 +580,9 @@ def corridor_search(enter, shape, start, h0, end, hr, wl, we, table, bbits, tieb
                 c = np.int64(enter[nb])
                 if c < 0 or nb == start:
                     continue
-                ni = ci + di[m]
-                nj = cj + dj[m]
-                nk = ck + dk[m]
+                ni = ci + _DI[m]
+                nj = cj + _DJ[m]
+                nk = ck + _DK[m]
                 bk = _brick(ni, nj, nk, by, bz)
                 sl = fslot[bk]
                 if sl < 0:
@@ -645,7 +649,7 @@ def corridor_search(enter, shape, start, h0, end, hr, wl, we, table, bbits, tieb
             bkb = bslot[bk]
             if blive > 0 and (bkb < 0 or bg[bkb * 192 + _local(ci, cj, ck) * 3 + (m >> 1)] >= 0):
                 bg, nbk, bp_s, bp_g, bp_n, bpc, bfree, blive, bcur, closed_b, found = _bw_run(
-                    enter, shape, start, s0, wl, we, banned, plans, by, bz, bslot, bg, nbk, bhead, bp_s, bp_g, bp_n,
+                    enter, shape, off, start, s0, wl, we, banned, plans, by, bz, bslot, bg, nbk, bhead, bp_s, bp_g, bp_n,
                     bpc, bfree, blive, bcur, closed_b, cell * 3 + (m >> 1), closed_b + max_closed, big)
             h = _fwd_bound(bg, bslot, bk, ci, cj, ck, m, hr, ei, ej, ek, si, sj, sk, s0, wl, we, table, plans, ny2,
                            nz2, oxz, oyz, o0, bcur if blive > 0 else -1)
@@ -762,16 +766,10 @@ def slope_corridor(enter, shape, start, h0, end, hr, wl, we, table, max_run, lim
     by = (ny2 + 3) >> 2
     bz = (nz2 + 3) >> 2
     bx = (nx2 + 3) >> 2
-    si = start // syz
-    sj = (start - si * syz) // nz2
-    sk = start - si * syz - sj * nz2
-    ei = end // syz
-    ej = (end - ei * syz) // nz2
-    ek = end - ei * syz - ej * nz2
+    si, sj, sk = _ijk(start, syz, nz2)
+    ei, ej, ek = _ijk(end, syz, nz2)
     s0 = -1 if h0 == FREE else h0 >> 1
-    oxz = 2 * nx2 * ny2
-    oyz = oxz + 2 * nx2 * nz2
-    o0 = oyz + 2 * ny2 * nz2
+    oxz, oyz, o0 = _plane_offsets(nx2, ny2, nz2)
     lend = lmin[ei * ny2 + ej]
     # Per state, one settled label's run and cost (run max_run + 1: none yet), in bricks.
     rslot = np.full(bx * by * bz, -1, dtype=np.int32)
