@@ -4,6 +4,10 @@ astar --weights length=1,elbow=5,install=0` in a fresh process each, three times
 time, the median of the routes' search times (the layout's time_s), the total cost (`pipetool score --json`),
 clash-freedom and the peak resident memory, against the building-scale issue's targets.
 
+Also Ctrl-C: `pipetool route box8M_1.yaml --method dijkstra` with an installation term (one search of about
+16 s on this machine), sent SIGINT 5 s after it starts, as a terminal sends it; the time from the signal to the
+process's exit, median of --interrupt-runs (target <= 1 s).
+
 With --baseline DIR (a checkout of an earlier pipetool), the same scenes with that code too (PYTHONPATH=DIR), in
 the same run, and the ratio of process times.
 
@@ -18,6 +22,7 @@ import argparse
 import json
 import os
 import platform
+import signal
 import statistics
 import subprocess
 import sys
@@ -82,12 +87,35 @@ def measure(scene: Path, runs: int, code: Path | None, tmp: Path) -> dict:
             "clash_free": got["clash_free"], "runs": runs}
 
 
+def measure_interrupt(runs: int, tmp: Path) -> dict:
+    """Seconds from SIGINT to exit of a route interrupted inside a long search (see the module's docstring)."""
+    waits = []
+    for i in range(runs):
+        out = tmp / f"interrupted_{i}.layout.yaml"
+        cmd = [sys.executable, "-m", "pipetool", "route", str(SCALE / "box8M_1.yaml"), "--method", "dijkstra",
+               "--weights", "length=1,elbow=5,install=1", "--out", str(out)]
+        p = subprocess.Popen(cmd, cwd=ROOT, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True,
+                             start_new_session=True, preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
+        time.sleep(5.0)
+        if p.poll() is not None:
+            raise SystemExit("interrupt: the route ended before the signal; nothing measured")
+        t = time.perf_counter()
+        os.killpg(p.pid, signal.SIGINT)
+        code = p.wait()
+        waits.append(time.perf_counter() - t)
+        if code != 130 or out.exists():
+            raise SystemExit(f"interrupt: exit {code}, layout written: {out.exists()}; {p.stderr.read().strip()}")
+        print(f"  Ctrl-C run {i + 1}/{runs}: exited {waits[-1]:.3f} s after the signal", file=sys.stderr, flush=True)
+    return {"median_s": statistics.median(waits), "runs": runs, "target_s": 1.0}
+
+
 def main() -> None:
     ap = argparse.ArgumentParser()
     ap.add_argument("--runs", type=int, default=3)
     ap.add_argument("--baseline", type=Path, default=None, help="an earlier pipetool checkout to run as well")
     ap.add_argument("--baseline-runs", type=int, default=1, help="runs of the baseline per scene (it is slow)")
     ap.add_argument("--scenes", default="box1M_1,box1M_10,box8M_1,box8M_10")
+    ap.add_argument("--interrupt-runs", type=int, default=3, help="Ctrl-C measurements (0: none)")
     ap.add_argument("--out", default=str(ROOT / "benchmarks" / "results" / "bench_scale.json"))
     args = ap.parse_args()
     names = args.scenes.split(",")
@@ -102,9 +130,10 @@ def main() -> None:
             if args.baseline is not None:
                 row["baseline"] = measure(scene, args.baseline_runs, args.baseline, Path(tmp))
             rows[name] = row
+        interrupt = measure_interrupt(args.interrupt_runs, Path(tmp)) if args.interrupt_runs else None
     result = {"machine": {"python": platform.python_version(), "cores": os.cpu_count()},
               "date": time.strftime("%Y-%m-%d"), "weights": WEIGHTS, "baseline": str(args.baseline or ""),
-              "scenes": rows}
+              "scenes": rows, "interrupt": interrupt}
     Path(args.out).write_text(json.dumps(result, indent=2) + "\n")
 
     print(f"scale scenes, astar, {WEIGHTS}; medians of {args.runs} fresh processes")
@@ -137,6 +166,10 @@ def main() -> None:
             parts.append(f"cost <= {cost}: {t['cost']:g} ({'met' if t['cost'] <= cost else 'NOT met'})")
         if parts:
             print(f"  {name}: " + "; ".join(parts))
+    if interrupt is not None:
+        i = interrupt["median_s"]
+        print(f"  Ctrl-C inside a search: exit {i:.3f} s after the signal, median of {interrupt['runs']} "
+              f"(target <= {interrupt['target_s']} s: {'met' if i <= interrupt['target_s'] else 'NOT met'})")
     print(f"wrote {args.out}")
 
 

@@ -3,8 +3,10 @@
 from __future__ import annotations
 
 import functools
+import os
 import statistics
 import sys
+import threading
 from pathlib import Path
 from typing import Callable, List, Optional
 
@@ -63,10 +65,44 @@ def _guard(fn: Callable) -> Callable:
 
 def _interrupted() -> None:
     """Ctrl-C: one line, exit 130. The --jobs workers were killed on the way here; what their pipes raise as
-    the interpreter shuts down ("Exception ignored in ...") is not the user's business, so it is not shown."""
+    the interpreter shuts down ("Exception ignored in ...") is not the user's business, so it is not shown.
+    When `_in_thread` left a search running, the process ends at once: a clean shutdown would wait for it."""
     _err("interrupted (outputs already written are whole; the one in progress was not written)")
     sys.unraisablehook = lambda unraisable: None
+    if _state.get("abandoned"):
+        from .fileio import remove_live_temps
+
+        remove_live_temps()
+        sys.stdout.flush()
+        sys.stderr.flush()
+        os._exit(130)
     raise typer.Exit(130) from None
+
+
+def _in_thread(fn: Callable, *args, **kwargs):
+    """`fn(*args, **kwargs)` in a worker thread, so that Ctrl-C stops the command at once. Python handles a
+    signal only in the main thread, between its bytecodes; a search kernel holds the thread that calls it until
+    it returns (seconds on a storey), while it releases the GIL (nogil), so a main thread that only waits sees
+    the signal within its poll. Ctrl-C then leaves the worker behind (`_interrupted` ends the process)."""
+    box: dict = {}
+
+    def work() -> None:
+        try:
+            box["value"] = fn(*args, **kwargs)
+        except BaseException as e:  # handed to the main thread, which raises it as if fn had run there
+            box["error"] = e
+
+    worker = threading.Thread(target=work, name="pipetool-work", daemon=True)
+    worker.start()
+    try:
+        while worker.is_alive():
+            worker.join(0.05)
+    except KeyboardInterrupt:
+        _state["abandoned"] = True
+        raise
+    if "error" in box:
+        raise box["error"]
+    return box["value"]
 
 
 def _version(value: bool) -> None:
@@ -318,8 +354,8 @@ def route(
         else:
             pipes = _PipeProgresses() if len(scenes_todo) == 1 else None
             try:
-                fresh = route_files(scenes_todo, solver, w, targets_todo, jobs, advance=lambda: bar.advance(task),
-                                    raise_errors=_state["debug"], progress=pipes)
+                fresh = _in_thread(route_files, scenes_todo, solver, w, targets_todo, jobs,
+                                   advance=lambda: bar.advance(task), raise_errors=_state["debug"], progress=pipes)
             finally:
                 if pipes is not None:
                     pipes.close()

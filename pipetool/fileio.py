@@ -202,6 +202,21 @@ def temp_beside(path: str | os.PathLike, suffix: str = ".tmp") -> tuple[int, str
         raise OutputError(f"{path}: cannot write: {e.strerror or e}") from None
 
 
+#: write_atomic's temp files not yet renamed or removed: what a process that ends at once (Ctrl-C during a
+#: search in a worker thread) removes first.
+_LIVE_TEMPS: set[str] = set()
+
+
+def remove_live_temps() -> None:
+    """Remove the temp files of writes still in progress (their targets keep their old contents)."""
+    for tmp in list(_LIVE_TEMPS):
+        try:
+            os.unlink(tmp)
+        except OSError:
+            pass
+        _LIVE_TEMPS.discard(tmp)
+
+
 def write_atomic(path: str | os.PathLike, data: str | bytes) -> None:
     """Write `data` (text as UTF-8, or bytes) to `path` through a temp file in the same folder, then rename
     over it: a crash never leaves half a file, and an existing file stays whole until the rename."""
@@ -216,18 +231,22 @@ def write_atomic(path: str | os.PathLike, data: str | bytes) -> None:
         kind = "a folder" if stat.S_ISDIR(mode) else "not a regular file (a device, pipe or socket)"
         raise OutputError(f"{path}: cannot write: it is {kind}, and pipetool replaces only regular files")
     fd, tmp = temp_beside(path)
+    _LIVE_TEMPS.add(tmp)
     try:
         os.fchmod(fd, 0o666 & ~_umask())  # mkstemp makes 0600; give the file the mode open() would
         with os.fdopen(fd, "wb") as f:
             f.write(data.encode("utf-8") if isinstance(data, str) else data)
         os.replace(tmp, path)
+        _LIVE_TEMPS.discard(tmp)
     except OSError as e:
+        _LIVE_TEMPS.discard(tmp)
         try:
             os.unlink(tmp)
         except OSError:
             pass
         raise OutputError(f"{path}: cannot write: {e.strerror}") from None
     except BaseException:
+        _LIVE_TEMPS.discard(tmp)
         try:
             os.unlink(tmp)
         except OSError:

@@ -236,6 +236,57 @@ def test_ctrl_c_stops_route_jobs_cleanly(tmp_path):
     assert not [f for f in os.listdir(out) if f.startswith(".")]
 
 
+_LONG_SEARCH = """
+import sys
+import numba
+from pipetool import batch, cli
+
+@numba.njit(nogil=True)
+def search(n):  # a kernel that holds its thread for minutes, as a storey's search holds it for seconds
+    x = 0
+    for i in range(n):
+        x = (x * 31 + i) % 1000003
+    return x
+
+def route_files(*args, **kwargs):
+    sys.stderr.write("searching\\n")
+    sys.stderr.flush()
+    search(10 ** 12)
+
+batch.route_files = route_files
+sys.argv = ["pipetool", "route", sys.argv[1], "--out", sys.argv[2]]
+cli.run()
+"""
+
+
+def test_ctrl_c_stops_a_route_inside_a_long_search_at_once(tmp_path):
+    # Python handles Ctrl-C in the main thread between bytecodes; a search kernel called there would hold it
+    # until the search ends. The route runs in a worker thread and the main thread only waits, so it stops now.
+    scene = tmp_path / "x.yaml"
+    scene.write_text(yaml.safe_dump(tiny_scene()))
+    out = tmp_path / "x.layout.yaml"
+    out.write_text("the previous layout\n")
+    p = subprocess.Popen([sys.executable, "-c", _LONG_SEARCH, str(scene), str(out)], stderr=subprocess.PIPE,
+                         text=True, start_new_session=True,
+                         preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
+    assert p.stderr.readline() == "searching\n"
+    time.sleep(1.0)  # into the kernel (its compile included)
+    t = time.perf_counter()
+    os.killpg(p.pid, signal.SIGINT)
+    try:
+        code = p.wait(timeout=20)
+    finally:
+        if p.poll() is None:
+            os.killpg(p.pid, signal.SIGKILL)
+    waited = time.perf_counter() - t
+    err = p.stderr.read()
+    assert code == 130, err
+    assert waited < 10  # the kernel runs for minutes: stopping at all shows the signal was seen
+    assert err == "interrupted (outputs already written are whole; the one in progress was not written)\n"
+    assert out.read_text() == "the previous layout\n"
+    assert [f.name for f in tmp_path.iterdir() if f.name.startswith(".")] == []
+
+
 def _mount_tmpfs(path: Path, options: str) -> bool:
     path.mkdir()
     r = subprocess.run(["mount", "-t", "tmpfs", "-o", options, "tmpfs", str(path)], capture_output=True)
