@@ -5,7 +5,7 @@ time, the median of the routes' search times (the layout's time_s), the total co
 clash-freedom and the peak resident memory, against the building-scale issue's targets.
 
 Also Ctrl-C: `pipetool route box8M_1.yaml --method dijkstra` with an installation term (one search of about
-16 s on this machine), sent SIGINT 5 s after it starts, as a terminal sends it; the time from the signal to the
+16 s on this machine, which starts 5-7 s into the process), sent SIGINT 9 s after it starts, as a terminal sends it; the time from the signal to the
 process's exit, median of --interrupt-runs (target <= 1 s).
 
 With --baseline DIR (a checkout of an earlier pipetool), the same scenes with that code too (PYTHONPATH=DIR), in
@@ -87,16 +87,19 @@ def measure(scene: Path, runs: int, code: Path | None, tmp: Path) -> dict:
             "clash_free": got["clash_free"], "runs": runs}
 
 
-def measure_interrupt(runs: int, tmp: Path) -> dict:
+def measure_interrupt(runs: int, code: Path | None, tmp: Path) -> dict:
     """Seconds from SIGINT to exit of a route interrupted inside a long search (see the module's docstring)."""
+    env, cwd = dict(os.environ), ROOT
+    if code is not None:
+        env["PYTHONPATH"], cwd = str(code), code
     waits = []
     for i in range(runs):
         out = tmp / f"interrupted_{i}.layout.yaml"
         cmd = [sys.executable, "-m", "pipetool", "route", str(SCALE / "box8M_1.yaml"), "--method", "dijkstra",
                "--weights", "length=1,elbow=5,install=1", "--out", str(out)]
-        p = subprocess.Popen(cmd, cwd=ROOT, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True,
+        p = subprocess.Popen(cmd, cwd=cwd, env=env, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True,
                              start_new_session=True, preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
-        time.sleep(5.0)
+        time.sleep(9.0)
         if p.poll() is not None:
             raise SystemExit("interrupt: the route ended before the signal; nothing measured")
         t = time.perf_counter()
@@ -105,7 +108,7 @@ def measure_interrupt(runs: int, tmp: Path) -> dict:
         waits.append(time.perf_counter() - t)
         if code != 130 or out.exists():
             raise SystemExit(f"interrupt: exit {code}, layout written: {out.exists()}; {p.stderr.read().strip()}")
-        print(f"  Ctrl-C run {i + 1}/{runs}: exited {waits[-1]:.3f} s after the signal", file=sys.stderr, flush=True)
+        print(f"  Ctrl-C ({'baseline' if code else 'today'}) run {i + 1}/{runs}: exited {waits[-1]:.3f} s after the signal", file=sys.stderr, flush=True)
     return {"median_s": statistics.median(waits), "runs": runs, "target_s": 1.0}
 
 
@@ -130,7 +133,9 @@ def main() -> None:
             if args.baseline is not None:
                 row["baseline"] = measure(scene, args.baseline_runs, args.baseline, Path(tmp))
             rows[name] = row
-        interrupt = measure_interrupt(args.interrupt_runs, Path(tmp)) if args.interrupt_runs else None
+        interrupt = measure_interrupt(args.interrupt_runs, None, Path(tmp)) if args.interrupt_runs else None
+        if interrupt is not None and args.baseline is not None:
+            interrupt["baseline"] = measure_interrupt(1, args.baseline, Path(tmp))
     result = {"machine": {"python": platform.python_version(), "cores": os.cpu_count()},
               "date": time.strftime("%Y-%m-%d"), "weights": WEIGHTS, "baseline": str(args.baseline or ""),
               "scenes": rows, "interrupt": interrupt}
@@ -169,7 +174,8 @@ def main() -> None:
     if interrupt is not None:
         i = interrupt["median_s"]
         print(f"  Ctrl-C inside a search: exit {i:.3f} s after the signal, median of {interrupt['runs']} "
-              f"(target <= {interrupt['target_s']} s: {'met' if i <= interrupt['target_s'] else 'NOT met'})")
+              f"(target <= {interrupt['target_s']} s: {'met' if i <= interrupt['target_s'] else 'NOT met'})"
+              + (f"; baseline {interrupt['baseline']['median_s']:.3f} s" if "baseline" in interrupt else ""))
     print(f"wrote {args.out}")
 
 
