@@ -16,7 +16,6 @@ from ..grid import Port
 from ..objective import Weights, integer_weights, level_runs
 from ..problem import PipeProblem, RouteResult
 from ..scene import FREE
-from .corridor import corridor_search, plan_fields, plan_from_end, slope_corridor, workspace
 from .search import MAX_BUCKET_BITS, cell_cost_to_go, elbow_table, forward_cost_to_go, search, slope_search
 
 _NO_LIMIT = np.int64(1) << np.int64(62)
@@ -80,8 +79,11 @@ def _warm(dtype: type = np.int32) -> None:
 
 @functools.lru_cache(maxsize=None)
 def _warm_corridor(slope: bool = False) -> None:
-    """Load the large-grid search's kernels (solvers.corridor), only needed on grids over CORRIDOR_CELLS; with
+    """Load the large-grid search's kernels (solvers.corridor, imported here: only large grids need it, and
+    its import is 20-30 ms of a paper room's start-up), only needed on grids over CORRIDOR_CELLS; with
     slope, the run-limited one too."""
+    from .corridor import corridor_search, plan_fields, plan_from_end, slope_corridor, workspace
+
     enter = np.full((5, 3, 3), -1, dtype=np.int32)
     enter[1:4, 1, 1] = 1
     plans = plan_fields(enter, 1 * 9 + 4, 0, 1, 2)
@@ -101,6 +103,8 @@ def _corridor_route(enter, s, e, start: Port, end: Port, wl: int, we: int, emax:
     """find_route on a grid over CORRIDOR_CELLS: solvers.corridor's search, and for drainage whose route runs
     level too long its run-limited search on what the first left. Returns (cost, path, expanded), or None when
     the corridor's backward search gave up (CORRIDOR_FIRST) and the room search is to be used."""
+    from .corridor import corridor_search, plan_fields, plan_from_end, slope_corridor, workspace
+
     shape = enter.shape
     table = elbow_table()
     plans = plan_fields(enter, s, start.heading, we, max(int(emax + we + 1).bit_length(), 1), e if banned == 4 else -1)
