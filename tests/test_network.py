@@ -390,3 +390,35 @@ def test_a_network_exported_into_a_model_keeps_validators_quiet(schema, small, s
         junctions = [e for group in junctions for e in group]
         assert all(e.is_a("IfcFlowFitting") for e in junctions)
     assert len(junctions) == tees
+
+
+def test_propagate_buckets_settle_what_the_heap_settles():
+    # The DP's path step on a bucket per cost (limits up to treekernels.BUCKET_LIMIT) against the binary heap
+    # it replaced there: the same costs at every state, zero-cost moves, blocked cells, ports and limits included.
+    from pipetool.solvers import treekernels as K
+
+    rng = np.random.default_rng(7)
+    spread = 0
+    for case in range(60):
+        nx, ny, nz = rng.integers(4, 9, size=3)
+        enter = rng.integers(0 if case % 3 == 0 else 1, 6, size=(nx, ny, nz)).astype(np.int64)
+        enter[rng.random(enter.shape) < 0.25] = -1
+        enter[[0, -1], :, :] = -1
+        enter[:, [0, -1], :] = -1
+        enter[:, :, [0, -1]] = -1
+        enter[1, 1, 1] = enter[1, 1, 2] = 1
+        flat = enter.ravel()
+        offs = np.array([ny * nz, -ny * nz, nz, -nz, 1, -1], dtype=np.int64)
+        port = rng.random(flat.shape) < 0.05
+        T = np.full(flat.size * 6, K.INF, dtype=np.int64)
+        seeds = rng.choice(np.flatnonzero(np.repeat(flat >= 0, 6)), size=3, replace=False)
+        T[seeds] = rng.integers(0, 8, size=3)
+        limit = int(rng.integers(5, 60))
+        banned = int(rng.choice([-1, 4]))
+        we = int(rng.integers(0, 4))
+        got, want = T.copy(), T.copy()
+        K._propagate_buckets(flat, offs, got, np.full(T.shape, -1, dtype=np.int32), port, banned, we, limit)
+        K._propagate_heap(flat, offs, want, np.full(T.shape, -1, dtype=np.int32), port, banned, we, limit)
+        assert np.array_equal(got, want), case
+        spread += (want < K.INF).sum() > 10
+    assert spread > 40  # the cases do reach well beyond their seeds

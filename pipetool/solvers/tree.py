@@ -681,9 +681,11 @@ def solve_network(problem: PipeProblem, weights: Weights, extra: Optional[np.nda
     t0 = time.perf_counter()
     g = _Grid(problem, weights, extra)
     work = _Work(g)
-    tree = _fast(g, work, starts=starts)
     cells = int(np.prod(problem.usable.shape))
     exact = use_exact(mode, len(g.terms), cells)
+    # The exact DP needs a tree's cost only to prune by, and its own tree is the rule: so the grown tree
+    # first, unimproved, and the improvement rounds only where the DP's tree shares a cell.
+    tree = _fast(g, work, rounds=0 if exact else IMPROVE_ROUNDS, starts=starts)
     if tree is None and not exact:
         # Growing ran into dead ends from every first terminal (cramped grids): the DP, where affordable,
         # settles whether there is a tree at all.
@@ -694,6 +696,9 @@ def solve_network(problem: PipeProblem, weights: Weights, extra: Optional[np.nda
     if exact:
         dp, value = _exact(g, cost if cost is not None else int(K.INF) - 1)
         bound = value if value >= 0 else None
+        if dp is None and tree is not None:
+            tree = _fast(g, work, starts=starts)
+            cost = tree.cost()
         if dp is not None and (cost is None or dp.cost() <= cost):
             tree, cost = dp, dp.cost()
         if tree is None:

@@ -83,12 +83,86 @@ def _push_grow(hv, hs, n, v, st):
     return hv, hs
 
 
+#: propagate uses a bucket queue (one bucket per cost up to its limit) when the limit is at most this, else a
+#: binary heap.
+BUCKET_LIMIT = 1 << 22
+
+
 @numba.njit(cache=True, nogil=True)
 def propagate(enter, offs, T, choice, port, banned, we, limit):
     """Dreyfus-Wagner's path step for one subset, backwards: from the states whose subtree cost T is known
     (the subset's tees, or its terminal), T[p, h'] = min over moves h from p of w_elbow [h != h'] +
     enter[p + h] + T[p + h, h], a pass through cell p (never a port). States costing more than `limit` are
-    left at INF (they cannot be part of a tree costing at most that)."""
+    left at INF (they cannot be part of a tree costing at most that).
+
+    Costs are integers no larger than `limit`, so a Dijkstra on a bucket per cost (Dial's) settles them in
+    order without a heap's log factor; a binary heap where the limit is too large for buckets."""
+    if 0 <= limit <= BUCKET_LIMIT:
+        _propagate_buckets(enter, offs, T, choice, port, banned, we, limit)
+    else:
+        _propagate_heap(enter, offs, T, choice, port, banned, we, limit)
+
+
+@numba.njit(cache=True, nogil=True)
+def _propagate_buckets(enter, offs, T, choice, port, banned, we, limit):
+    """propagate with a bucket per cost 0..limit: each push a node (state, next) of a pool, popped from the
+    head of its bucket, so a push into the bucket being emptied (a zero-cost move) is taken in turn."""
+    nstate = T.shape[0]
+    head = np.full(limit + 1, -1, dtype=np.int64)
+    cap = max(nstate // 4, 1024)
+    pst = np.empty(cap, dtype=np.int64)
+    pnx = np.empty(cap, dtype=np.int64)
+    n = 0
+    for s in range(nstate):
+        val = T[s]
+        if val <= limit:  # one dearer expands nothing: every move from it costs more than the limit
+            if n == cap:
+                pst, pnx, cap = _grow_pool(pst, pnx, cap)
+            pst[n] = s
+            pnx[n] = head[val]
+            head[val] = n
+            n += 1
+    for b in range(limit + 1):
+        while head[b] != -1:
+            node = head[b]
+            head[b] = pnx[node]
+            s = pst[node]
+            if T[s] != b:
+                continue  # stale: the state was reached cheaper since
+            v = s // 6
+            h = s - v * 6
+            p = v - offs[h]
+            if enter[p] < 0 or port[p]:
+                continue
+            base = b + enter[v]
+            for h2 in range(6):
+                if h2 == (h ^ 1) or h2 == banned:
+                    continue
+                nv = base + (we if h2 != h else 0)
+                t = p * 6 + h2
+                if nv < T[t] and nv <= limit:
+                    T[t] = nv
+                    choice[t] = h
+                    if n == cap:
+                        pst, pnx, cap = _grow_pool(pst, pnx, cap)
+                    pst[n] = t
+                    pnx[n] = head[nv]
+                    head[nv] = n
+                    n += 1
+
+
+@numba.njit(cache=True, nogil=True)
+def _grow_pool(pst, pnx, cap):
+    pst2 = np.empty(2 * cap, dtype=np.int64)
+    pnx2 = np.empty(2 * cap, dtype=np.int64)
+    pst2[:cap] = pst
+    pnx2[:cap] = pnx
+    return pst2, pnx2, 2 * cap
+
+
+@numba.njit(cache=True, nogil=True)
+def _propagate_heap(enter, offs, T, choice, port, banned, we, limit):
+    """propagate on a binary heap (any limit)."""
     nstate = T.shape[0]
     hv = np.empty(1024, dtype=np.int64)
     hs = np.empty(1024, dtype=np.int64)
