@@ -9,6 +9,7 @@ take a PipeProblem.
 
 from __future__ import annotations
 
+import threading
 from collections import OrderedDict
 from dataclasses import dataclass, field
 from typing import Optional, Sequence
@@ -63,6 +64,9 @@ class PipeProblem:
     """Of the structure's cells, those whose body contact is with a support (default: all of them)."""
     faces: tuple[bool, ...] = (True,) * 6
     """For each heading, whether the room face a walk along it reaches is a support (grid.support_faces)."""
+    kept: Optional["KeptSearch"] = field(default=None, repr=False)
+    """Where the pipe's large-grid search keeps its backward search between the pipe's searches (None: not
+    kept)."""
 
     def __post_init__(self) -> None:
         for name in ("usable", "blocked", "d"):
@@ -104,6 +108,57 @@ class RouteResult:
     """The method that laid the route when it is not the solver's own: the learned router's --fallback."""
     note: Optional[str] = None
     """Why that was, for the layout."""
+
+
+#: The kept backward searches of a scene's pipes take at most this many bytes in all (KeptSearches).
+KEEP_BYTES = 512 * 2**20
+
+
+class KeptSearches:
+    """Per pipe, the state a solver keeps between the pipe's searches (solvers.corridor's backward search,
+    about 10-50 MB on an 8 M-cell room), within KEEP_BYTES in all. Past that the pipes of highest index lose
+    theirs, for good: so the pipes that keep one are the longest run of pipe indices that fits, however the
+    threads' searches finished, and a route never depends on the threads."""
+
+    def __init__(self, limit: int = KEEP_BYTES):
+        self.limit = limit
+        self._lock = threading.Lock()
+        self._kept: dict[int, tuple[object, int]] = {}
+        self._dropped: set[int] = set()
+        self._bytes = 0
+
+    def get(self, n: int):
+        got = self._kept.get(n)
+        return None if got is None else got[0]
+
+    def put(self, n: int, state, nbytes: int) -> None:
+        with self._lock:
+            if n in self._kept or n in self._dropped:
+                return
+            self._kept[n] = (state, nbytes)
+            self._bytes += nbytes
+            while self._bytes > self.limit:
+                m = max(self._kept)
+                self._bytes -= self._kept.pop(m)[1]
+                self._dropped.add(m)
+
+    @property
+    def bytes(self) -> int:
+        return self._bytes
+
+
+@dataclass(frozen=True)
+class KeptSearch:
+    """Pipe n's place in a KeptSearches."""
+
+    store: KeptSearches
+    n: int
+
+    def get(self):
+        return self.store.get(self.n)
+
+    def put(self, state, nbytes: int) -> None:
+        self.store.put(self.n, state, nbytes)
 
 
 class _PerPipe:
@@ -152,6 +207,7 @@ class SceneProblems:
         self.no_up = [p.system == "drainage" for p in scene.pipes]
         self.max_run = [p.max_run for p in scene.pipes]
         self._memo: OrderedDict[int, dict] = OrderedDict()
+        self.kept = KeptSearches()
         self._zones: dict[Footprint, tuple] = {}
 
     def build_shared(self) -> "SceneProblems":
@@ -225,4 +281,4 @@ class SceneProblems:
         ports = self.ports[n]
         return PipeProblem(self.scene.pipes[n].id, usable, blocked, d, ports[0], ports[1], self.fps[n],
                            self.no_up[n], self.max_run[n], ports[1:] if self.scene.pipes[n].network else (), hard,
-                           self.memo(n), alone, support, self.faces)
+                           self.memo(n), alone, support, self.faces, KeptSearch(self.kept, n))

@@ -21,7 +21,7 @@ from .layout import Branch, Layout, Route
 from .network import branch_polylines, int_tree_cost, is_tree, reverse_note, tree_metrics
 from .objective import Weights, int_route_cost, integer_weights, level_runs, route_metrics
 from .occupancy import Footprint, footprint, meets, routing_order, usable_cells, zone_count
-from .problem import SceneProblems
+from .problem import KEEP_BYTES, SceneProblems
 from .scene import Scene
 from .solvers import Solver
 
@@ -47,6 +47,9 @@ BYTES_PER_CELL = 130
 BYTES_PER_CELL_SLOPE = 60
 BYTES_PER_CELL_PER_FOOTPRINT = 13
 BYTES_PER_CELL_THICK = 40
+#: A large grid's kept backward searches (problem.KeptSearches), per cell and pipe: 3-5 B measured on the
+#: scale scenes' 10 pipes (243 MiB on 8 M cells), at most problem.KEEP_BYTES in all.
+BYTES_PER_CELL_KEPT = 8
 
 
 def memory_needed(scene: Scene) -> int:
@@ -63,7 +66,8 @@ def memory_needed(scene: Scene) -> int:
                 * searches
                 + BYTES_PER_CELL_PER_FOOTPRINT * max(0, len(fps) - 1)
                 + (BYTES_PER_CELL_THICK if any(f.k > 1 or f.gap for f in fps) else 0))
-    return nx * ny * nz * per_cell
+    kept = min(KEEP_BYTES, nx * ny * nz * BYTES_PER_CELL_KEPT * (len(scene.pipes) - 1))
+    return nx * ny * nz * per_cell + kept
 
 
 def available_memory() -> Optional[int]:

@@ -71,3 +71,18 @@ def ray_cluster():
     finally:
         ray.shutdown()
         cluster.shutdown()
+
+
+def assert_same_on_one_and_two_threads(monkeypatch, scene, weights, label=None) -> None:
+    """route_scene's layout of `scene` with A* on one thread and on two (the lone routes side by side, the
+    search one pipe ahead) has the same routes."""
+    import pipetool.router as router
+    from pipetool.methods import make_solver
+
+    layouts = []
+    for threads in (1, 2):
+        monkeypatch.setattr(router, "workers", lambda threads=threads: threads)
+        layouts.append(router.route_scene(scene, make_solver("astar"), weights, "x"))
+    one, two = ([(r.pipe, r.status, None if r.cells is None else r.cells.tolist()) for r in lay.routes]
+                for lay in layouts)
+    assert one == two, label

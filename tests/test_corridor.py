@@ -16,6 +16,7 @@ from pipetool.objective import (PRESETS, Weights, elbows, install_sum, integer_w
 from pipetool.solvers import exact
 from pipetool.solvers.exact import find_route
 
+from conftest import assert_same_on_one_and_two_threads
 from test_search import brute_force, random_case
 
 SCALE = Path(__file__).resolve().parents[2] / "shared" / "data" / "scale"
@@ -181,3 +182,40 @@ def test_storey_drainage_rules_are_exact(monkeypatch):
             n += 1
             checked += want is not None
     assert checked > 500
+
+
+@pytest.mark.parametrize("preset", ["length+elbow", "length+elbow+install"])
+def test_kept_backward_searches_stay_exact_and_blind_to_threads(monkeypatch, preset):
+    """A pipe's later searches resume a copy of its first search's backward search (on its grid with nothing
+    placed): each returns the optimum of its own grid (against a fresh corridor search and the room search),
+    and the layouts are the same on one thread and two."""
+    from pipetool.generate import GenConfig, generate_room
+
+    monkeypatch.setattr(exact, "CORRIDOR_CELLS", 0)
+    monkeypatch.setattr(exact, "CORRIDOR_INSTALL", True)
+    real = exact.find_route
+    resumed = []
+
+    def spy(free, d, start, end, weights, heuristic=True, **kw):
+        got = real(free, d, start, end, weights, heuristic, **kw)
+        kept = kw.get("kept")
+        if kept is not None and kept.get() is not None and kw.get("max_run") is None and free is not kw.get("lone"):
+            resumed.append(((free, d, start, end, weights, heuristic), kw, got))
+        return got
+    monkeypatch.setattr(exact, "find_route", spy)
+    w = PRESETS[preset]
+    for seed in (3, 4):
+        scene = generate_room(seed, 0, GenConfig(pipes=10, size=(4.0, 3.0, 3.0)))
+        assert_same_on_one_and_two_threads(monkeypatch, scene, w, seed)
+    assert len(resumed) > 5 and sum(got.cells is not None for _, _, got in resumed) > 2
+    # Checked after the routing, which patching the module while a search ahead runs would disturb.
+    for args, kw, got in resumed:
+        fresh = real(*args, **{**kw, "kept": None})
+        with pytest.MonkeyPatch.context() as mp:
+            mp.setattr(exact, "CORRIDOR_CELLS", 10**12)
+            room = real(*args, **{**kw, "kept": None})
+        assert got.cost == fresh.cost == room.cost
+        if got.cells is not None:
+            free, d, start, end, weights, _ = args
+            _check(got.cells, start, end, free, d, weights, got.cost - integer_weights(weights)[2] * int(d[start.ijk]),
+                   kw.get("extra"))

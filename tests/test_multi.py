@@ -13,7 +13,7 @@ from pipetool.occupancy import body, footprint, grow
 from pipetool.router import route_scene
 from pipetool.scene import scene_from_dict
 
-from conftest import tiny_scene
+from conftest import assert_same_on_one_and_two_threads, tiny_scene
 
 
 def gap_room(gap_m: float, diameter: float) -> dict:
@@ -335,13 +335,7 @@ def test_threads_change_no_route(monkeypatch):
     w = PRESETS["length+elbow+install"]
     for seed in range(14, 17):
         scene = generate_room(seed, 0, GenConfig(pipes=10, size=(8.0, 8.0, 3.0)))
-        layouts = []
-        for threads in (1, 2):
-            monkeypatch.setattr(router, "workers", lambda threads=threads: threads)
-            layouts.append(route_scene(scene, make_solver("astar"), w, "x"))
-        one, two = layouts
-        assert [(r.pipe, r.status, None if r.cells is None else r.cells.tolist()) for r in one.routes] == \
-            [(r.pipe, r.status, None if r.cells is None else r.cells.tolist()) for r in two.routes], seed
+        assert_same_on_one_and_two_threads(monkeypatch, scene, w, seed)
     assert any(taken) and not all(taken)  # both outcomes of searching ahead happened
 
 

@@ -419,6 +419,39 @@ def workspace() -> tuple:
 
 
 @numba.njit(cache=True, inline="always")
+def _kept(nbk, bpc, bfree, blive, bcur, closed):
+    """The backward search's counters, as corridor_search's `keep` takes them back (see `kept_search`)."""
+    out = np.empty(7, dtype=np.int64)
+    out[0] = 1
+    out[1] = nbk
+    out[2] = bpc
+    out[3] = bfree
+    out[4] = blive
+    out[5] = bcur
+    out[6] = closed
+    return out
+
+
+def no_keep() -> tuple:
+    """corridor_search's `keep` when there is no kept backward search: it starts one."""
+    e = np.empty(0, dtype=np.int64)
+    return (np.empty(0, dtype=np.int32), e, e, e, e, e, np.zeros(7, dtype=np.int64))
+
+
+def kept_search(got: tuple) -> tuple:
+    """What corridor_search returned, as its `keep` for the pipe's later searches: the backward search as it
+    was left (H3 in bricks, their slots, the bucket queue and its pool, the counters), copied out of the work
+    arrays that the thread's next search reuses."""
+    bg, bslot, (_, bp_s, bp_g, bp_n, *_), bhead, scal = got[5], got[6], got[9], got[10], got[11]
+    nbk, bpc = int(scal[1]), int(scal[2])
+    return (bslot, bhead, bg[:nbk * 192].copy(), bp_s[:bpc].copy(), bp_g[:bpc].copy(), bp_n[:bpc].copy(), scal)
+
+
+def kept_bytes(keep: tuple) -> int:
+    return sum(a.nbytes for a in keep)
+
+
+@numba.njit(cache=True, inline="always")
 def _fwd_bound(bg, bslot, bk, i, j, k, m, hr, ei, ej, ek, si, sj, sk, s0, wl, we, table, plans, ny2, nz2, oxz, oyz,
                o0, front):
     """The forward search's heuristic for state (cell (i, j, k), heading m) with the backward search as it is
@@ -443,8 +476,8 @@ def _fwd_bound(bg, bslot, bk, i, j, k, m, hr, ei, ej, ek, si, sj, sk, s0, wl, we
 
 
 @numba.njit(cache=True, nogil=True)
-def corridor_search(enter, shape, start, h0, end, hr, wl, we, table, bbits, tiebreak, limit, banned,
-                    max_expanded, plans, max_closed, ws, first_closed):
+def corridor_search(enter, benter, shape, start, h0, end, hr, wl, we, table, bbits, tiebreak, limit, banned,
+                    max_expanded, plans, max_closed, ws, first_closed, keep):
     """The minimum-cost route from start to end (flat indices into the bordered grid `enter` of `shape`).
 
     h0: the start heading or FREE; hr: the end's required heading or FREE. table: search.elbow_table().
@@ -456,6 +489,10 @@ def corridor_search(enter, shape, start, h0, end, hr, wl, we, table, bbits, tieb
     bound). ws: the work arrays (bg, bp_s, bp_g, bp_n, fg, fpar, fel) of an earlier search, or `workspace()`:
     their contents are not read, and pages already touched fault no more. first_closed: give up (cost -3)
     if the backward search has not reached the start after closing that many states.
+    benter: the grid the backward search walks, `enter` itself or one that `enter` only restricts (cells
+    removed, costs added: the pipe's grid with nothing placed), so that its H3 bounds the cost to go on
+    `enter` too; plans are of benter. keep: a backward search on benter as an earlier search left it
+    (`kept_search`), resumed from a copy in the work arrays, or `no_keep()` to start one.
 
     The backward A* over (cell, axis) states (H3, the cost-to-go with reversals along an axis free: a
     relaxation) runs from the end until it closes the start cell. The forward A* over (cell, heading) then
@@ -469,8 +506,8 @@ def corridor_search(enter, shape, start, h0, end, hr, wl, we, table, bbits, tieb
 
     Returns (cost, path of flat indices from start to end, states expanded, states the backward search
     closed, bricks allocated, and the backward search as it was left: bg, bslot, its f frontier and whether
-    it ran dry, for `slope_corridor`; and the work arrays, for the next search); cost -1 when no route costs
-    at most `limit`."""
+    it ran dry, for `slope_corridor`; the work arrays, for the next search; and its bucket queue's heads and
+    counters, for `kept_search`); cost -1 when no route costs at most `limit`."""
     nx2, ny2, nz2 = shape
     syz = ny2 * nz2
     off = np.array([syz, -syz, nz2, -nz2, 1, -1], dtype=np.int64)
@@ -482,46 +519,78 @@ def corridor_search(enter, shape, start, h0, end, hr, wl, we, table, bbits, tieb
     s0 = -1 if h0 == FREE else h0 >> 1
     big = np.int64(1) << np.int64(62)
     oxz, oyz, o0 = _plane_offsets(nx2, ny2, nz2)
-    # The backward search, started at the end along each axis: H3 = 0, or an elbow where the end wants another.
-    bslot = np.full(bx * by * bz, -1, dtype=np.int32)
-    bg = ws[0]
-    nbk = 1
-    bslot[_brick(ei, ej, ek, by, bz)] = 0
-    bg[:192] = 0
-    bhead = np.full(1 << bbits, -1, dtype=np.int64)
-    bmask = bhead.size - 1
-    bp_s = ws[1]
-    bp_g = ws[2]
-    bp_n = ws[3]
-    bcur = big
-    bpc = 0
-    for q in range(3):
-        g0 = np.int64(0) if hr == FREE or (hr >> 1) == q else np.int64(we)
-        hb = _start_bound(plans, ny2, nz2, oxz, oyz, o0, ei, ej, ek, q, ei - si, ej - sj, ek - sk, s0, wl, we)
-        if hb < 0:
-            continue  # no route from the start arrives there along that axis
-        bg[_local(ei, ej, ek) * 3 + q] = g0 + 1
-        f0 = g0 + hb
-        bp_s[bpc] = end * 3 + q
-        bp_g[bpc] = g0
-        bp_n[bpc] = bhead[f0 & bmask]
-        bhead[f0 & bmask] = bpc
-        bpc += 1
-        if f0 < bcur:
-            bcur = f0
-    bfree = -1
-    blive = bpc
-    closed_b = 0
-    # Phase 1: until the start cell is closed (or it cannot reach the end).
-    bg, nbk, bp_s, bp_g, bp_n, bpc, bfree, blive, bcur, closed_b, found = _bw_run(
-        enter, shape, off, start, s0, wl, we, banned, plans, by, bz, bslot, bg, nbk, bhead, bp_s, bp_g, bp_n, bpc, bfree,
-        blive, bcur, closed_b, -1, first_closed, limit)
+    ks = keep[6]
+    if ks[0] == 1:
+        # A kept backward search (of this pipe, on `benter`): resumed from where it was left, in this thread's
+        # work arrays, so the kept one stays as it was.
+        bslot = keep[0].copy()
+        bhead = keep[1].copy()
+        bmask = bhead.size - 1
+        nbk = ks[1]
+        bpc = ks[2]
+        bfree = ks[3]
+        blive = ks[4]
+        bcur = ks[5]
+        closed_b = ks[6]
+        bg = ws[0] if ws[0].size >= keep[2].size else np.zeros(2 * keep[2].size, dtype=np.int64)
+        bg[:keep[2].size] = keep[2]
+        bp_s = ws[1] if ws[1].size >= keep[3].size else np.empty(2 * keep[3].size, dtype=np.int64)
+        bp_g = ws[2] if ws[2].size >= keep[3].size else np.empty(2 * keep[3].size, dtype=np.int64)
+        bp_n = ws[3] if ws[3].size >= keep[3].size else np.empty(2 * keep[3].size, dtype=np.int64)
+        bp_s[:keep[3].size] = keep[3]
+        bp_g[:keep[3].size] = keep[4]
+        bp_n[:keep[3].size] = keep[5]
+        found = False
+        sb = bslot[_brick(si, sj, sk, by, bz)]
+        if sb >= 0:
+            for q in range(3):
+                if bg[sb * 192 + _local(si, sj, sk) * 3 + q] < 0:
+                    found = True
+    else:
+        # The backward search, started at the end along each axis: H3 = 0, or an elbow where the end wants
+        # another.
+        bslot = np.full(bx * by * bz, -1, dtype=np.int32)
+        bg = ws[0]
+        nbk = 1
+        bslot[_brick(ei, ej, ek, by, bz)] = 0
+        bg[:192] = 0
+        bhead = np.full(1 << bbits, -1, dtype=np.int64)
+        bmask = bhead.size - 1
+        bp_s = ws[1]
+        bp_g = ws[2]
+        bp_n = ws[3]
+        bcur = big
+        bpc = 0
+        for q in range(3):
+            g0 = np.int64(0) if hr == FREE or (hr >> 1) == q else np.int64(we)
+            hb = _start_bound(plans, ny2, nz2, oxz, oyz, o0, ei, ej, ek, q, ei - si, ej - sj, ek - sk, s0, wl, we)
+            if hb < 0:
+                continue  # no route from the start arrives there along that axis
+            bg[_local(ei, ej, ek) * 3 + q] = g0 + 1
+            f0 = g0 + hb
+            bp_s[bpc] = end * 3 + q
+            bp_g[bpc] = g0
+            bp_n[bpc] = bhead[f0 & bmask]
+            bhead[f0 & bmask] = bpc
+            bpc += 1
+            if f0 < bcur:
+                bcur = f0
+        bfree = -1
+        blive = bpc
+        closed_b = 0
+        found = False
+    if not found:
+        # Phase 1: until the start cell is closed (or it cannot reach the end).
+        bg, nbk, bp_s, bp_g, bp_n, bpc, bfree, blive, bcur, closed_b, found = _bw_run(
+            benter, shape, off, start, s0, wl, we, banned, plans, by, bz, bslot, bg, nbk, bhead, bp_s, bp_g, bp_n, bpc,
+            bfree, blive, bcur, closed_b, -1, first_closed, limit)
     if not found:
         # Dry: no route; past the limit: none within it (the start's f is its cost-to-go, below every route's
         # cost); else out of budget.
         code = -1 if blive == 0 or bcur > limit else -3
         return (code, np.empty(0, dtype=np.int64), 0, closed_b, nbk, bg, bslot, bcur, blive == 0,
-                (bg, bp_s, bp_g, bp_n, ws[4], ws[5], ws[6]))
+                (bg, bp_s, bp_g, bp_n, ws[4], ws[5], ws[6]),
+                bhead, _kept(nbk, bpc, bfree, blive, bcur, closed_b))
     # Forward states: g + 1 open, -(g + 1) closed, 0 never reached; par the predecessor heading; el elbows.
     fslot = np.full(bx * by * bz, -1, dtype=np.int32)
     fg = ws[4]
@@ -649,8 +718,8 @@ def corridor_search(enter, shape, start, h0, end, hr, wl, we, table, bbits, tieb
             bkb = bslot[bk]
             if blive > 0 and (bkb < 0 or bg[bkb * 192 + _local(ci, cj, ck) * 3 + (m >> 1)] >= 0):
                 bg, nbk, bp_s, bp_g, bp_n, bpc, bfree, blive, bcur, closed_b, found = _bw_run(
-                    enter, shape, off, start, s0, wl, we, banned, plans, by, bz, bslot, bg, nbk, bhead, bp_s, bp_g, bp_n,
-                    bpc, bfree, blive, bcur, closed_b, cell * 3 + (m >> 1), closed_b + max_closed, big)
+                    benter, shape, off, start, s0, wl, we, banned, plans, by, bz, bslot, bg, nbk, bhead, bp_s, bp_g,
+                    bp_n, bpc, bfree, blive, bcur, closed_b, cell * 3 + (m >> 1), closed_b + max_closed, big)
             h = _fwd_bound(bg, bslot, bk, ci, cj, ck, m, hr, ei, ej, ek, si, sj, sk, s0, wl, we, table, plans, ny2,
                            nz2, oxz, oyz, o0, bcur if blive > 0 else -1)
             if h < 0:
@@ -675,11 +744,13 @@ def corridor_search(enter, shape, start, h0, end, hr, wl, we, table, bbits, tieb
         expanded += 1
         if expanded > max_expanded:
             return (-2, np.empty(0, dtype=np.int64), expanded, closed_b, nf + nbk, bg, bslot, bcur, blive == 0,
-                    (bg, bp_s, bp_g, bp_n, fg, fpar, fel))
+                    (bg, bp_s, bp_g, bp_n, fg, fpar, fel),
+                    bhead, _kept(nbk, bpc, bfree, blive, bcur, closed_b))
 
     if goal_h < 0:
         return (-1, np.empty(0, dtype=np.int64), expanded, closed_b, nf + nbk, bg, bslot, bcur, blive == 0,
-                (bg, bp_s, bp_g, bp_n, fg, fpar, fel))
+                (bg, bp_s, bp_g, bp_n, fg, fpar, fel),
+                    bhead, _kept(nbk, bpc, bfree, blive, bcur, closed_b))
     # Walk back: the predecessor of (cell, h) is cell - step(h), with the heading stored in par.
     n = 1
     cell = end
@@ -711,7 +782,8 @@ def corridor_search(enter, shape, start, h0, end, hr, wl, we, table, bbits, tieb
         hd = p
     path[0] = start
     return (goal_cost, path, expanded, closed_b, nf + nbk, bg, bslot, bcur, blive == 0,
-            (bg, bp_s, bp_g, bp_n, fg, fpar, fel))
+            (bg, bp_s, bp_g, bp_n, fg, fpar, fel),
+                    bhead, _kept(nbk, bpc, bfree, blive, bcur, closed_b))
 
 
 @numba.njit(cache=True, inline="always")

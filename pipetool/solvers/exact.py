@@ -82,13 +82,13 @@ def _warm_corridor(slope: bool = False) -> None:
     """Load the large-grid search's kernels (solvers.corridor, imported here: only large grids need it, and
     its import is 20-30 ms of a paper room's start-up), only needed on grids over CORRIDOR_CELLS; with
     slope, the run-limited one too."""
-    from .corridor import corridor_search, plan_fields, plan_from_end, slope_corridor, workspace
+    from .corridor import corridor_search, no_keep, plan_fields, plan_from_end, slope_corridor, workspace
 
     enter = np.full((5, 3, 3), -1, dtype=np.int32)
     enter[1:4, 1, 1] = 1
     plans = plan_fields(enter, 1 * 9 + 4, 0, 1, 2)
-    got = corridor_search(enter.ravel(), enter.shape, 1 * 9 + 4, 0, 3 * 9 + 4, 0, 1, 1, elbow_table(), 3, True,
-                          _NO_LIMIT, -1, _NO_LIMIT, plans, _NO_LIMIT, workspace(), _NO_LIMIT)
+    got = corridor_search(enter.ravel(), enter.ravel(), enter.shape, 1 * 9 + 4, 0, 3 * 9 + 4, 0, 1, 1, elbow_table(),
+                          3, True, _NO_LIMIT, -1, _NO_LIMIT, plans, _NO_LIMIT, workspace(), _NO_LIMIT, no_keep())
     if slope:
         slope_corridor(enter.ravel(), enter.shape, 1 * 9 + 4, 0, 3 * 9 + 4, 0, 1, 1, elbow_table(), 5, _NO_LIMIT,
                        plans, got[5], got[6], got[7], got[8], *plan_from_end(enter, 1 * 9 + 4, 3 * 9 + 4, 0, 1, 2))
@@ -99,23 +99,48 @@ _WORK = threading.local()
 
 
 def _corridor_route(enter, s, e, start: Port, end: Port, wl: int, we: int, emax: int, bits: int, klimit, banned: int,
-                    max_run: Optional[int]):
+                    max_run: Optional[int], kept=None, lone_enter: Optional[Callable[[], np.ndarray]] = None,
+                    first: bool = False):
     """find_route on a grid over CORRIDOR_CELLS: solvers.corridor's search, and for drainage whose route runs
     level too long its run-limited search on what the first left. Returns (cost, path, expanded), or None when
-    the corridor's backward search gave up (CORRIDOR_FIRST) and the room search is to be used."""
-    from .corridor import corridor_search, plan_fields, plan_from_end, slope_corridor, workspace
+    the corridor's backward search gave up (CORRIDOR_FIRST) and the room search is to be used.
+
+    kept (problem.KeptSearch, or None): the pipe's kept backward search. `first`: this search is on the pipe's
+    grid with nothing placed and no added costs, and keeps its backward search (or that it gave up) there.
+    A later search of the pipe resumes a copy of it, on that grid (`lone_enter()`, its entering costs): every
+    later grid of the pipe only removes cells from it or adds costs, so what the backward search knows of it
+    bounds the cost to go there too, and the search stays exact. The copy, not the kept one, is extended, so
+    each search sees what the pipe's first search left, whatever ran before it (threads included)."""
+    from .corridor import (corridor_search, kept_bytes, kept_search, no_keep, plan_fields, plan_from_end,
+                           slope_corridor, workspace)
 
     shape = enter.shape
     table = elbow_table()
-    plans = plan_fields(enter, s, start.heading, we, max(int(emax + we + 1).bit_length(), 1), e if banned == 4 else -1)
+    got_kept = kept.get() if kept is not None and not first else None
+    if got_kept is not None and got_kept[0] is None:
+        return None  # the pipe's first search gave up: the room search routes it
+    pbits = max(int(emax + we + 1).bit_length(), 1)
+    if got_kept is not None:
+        plans, keep = got_kept
+        benter = lone_enter().ravel()
+    else:
+        plans = plan_fields(enter, s, start.heading, we, pbits, e if banned == 4 else -1)
+        keep = no_keep()
+        benter = enter.ravel()
     ws = getattr(_WORK, "ws", None) or workspace()
-    cost, path, expanded, _, _, bg, bslot, front, dry, _WORK.ws = corridor_search(
-        enter.ravel(), shape, s, start.heading, e, end.heading, wl, we, table, bits, True, klimit, banned, _NO_LIMIT,
-        plans, CORRIDOR_RESUME, ws, CORRIDOR_FIRST)
+    got = corridor_search(enter.ravel(), benter, shape, s, start.heading, e, end.heading, wl, we, table, bits, True,
+                          klimit, banned, _NO_LIMIT, plans, CORRIDOR_RESUME, ws, CORRIDOR_FIRST, keep)
+    cost, path, expanded, _, _, bg, bslot, front, dry, _WORK.ws = got[:10]
+    if first and kept is not None:
+        if cost == -3:
+            kept.put((None, None), 0)
+        else:
+            state = kept_search(got)
+            kept.put((plans, state), kept_bytes(state) + plans.nbytes)
     if cost == -3:
         return None
     if max_run is not None and cost >= 0 and max(level_runs(_cells(path, shape[1], shape[2]))) > max_run:
-        pend, lmin = plan_from_end(enter, s, e, end.heading, we, max(int(emax + we + 1).bit_length(), 1))
+        pend, lmin = plan_from_end(enter, s, e, end.heading, we, pbits)
         cost, path, more = slope_corridor(enter.ravel(), shape, s, start.heading, e, end.heading, wl, we, table,
                                           int(max_run), klimit, plans, bg, bslot, front, dry, pend, lmin)
         expanded += more
@@ -210,7 +235,8 @@ def _cells(path: np.ndarray, ny2: int, nz2: int) -> np.ndarray:
 def find_route(free: np.ndarray, d: np.ndarray, start: Port, end: Port, weights: Weights,
                heuristic: bool = True, no_up: bool = False, extra: Optional[np.ndarray] = None,
                limit: Optional[int] = None, max_run: Optional[int] = None,
-               slope_h: Optional[Callable[[int], np.ndarray]] = None) -> RouteResult:
+               slope_h: Optional[Callable[[int], np.ndarray]] = None, lone: Optional[np.ndarray] = None,
+               kept=None) -> RouteResult:
     """Minimum-cost route between two ports, on arrays (the solvers below wrap it for a PipeProblem):
     A* with `heuristic`, else Dijkstra.
 
@@ -221,6 +247,9 @@ def find_route(free: np.ndarray, d: np.ndarray, start: Port, end: Port, weights:
     max_run (drainage with a minimum slope; implies no_up): at most that many horizontal moves between two
     moves down, from the start and into the end. slope_h(bound), called only when the run limit binds, returns
     that search's heuristic (`slope_heuristic`), computed once on a grid this one only restricts.
+    lone (the pipe's grid with nothing placed, which `free` only restricts) and kept (problem.KeptSearch): on
+    a large grid the corridor search keeps the backward search of the pipe's search on `lone` and resumes a
+    copy of it in the pipe's later searches (see _corridor_route).
     """
     wl, we, wi, _ = integer_weights(weights)
     table = elbow_table()
@@ -260,7 +289,16 @@ def find_route(free: np.ndarray, d: np.ndarray, start: Port, end: Port, weights:
         tw = time.perf_counter()
         _warm_corridor(max_run is not None)
         t0 += time.perf_counter() - tw
-        got = _corridor_route(enter, s, e, start, end, wl, we, emax, cbits, klimit, banned, max_run)
+        first = (kept is not None and lone is not None and extra is _NO_EXTRA and limit is None
+                 and (free is lone or np.array_equal(free, lone)))
+
+        def lone_enter() -> np.ndarray:
+            out = np.empty(shape, dtype=np.int32)
+            _enter_costs(lone, d, _NO_EXTRA, False, wl, wi, out)
+            return out
+
+        got = _corridor_route(enter, s, e, start, end, wl, we, emax, cbits, klimit, banned, max_run,
+                              kept if lone is not None else None, lone_enter, first)
     else:
         got = None
     if got is not None:
@@ -367,7 +405,8 @@ class AStar:
                     problem.memo[key] = slope_heuristic(problem.lone, problem.d, problem.end, weights, bound)
                 return problem.memo[key]
         return find_route(problem.usable, problem.d, problem.start, problem.end, weights, self.heuristic,
-                          no_up=problem.no_up, extra=extra, limit=limit, max_run=problem.max_run, slope_h=slope_h)
+                          no_up=problem.no_up, extra=extra, limit=limit, max_run=problem.max_run, slope_h=slope_h,
+                          lone=problem.lone, kept=problem.kept)
 
 
 @dataclass(frozen=True)
