@@ -104,10 +104,10 @@ def measure_interrupt(runs: int, code: Path | None, tmp: Path) -> dict:
             raise SystemExit("interrupt: the route ended before the signal; nothing measured")
         t = time.perf_counter()
         os.killpg(p.pid, signal.SIGINT)
-        code = p.wait()
+        status = p.wait()
         waits.append(time.perf_counter() - t)
-        if code != 130 or out.exists():
-            raise SystemExit(f"interrupt: exit {code}, layout written: {out.exists()}; {p.stderr.read().strip()}")
+        if status != 130 or out.exists():
+            raise SystemExit(f"interrupt: exit {status}, layout written: {out.exists()}; {p.stderr.read().strip()}")
         print(f"  Ctrl-C ({'baseline' if code else 'today'}) run {i + 1}/{runs}: exited {waits[-1]:.3f} s after the signal", file=sys.stderr, flush=True)
     return {"median_s": statistics.median(waits), "runs": runs, "target_s": 1.0}
 
