@@ -57,9 +57,26 @@ def _bucket_bits(wl: int, we: int, wi: int, dmax: int, table: np.ndarray, extra_
 
 
 @functools.lru_cache(maxsize=None)
+def _warm_room(dtype: type, plain: bool, cell: bool) -> None:
+    """Load the room search's kernel for dist arrays of `dtype`: without a cell field (plain) and with one
+    (cell, with the cell field's search), as find_route is about to take them; a paper room's route takes
+    one variant, and loading each costs 15-45 ms of start-up."""
+    enter = np.full((5, 3, 3), -1, dtype=np.int32)
+    n = enter.size * 6
+    for hcell in ((_NO_HCELL,) if plain else ()) + ((np.zeros(enter.size, dtype=dtype),) if cell else ()):
+        search(enter.ravel(), enter.shape, 1 * 9 + 4, 0, 3 * 9 + 4, 0, 1, 1, True, elbow_table(), 3,
+               np.zeros(n, dtype=dtype), np.empty(n, dtype=np.int8), np.zeros(n, dtype=np.int32), True,
+               _NO_LIMIT, -1, hcell, _NO_LIMIT)
+    if cell:
+        enter[1:4, 1, 1] = 1
+        cell_cost_to_go(enter.ravel(), enter.shape, 3 * 9 + 4, 1 * 9 + 4, 2, np.zeros(enter.size, dtype=dtype), -1)
+
+
+@functools.lru_cache(maxsize=None)
 def _warm(dtype: type = np.int32) -> None:
-    """Load the compiled kernel for one work-array dtype (from numba's cache, or compile it) outside any timed
-    route; each dtype is a separate specialization."""
+    """Load every variant of the room search's kernels for one work-array dtype (from numba's cache, or
+    compile them), for benchmarks and tests that time searches without start-up; each dtype, array type and
+    the cell field's presence is a separate specialization (find_route loads what it takes: `_warm_room`)."""
     enter = np.full((5, 3, 3), -1, dtype=np.int32)
     for dd in (np.int32, np.int64):
         for frozen in (False, True):  # a PipeProblem's arrays are read-only: a separate numba type
@@ -266,9 +283,6 @@ def find_route(free: np.ndarray, d: np.ndarray, start: Port, end: Port, weights:
                          f"grid; use fewer decimals or a smaller ratio between the weights")
     # int32 work arrays when no cost can overflow them: half the memory traffic of int64.
     dtype = np.int32 if nstate * (edge + 1) < np.iinfo(np.int32).max else np.int64
-    tw = time.perf_counter()
-    _warm(dtype)  # loading the kernel is start-up, not routing
-    t0 += time.perf_counter() - tw
     _, ny2, nz2 = shape
     s = ((start.ijk[0] + 1) * ny2 + start.ijk[1] + 1) * nz2 + start.ijk[2] + 1
     e = ((end.ijk[0] + 1) * ny2 + end.ijk[1] + 1) * nz2 + end.ijk[2] + 1
@@ -322,6 +336,10 @@ def find_route(free: np.ndarray, d: np.ndarray, start: Port, end: Port, weights:
         # it guides size their bucket queues for that. (Sized for an entering cost, the queue aliased, and a
         # storey's 1 % drainage route came out 8 % above its optimum.)
         directed = bool(heuristic) and big and banned == 4
+        tw = time.perf_counter()
+        # Loading the kernels is start-up, not routing: only the variants this search takes.
+        _warm_room(dtype, not cell_h or (big and not directed), cell_h or directed)
+        t0 += time.perf_counter() - tw
         dbits = 0
         if directed:
             hcell = np.empty(cells, dtype=dtype)
