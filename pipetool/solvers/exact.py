@@ -146,7 +146,8 @@ def _corridor_route(enter, s, e, start: Port, end: Port, wl: int, we: int, emax:
         benter = enter.ravel()
     ws = getattr(_WORK, "ws", None) or workspace()
     got = corridor_search(enter.ravel(), benter, shape, s, start.heading, e, end.heading, wl, we, table, bits, True,
-                          klimit, banned, _NO_LIMIT, plans, CORRIDOR_RESUME, ws, CORRIDOR_FIRST, keep)
+                          klimit, banned, _NO_LIMIT, plans, CORRIDOR_RESUME if got_kept is None else KEPT_RESUME, ws,
+                          CORRIDOR_FIRST, keep)
     cost, path, expanded, _, _, bg, bslot, front, dry, _WORK.ws = got[:10]
     if first and kept is not None:
         if cost == -3:
@@ -227,6 +228,12 @@ CORRIDOR_CELLS = 500_000
 #: forward one is about to expand a state it has not closed (a deterministic budget: the forward search then
 #: takes a looser bound for that state, and stays exact).
 CORRIDOR_RESUME = 64
+#: The same for a search that resumes a pipe's kept backward search (see _corridor_route): that one already
+#: reached the start on the pipe's grid with nothing placed, and resuming it helps only where the routes of
+#: that grid go, so fewer steps per expansion. On the scale scenes' 10 pipes (chosen on the 1 M-cell room,
+#: then checked on the 8 M-cell one): 16 steps took the route from 1.4 to 0.9 s and from 4.7-6.9 to 3.8-4.2 s
+#: against 64; 0 (frozen) took 79 s.
+KEPT_RESUME = 16
 #: A backward search that has closed this many states without reaching the start gives up, and the room search
 #: routes the pipe: on an open floor with installation costs its bounds miss most of the elbows a route along
 #: the structure makes, and it would close most of the grid (11.7 M states on the 50 m floor).
