@@ -207,7 +207,7 @@ class SceneProblems:
         self.no_up = [p.system == "drainage" for p in scene.pipes]
         self.max_run = [p.max_run for p in scene.pipes]
         self._memo: OrderedDict[int, dict] = OrderedDict()
-        self.kept = KeptSearches()
+        self.kept = KeptSearches()  # for scenes of several pipes: one pipe is searched once
         self._zones: dict[Footprint, tuple] = {}
 
     def build_shared(self) -> "SceneProblems":
@@ -281,4 +281,5 @@ class SceneProblems:
         ports = self.ports[n]
         return PipeProblem(self.scene.pipes[n].id, usable, blocked, d, ports[0], ports[1], self.fps[n],
                            self.no_up[n], self.max_run[n], ports[1:] if self.scene.pipes[n].network else (), hard,
-                           self.memo(n), alone, support, self.faces, KeptSearch(self.kept, n))
+                           self.memo(n), alone, support, self.faces,
+                           KeptSearch(self.kept, n) if len(self.scene.pipes) > 1 else None)
