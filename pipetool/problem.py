@@ -127,6 +127,13 @@ class KeptSearches:
         self._dropped: set[int] = set()
         self._bytes = 0
 
+    def __getstate__(self) -> dict:
+        """Sent elsewhere (a Ray task) it goes empty: what it keeps belongs to this process's searches."""
+        return {"limit": self.limit}
+
+    def __setstate__(self, state: dict) -> None:
+        self.__init__(state["limit"])
+
     def get(self, n: int):
         got = self._kept.get(n)
         return None if got is None else got[0]

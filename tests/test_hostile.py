@@ -18,6 +18,7 @@ import yaml
 from pipetool import router
 from pipetool.fileio import MAX_ALIAS_NODES, parse_yaml, read_bytes
 from pipetool.errors import InputError
+from pipetool.problem import KEEP_BYTES
 
 from conftest import tiny_scene
 
@@ -115,12 +116,17 @@ def test_memory_estimate_counts_footprints_and_thick_bodies(monkeypatch):
                                             {"id": "p2", "start": [0, 0.45, 0.25], "end": [1, 0.45, 0.25],
                                              "clearance": 0.05}]), "t")
     cells = 10 * 6 * 5
-    assert router.memory_needed(one) == router.memory_needed(same) == cells * router.BYTES_PER_CELL
+    kept = cells * router.BYTES_PER_CELL_KEPT  # a second pipe's kept search (problem.KeptSearches)
+    assert router.memory_needed(one) == cells * router.BYTES_PER_CELL
+    assert router.memory_needed(same) == cells * router.BYTES_PER_CELL + kept
     assert router.memory_needed(two) == cells * (router.BYTES_PER_CELL + router.BYTES_PER_CELL_PER_FOOTPRINT
-                                                 + router.BYTES_PER_CELL_THICK)
+                                                 + router.BYTES_PER_CELL_THICK) + kept
     monkeypatch.setattr(router, "workers", lambda: 2)  # two searches at once, for two pipes
     assert router.memory_needed(one) == cells * router.BYTES_PER_CELL
-    assert router.memory_needed(same) == cells * 2 * router.BYTES_PER_CELL
+    assert router.memory_needed(same) == cells * 2 * router.BYTES_PER_CELL + kept
+    big = scene_from_dict(tiny_scene(room=[40.0, 20.0, 10.0], pipes=[
+        {"id": f"p{i}", "start": [0, 1.0 + i, 5.0], "end": [40.0, 1.0 + i, 5.0]} for i in range(10)]), "t")
+    assert router.memory_needed(big) - 400 * 200 * 100 * 2 * router.BYTES_PER_CELL == KEEP_BYTES  # capped
 
 
 @pytest.mark.parametrize("pipe, field, message", [
