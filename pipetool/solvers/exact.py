@@ -352,7 +352,9 @@ def find_route(free: np.ndarray, d: np.ndarray, start: Port, end: Port, weights:
             hcell = np.empty(cells, dtype=dtype)
             cell_cost_to_go(enter.ravel(), shape, e, s, max(int(wl + wi * dmax + xmax + 1).bit_length(), 1), hcell, 4)
             cell_h = True
-            emax_t = int(table[table < 99].max())
+            # (The run-limited search's elbow bound, the larger of the table's and the forced descents', rises
+            # by at most 3 elbows over a move: within the table's largest entry.)
+            emax_t = max(int(table[table < 99].max()), 3)
             spread = (wl + we + wi * dmax + xmax) + max(wl, int(hcell[s])) + we * emax_t + 1
             dbits = int(spread).bit_length()
             dbits = dbits if dbits <= MAX_BUCKET_BITS else 0
@@ -362,7 +364,13 @@ def find_route(free: np.ndarray, d: np.ndarray, start: Port, end: Port, weights:
             cost, path, expanded = search(enter.ravel(), shape, s, start.heading, e, end.heading, wl, we, True, table,
                                           _bucket_bits(wl, we, wi, dmax, table, xmax), dist, par, el, True, klimit,
                                           banned, _NO_HCELL, np.int64(budget))
-        if cost == -2:  # no budget, or over it
+        # A drainage pipe whose ends lie more than twice its run limit apart (level) needs descents the route
+        # without the limit, which descends as few times as it can, does not make: no use searching for that
+        # route first (on a storey it touched a page per state it reached, 1.3-2 s); the run-limited search
+        # is exact on its own.
+        limited_only = (directed and max_run is not None
+                        and abs(start.ijk[0] - end.ijk[0]) + abs(start.ijk[1] - end.ijk[1]) > 2 * max_run)
+        if cost == -2 and not limited_only:  # no budget, or over it
             if cell_h and hcell is _NO_HCELL:
                 hcell = np.empty(int(np.prod(shape)), dtype=dtype)
                 cell_cost_to_go(enter.ravel(), shape, e, s, max(int(wl + wi * dmax + xmax + 1).bit_length(), 1), hcell,
@@ -373,7 +381,10 @@ def find_route(free: np.ndarray, d: np.ndarray, start: Port, end: Port, weights:
                                       dist, par, el, True, klimit, banned, hcell, _NO_LIMIT)
             expanded += more
         dist = par = el = None  # before a run-limited search: it has arrays of its own
-        runs = level_runs(_cells(path, ny2, nz2)) if max_run is not None and cost >= 0 else [0]
+        if limited_only:
+            runs = [max_run + 1]
+        else:
+            runs = level_runs(_cells(path, ny2, nz2)) if max_run is not None and cost >= 0 else [0]
         if max(runs) > (max_run or 0):
             tw = time.perf_counter()
             _warm_slope(dtype)  # compiling or loading these kernels is start-up too
