@@ -352,9 +352,7 @@ def find_route(free: np.ndarray, d: np.ndarray, start: Port, end: Port, weights:
             hcell = np.empty(cells, dtype=dtype)
             cell_cost_to_go(enter.ravel(), shape, e, s, max(int(wl + wi * dmax + xmax + 1).bit_length(), 1), hcell, 4)
             cell_h = True
-            # (The run-limited search's elbow bound, the larger of the table's and the forced descents', rises
-            # by at most 3 elbows over a move: within the table's largest entry.)
-            emax_t = max(int(table[table < 99].max()), 3)
+            emax_t = int(table[table < 99].max())
             spread = (wl + we + wi * dmax + xmax) + max(wl, int(hcell[s])) + we * emax_t + 1
             dbits = int(spread).bit_length()
             dbits = dbits if dbits <= MAX_BUCKET_BITS else 0

@@ -411,38 +411,6 @@ def search(enter, shape, start, h0, end, hr, wl, we, use_h, table, bucket_bits, 
     return goal_cost, path, expanded
 
 
-_G_UNKNOWN = np.int32(2**31 - 1)
-
-
-@numba.njit(cache=True, inline="always")
-def _table_elbows(i, j, k, hd, ei, ej, ek, hr, table):
-    """The elbow table's part of _hijk: the fewest elbows in empty space from (i, j, k) with heading hd."""
-    dx = ei - i
-    dy = ej - j
-    dz = ek - k
-    return table[(((dx > 0) - (dx < 0)) + 1) * 9 + (((dy > 0) - (dy < 0)) + 1) * 3 + ((dz > 0) - (dz < 0)) + 1, hd, hr]
-
-
-@numba.njit(cache=True, inline="always")
-def _descent_elbows(hdist, run, hd, max_run, b_end):
-    """The fewest elbows the run limit forces on a drainage route with hdist cells still to go level (at
-    least: the horizontal Manhattan distance), `run` of max_run used, heading hd (5: down). It moves at most
-    max_run - run cells before it must descend, and max_run between two descents, so it needs at least
-    D = ceil((hdist - (max_run - run)) / max_run) more descents, each an elbow down and one back out; one
-    under way (heading down) still has its way out to pay when cells remain; the last may end the route
-    (b_end: the end takes a pipe arriving downwards) and save its way out. Over every move this falls by no
-    more than the move's elbows (moving level towards the end raises the run as it lowers hdist), so it
-    is a consistent bound on the elbows still to come, for a label (state and run)."""
-    room = max_run - run
-    d = 0 if hdist <= room else (hdist - room + max_run - 1) // max_run
-    out = 2 * d
-    if hd == 5 and hdist > 0:
-        out += 1
-    if d > 0:
-        out -= b_end
-    return out
-
-
 @numba.njit(cache=True, nogil=True)
 def slope_search(enter, shape, start, h0, end, hr, we, hfield, max_run, limit, wl, table, hcell, bucket_bits):
     """A* (or Dijkstra, use_h False) for a drainage pipe with a minimum slope: it never moves up, and it moves
@@ -476,11 +444,6 @@ def slope_search(enter, shape, start, h0, end, hr, we, hfield, max_run, limit, w
     # states the search reaches are ever written (np.full wrote all of a storey's 290 MB, about 0.5 s of page
     # faults on this VM).
     best = np.zeros(nstate, dtype=np.int32)
-    # With hcell the heuristic also counts the descents the run limit forces, so it depends on the run: a
-    # label is dominated only by a settled one that runs no longer and cost no more (gbest: that one's cost
-    # plus one, 0 where unknown or too large to keep).
-    gbest = np.zeros(nstate if use_hc else 1, dtype=np.int32)
-    b_end = 1 if hr == FREE or hr == 5 else 0  # the route may end in a descent without turning out of it
     cap = 1024
     lab_s = np.empty(cap, dtype=np.int64)
     lab_r = np.empty(cap, dtype=np.int32)
@@ -532,20 +495,14 @@ def slope_search(enter, shape, start, h0, end, hr, we, hfield, max_run, limit, w
                 s2 = nb * 6 + m
                 g2 = gs + c + (we if hd != FREE and m != hd else 0)
                 b = best[s2]
-                if b != 0 and b - 1 <= r2 and (not use_hc or (gbest[s2] != 0 and gbest[s2] - 1 <= g2)):
+                if b != 0 and b - 1 <= r2:
                     continue  # a label settled there already runs no longer, and cost no more
                 if nb == end:
                     hh = 0 if hr == FREE or m == hr else we
                 elif use_hc:
                     i = nb // (ny2 * nz2)
                     j = (nb - i * ny2 * nz2) // nz2
-                    k = nb - i * ny2 * nz2 - j * nz2
-                    hh = _hijk(i, j, k, m, ei, ej, ek, hr, wl, we, table, hcell[nb])
-                    dd = _descent_elbows(abs(ei - i) + abs(ej - j), r2, m, max_run, b_end)
-                    if dd > 0:
-                        el = _table_elbows(i, j, k, m, ei, ej, ek, hr, table)
-                        if dd > el:
-                            hh += we * (dd - el)
+                    hh = _hijk(i, j, nb - i * ny2 * nz2 - j * nz2, m, ei, ej, ek, hr, wl, we, table, hcell[nb])
                 else:
                     hh = hfield[s2]
                     if hh < 0:
@@ -596,12 +553,9 @@ def slope_search(enter, shape, start, h0, end, hr, we, hfield, max_run, limit, w
                 goal_cost = lab_g[lab]
                 break
             b = best[s]
-            if b != 0 and b - 1 <= lab_r[lab] and (not use_hc or (gbest[s] != 0 and gbest[s] - 1 <= lab_g[lab])):
+            if b != 0 and b - 1 <= lab_r[lab]:
                 continue
-            if b == 0 or lab_r[lab] < b - 1:
-                best[s] = lab_r[lab] + 1
-                if use_hc:
-                    gbest[s] = lab_g[lab] + 1 if lab_g[lab] + 1 < _G_UNKNOWN else 0
+            best[s] = lab_r[lab] + 1
             found = True
             break
         if goal >= 0 or not found:
