@@ -118,7 +118,8 @@ class KeptSearches:
     """Per pipe, the state a solver keeps between the pipe's searches (solvers.corridor's backward search,
     about 10-50 MB on an 8 M-cell room), within KEEP_BYTES in all. Past that the pipes of highest index lose
     theirs, for good: so the pipes that keep one are the longest run of pipe indices that fits, however the
-    threads' searches finished, and a route never depends on the threads."""
+    threads' searches finished, and a route never depends on the threads. (A pipe above one that lost its
+    state is refused too: without that, which pipes kept one depended on the order they arrived in.)"""
 
     def __init__(self, limit: int = KEEP_BYTES):
         self.limit = limit
@@ -140,8 +141,8 @@ class KeptSearches:
 
     def put(self, n: int, state, nbytes: int) -> None:
         with self._lock:
-            if n in self._kept or n in self._dropped:
-                return
+            if n in self._kept or (self._dropped and n >= min(self._dropped)):
+                return  # past a pipe that lost its state none keeps one: the set kept is a run of indices
             self._kept[n] = (state, nbytes)
             self._bytes += nbytes
             while self._bytes > self.limit:

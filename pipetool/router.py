@@ -47,8 +47,8 @@ BYTES_PER_CELL = 130
 BYTES_PER_CELL_SLOPE = 60
 BYTES_PER_CELL_PER_FOOTPRINT = 13
 BYTES_PER_CELL_THICK = 40
-#: A large grid's kept backward searches (problem.KeptSearches), per cell and pipe: 3-5 B measured on the
-#: scale scenes' 10 pipes (243 MiB on 8 M cells), at most problem.KEEP_BYTES in all.
+#: A large grid's kept backward searches (problem.KeptSearches), per cell and pipe of a scene of several: 3-5 B
+#: measured on the scale scenes' 10 pipes (243 MiB on 8 M cells), at most problem.KEEP_BYTES in all.
 BYTES_PER_CELL_KEPT = 8
 
 
@@ -66,7 +66,7 @@ def memory_needed(scene: Scene) -> int:
                 * searches
                 + BYTES_PER_CELL_PER_FOOTPRINT * max(0, len(fps) - 1)
                 + (BYTES_PER_CELL_THICK if any(f.k > 1 or f.gap for f in fps) else 0))
-    kept = min(KEEP_BYTES, nx * ny * nz * BYTES_PER_CELL_KEPT * (len(scene.pipes) - 1))
+    kept = min(KEEP_BYTES, nx * ny * nz * BYTES_PER_CELL_KEPT * len(scene.pipes)) if len(scene.pipes) > 1 else 0
     return nx * ny * nz * per_cell + kept
 
 

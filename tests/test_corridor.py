@@ -219,3 +219,26 @@ def test_kept_backward_searches_stay_exact_and_blind_to_threads(monkeypatch, pre
             free, d, start, end, weights, _ = args
             _check(got.cells, start, end, free, d, weights, got.cost - integer_weights(weights)[2] * int(d[start.ijk]),
                    kw.get("extra"))
+
+
+def test_the_pipes_that_keep_a_search_do_not_depend_on_the_order_they_come_in():
+    """Under KeptSearches' cap the pipes that keep their search are the longest run of indices that fits,
+    whatever order the threads deliver them in (a later pipe must not take the room a dropped one left)."""
+    import itertools
+
+    from pipetool.problem import KeptSearches
+
+    sizes = {0: 5, 1: 3, 2: 1, 3: 0, 4: 2}
+    for limit in range(0, 13):
+        want = set()
+        total = 0
+        for n in sorted(sizes):
+            if total + sizes[n] > limit:
+                break
+            total += sizes[n]
+            want.add(n)
+        for order in itertools.permutations(sizes):
+            store = KeptSearches(limit)
+            for n in order:
+                store.put(n, ("state", n), sizes[n])
+            assert {n for n in sizes if store.get(n) is not None} == want, (limit, order)

@@ -116,7 +116,7 @@ def test_memory_estimate_counts_footprints_and_thick_bodies(monkeypatch):
                                             {"id": "p2", "start": [0, 0.45, 0.25], "end": [1, 0.45, 0.25],
                                              "clearance": 0.05}]), "t")
     cells = 10 * 6 * 5
-    kept = cells * router.BYTES_PER_CELL_KEPT  # a second pipe's kept search (problem.KeptSearches)
+    kept = cells * router.BYTES_PER_CELL_KEPT * 2  # the two pipes' kept searches (problem.KeptSearches)
     assert router.memory_needed(one) == cells * router.BYTES_PER_CELL
     assert router.memory_needed(same) == cells * router.BYTES_PER_CELL + kept
     assert router.memory_needed(two) == cells * (router.BYTES_PER_CELL + router.BYTES_PER_CELL_PER_FOOTPRINT

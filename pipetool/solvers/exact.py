@@ -133,7 +133,12 @@ def _corridor_route(enter, s, e, start: Port, end: Port, wl: int, we: int, emax:
 
     shape = enter.shape
     table = elbow_table()
+    key = (wl, we, banned)  # what the kept search's bounds were made for
     got_kept = kept.get() if kept is not None and not first else None
+    if got_kept is not None and got_kept[0] != key:
+        got_kept = None  # kept for other weights: not a bound for these
+    if got_kept is not None:
+        got_kept = got_kept[1:]
     if got_kept is not None and got_kept[0] is None:
         return None  # the pipe's first search gave up: the room search routes it
     pbits = max(int(emax + we + 1).bit_length(), 1)
@@ -151,10 +156,10 @@ def _corridor_route(enter, s, e, start: Port, end: Port, wl: int, we: int, emax:
     cost, path, expanded, _, _, bg, bslot, front, dry, _WORK.ws = got[:10]
     if first and kept is not None:
         if cost == -3:
-            kept.put((None, None), 0)
+            kept.put((key, None, None), 0)
         else:
             state = kept_search(got)
-            kept.put((plans, state), kept_bytes(state) + plans.nbytes)
+            kept.put((key, plans, state), kept_bytes(state) + plans.nbytes)
     if cost == -3:
         return None
     if max_run is not None and cost >= 0 and max(level_runs(_cells(path, shape[1], shape[2]))) > max_run:
