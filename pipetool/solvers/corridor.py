@@ -25,7 +25,7 @@ from ..jit import numba
 import numpy as np
 
 from ..scene import FREE
-from .search import _heap_pop, _heap_push, label_path
+from .search import _heap_pop, _heap_push, add_label, label_path, label_pool
 
 FROM_START = 6
 BRICK = 4
@@ -848,15 +848,8 @@ def slope_corridor(enter, shape, start, h0, end, hr, wl, we, table, max_run, lim
     rbest = np.full(256 * 384, max_run + 1, dtype=np.int32)
     gbest = np.zeros(256 * 384, dtype=np.int64)
     nr = 0
-    cap = 1024
-    lab_s = np.empty(cap, dtype=np.int64)
-    lab_r = np.empty(cap, dtype=np.int32)
-    lab_g = np.empty(cap, dtype=np.int64)
-    lab_p = np.empty(cap, dtype=np.int64)
+    lab_s, lab_r, lab_g, lab_p, hf, hg, hs = label_pool(1024)
     nlab = 0
-    hf = np.empty(cap, dtype=np.int64)
-    hg = np.empty(cap, dtype=np.int64)
-    hs = np.empty(cap, dtype=np.int64)
     live = 0
     expanded = 0
     goal = -1
@@ -945,16 +938,7 @@ def slope_corridor(enter, shape, start, h0, end, hr, wl, we, table, max_run, lim
                 f = g2 + hh
                 if f > limit:
                     continue
-            if nlab == lab_s.size:
-                n2 = 2 * nlab
-                lab_s = _grow(lab_s, n2)
-                lab_r = _grow(lab_r, n2)
-                lab_g = _grow(lab_g, n2)
-                lab_p = _grow(lab_p, n2)
-            lab_s[nlab] = s2
-            lab_r[nlab] = r2
-            lab_g[nlab] = g2
-            lab_p[nlab] = cur
+            lab_s, lab_r, lab_g, lab_p = add_label(lab_s, lab_r, lab_g, lab_p, nlab, s2, r2, g2, cur)
             if live == hf.size:
                 hf = _grow(hf, 2 * live)
                 hg = _grow(hg, 2 * live)

@@ -315,8 +315,9 @@ def find_route(free: np.ndarray, d: np.ndarray, start: Port, end: Port, weights:
         tw = time.perf_counter()
         _warm_corridor(max_run is not None)
         t0 += time.perf_counter() - tw
-        first = (kept is not None and lone is not None and extra is _NO_EXTRA and limit is None
-                 and (free is lone or np.array_equal(free, lone)))
+        # The pipe's search with nothing placed is the one on its lone grid itself (PipeProblem passes it as
+        # both); a later grid that happens to equal it is a later search like any other.
+        first = kept is not None and free is lone and extra is _NO_EXTRA and limit is None
 
         def lone_enter() -> np.ndarray:
             out = np.empty(shape, dtype=np.int32)

@@ -445,14 +445,8 @@ def slope_search(enter, shape, start, h0, end, hr, we, hfield, max_run, limit, w
     # faults on this VM).
     best = np.zeros(nstate, dtype=np.int32)
     cap = 1024
-    lab_s = np.empty(cap, dtype=np.int64)
-    lab_r = np.empty(cap, dtype=np.int32)
-    lab_g = np.empty(cap, dtype=np.int64)
-    lab_p = np.empty(cap, dtype=np.int64)
+    lab_s, lab_r, lab_g, lab_p, hf, hg, hs = label_pool(cap)
     nlab = 0
-    hf = np.empty(cap, dtype=np.int64)
-    hg = np.empty(cap, dtype=np.int64)
-    hs = np.empty(cap, dtype=np.int64)
     live = 0
     expanded = 0
     goal = -1
@@ -510,19 +504,10 @@ def slope_search(enter, shape, start, h0, end, hr, we, hfield, max_run, limit, w
                 f = g2 + hh
                 if f > limit:
                     continue
-            if nlab == cap:
-                cap *= 2
-                lab_s = _grow(lab_s, cap)
-                lab_r = _grow32(lab_r, cap)
-                lab_g = _grow(lab_g, cap)
-                lab_p = _grow(lab_p, cap)
-                if use_buckets:
-                    lab_n = _grow(lab_n, cap)
-            lab_s[nlab] = s2
-            lab_r[nlab] = r2
-            lab_g[nlab] = g2
-            lab_p[nlab] = cur
+            lab_s, lab_r, lab_g, lab_p = add_label(lab_s, lab_r, lab_g, lab_p, nlab, s2, r2, g2, cur)
             if use_buckets:
+                if nlab == lab_n.size:
+                    lab_n = _grow(lab_n, lab_s.size)
                 lab_n[nlab] = head[f & mask]
                 head[f & mask] = nlab
                 if f < cur_f:
@@ -569,6 +554,30 @@ def slope_search(enter, shape, start, h0, end, hr, we, hfield, max_run, limit, w
     if goal < 0:
         return -1, np.empty(0, dtype=np.int64), expanded
     return goal_cost, label_path(lab_p, lab_s, goal, start), expanded
+
+
+@numba.njit(cache=True, nogil=True)
+def label_pool(cap):
+    """A run-limited search's labels (state, run, cost, parent label) and its heap (f, g, label), empty, with
+    room for cap of each."""
+    return (np.empty(cap, dtype=np.int64), np.empty(cap, dtype=np.int32), np.empty(cap, dtype=np.int64),
+            np.empty(cap, dtype=np.int64), np.empty(cap, dtype=np.int64), np.empty(cap, dtype=np.int64),
+            np.empty(cap, dtype=np.int64))
+
+
+@numba.njit(cache=True, nogil=True, inline="always")
+def add_label(lab_s, lab_r, lab_g, lab_p, n, s, r, g, parent):
+    """Label n (state s, run r, cost g, from label parent), the arrays doubled when full; returns them."""
+    if n == lab_s.size:
+        lab_s = _grow(lab_s, 2 * n)
+        lab_r = _grow32(lab_r, 2 * n)
+        lab_g = _grow(lab_g, 2 * n)
+        lab_p = _grow(lab_p, 2 * n)
+    lab_s[n] = s
+    lab_r[n] = r
+    lab_g[n] = g
+    lab_p[n] = parent
+    return lab_s, lab_r, lab_g, lab_p
 
 
 @numba.njit(cache=True, nogil=True)

@@ -83,6 +83,30 @@ def _push_grow(hv, hs, n, v, st):
     return hv, hs
 
 
+@numba.njit(cache=True, nogil=True, inline="always")
+def _pass_through(enter, offs, T, choice, port, banned, we, limit, s, val, moved):
+    """propagate's step from settled state s (cost val): the passes through its predecessor cell p that get
+    cheaper, within `limit`, are lowered in T and choice and listed in moved; returns how many (to queue)."""
+    v = s // 6
+    h = s - v * 6
+    p = v - offs[h]
+    if enter[p] < 0 or port[p]:
+        return 0
+    base = val + enter[v]
+    k = 0
+    for h2 in range(6):
+        if h2 == (h ^ 1) or h2 == banned:
+            continue
+        nv = base + (we if h2 != h else 0)
+        t = p * 6 + h2
+        if nv < T[t] and nv <= limit:
+            T[t] = nv
+            choice[t] = h
+            moved[k] = t
+            k += 1
+    return k
+
+
 #: propagate uses a bucket queue (one bucket per cost up to its limit) when the limit is at most this, else a
 #: binary heap.
 BUCKET_LIMIT = 1 << 22
@@ -112,6 +136,7 @@ def _propagate_buckets(enter, offs, T, choice, port, banned, we, limit):
     cap = max(nstate // 4, 1024)
     pst = np.empty(cap, dtype=np.int64)
     pnx = np.empty(cap, dtype=np.int64)
+    moved = np.empty(6, dtype=np.int64)
     n = 0
     for s in range(nstate):
         val = T[s]
@@ -129,26 +154,14 @@ def _propagate_buckets(enter, offs, T, choice, port, banned, we, limit):
             s = pst[node]
             if T[s] != b:
                 continue  # stale: the state was reached cheaper since
-            v = s // 6
-            h = s - v * 6
-            p = v - offs[h]
-            if enter[p] < 0 or port[p]:
-                continue
-            base = b + enter[v]
-            for h2 in range(6):
-                if h2 == (h ^ 1) or h2 == banned:
-                    continue
-                nv = base + (we if h2 != h else 0)
-                t = p * 6 + h2
-                if nv < T[t] and nv <= limit:
-                    T[t] = nv
-                    choice[t] = h
-                    if n == cap:
-                        pst, pnx, cap = _grow_pool(pst, pnx, cap)
-                    pst[n] = t
-                    pnx[n] = head[nv]
-                    head[nv] = n
-                    n += 1
+            for q in range(_pass_through(enter, offs, T, choice, port, banned, we, limit, s, b, moved)):
+                t = moved[q]
+                if n == cap:
+                    pst, pnx, cap = _grow_pool(pst, pnx, cap)
+                pst[n] = t
+                pnx[n] = head[T[t]]
+                head[T[t]] = n
+                n += 1
 
 
 @numba.njit(cache=True, nogil=True)
@@ -166,6 +179,7 @@ def _propagate_heap(enter, offs, T, choice, port, banned, we, limit):
     nstate = T.shape[0]
     hv = np.empty(1024, dtype=np.int64)
     hs = np.empty(1024, dtype=np.int64)
+    moved = np.empty(6, dtype=np.int64)
     n = 0
     for s in range(nstate):
         if T[s] < INF:
@@ -176,22 +190,9 @@ def _propagate_heap(enter, offs, T, choice, port, banned, we, limit):
         n -= 1
         if val != T[s]:
             continue
-        v = s // 6
-        h = s - v * 6
-        p = v - offs[h]
-        if enter[p] < 0 or port[p]:
-            continue
-        base = val + enter[v]
-        for h2 in range(6):
-            if h2 == (h ^ 1) or h2 == banned:
-                continue
-            nv = base + (we if h2 != h else 0)
-            t = p * 6 + h2
-            if nv < T[t] and nv <= limit:
-                T[t] = nv
-                choice[t] = h
-                hv, hs = _push_grow(hv, hs, n, nv, t)
-                n += 1
+        for q in range(_pass_through(enter, offs, T, choice, port, banned, we, limit, s, val, moved)):
+            hv, hs = _push_grow(hv, hs, n, T[moved[q]], moved[q])
+            n += 1
 
 
 @numba.njit(cache=True, nogil=True)
