@@ -620,10 +620,32 @@ def render(
         n = write_view(out, model, scene, [lay for _, lay in layouts], labels, [str(f) for f, _ in layouts], scores,
                        title, view, simplify, max_mb)
         _err(f"wrote {out} ({n / 1e6:.1f} MB; opens in a browser from the file alone)")
+        _failed_exit(layouts, "not drawn")
         return
     else:
         render_png(model, legend, scene.room, out, wh, view, title, pipe_labels)
     _err(f"wrote {out}")
+    _failed_exit(layouts, "not drawn")
+
+
+def _none_routed(f, lay) -> str:
+    first = lay.failed[0]
+    return f"{f}: no pipe is routed ({len(lay.failed)} failed, such as {first.pipe}: {first.reason})"
+
+
+def _failed_exit(layouts, what: str) -> None:
+    """After an output is written: each failed pipe of each layout on a line with its reason, then exit 3 if any
+    (the file stays written: it holds every pipe that was routed)."""
+    failed = 0
+    for f, lay in layouts:
+        failed += len(lay.failed)
+        if lay.failed and len(lay.failed) == len(lay.routes):
+            _err(_none_routed(f, lay))
+            continue
+        for r in lay.failed:
+            _err(f"{f}: pipe {r.pipe}: failed ({what}): {r.reason}")
+    if failed:
+        raise typer.Exit(EXIT_UNROUTED)
 
 
 def _floats(text: str, n: int, option: str) -> tuple[float, ...]:
@@ -724,11 +746,15 @@ def export(
     from .layout import load_layout_with_scene
 
     lay, scene = load_layout_with_scene(layout)
+    if lay.routes and not any(r.routed for r in lay.routes):
+        _err(f"{_none_routed(layout, lay)}; nothing written")
+        raise typer.Exit(EXIT_UNROUTED)
     s = export_ifc(scene, lay, ifc, str(into) if into else None, bend_radius)
     back = read_back(ifc)
     tight = f" and {s.tight} tight corner(s) where the runs are too short for an elbow" if s.tight else ""
     tees = f", {back['tees']} tees" if back["tees"] else ""
-    _err(f"wrote {ifc} ({back['schema']}): {s.pipes} pipe(s), {back['segments']} segments, {back['swept']} elbows"
+    of = f" of {len(lay.routes)}" if lay.failed else ""
+    _err(f"wrote {ifc} ({back['schema']}): {s.pipes}{of} pipe(s), {back['segments']} segments, {back['swept']} elbows"
          f"{tight}{tees}, {back['length_m']:.2f} m of pipe along the routes ({back['centreline_m']:.2f} m of centreline "
          f"round the elbows), {back['systems']} system(s)")
     if back["joints"]:  # a bug of ours, not of the input: say so plainly
@@ -737,6 +763,7 @@ def export(
     if s.angle_unit_added:
         _err(f"note: {into} states no plane-angle unit; the copy states radians, IFC's default, which its angles "
              f"and the elbows' are in")
+    _failed_exit([(layout, lay)], "not in the file")
 
 
 report_app = typer.Typer(no_args_is_help=True, help="Regenerate the paper's Table 2 and Figures 2 and 3 from our "

@@ -75,6 +75,44 @@ def test_unreachable_end_exits_3_and_still_writes_the_layout(cli, write_yaml, tm
     assert r.exit_code == 0 and json.loads(r.stdout)["aggregate"][0]["success_rate"] == 0.0
 
 
+def test_export_and_render_list_failed_pipes_and_exit_3(cli, write_yaml, tmp_path):
+    """A layout with a failed pipe: export and render still write their file with the routed pipe, name the
+    failed one with its reason and exit 3; a layout with no routed pipe gets one line (export writes nothing)."""
+    import pytest
+
+    pytest.importorskip("ifcopenshell")
+    doc = tiny_scene()
+    # The end of "cut" is boxed in: walls at x 0.8-0.9 and y 0.3-0.4, and a slab under it.
+    doc["obstacles"] = [{"kind": "wall", "min": [0.8, 0.3, 0.0], "max": [0.9, 0.6, 0.5]},
+                        {"kind": "wall", "min": [0.9, 0.3, 0.0], "max": [1.0, 0.4, 0.5]},
+                        {"kind": "slab", "min": [0.9, 0.3, 0.0], "max": [1.0, 0.6, 0.4]}]
+    doc["pipes"] = [{"id": "ok", "start": [0.0, 0.15, 0.15], "end": [1.0, 0.15, 0.15]},
+                    {"id": "cut", "start": [0.0, 0.45, 0.45], "end": [1.0, 0.45, 0.45]}]
+    p = write_yaml(doc)
+    lay = tmp_path / "x.layout.yaml"
+    assert cli("route", p, "--out", lay).exit_code == 3
+    reason = load_layout(lay).routes[1].reason
+    assert load_layout(lay).routes[1].status == "failed" and reason
+    r = cli("export", lay, "--ifc", tmp_path / "x.ifc")
+    assert r.exit_code == 3, r.output
+    assert "1 of 2 pipe(s)" in r.stderr
+    assert f"{lay}: pipe cut: failed (not in the file): {reason}" in r.stderr
+    assert (tmp_path / "x.ifc").stat().st_size > 0
+    r = cli("render", lay, "--out", tmp_path / "x.glb")
+    assert r.exit_code == 3, r.output
+    assert f"{lay}: pipe cut: failed (not drawn): {reason}" in r.stderr and (tmp_path / "x.glb").exists()
+    # Nothing routed: one line, and no IFC file.
+    doc["pipes"] = doc["pipes"][1:]
+    p2 = write_yaml(doc, "none.yaml")
+    lay2 = tmp_path / "none.layout.yaml"
+    assert cli("route", p2, "--out", lay2).exit_code == 3
+    r = cli("export", lay2, "--ifc", tmp_path / "none.ifc")
+    assert r.exit_code == 3
+    assert r.stderr.strip().splitlines() == [f"{lay2}: no pipe is routed (1 failed, such as cut: {reason}); "
+                                             f"nothing written"]
+    assert not (tmp_path / "none.ifc").exists()
+
+
 def test_two_pipes_route_one_after_another(cli, write_yaml, tmp_path):
     doc = tiny_scene()
     doc["pipes"].append({"id": "p2", "start": [0.0, 0.45, 0.25], "end": [1.0, 0.45, 0.25]})
