@@ -1,0 +1,90 @@
+"""Placing pieces: a route's bend points as the pieces a fitter installs, in scene metres: straight segments
+trimmed to meet swept elbows, or tight corners where the runs are too short for one."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Optional
+
+import numpy as np
+
+_EPS = 1e-6
+_STRAIGHT = 1e-6  # radians: consecutive runs closer to straight on (or back) than this are taken as exactly so
+
+
+BEND_RADIUS = 1.5
+#: The tightest swept elbow, in diameters (a short-radius elbow). Where the runs either side of a bend are
+#: too short for it, the bend is written as a tight corner: a sphere at the corner, the runs meeting in it.
+MIN_BEND_RADIUS = 1.0
+
+
+@dataclass(frozen=True)
+class Piece:
+    """One piece of an exported pipe, in scene metres.
+
+    A segment runs `length` from `at` along `axis`. A swept bend starts at `at`, heading along `axis`, and
+    turns by `angle` (radians) about a centre `radius` away in direction `toward`. A tight corner (radius 0)
+    is a sphere at the corner point `at`, where the runs either side meet."""
+
+    kind: str  # "segment" or "bend"
+    at: np.ndarray
+    axis: np.ndarray
+    length: float = 0.0
+    toward: Optional[np.ndarray] = None
+    radius: float = 0.0
+    angle: float = 0.0
+
+    @property
+    def legs(self) -> float:
+        """The route length a bend stands for: from the end of one run to the start of the next, measured along
+        the runs to the corner (2 R tan(angle / 2)); 0 for a tight corner, whose runs reach the corner."""
+        return 2.0 * self.radius * math.tan(self.angle / 2) if self.radius else 0.0
+
+
+def pipe_pieces(points, diameter: float, bend_radius: float = BEND_RADIUS) -> list[Piece]:
+    """A route's bend points as pieces in flow order: segments trimmed to meet swept elbows of `bend_radius`
+    diameters. A bend gets less where a run is too short for the elbows at its ends (an inner run is shared
+    half and half, an end run is the bend's alone); under MIN_BEND_RADIUS it becomes a tight corner. The
+    segments' lengths and the bends' `legs` add up to the route's length."""
+    pts = np.asarray(points, dtype=np.float64)
+    runs = [(a, b) for a, b in zip(pts[:-1], pts[1:]) if np.linalg.norm(b - a) > _EPS]
+    if not runs:
+        return []
+    dirs = [(b - a) / np.linalg.norm(b - a) for a, b in runs]
+    lengths = [float(np.linalg.norm(b - a)) for a, b in runs]
+    last = len(runs) - 1
+    turns = []  # per bend between run i and i + 1: (angle, trim), trim = R tan(angle / 2)
+    for i in range(last):
+        u, v = dirs[i], dirs[i + 1]
+        angle = math.atan2(float(np.linalg.norm(np.cross(u, v))), float(u @ v))  # exact near 0 and pi too
+        if angle < _STRAIGHT:  # straight on: no bend
+            turns.append((0.0, 0.0, 0.0))
+            continue
+        if math.pi - angle < _STRAIGHT:  # a reversal: no elbow fits
+            turns.append((angle, 0.0, 0.0))
+            continue
+        room = min(lengths[i] * (1.0 if i == 0 else 0.5), lengths[i + 1] * (1.0 if i + 1 == last else 0.5))
+        tan = math.tan(angle / 2)
+        radius = min(bend_radius * diameter, room / tan)
+        if radius < MIN_BEND_RADIUS * diameter - 1e-9:
+            radius = 0.0
+        turns.append((angle, radius, radius * tan))
+    pieces: list[Piece] = []
+    for i, ((a, b), u, length) in enumerate(zip(runs, dirs, lengths)):
+        head = turns[i - 1][2] if i else 0.0
+        tail = turns[i][2] if i < last else 0.0
+        if length - head - tail > _EPS:
+            pieces.append(Piece("segment", a + u * head, u, length=length - head - tail))
+        if i < last:
+            angle, radius, trim = turns[i]
+            if not angle:
+                continue
+            v = dirs[i + 1]
+            if radius:
+                n = v - u * float(u @ v)
+                pieces.append(Piece("bend", b - u * trim, u, toward=n / np.linalg.norm(n), radius=radius,
+                                    angle=angle))
+            else:
+                pieces.append(Piece("bend", b, v, angle=angle))
+    return pieces
