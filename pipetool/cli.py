@@ -681,7 +681,8 @@ def import_(
                                                                 "corner, the default)."),
     classes: Optional[str] = typer.Option(None, "--classes", help="Comma-separated IFC classes to import as "
                                                                   "obstacles (default: columns, beams, walls, "
-                                                                  "slabs, members, stairs, railings, ducts, "
+                                                                  "slabs, members, stairs, railings, doors, "
+                                                                  "windows, plates, curtain walls, ducts, "
                                                                   "pipes)."),
 ) -> None:
     """Import one storey of an IFC model as a scene: its elements voxelized and merged into boxes."""
@@ -719,10 +720,14 @@ def import_(
                                        pipes=pipes, coords=coords or file_coords or "scene", progress=tick,
                                        pipes_from=source)
     save_scene(scene, out)
-    by_class = ", ".join(f"{n} {c}" for c, n in summary.elements.most_common())
+    def by_class(counts) -> str:
+        return ", ".join(f"{n} {c}" for c, n in sorted(counts.items(), key=lambda kv: (-kv[1], kv[0])))
+
     nx, ny, nz = summary.shape
-    _err(f"elements: {by_class or 'none'} ({summary.outside} outside the routing space, {summary.thin} inside it "
-         f"but thinner than a cell: no cell centre in them)")
+    outside = f": {by_class(summary.outside_by_class)}" if summary.outside else ""
+    thin = f": {by_class(summary.thin_by_class)}" if summary.thin else ""
+    _err(f"elements: {by_class(summary.elements) or 'none'} ({summary.outside} outside the routing space{outside}; "
+         f"{summary.thin} inside it that reach into no cell{thin})")
     _err(f"grid {nx} x {ny} x {nz} = {nx * ny * nz / 1e6:.1f} M cells of {cell:g} m; {summary.boxes} boxes, voxel "
          f"error {summary.voxel_error}; {summary.seconds:.1f} s, peak memory {summary.peak_mib:.0f} MiB")
     _err(f"wrote {out} ({len(scene.pipes)} pipe(s))")

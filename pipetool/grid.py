@@ -211,15 +211,18 @@ class Port:
     ijk: tuple[int, int, int]
     heading: int
     face: Optional[tuple[int, int]] = None
+    xyz: Optional[tuple[float, float, float]] = None
+    """The point the port was asked at (metres): a route's outputs run the pipe to it exactly."""
 
 
 def _port(scene: Scene, pt, given: Optional[str], is_start: bool, reverse: bool = False) -> Port:
-    faces = port_faces(pt, scene.room)
+    faces = port_faces(pt, scene.room, scene.cell)
     if faces:
         h = face_heading(faces[0], is_start != reverse)
     else:
         h = FREE if given is None else HEADINGS.index(given) ^ (1 if reverse else 0)
-    return Port(point_cell(pt, scene.cell, scene.shape), h, faces[0] if faces else None)
+    return Port(point_cell(pt, scene.cell, scene.shape), h, faces[0] if faces else None,
+                tuple(float(v) for v in pt))
 
 
 def pipe_ports(scene: Scene, pipe: Pipe) -> tuple[Port, ...]:
@@ -244,14 +247,22 @@ def cell_centre(ijk, cell: float) -> tuple[float, float, float]:
 
 
 def route_polyline(cells: np.ndarray, start: Port, end: Port, cell: float, room) -> list[tuple[float, float, float]]:
-    """Bend points (xyz) of a route: cell centres, with a face port's end moved onto its face."""
+    """Bend points (xyz) of a route: cell centres, and at each end the port's own point (Port.xyz) where it
+    has one, reached by a short straight piece from its cell's centre; else a face port's end moved onto its
+    face. A port on the cell's centre line through its face ends the route's last run there."""
     pts = [cell_centre(c, cell) for c in np.asarray(cells).tolist()]
     for port, first in ((start, True), (end, False)):
-        if port.face is not None:
+        if port.xyz is not None:
+            p = tuple(round(float(v), 9) for v in port.xyz)
+        elif port.face is not None:
             axis, side = port.face
-            p = list(cell_centre(port.ijk, cell))
-            p[axis] = 0.0 if side == 0 else float(room[axis])
-            pts.insert(0, tuple(p)) if first else pts.append(tuple(p))
+            q = list(cell_centre(port.ijk, cell))
+            q[axis] = 0.0 if side == 0 else float(room[axis])
+            p = tuple(q)
+        else:
+            continue
+        if p != (pts[0] if first else pts[-1]):
+            pts.insert(0, p) if first else pts.append(p)
     p = np.asarray(pts, dtype=np.float64)
     step = np.diff(p, axis=0)
     # A point is a bend where the direction changes: the steps are axis-aligned, so compare their signs.

@@ -33,6 +33,7 @@ KIND_COLOURS = {
     "duct": (120, 180, 215, 255),
     "pipe": (90, 90, 90, 255),
     "equipment": (110, 170, 110, 255),
+    "opening": (150, 210, 225, 255),  # doors, windows and curtain walls: glass
     "other": (160, 150, 180, 255),
 }
 #: Pipe colours by system, for a picture of one layout (MEP drawing conventions: water blue, drainage brown,

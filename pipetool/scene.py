@@ -13,7 +13,7 @@ from .errors import InputError
 from .fileio import dump_yaml, excerpt, flow, parse_yaml, read_bytes, write_atomic
 
 SCENE_FORMAT = "pipetool/scene-1"
-OBSTACLE_KINDS = ("column", "beam", "wall", "slab", "duct", "pipe", "equipment", "other")
+OBSTACLE_KINDS = ("column", "beam", "wall", "slab", "duct", "pipe", "equipment", "opening", "other")
 SUPPORT_FACES = ("floor", "ceiling")
 SUPPORT_KINDS = OBSTACLE_KINDS + SUPPORT_FACES
 """What a pipe may be fixed to: an obstacle kind, or a room face (`wall` also means the four side faces)."""
@@ -229,15 +229,28 @@ def _room_text(room: XYZ) -> str:
     return " x ".join(_dm(v) for v in room) + " m"
 
 
-def port_faces(p: XYZ, room: XYZ) -> list[tuple[int, int]]:
-    """Faces a point lies on, as (axis, side) with side 0 for the face at 0 and 1 for the far face."""
+#: A port this close inside a face of the room (metres) is on the face.
+FACE_IN_M = 0.001
+
+
+def port_faces(p: XYZ, room: XYZ, cell: float = 0.0) -> list[tuple[int, int]]:
+    """Faces a point lies on, as (axis, side) with side 0 for the face at 0 and 1 for the far face. Given the
+    cell, a point up to FACE_IN_M inside a face, or up to half a cell outside it, is on it: the pipe leaves
+    through that face's cell and runs on to the point itself (a port in a wall, a fixture's tail)."""
+    inside, outside = (FACE_IN_M, cell / 2 + _EPS) if cell else (_EPS, _EPS)
     faces = []
     for a in range(3):
-        if abs(p[a]) <= _EPS:
+        if -outside <= p[a] <= inside:
             faces.append((a, 0))
-        elif abs(p[a] - room[a]) <= _EPS:
+        elif room[a] - inside <= p[a] <= room[a] + outside:
             faces.append((a, 1))
     return faces
+
+
+def outside_room(p: XYZ, room: XYZ, cell: float) -> bool:
+    """Whether a port lies more than half a cell outside the room on some axis: no cell it could leave through
+    is within half a cell of it."""
+    return any(p[a] < -cell / 2 - _EPS or p[a] > room[a] + cell / 2 + _EPS for a in range(3))
 
 
 def point_cell(p: XYZ, cell: float, shape: tuple[int, int, int]) -> tuple[int, int, int]:
@@ -312,10 +325,11 @@ def _check(s: _SceneIn) -> list[str]:
             alone = _fit_problem(p.model_copy(update={"clearance": 0.0}), ports, s.cell, room, shape)
             problems.append(f"pipes[{n}].{'diameter' if alone else 'clearance'}: {fit}")
         for where, pt, dkey, given, is_start in ports:
-            if any(pt[a] < -_EPS or pt[a] > room[a] + _EPS for a in range(3)):
-                problems.append(f"{where}: {fmt_xyz(pt)} is outside the room ({_room_text(room)})")
+            if outside_room(pt, room, s.cell):
+                problems.append(f"{where}: {fmt_xyz(pt)} is outside the room ({_room_text(room)}) by more than half "
+                                f"a cell ({_dm(s.cell / 2)} m)")
                 continue
-            faces = port_faces(pt, room)
+            faces = port_faces(pt, room, s.cell)
             if len(faces) > 1:
                 names = " and ".join(f"{_AXIS[a]}={_fmt(0.0 if side == 0 else room[a])}" for a, side in faces)
                 problems.append(f"{where}: {fmt_xyz(pt)} lies on an edge of the room (faces {names}); "
@@ -417,9 +431,9 @@ def _fit_problem(p: _PipeIn, ports, cell: float, room: XYZ, shape) -> Optional[s
     head = f"{_fmt(p.diameter)} m with {_fmt(p.clearance)} m clearance does not fit the room at its"
     for where, pt, *_ in ports:
         key = where.split(".")[-1]
-        if any(not -_EPS <= pt[a] <= room[a] + _EPS for a in range(3)):
+        if outside_room(pt, room, cell):
             continue  # outside the room: its own error
-        faces = port_faces(pt, room)
+        faces = port_faces(pt, room, cell)
         ijk = point_cell(pt, cell, shape)
         for a in (a for a in range(3) if not (faces and faces[0][0] == a)):
             if k is None or k + 2 * g > shape[a]:

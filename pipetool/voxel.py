@@ -1,8 +1,12 @@
 """Triangle meshes to voxels, and voxels to axis-aligned boxes.
 
-A cell is solid when its centre lies inside a closed mesh, by the parity of the crossings of a vertical ray
-through the centre, the same rule (centre inside) by which the scene's boxes block cells. The greedy merge
-then covers the solid cells with boxes that block exactly those cells.
+A cell is solid when the element reaches into it: its centre lies inside the closed mesh (by the parity of the
+crossings of a vertical ray through the centre), or one of the mesh's triangles passes through the cell
+(a separating-axis test against the cell shrunk by TOUCH_TOL on every side, so that a face lying on a cell
+boundary blocks only the cells it bounds). A 24 mm pane or a 50 mm door leaf thus blocks every cell it
+passes through, and a pipe in a free cell never clips an element. The greedy merge then covers the solid
+cells with boxes that block exactly those cells (the scene's boxes block by centre, and these lie on cell
+boundaries).
 """
 
 from __future__ import annotations
@@ -71,13 +75,81 @@ def _fill(ij, z, nz, out):
         start = end
 
 
-def voxelize(triangles: np.ndarray, shape: tuple[int, int, int], origin, cell: float) -> np.ndarray:
-    """(nx, ny, nz) bool: the cells whose centres lie inside a closed triangle mesh. triangles: (m, 3, 3) xyz
-    in metres; origin: the grid's minimum corner in the same coordinates."""
+#: How far (metres) an element must reach into a cell to block it: less is float noise or a face drawn on the
+#: cell boundary, not an element in the cell.
+TOUCH_TOL_M = 0.001
+
+
+@numba.njit(cache=True)
+def _axis_apart(ax, ay, az, v0, v1, v2, h) -> bool:
+    """Whether the axis (ax, ay, az) separates the triangle (vertices relative to the cell's centre) from the
+    cube of half-size h about the origin."""
+    p0 = ax * v0[0] + ay * v0[1] + az * v0[2]
+    p1 = ax * v1[0] + ay * v1[1] + az * v1[2]
+    p2 = ax * v2[0] + ay * v2[1] + az * v2[2]
+    r = h * (abs(ax) + abs(ay) + abs(az))
+    return min(p0, p1, p2) > r or max(p0, p1, p2) < -r
+
+
+@numba.njit(cache=True)
+def _touched(tri, h, out):
+    """Mark every cell (unit cubes, grid units) that a triangle of tri (m, 3, 3) passes through, each cell
+    shrunk to half-size h about its centre: the separating-axis test of a triangle and a box (the box's three
+    axes, the triangle's normal, and the nine cross products of their edges)."""
+    nx, ny, nz = out.shape
+    v0 = np.empty(3)
+    v1 = np.empty(3)
+    v2 = np.empty(3)
+    for t in range(tri.shape[0]):
+        lo_i = max(int(np.floor(min(tri[t, 0, 0], tri[t, 1, 0], tri[t, 2, 0]))), 0)
+        hi_i = min(int(np.floor(max(tri[t, 0, 0], tri[t, 1, 0], tri[t, 2, 0]))), nx - 1)
+        lo_j = max(int(np.floor(min(tri[t, 0, 1], tri[t, 1, 1], tri[t, 2, 1]))), 0)
+        hi_j = min(int(np.floor(max(tri[t, 0, 1], tri[t, 1, 1], tri[t, 2, 1]))), ny - 1)
+        lo_k = max(int(np.floor(min(tri[t, 0, 2], tri[t, 1, 2], tri[t, 2, 2]))), 0)
+        hi_k = min(int(np.floor(max(tri[t, 0, 2], tri[t, 1, 2], tri[t, 2, 2]))), nz - 1)
+        e0 = tri[t, 1] - tri[t, 0]
+        e1 = tri[t, 2] - tri[t, 1]
+        e2 = tri[t, 0] - tri[t, 2]
+        nrm = np.cross(e0, e1)
+        for i in range(lo_i, hi_i + 1):
+            for j in range(lo_j, hi_j + 1):
+                for k in range(lo_k, hi_k + 1):
+                    if out[i, j, k]:
+                        continue
+                    c = (i + 0.5, j + 0.5, k + 0.5)
+                    for d in range(3):
+                        v0[d] = tri[t, 0, d] - c[d]
+                        v1[d] = tri[t, 1, d] - c[d]
+                        v2[d] = tri[t, 2, d] - c[d]
+                    # The box's axes: the triangle's extent against the shrunk cell.
+                    apart = False
+                    for d in range(3):
+                        if min(v0[d], v1[d], v2[d]) > h or max(v0[d], v1[d], v2[d]) < -h:
+                            apart = True
+                            break
+                    if apart or _axis_apart(nrm[0], nrm[1], nrm[2], v0, v1, v2, h):
+                        continue
+                    for e in (e0, e1, e2):  # the edges crossed with the x, y and z axes
+                        if (_axis_apart(0.0, -e[2], e[1], v0, v1, v2, h)
+                                or _axis_apart(e[2], 0.0, -e[0], v0, v1, v2, h)
+                                or _axis_apart(-e[1], e[0], 0.0, v0, v1, v2, h)):
+                            apart = True
+                            break
+                    if not apart:
+                        out[i, j, k] = True
+
+
+def voxelize(triangles: np.ndarray, shape: tuple[int, int, int], origin, cell: float,
+             touch: bool = True) -> np.ndarray:
+    """(nx, ny, nz) bool: the cells a closed triangle mesh reaches into (the module's rule), or with
+    touch=False only those whose centres lie inside it. triangles: (m, 3, 3) xyz in metres; origin: the
+    grid's minimum corner in the same coordinates."""
     out = np.zeros(shape, dtype=bool)
     if len(triangles) == 0:
         return out
     tri = (np.asarray(triangles, dtype=np.float64) - np.asarray(origin, dtype=np.float64)) / cell
+    if touch:
+        _touched(tri, 0.5 - TOUCH_TOL_M / cell, out)
     cap = max(1024, 8 * len(tri))
     while True:
         ij = np.empty(cap, dtype=np.int64)

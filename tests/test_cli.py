@@ -130,7 +130,7 @@ def test_bad_scene_is_one_line_no_traceback(cli, write_yaml):
     p = write_yaml(doc)
     r = cli("route", p)
     assert r.exit_code == 1
-    assert r.stderr == f"Error: {p}: pipes[0].end: (12.0, 4.0, 3.0) is outside the room (1.0 x 0.6 x 0.5 m)\n"
+    assert r.stderr == f"Error: {p}: pipes[0].end: (12.0, 4.0, 3.0) is outside the room (1.0 x 0.6 x 0.5 m) by more than half a cell (0.05 m)\n"
     r = cli("route", write_yaml("room: [1, 2\n", "bad.yaml"))
     assert r.exit_code == 1 and "line 2, column 1: malformed YAML" in r.stderr and "Traceback" not in r.output
 

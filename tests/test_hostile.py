@@ -165,7 +165,7 @@ def test_huge_coordinates_and_slopes_are_errors_not_overflows(cli, write_yaml):
     assert r.exit_code == 1
     assert r.stderr == (f"Error: {p}: obstacles[0]: box (0.0, 0.0, 0.0)-(1e+308, 0.1, 0.1) extends outside the room "
                         f"(1.0 x 0.6 x 0.5 m)\n"
-                        f"Error: {p}: pipes[0].end: (1.0, 1e+308, 0.25) is outside the room (1.0 x 0.6 x 0.5 m)\n")
+                        f"Error: {p}: pipes[0].end: (1.0, 1e+308, 0.25) is outside the room (1.0 x 0.6 x 0.5 m) by more than half a cell (0.05 m)\n")
     doc = tiny_scene()
     doc["pipes"][0].update(system="drainage", min_slope=1e-300)
     p = write_yaml(doc)

@@ -11,6 +11,8 @@ import pytest
 
 ifcopenshell = pytest.importorskip("ifcopenshell")
 import ifcopenshell.api  # noqa: E402
+import ifcopenshell.util.placement  # noqa: E402
+import ifcopenshell.util.system  # noqa: E402
 from ifcopenshell import geom  # noqa: E402
 
 from pipetool.grid import blocked_grid  # noqa: E402
@@ -65,7 +67,7 @@ def centre(f):
 def small_model(path: Path, schema: str = "IFC4") -> Path:
     """IFC4 (or IFC2X3) in millimetres: a storey at 0 and one at 3 m whose slab (3.0-3.2 m) closes the space;
     a beam along x, a wall at 45 degrees, two columns sharing their type's representation (mapped items) and
-    a 2 cm plate that covers no cell centre."""
+    a 2 cm plate that covers no cell centre (it still blocks the cells it passes through)."""
     import ifcopenshell.api.owner.settings as owner
 
     f = run(None, "project.create_file", version=schema)
@@ -155,25 +157,32 @@ def test_small_model_imports_exactly(small):
     assert scene.supports == ("column", "beam", "wall", "slab", "ceiling")  # pipes hang from the slab above
     # The space runs from the storey's floor to the underside of the slab above, over the storey's extent.
     assert scene.room[2] == pytest.approx(3.0)
-    assert dict(summary.elements) == {"IfcBeam": 1, "IfcWall": 1, "IfcColumn": 2}
+    assert dict(summary.elements) == {"IfcBeam": 1, "IfcWall": 1, "IfcColumn": 2, "IfcMember": 1}
     assert summary.voxel_error == 0 and summary.boxes == len(scene.obstacles)
-    assert (summary.outside, summary.thin) == (1, 1)  # the slab above; the plate thinner than a cell
+    assert (summary.outside, summary.thin) == (1, 0)  # the slab above; nothing inside blocks no cell
     b = blocked_grid(scene)
     origin = np.array(scene.ifc["origin"])
 
     def cell(xyz):
         return tuple(int(v) for v in np.floor((np.array(xyz) - origin) / 0.1))
 
-    # Both columns of the mapped type are there, 0.3 m square: 3 x 3 cells, full height.
+    # Both columns of the mapped type are there, 0.3 m square off the cell boundaries (0.87-1.17 m): every cell
+    # they reach into, 4 x 4 cells, full height, and not one more.
     for x, y in ((1.02, 1.02), (5.02, 3.02)):
         i, j, _ = cell((x, y, 0))
-        assert b[i - 1:i + 2, j - 1:j + 2, :].all()
-        assert not b[i + 2, j, 5] and not b[i, j - 2, 5]
-    # The beam along x: 0.2 m wide (y 1.92-2.12) and 0.4 m deep (z 2.42-2.82).
+        assert b[i - 2:i + 2, j - 2:j + 2, :].all()
+        assert not b[i + 2, j, 5] and not b[i - 3, j, 5] and not b[i, j - 3, 5]
+        assert j + 2 == b.shape[1] or not b[i, j + 2, 5]  # the second column ends the storey's extent
+    # The beam along x: 0.2 m wide (y 1.92-2.12) and 0.4 m deep (z 2.42-2.82): 3 x 5 cells along the room.
     _, j, k = cell((0, 2.02, 2.62))
-    assert b[:, j - 1:j + 1, k - 2:k + 2].all()  # 2 x 4 cells along the whole room
+    assert b[:, j - 1:j + 2, k - 2:k + 3].all()
     near = b[:25]  # x < 2.5 m, clear of the diagonal wall
-    assert not near[:, j, k + 2].any() and not near[:, j, k - 3].any() and not near[:, j + 1, k].any()
+    assert not near[:, j, k + 3].any() and not near[:, j, k - 3].any() and not near[:, j + 2, k].any()
+    assert not near[:, j - 2, k].any()
+    # The 2 cm plate (x 2-3 m, y 1.51-1.53 m, z 0-1 m) covers no cell centre, and blocks the one row of cells it
+    # passes through.
+    i, j, k = cell((2.5, 1.52, 0.5))
+    assert b[20:30, j, :10].all() and not b[20:30, j - 1, :10].any() and not b[20:30, j + 1, :10].any()
     # The diagonal wall blocks a thin band, not its bounding box.
     walls = [o for o in scene.obstacles if o.extra["ifc_class"] == "IfcWall"]
     wall = np.zeros_like(b)
@@ -310,15 +319,34 @@ def test_import_route_export_round_trip(schema, small, small2x3, tmp_path, cli, 
         assert own["System"] == {"a": "other", "b": "drainage"}[own["PipeId"]]
     for s in segs:
         assert pset(s, "Pset_PipeSegmentTypeCommon")["NominalDiameter"] == pytest.approx(100.0)
+    # The ports lie on cell boundaries, so each end is a short straight piece from its cell's centre, at a slant:
+    # the bends are the routes' own, right angles between the cells and the slants' angles at the ends.
+    def turns(pts):
+        d = np.diff(np.asarray(pts), axis=0)
+        d /= np.linalg.norm(d, axis=1)[:, None]
+        return [math.acos(float(np.clip(a @ b, -1, 1))) for a, b in zip(d[:-1], d[1:])]
+
+    if schema == "IFC4":
+        got_angles = sorted(pset(b, "Pset_PipeFittingTypeBend")["BendAngle"] for b in fittings)
+        assert got_angles == pytest.approx(sorted(a for r in lay.routes for a in turns(r.points)), abs=1e-9)
+        assert sum(abs(a - math.pi / 2) > 1e-9 for a in got_angles) == 4  # one slant at each end of each pipe
     for b in fittings:
         solid = b.Representation.Representations[0].Items[0]
         if schema == "IFC4":
             bend = pset(b, "Pset_PipeFittingTypeBend")
-            assert bend["BendAngle"] == pytest.approx(math.pi / 2)
             if solid.is_a("IfcRevolvedAreaSolid"):  # 1.5 x the diameter, or down to 1 x where the runs are short
                 assert 100.0 - 1e-6 <= bend["BendRadius"] <= 150.0 + 1e-6
                 assert bend["BendRadius"] == pytest.approx(solid.Axis.Location.Coordinates[0])
     assert back["joints"] == []  # connected ports coincide, and each piece's ports are at its solid's ends
+    # Each pipe ends exactly where it was asked, in the model's millimetres: its first and last ports.
+    for pid, want in (("a", ([0.0, 3500.0, 2500.0], [6000.0, 500.0, 2500.0])),
+                      ("b", ([2500.0, 0.0, 1500.0], [2000.0, 4000.0, 500.0]))):
+        own = [e for e in list(segs) + list(fittings) if e.Name.split()[0] == pid]
+        loose = [ifcopenshell.util.placement.get_local_placement(p.ObjectPlacement)[:3, 3] for e in own
+                 for p in ifcopenshell.util.system.get_ports(e) if not (p.ConnectedTo or p.ConnectedFrom)]
+        assert len(loose) == 2
+        for point in want:
+            assert min(np.linalg.norm(q - point) for q in loose) < 1e-3, (pid, point)  # under a micrometre
     verts, on_arcs = triangulate(f, list(segs) + list(fittings), 1000.0)
     assert on_arcs == back["swept"]
     # The geometry sits where the routes are: in world metres the pieces' extent is the routes' extent, widened

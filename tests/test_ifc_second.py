@@ -19,6 +19,8 @@ import pytest
 
 ifcopenshell = pytest.importorskip("ifcopenshell")
 import ifcopenshell.api  # noqa: E402
+import ifcopenshell.util.placement  # noqa: E402
+import ifcopenshell.util.system  # noqa: E402
 
 from conftest import Run  # noqa: E402
 from test_ifc import IDS, ids_failures, placed as placed_at, run, schema_problems, triangulate  # noqa: E402
@@ -41,7 +43,8 @@ def house_model(path: Path) -> Path:
     3 m. An 8 x 6 m plan of 0.2 m walls, 3 m high: south (y 0-0.2) and north (y 5.8-6.0) of one 8 m wall
     type, west (x 0-0.2), east (x 7.8-8.0) and an inner wall (x 3.9-4.1) of one 5.6 m type. A door opening,
     y 2.5-3.5 and z 0-2.1, in the inner wall, filled by an IfcDoor; a window opening, x 1.5-2.7 and z 0.9-2.1,
-    in the south wall, filled by an IfcWindow. Two 0.4 m columns of one type, at (2.0, 4.5) and (6.0, 1.5).
+    in the south wall, filled by an IfcWindow; a service penetration (an opening with no filling), y 4.4-4.8 and
+    z 2.3-2.7, in the inner wall. Two 0.4 m columns of one type, at (2.0, 4.5) and (6.0, 1.5).
     Two slabs of one 0.2 m type: the ground floor (z -0.2-0) and the first floor (z 3.0-3.2), which closes
     the ground storey's space. Every wall, column and slab body is its type's mapped representation; every
     face lies on a 0.1 m cell boundary."""
@@ -109,17 +112,23 @@ def house_model(path: Path) -> Path:
 
     filled_opening(inner, "IfcDoor", "door", 1.0, 2.1, (4.2, 2.5, 0), math.pi / 2, (4.025, 2.5, 0))
     filled_opening(south, "IfcWindow", "window", 1.2, 1.2, (1.5, -0.1, 0.9), 0.0, (1.5, 0.075, 0.9))
+    sleeve = run(f, "root.create_entity", ifc_class="IfcOpeningElement", name="sleeve")  # a service penetration
+    run(f, "geometry.assign_representation", product=sleeve, representation=wall_box(0.4, 0.4, 0.4))
+    placed(f, sleeve, (4.2, 4.4, 2.3), math.pi / 2)
+    run(f, "feature.add_feature", feature=sleeve, element=inner)
     f.write(str(path))
     return path
 
 
 def expected_blocked() -> np.ndarray:
-    """The house's cells (80 x 60 x 30 of 0.1 m): the walls less their openings, and the columns."""
+    """The house's cells (80 x 60 x 30 of 0.1 m): the walls less the sleeve, the door's and the window's whole
+    openings (0.4 m thick, 0.1 m proud of the walls), and the columns."""
     b = np.zeros((80, 60, 30), dtype=bool)
     b[:, 0:2] = b[:, 58:60] = True          # south, north
     b[0:2] = b[78:80] = b[39:41] = True     # west, east, inner
-    b[39:41, 25:35, 0:21] = False           # the door: y 2.5-3.5, z 0-2.1
-    b[15:27, 0:2, 9:21] = False             # the window: x 1.5-2.7, z 0.9-2.1
+    b[38:42, 25:35, 0:21] = True            # the door's opening: x 3.8-4.2, y 2.5-3.5, z 0-2.1
+    b[15:27, 0:3, 9:21] = True              # the window's: x 1.5-2.7, y to 0.3 (from -0.1), z 0.9-2.1
+    b[39:41, 44:48, 23:27] = False          # the sleeve: y 4.4-4.8, z 2.3-2.7
     b[18:22, 43:47] = b[58:62, 13:17] = True  # the columns
     return b
 
@@ -129,10 +138,11 @@ def model_mm(xyz) -> list[float]:
     return [round(float(v + o) * 1000.0, 6) for v, o in zip(xyz, OFFSET)]
 
 
-PIPES = [  # house metres, on cell centres
-    {"id": "door", "start": (1.05, 1.05, 2.55), "end": (6.95, 4.95, 2.55), "diameter": 0.1},  # west room to east
-    {"id": "drain", "start": (0.55, 4.95, 2.05), "end": (3.45, 0.55, 0.55), "diameter": 0.1, "system": "drainage"},
-    {"id": "heat", "start": (4.55, 0.55, 2.75), "end": (7.45, 5.45, 0.35), "diameter": 0.2, "system": "heating"},
+PIPES = [  # house metres, off the cell centres (the cells are 0.1 m from the house's corner)
+    {"id": "across", "start": (1.032, 1.071, 2.513), "end": (6.968, 4.917, 2.586), "diameter": 0.1},  # west to east
+    {"id": "drain", "start": (0.537, 4.962, 2.041), "end": (3.428, 0.573, 0.519), "diameter": 0.1,
+     "system": "drainage"},
+    {"id": "heat", "start": (4.561, 0.544, 2.733), "end": (7.437, 5.462, 0.381), "diameter": 0.2, "system": "heating"},
 ]
 
 
@@ -190,7 +200,8 @@ def test_list_and_unnamed_storeys_by_index_or_global_id(house, cli, tmp_path):
         out = tmp_path / "s.yaml"
         r = cli("import", house["path"], "--storey", key, "--out", out)
         assert r.exit_code == 0, r.stderr
-        assert "5 IfcWall, 2 IfcColumn (2 outside the routing space, 0 inside" in r.stderr  # the two slabs
+        assert ("5 IfcWall, 2 IfcColumn, 1 IfcDoor, 1 IfcWindow (2 outside the routing space: 2 IfcSlab; 0 inside "
+                "it that reach into no cell)") in r.stderr
         assert "grid 80 x 60 x 30" in r.stderr and "voxel error 0" in r.stderr
         texts.append(out.read_text())
     assert texts[0] == texts[1]
@@ -210,33 +221,34 @@ def test_walls_with_openings_and_mapped_columns_are_where_the_model_has_them(hou
     assert b.shape == want.shape
     wrong = np.argwhere(b != want)
     assert len(wrong) == 0, f"{len(wrong)} cells differ, e.g. {wrong[:5].tolist()}"
-    # So, in particular: the door's cells are free and the wall beside and above it is not.
-    assert not b[39:41, 25:35, 0:21].any() and b[39:41, 24].all() and b[39:41, 35].all()
-    assert b[39:41, 25:35, 21:].all()
+    # So, in particular: the doorway is blocked through the wall and 0.1 m either side, the sleeve is open.
+    assert b[38:42, 25:35, 0:21].all() and not b[37, 25:35].any() and not b[42, 25:35].any()
+    assert not b[39:41, 44:48, 23:27].any() and b[39:41, 44:48, 22].all() and b[39:41, 44:48, 27].all()
     f = ifcopenshell.open(str(house["path"]))
     by_class = {}
     for o in scene.obstacles:
         by_class.setdefault(o.extra["ifc_class"], set()).add(o.extra["global_id"])
-    assert by_class == {"IfcWall": {w.GlobalId for w in f.by_type("IfcWall")},
-                        "IfcColumn": {c.GlobalId for c in f.by_type("IfcColumn")}}
+    assert by_class == {c: {el.GlobalId for el in f.by_type(c)} for c in ("IfcWall", "IfcColumn", "IfcDoor",
+                                                                          "IfcWindow")}
+    assert {o.kind for o in scene.obstacles if o.extra["ifc_class"] in ("IfcDoor", "IfcWindow")} == {"opening"}
     inner = next(w.GlobalId for w in f.by_type("IfcWall") if w.Name == "inner")
-    assert sum(o.extra["global_id"] == inner for o in scene.obstacles) >= 3  # the door splits it
+    assert sum(o.extra["global_id"] == inner for o in scene.obstacles) >= 3  # the door and the sleeve split it
 
 
-def test_pipes_route_through_the_door(routed):
+def test_pipes_cross_the_inner_wall_at_the_sleeve_not_the_door(routed):
     scene_path, lay_path = routed
     scene = load_scene(scene_path)
-    assert scene.pipes[0].start == (1.05, 1.05, 2.55)  # the ports came in model millimetres
+    assert scene.pipes[0].start == (1.032, 1.071, 2.513)  # the ports came in model millimetres, kept exactly
     lay = load_layout(lay_path)
     assert [r.status for r in lay.routes] == ["routed"] * 3
     b = blocked_grid(scene)
     for r in lay.routes:
         assert not b[tuple(np.asarray(r.cells).T)].any(), r.pipe  # no cell of a route in a wall or column
-    door = np.asarray(next(r for r in lay.routes if r.pipe == "door").cells)
-    through = door[np.isin(door[:, 0], (39, 40))]
-    # From 2.55 m up in the west room it has to come down under the lintel (2.1 m) to reach the east room.
-    assert len(through) > 0 and (through[:, 1] >= 25).all() and (through[:, 1] <= 34).all()
-    assert (through[:, 2] <= 20).all() and door[:, 2].max() > 20
+    across = np.asarray(next(r for r in lay.routes if r.pipe == "across").cells)
+    through = across[np.isin(across[:, 0], (39, 40))]
+    # The door is closed to pipes: the one way from the west room to the east room is the sleeve.
+    assert len(through) > 0 and (through[:, 1] >= 44).all() and (through[:, 1] <= 47).all()
+    assert (through[:, 2] >= 23).all() and (through[:, 2] <= 26).all()
 
 
 def test_export_into_the_house_and_alone(house, routed, cli, tmp_path):
@@ -260,13 +272,45 @@ def test_export_into_the_house_and_alone(house, routed, cli, tmp_path):
         f = ifcopenshell.open(str(out))
         _, on_arcs = triangulate(f, f.by_type("IfcPipeSegment") + f.by_type("IfcPipeFitting"), 1000.0 if into else 1.0)
         assert on_arcs == back["swept"] > 0
+        # Each pipe's two loose ports are where it was asked, off the grid, to a micrometre.
+        scale = 1000.0 if into else 1.0
+        for p in PIPES:
+            own = [e for e in f.by_type("IfcPipeSegment") + f.by_type("IfcPipeFitting") if e.Name.split()[0] == p["id"]]
+            loose = [ifcopenshell.util.placement.get_local_placement(q.ObjectPlacement)[:3, 3] / scale for e in own
+                     for q in ifcopenshell.util.system.get_ports(e) if not (q.ConnectedTo or q.ConnectedFrom)]
+            for end in (p["start"], p["end"]):
+                at = np.asarray(end) + OFFSET  # both files are in model coordinates
+                assert min(np.linalg.norm(q - at) for q in loose) < 1e-6, (p["id"], end)
     assert hashlib.sha256(house["path"].read_bytes()).hexdigest() == before
     # --into keeps the house and puts the pipes in the unnamed ground storey, found by its GlobalId.
     f = ifcopenshell.open(str(tmp_path / "into.ifc"))
     assert [len(f.by_type(c)) for c in ("IfcWall", "IfcColumn", "IfcSlab", "IfcOpeningElement", "IfcDoor",
-                                        "IfcWindow")] == [5, 2, 2, 2, 1, 1]
+                                        "IfcWindow")] == [5, 2, 2, 3, 1, 1]
     pieces = f.by_type("IfcPipeSegment") + f.by_type("IfcPipeFitting")
     assert {p.ContainedInStructure[0].RelatingStructure.GlobalId for p in pieces} == {house["ground"]}
+
+
+def test_the_glb_runs_each_pipe_to_its_ports_exactly(routed, cli, tmp_path):
+    """The GLB (and so the HTML view and the PNG, drawn from the same model) ends each pipe on the point it
+    was asked at: the end cap's rim lies a radius from it, square to the last piece."""
+    trimesh = pytest.importorskip("trimesh")
+    _, lay_path = routed
+    out = tmp_path / "house.glb"
+    assert cli("render", lay_path, "--out", out).exit_code == 0
+    glb = trimesh.load(out, force="scene")
+    lay = load_layout(lay_path)
+    for p in PIPES:
+        (name,) = [n for n in glb.graph.nodes_geometry if n.endswith(f"_{p['id']}") and n.startswith("pipe_")]
+        transform, geom = glb.graph[name]
+        v = trimesh.transform_points(glb.geometry[geom].vertices, transform)
+        verts = np.column_stack([v[:, 0], -v[:, 2], v[:, 1]])  # glTF's Y-up back to the scene's Z-up
+        pts = np.asarray(next(r for r in lay.routes if r.pipe == p["id"]).points)
+        assert np.allclose(pts[0], p["start"], atol=1e-6) and np.allclose(pts[-1], p["end"], atol=1e-6)
+        radius = p["diameter"] / 2
+        for end, inner in ((pts[0], pts[1]), (pts[-1], pts[-2])):
+            axis = (end - inner) / np.linalg.norm(end - inner)
+            rim = verts[np.abs(np.linalg.norm(verts - end, axis=1) - radius) < 1e-5]
+            assert len(rim) >= 8 and np.abs((rim - end) @ axis).max() < 1e-5, p["id"]
 
 
 def test_render_the_house(routed, cli, tmp_path):

@@ -56,7 +56,8 @@ def files(tmp_path_factory) -> dict:
     assert r.exit_code == 3, r.output  # g1 fails
     for out in ("view.html", "view.glb"):
         r = cli("render", d / "room.layout.yaml", "--out", d / out)
-        assert r.exit_code == 0, r.output
+        assert r.exit_code == 3 and "pipe g1: failed (not drawn)" in r.stderr, r.output  # written all the same
+        assert (d / out).stat().st_size > 0
     r = cli("score", d / "room.layout.yaml", "--json")
     assert r.exit_code == 0, r.output
     return {"dir": d, "html": d / "view.html", "glb": d / "view.glb", "layout": d / "room.layout.yaml",
@@ -112,7 +113,7 @@ def test_a_view_over_its_cap_is_not_written_and_says_what_to_do(files, tmp_path)
 
 def test_simplify_makes_a_smaller_model(files, tmp_path):
     r = Run()("render", files["layout"], "--out", tmp_path / "s.html", "--simplify")
-    assert r.exit_code == 0, r.output
+    assert r.exit_code == 3, r.output  # g1 failed: listed, the file written
     full, simple = (_embedded(p.read_text())[1] for p in (files["html"], tmp_path / "s.html"))
     assert len(simple) < 0.6 * len(full)
 
@@ -350,7 +351,7 @@ def test_names_that_look_like_markup_stay_text(browser, files):
     assert cli("route", d / "hostile.yaml", "--out", d / "hostile.layout.yaml").exit_code == 3
     title = "</title><script>alert(2)</script>"
     r = cli("render", d / "hostile.layout.yaml", "--out", d / "hostile.html", "--title", title, "--view", "top")
-    assert r.exit_code == 0, r.output
+    assert r.exit_code == 3, r.output  # g1 failed: listed, the file written
     pg = _page(browser, d / "hostile.html")
     try:
         assert pg.evaluate("pipetoolViewer.view") == "top"  # --view picks the first view
@@ -372,10 +373,10 @@ def test_overlaid_layouts_have_a_toggle_each_and_the_first_is_picked_where_they_
     assert cli("route", d / "room.yaml", "--method", "dijkstra", "--weights", "length+elbow",
                "--out", d / "dij.layout.yaml").exit_code == 3
     r = cli("render", files["layout"], d / "dij.layout.yaml", "--out", d / "two.html")
-    assert r.exit_code == 0, r.output
+    assert r.exit_code == 3, r.output  # g1 failed: listed, the file written
     # One layout given twice: the same routes, two layouts of one label made distinct.
     r = cli("render", files["layout"], files["layout"], "--out", d / "twice.html", "--view", "top")
-    assert r.exit_code == 0, r.output
+    assert r.exit_code == 3, r.output  # g1 failed: listed, the file written
     pg = _page(browser, d / "two.html")
     try:
         legend = [t.strip() for t in pg.locator("#legend label:has(input[data-key^='layout:'])").all_text_contents()]

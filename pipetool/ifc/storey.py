@@ -23,17 +23,19 @@ from .model import _peak_mib, open_model
 
 #: The IFC classes imported as obstacles by default (subclasses included); a schema lacking one skips it.
 DEFAULT_CLASSES = ("IfcColumn", "IfcBeam", "IfcWall", "IfcSlab", "IfcMember", "IfcStair", "IfcStairFlight",
-                   "IfcRailing", "IfcDuctSegment", "IfcDuctFitting", "IfcPipeSegment", "IfcPipeFitting",
-                   "IfcFlowSegment", "IfcFlowFitting")
+                   "IfcRailing", "IfcDoor", "IfcWindow", "IfcPlate", "IfcCurtainWall", "IfcDuctSegment",
+                   "IfcDuctFitting", "IfcPipeSegment", "IfcPipeFitting", "IfcFlowSegment", "IfcFlowFitting")
+#: Elements that block the whole opening they fill (IfcRelFillsElement), through the wall, besides their own
+#: body: no pipe runs through a doorway or a window's reveal.
+OPENING_FILLERS = ("IfcDoor", "IfcWindow")
 _KIND = {"IfcColumn": "column", "IfcBeam": "beam", "IfcWall": "wall", "IfcWallStandardCase": "wall",
-         "IfcSlab": "slab", "IfcDuctSegment": "duct", "IfcDuctFitting": "duct", "IfcPipeSegment": "pipe",
+         "IfcSlab": "slab", "IfcDoor": "opening", "IfcWindow": "opening", "IfcCurtainWall": "opening",
+         "IfcDuctSegment": "duct", "IfcDuctFitting": "duct", "IfcPipeSegment": "pipe",
          "IfcPipeFitting": "pipe", "IfcFlowSegment": "pipe", "IfcFlowFitting": "pipe"}
 IMPORT_SUPPORTS = ("column", "beam", "wall", "slab", "ceiling")
 """What an imported storey's pipes may be fixed to: in a real storey they hang from the slab above (the
 routing space's ceiling is its underside), besides running along walls, columns and beams."""
 _EPS = 1e-6
-#: Imported ports this close to a face of the routing space (metres) are put on it.
-SNAP_M = 0.001
 #: Bounds on --height and --region (metres): beyond them the cell counts overflow long before memory runs out.
 MAX_HEIGHT_M = 1000.0
 MAX_COORD_M = 1e7
@@ -45,9 +47,10 @@ class ImportSummary:
     """Elements voxelized, by IFC class (those with cells in the routing space)."""
     outside: int = 0
     """Elements of the imported classes outside the routing space."""
+    outside_by_class: Counter = field(default_factory=Counter)
     thin: int = 0
-    """Elements inside it that cover no cell centre: thinner than a cell there."""
-    """Elements of the classes with no geometry inside the routing space."""
+    """Elements inside its bounds that reach into no cell by TOUCH_TOL_M (voxel.py)."""
+    thin_by_class: Counter = field(default_factory=Counter)
     shape: tuple[int, int, int] = (0, 0, 0)
     boxes: int = 0
     voxel_error: int = 0
@@ -131,7 +134,9 @@ def check_classes(model, classes: Sequence[str], path: str) -> None:
 
 
 def _shapes(model, classes: Sequence[str], progress: Optional[Callable[[int, int], None]] = None):
-    """(element, (m, 3, 3) triangles in metres, world coordinates) for every element of the classes."""
+    """(element, (m, 3, 3) triangles in metres, world coordinates, whether it is an opening) for every element of
+    the classes: one closed mesh each, and for a door or window a second one, the opening it fills
+    (OPENING_FILLERS), which blocks cells but does not widen the storey's extent."""
     import ifcopenshell.geom
 
     elements = []
@@ -143,9 +148,14 @@ def _shapes(model, classes: Sequence[str], progress: Optional[Callable[[int, int
     elements = list({e.id(): e for e in elements}.values())
     if not elements:
         return
+    filled = {}  # opening element id -> the door or window that fills it
+    for el in elements:
+        if any(el.is_a(c) for c in OPENING_FILLERS):
+            for rel in getattr(el, "FillsVoids", None) or ():
+                filled[rel.RelatingOpeningElement.id()] = el
     settings = ifcopenshell.geom.settings()
     settings.set("use-world-coords", True)
-    it = ifcopenshell.geom.iterator(settings, model, 1, include=elements)
+    it = ifcopenshell.geom.iterator(settings, model, 1, include=elements + [model.by_id(i) for i in filled])
     if not it.initialize():
         return
     done = 0
@@ -155,8 +165,8 @@ def _shapes(model, classes: Sequence[str], progress: Optional[Callable[[int, int
         faces = np.asarray(shape.geometry.faces, dtype=np.int64).reshape(-1, 3)
         done += 1
         if progress:
-            progress(done, len(elements))
-        yield model.by_id(shape.id), verts[faces]
+            progress(done, len(elements) + len(filled))
+        yield filled.get(shape.id) or model.by_id(shape.id), verts[faces], shape.id in filled
         if not it.next():
             break
 
@@ -225,7 +235,7 @@ def import_storey(model_path, storey_name: str, *, cell: float = DEFAULT_CELL, r
     shape, origin, room = _space(plan, z0, top, cell, path)
     summary = ImportSummary(shape=shape)
     obstacles, union = _obstacles(shapes, shape, origin, room, cell, summary)
-    pipe_docs = _place_pipes(pipes, coords, scale, origin, room, cell)
+    pipe_docs = _place_pipes(pipes, coords, scale, origin)
     meta = {"file": os.path.basename(path), "storey": storey_name, "storey_id": storey.GlobalId,
             "schema": model.schema, "unit_scale": scale,
             "origin": [round(float(v), 6) + 0.0 for v in origin], "boxes": len(obstacles), "voxel_error": 0}
@@ -251,7 +261,7 @@ def _plan(region: Optional[Sequence[float]], shapes: list, storey, path: str) ->
             raise InputError("--region", f"{region}: expected coordinates within {MAX_COORD_M:,.0f} m of the "
                                          f"model's origin")
         return x0, y0, x1, y1
-    own = [tri for el, tri in shapes if (c := _container(el)) is not None and c.id() == storey.id()]
+    own = [tri for el, tri, hole in shapes if not hole and (c := _container(el)) is not None and c.id() == storey.id()]
     if not own:
         raise InputError(path, f"--storey: {storey.Name or storey.GlobalId!r} contains no elements of the imported "
                                f"classes; give --region")
@@ -270,7 +280,7 @@ def _top(model, scale: float, storey, shapes: list, plan, path: str) -> float:
     limit = above[0] + _EPS if above else math.inf
     upper = {s.id() for s in storeys if _storey_z(model, s, scale) > z0 + 0.5}
     undersides = []
-    for el, tri in shapes:
+    for el, tri, _ in shapes:
         c = _container(el)
         if not el.is_a("IfcSlab") or c is None or c.id() not in upper:
             continue
@@ -311,18 +321,25 @@ def _obstacles(shapes: list, shape, origin: np.ndarray, room, cell: float, summa
     obstacles: list[Obstacle] = []
     union = np.zeros(shape, dtype=bool)
     hi_corner = origin + np.array(room)
-    for el, tri in shapes:
-        p = tri.reshape(-1, 3)
+    meshes: dict[int, tuple] = {}  # per element, in file order: (element, its closed meshes)
+    for el, tri, _ in shapes:
+        meshes.setdefault(el.id(), (el, []))[1].append(tri)
+    for el, tris in meshes.values():
+        p = np.concatenate(tris).reshape(-1, 3)
         lo, hi = p.min(axis=0), p.max(axis=0)
         # Touching a face of the space (to float noise: a storey at -1.8e-12 mm over its floor slab) is outside.
         if (lo >= hi_corner - _EPS).any() or (hi <= origin + _EPS).any():
             summary.outside += 1
+            summary.outside_by_class[el.is_a()] += 1
             continue
         a = np.clip(np.floor((lo - origin) / cell).astype(int) - 1, 0, shape)
         b = np.clip(np.ceil((hi - origin) / cell).astype(int) + 1, 0, shape)
-        sub = voxelize(tri, tuple(int(v) for v in b - a), origin + a * cell, cell)
+        sub = np.zeros(tuple(int(v) for v in b - a), dtype=bool)
+        for tri in tris:  # each mesh on its own: the crossings' parity holds within one closed mesh
+            sub |= voxelize(tri, sub.shape, origin + a * cell, cell)
         if not sub.any():
             summary.thin += 1
+            summary.thin_by_class[el.is_a()] += 1
             continue
         union[a[0]:b[0], a[1]:b[1], a[2]:b[2]] |= sub
         cls = el.is_a()
@@ -338,15 +355,17 @@ def _obstacles(shapes: list, shape, origin: np.ndarray, room, cell: float, summa
     return obstacles, union
 
 
-def _place_pipes(pipes: Sequence[dict], coords: str, scale: float, origin: np.ndarray, room, cell: float) -> list:
-    """The pipes' points in scene metres (from model units with coords="model"), each within SNAP_M inside the room
-    or half a cell outside it moved onto the face; anything malformed is left for the scene's validation."""
+def _place_pipes(pipes: Sequence[dict], coords: str, scale: float, origin: np.ndarray) -> list:
+    """The pipes' points in scene metres (from model units with coords="model"), exactly where they were asked:
+    a port up to 1 mm inside a face of the routing space or half a cell outside it is a port on that face
+    (scene.port_faces), and every output runs the pipe to the point itself. Anything malformed is left for the
+    scene's validation."""
     def place(v):
         if not (isinstance(v, (list, tuple)) and len(v) == 3 and
                 all(isinstance(x, (int, float)) and not isinstance(x, bool) for x in v)):
             return v
         xyz = [float(x) * scale - o for x, o in zip(v, origin)] if coords == "model" else [float(x) for x in v]
-        return [round(_snap(x, r, cell), 6) for x, r in zip(xyz, room)]
+        return [round(x, 6) + 0.0 for x in xyz]
 
     docs = []
     for p in pipes:
@@ -359,14 +378,6 @@ def _place_pipes(pipes: Sequence[dict], coords: str, scale: float, origin: np.nd
                 d[key] = [place(v) for v in d[key]]
         docs.append(d)
     return docs
-
-
-def _snap(x: float, r: float, cell: float) -> float:
-    if -cell / 2 < x < SNAP_M:
-        return 0.0
-    if r - SNAP_M < x < r + cell / 2:
-        return r
-    return x
 
 
 def _container(el):
