@@ -488,13 +488,67 @@ def _narrow_indices(doc: dict, data: bytes) -> bytes:
     return bytes(out)
 
 
+def srgb_to_linear(v: float) -> float:
+    """An sRGB channel (0-1) as the linear value glTF's baseColorFactor holds."""
+    return v / 12.92 if v <= 0.04045 else ((v + 0.055) / 1.055) ** 2.4
+
+
+def _material_name(info: dict) -> str:
+    """What a node's material is called in the GLB: per system (or layout) for pipes, per kind for obstacles."""
+    group = info.get("group", "other")
+    if group == "pipe":
+        return f"pipe {info['system']}" if info.get("layout_rgba") is None else f"pipe layout {info['layout'] + 1}"
+    if group == "obstacle":
+        return f"obstacle {info.get('kind', 'other')}"
+    if group == "port":
+        return f"port {info.get('end', '')}".strip()
+    return {"room": "room wall"}.get(group, group)
+
+
+def with_materials(model):
+    """A copy of the model whose meshes carry glTF materials instead of colours: one per system (or overlaid
+    layout) and obstacle kind, a linear base colour (the PNG's sRGB colour converted), metallic 0 and rough,
+    blended where translucent (the room's walls, overlaid layouts). Any glTF viewer then shows what the PNG
+    shows; COLOR_0, sRGB bytes that glTF defines as linear, is not written. Returns (scene, {material name:
+    linear RGBA}), the exact factors (trimesh rounds them to 8 bits)."""
+    import trimesh
+    from trimesh.visual.material import PBRMaterial
+
+    nodes = model.metadata.get("nodes", {})
+    layout_rgba = model.metadata.get("layout_rgba") or []
+    out = trimesh.Scene()
+    out.metadata.update(model.metadata)
+    mats: dict[tuple, PBRMaterial] = {}
+    factors: dict[str, list[float]] = {}
+    for name in model.graph.nodes_geometry:
+        transform, geom_name = model.graph[name]
+        geom = model.geometry[geom_name]
+        info = dict(nodes.get(name) or {"group": "other", "rgba": [int(v) for v in geom.visual.face_colors[0]]})
+        if info.get("group") == "pipe":
+            info["layout_rgba"] = layout_rgba[info.get("layout", 0)] if layout_rgba else None
+        rgba = tuple(int(v) for v in info["rgba"])
+        key = (_material_name(info), rgba)
+        if key not in mats:
+            label = key[0] if key[0] not in factors else f"{key[0]} {len(factors) + 1}"
+            factor = [srgb_to_linear(c / 255) for c in rgba[:3]] + [rgba[3] / 255]
+            blend = rgba[3] < 255
+            mats[key] = PBRMaterial(name=label, baseColorFactor=factor, metallicFactor=0.0, roughnessFactor=0.8,
+                                    alphaMode="BLEND" if blend else "OPAQUE", doubleSided=False)  # closed meshes
+            factors[label] = factor
+        mesh = geom.copy()
+        mesh.visual = trimesh.visual.TextureVisuals(material=mats[key])
+        out.add_geometry(mesh, node_name=name, geom_name=geom_name, transform=transform)
+    return out, factors
+
+
 def glb_bytes(model) -> bytes:
-    """The model as GLB (trimesh's export), made Y-up with a root node, with every vertex and index
-    bufferView's `target` set, which glTF viewers and the Khronos validator expect, and with 16-bit indices
-    wherever they suffice."""
+    """The model as GLB (trimesh's export of with_materials), made Y-up with a root node, with every vertex and
+    index bufferView's `target` set, which glTF viewers and the Khronos validator expect, and with 16-bit
+    indices wherever they suffice."""
     import json
     import struct
 
+    model, factors = with_materials(model)
     data = model.export(file_type="glb")
     magic, version, _ = struct.unpack_from("<III", data, 0)
     n, kind = struct.unpack_from("<II", data, 12)
@@ -519,6 +573,9 @@ def glb_bytes(model) -> bytes:
     for view, kinds in targets.items():
         if len(kinds) == 1:  # a view holding both kinds (trimesh never writes one) keeps no target
             doc["bufferViews"][view]["target"] = kinds.pop()
+    for m in doc.get("materials", []):  # the exact linear factors, not trimesh's 8-bit ones
+        if m.get("name") in factors:
+            m.setdefault("pbrMetallicRoughness", {})["baseColorFactor"] = [round(v, 6) for v in factors[m["name"]]]
     scene = doc["scenes"][doc.get("scene", 0)]
     doc.setdefault("nodes", []).append({"name": "pipetool (Z-up to Y-up)", "rotation": Z_UP_TO_Y_UP,
                                         "children": scene.get("nodes", [])})

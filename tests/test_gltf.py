@@ -78,3 +78,82 @@ def test_khronos_validator_finds_nothing(glb):
     assert r.returncode == 0, r.stderr
     report = json.loads(r.stdout)
     assert (report["errors"], report["warnings"], report["infos"], report["hints"]) == (0, 0, 0, 0), report["messages"]
+
+
+PLAIN_PAGE = """<!doctype html><html><body style="margin:0;background:#fff">
+<canvas id="c" width="480" height="360"></canvas>
+<script>{bundle}</script>
+<script>
+// A plain three.js scene: GLTFLoader, one ambient light, an orthographic camera. None of pipetool's viewer.
+const {{ THREE, GLTFLoader }} = globalThis.PIPETOOL_THREE;
+const bytes = Uint8Array.from(atob("{glb}"), (c) => c.charCodeAt(0));
+const renderer = new THREE.WebGLRenderer({{ canvas: document.getElementById("c"), preserveDrawingBuffer: true }});
+renderer.setClearColor(0xffffff);
+const scene = new THREE.Scene();
+scene.add(new THREE.AmbientLight(0xffffff, Math.PI));  // irradiance pi: a Lambertian surface shows its base colour
+new GLTFLoader().parse(bytes.buffer, "", (gltf) => {{
+  scene.add(gltf.scene);
+  const box = new THREE.Box3().setFromObject(gltf.scene);
+  const c = box.getCenter(new THREE.Vector3()), s = box.getSize(new THREE.Vector3());
+  const view = "{view}";
+  const w = (view === "top" ? s.x : s.x) * 0.55, h = (view === "top" ? s.z : s.y) * 0.55;
+  const cam = new THREE.OrthographicCamera(-w, w, h, -h, 0.01, 1000);
+  if (view === "top") {{ cam.position.set(c.x, box.max.y + 10, c.z); cam.up.set(0, 0, -1); }}
+  else {{ cam.position.set(c.x, c.y, box.max.z + 10); }}  // the front: from the scene's -y side
+  cam.lookAt(c);
+  renderer.render(scene, cam);
+  document.documentElement.dataset.ready = "1";
+}}, (e) => {{ document.documentElement.dataset.error = String(e); }});
+</script></body></html>"""
+
+
+def test_a_plain_three_js_page_shows_the_glb_in_the_legend_colours(cli, write_yaml, tmp_path):
+    """GLTFLoader and an ambient light, nothing of ours: each pipe shows in its system's colour (the PNG's and
+    the legend's), not the tan of sRGB bytes read as linear nor the black of a metallic default; from the front
+    the pipes show through the room's translucent wall."""
+    import base64
+    import io
+
+    from test_viewer import _chromium
+
+    exe = _chromium()
+    sync_playwright = pytest.importorskip("playwright.sync_api").sync_playwright
+    from PIL import Image
+
+    from pipetool.render import SYSTEM_COLOURS, WALL_COLOUR
+
+    pipes = [{"id": s, "start": [0.0, y, z], "end": [3.0, y, z], "system": s}
+             for s, y, z in (("water", 0.45, 0.25), ("heating", 1.05, 0.55), ("gas", 1.55, 0.85))]
+    p = write_yaml({"format": "pipetool/scene-1", "name": "three", "cell": 0.1, "room": [3.0, 2.0, 1.2],
+                    "obstacles": [], "pipes": pipes})
+    lay, out = tmp_path / "l.layout.yaml", tmp_path / "x.glb"
+    assert cli("route", p, "--out", lay).exit_code == 0
+    assert cli("render", lay, "--out", out).exit_code == 0
+    bundle = (ROOT / "pipetool" / "viewer" / "three.bundle.min.js").read_text()
+    glb = base64.b64encode(out.read_bytes()).decode()
+    shots = {}
+    with sync_playwright() as pw:
+        browser = pw.chromium.launch(executable_path=exe, args=["--enable-unsafe-swiftshader"])
+        try:
+            for view in ("top", "front"):
+                page_path = tmp_path / f"{view}.html"
+                page_path.write_text(PLAIN_PAGE.format(bundle=bundle, glb=glb, view=view))
+                pg = browser.new_page(viewport={"width": 480, "height": 360})
+                pg.goto(page_path.as_uri())
+                pg.wait_for_selector("html[data-ready], html[data-error]", timeout=30_000)
+                assert pg.get_attribute("html", "data-error") is None, pg.get_attribute("html", "data-error")
+                shots[view] = np.asarray(Image.open(io.BytesIO(pg.locator("#c").screenshot())).convert("RGB"))
+                pg.close()
+        finally:
+            browser.close()
+
+    def near(img, rgb, tol=12) -> int:
+        return int((np.abs(img.astype(int) - np.asarray(rgb[:3])).max(axis=2) <= tol).sum())
+
+    for s in ("water", "heating", "gas"):  # each pipe, 3 m by 0.1 m, is about 430 x 20 pixels from above
+        assert near(shots["top"], SYSTEM_COLOURS[s]) > 2000, (s, near(shots["top"], SYSTEM_COLOURS[s]))
+    # From the front the wall at y = 0 (alpha 40 of 255) lies over every pipe: they show through it, blended.
+    a = WALL_COLOUR[3] / 255
+    for s in ("water", "heating", "gas"):
+        seen = (1 - a) * np.asarray(SYSTEM_COLOURS[s][:3]) + a * np.asarray(WALL_COLOUR[:3])
+        assert near(shots["front"], seen, tol=25) > 2000, s
