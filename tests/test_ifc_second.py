@@ -143,7 +143,14 @@ PIPES = [  # house metres, off the cell centres (the cells are 0.1 m from the ho
     {"id": "drain", "start": (0.537, 4.962, 2.041), "end": (3.428, 0.573, 0.519), "diameter": 0.1,
      "system": "drainage"},
     {"id": "heat", "start": (4.561, 0.544, 2.733), "end": (7.437, 5.462, 0.381), "diameter": 0.2, "system": "heating"},
+    {"id": "cab", "start": (4.333, 5.512, 2.852), "end": (7.612, 3.046, 2.848), "diameter": 0.05, "system": "cable"},
 ]
+
+
+def pieces_of(f) -> list:
+    """pipetool's pieces in an IFC4 file: pipe segments and fittings, and a cable's carrier segments and fittings."""
+    return [e for c in ("IfcPipeSegment", "IfcPipeFitting", "IfcCableCarrierSegment", "IfcCableCarrierFitting")
+            for e in f.by_type(c)]
 
 
 @pytest.fixture(scope="module")
@@ -240,7 +247,7 @@ def test_pipes_cross_the_inner_wall_at_the_sleeve_not_the_door(routed):
     scene = load_scene(scene_path)
     assert scene.pipes[0].start == (1.032, 1.071, 2.513)  # the ports came in model millimetres, kept exactly
     lay = load_layout(lay_path)
-    assert [r.status for r in lay.routes] == ["routed"] * 3
+    assert [r.status for r in lay.routes] == ["routed"] * len(PIPES)
     b = blocked_grid(scene)
     for r in lay.routes:
         assert not b[tuple(np.asarray(r.cells).T)].any(), r.pipe  # no cell of a route in a wall or column
@@ -265,17 +272,17 @@ def test_export_into_the_house_and_alone(house, routed, cli, tmp_path):
         back = read_back(out)
         assert back["schema"] == "IFC4" and back["bends"] == bends and 0 < back["segments"] <= runs
         assert back["length_m"] == pytest.approx(length, abs=1e-6)
-        assert back["systems"] == 3 and back["connections"] == back["segments"] + back["bends"] - len(lay.routes)
+        assert back["systems"] == len(PIPES) and back["connections"] == back["segments"] + back["bends"] - len(lay.routes)
         assert schema_problems(out) == []  # with --into, the house's own entities too
         assert ids_failures(IDS / "pipes-ifc4.ids", out) == []
         assert back["joints"] == []
         f = ifcopenshell.open(str(out))
-        _, on_arcs = triangulate(f, f.by_type("IfcPipeSegment") + f.by_type("IfcPipeFitting"), 1000.0 if into else 1.0)
+        _, on_arcs = triangulate(f, pieces_of(f), 1000.0 if into else 1.0)
         assert on_arcs == back["swept"] > 0
         # Each pipe's two loose ports are where it was asked, off the grid, to a micrometre.
         scale = 1000.0 if into else 1.0
         for p in PIPES:
-            own = [e for e in f.by_type("IfcPipeSegment") + f.by_type("IfcPipeFitting") if e.Name.split()[0] == p["id"]]
+            own = [e for e in pieces_of(f) if e.Name.split()[0] == p["id"]]
             loose = [ifcopenshell.util.placement.get_local_placement(q.ObjectPlacement)[:3, 3] / scale for e in own
                      for q in ifcopenshell.util.system.get_ports(e) if not (q.ConnectedTo or q.ConnectedFrom)]
             for end in (p["start"], p["end"]):
@@ -286,8 +293,57 @@ def test_export_into_the_house_and_alone(house, routed, cli, tmp_path):
     f = ifcopenshell.open(str(tmp_path / "into.ifc"))
     assert [len(f.by_type(c)) for c in ("IfcWall", "IfcColumn", "IfcSlab", "IfcOpeningElement", "IfcDoor",
                                         "IfcWindow")] == [5, 2, 2, 3, 1, 1]
-    pieces = f.by_type("IfcPipeSegment") + f.by_type("IfcPipeFitting")
+    pieces = pieces_of(f)
     assert {p.ContainedInStructure[0].RelatingStructure.GlobalId for p in pieces} == {house["ground"]}
+
+
+def test_the_export_carries_what_viewers_and_take_offs_read(house, routed, cli, tmp_path):
+    """Into the house: a material and a surface style per system in the render's colours, base quantities that
+    add up to the routes, placements relative to the storey, pipetool as the owning application and the
+    header's originating system, the "other" system user-defined, the cable as conduit."""
+    import time
+
+    from pipetool.render import SYSTEM_COLOURS
+
+    _, lay_path = routed
+    out = tmp_path / "into.ifc"
+    t0 = time.time()
+    assert cli("export", lay_path, "--ifc", out, "--into", house["path"]).exit_code == 0
+    f = ifcopenshell.open(str(out))
+    back = read_back(out)
+    pieces = pieces_of(f)
+    storey = next(s for s in f.by_type("IfcBuildingStorey") if s.GlobalId == house["ground"])
+    system_of = {p["id"]: p.get("system", "other") for p in PIPES}
+    for el in pieces:
+        system = system_of[el.Name.split()[0]]
+        assert (system == "cable") == el.is_a().startswith("IfcCableCarrier"), el.Name
+        (mat,) = [r.RelatingMaterial for r in el.HasAssociations if r.is_a("IfcRelAssociatesMaterial")]
+        assert system in mat.Name and mat.HasRepresentation
+        (solid,) = el.Representation.Representations[0].Items
+        (styled,) = solid.StyledByItem
+        colour = styled.Styles[0].Styles[0].SurfaceColour
+        want = np.asarray(SYSTEM_COLOURS[system][:3]) / 255
+        assert np.allclose([colour.Red, colour.Green, colour.Blue], want), el.Name
+        assert el.ObjectPlacement.PlacementRelTo == storey.ObjectPlacement
+        app = el.OwnerHistory.OwningApplication
+        assert app.ApplicationIdentifier == "pipetool" and el.OwnerHistory.ChangeAction == "ADDED"
+        assert t0 - 5 <= el.OwnerHistory.CreationDate <= time.time() + 5
+    assert f.header.file_name.originating_system.startswith("pipetool ")
+    # The house's own elements keep their owner history.
+    assert all(w.OwnerHistory is None or w.OwnerHistory.OwningApplication.ApplicationIdentifier != "pipetool"
+               for w in f.by_type("IfcWall"))
+    # Quantities: the segments' and elbows' lengths add up to the centreline, in millimetres.
+    total = 0.0
+    for el in pieces:
+        for rel in el.IsDefinedBy:
+            q = rel.RelatingPropertyDefinition
+            if q.is_a("IfcElementQuantity"):
+                assert q.Name.startswith("Qto_") and q.Name.endswith("BaseQuantities")
+                total += next(x.LengthValue for x in q.Quantities if x.Name == "Length")
+    assert total / 1000 == pytest.approx(back["centreline_m"], abs=1e-6)
+    systems = {g.ObjectType: g.PredefinedType for g in f.by_type("IfcDistributionSystem")}
+    assert systems == {"other": "USERDEFINED", "drainage": "DRAINAGE", "heating": "HEATING", "cable": "ELECTRICAL"}
+    assert schema_problems(out) == [] and ids_failures(IDS / "pipes-ifc4.ids", out) == []
 
 
 def test_the_glb_runs_each_pipe_to_its_ports_exactly(routed, cli, tmp_path):

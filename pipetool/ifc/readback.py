@@ -63,9 +63,12 @@ def read_back(path) -> dict:
     def at(placement) -> np.ndarray:
         return np.asarray(ifcopenshell.util.placement.get_local_placement(placement), dtype=np.float64)
 
-    segs = [e for e in model.by_type("IfcFlowSegment" if old else "IfcPipeSegment") if ours(e, "pipetool segment")]
-    bends = [e for e in model.by_type("IfcFlowFitting" if old else "IfcPipeFitting") if ours(e, "pipetool bend")]
-    tees = [e for e in model.by_type("IfcFlowFitting" if old else "IfcPipeFitting") if ours(e, "pipetool tee")]
+    seg_classes = ("IfcFlowSegment",) if old else ("IfcPipeSegment", "IfcCableCarrierSegment")
+    fit_classes = ("IfcFlowFitting",) if old else ("IfcPipeFitting", "IfcCableCarrierFitting")
+    segs = [e for c in seg_classes for e in model.by_type(c) if ours(e, "pipetool segment")]
+    fittings = [e for c in fit_classes for e in model.by_type(c)]
+    bends = [e for e in fittings if ours(e, "pipetool bend")]
+    tees = [e for e in fittings if ours(e, "pipetool tee")]
     systems = [g for g in model.by_type("IfcSystem") if (g.Name or "").startswith("pipetool ")]
     length = centreline = 0.0
     swept = 0

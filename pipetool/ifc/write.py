@@ -21,7 +21,11 @@ from .model import _ifcopenshell, open_model
 from .pieces import BEND_RADIUS, MIN_BEND_RADIUS, Piece, pipe_pieces
 
 _SYSTEM_TYPE = {"drainage": "DRAINAGE", "water": "DOMESTICCOLDWATER", "heating": "HEATING", "gas": "GAS",
-                "sprinkler": "FIREPROTECTION", "cable": "ELECTRICAL", "other": "NOTDEFINED"}
+                "sprinkler": "FIREPROTECTION", "cable": "ELECTRICAL", "other": "USERDEFINED"}
+#: The material each system's pipes are written in (IfcMaterial, one per system, in its surface style): what
+#: such pipes are commonly made of. A scene does not choose it yet.
+MATERIALS = {"drainage": "PVC-U", "water": "Copper", "heating": "Steel", "gas": "Steel", "sprinkler": "Steel",
+             "cable": "Steel", "other": "Unspecified"}
 
 
 @dataclass
@@ -64,14 +68,19 @@ class _Writer:
         self.angle_unit = angle_unit  # radians per model plane-angle unit
         self.guid = ifcopenshell.guid.new
         self.old = model.schema == "IFC2X3"
-        oh = model.by_type("IfcOwnerHistory")
-        self.oh = oh[0] if oh else None
-        self.types: dict[tuple[str, float], object] = {}
-        self.typed: dict[tuple[str, float], list] = {}
+        # pipetool's own elements are owned by pipetool (an IfcApplication, added now), whatever owns the rest
+        # of a model given to --into.
+        self.oh = _owner_history(model)
+        self.types: dict[tuple, object] = {}
+        self.typed: dict[tuple, list] = {}
         self.bend_psets: dict[tuple[float, float], tuple[object, list]] = {}
         self.products: list = []
-        if self.oh is None and self.old:  # IFC2X3 requires an owner history on every rooted entity
-            self.oh = _owner_history(model)
+        self.styles: dict[str, object] = {}  # system -> IfcSurfaceStyle
+        self.materials: dict[str, tuple[object, list]] = {}  # system -> (IfcMaterial, its elements)
+        self.quantities: list[tuple[object, object]] = []  # (IfcElementQuantity, element)
+        # Placements relative to the storey's, where it has one (BIM tools move a storey's contents with it).
+        self.base = storey.ObjectPlacement
+        self.base_m = _placement_matrix(self.base) if self.base is not None else np.eye(4)
 
     def _root(self, cls: str, **kw):
         return self.f.create_entity(cls, GlobalId=self.guid(), OwnerHistory=self.oh, **kw)
@@ -84,6 +93,17 @@ class _Writer:
             ref /= np.linalg.norm(ref)
         return f.createIfcAxis2Placement3D(f.createIfcCartesianPoint(_point(at)), f.createIfcDirection(_point(axis)),
                                            f.createIfcDirection(_point(ref)))
+
+    def placement(self, at_model, axis, ref=None):
+        """An IfcLocalPlacement at a model point, its z along `axis` (world directions), relative to the
+        storey's placement."""
+        rot, origin = self.base_m[:3, :3], self.base_m[:3, 3]
+        if ref is None:
+            ref = np.array([1.0, 0, 0]) if abs(axis[0]) < 0.9 else np.array([0, 1.0, 0])
+            ref = ref - axis * float(ref @ axis)
+            ref /= np.linalg.norm(ref)
+        local = rot.T @ (np.asarray(at_model, dtype=np.float64) - origin)
+        return self.f.createIfcLocalPlacement(self.base, self._axes(local, rot.T @ axis, rot.T @ ref))
 
     def _origin3d(self):
         return self.f.createIfcAxis2Placement3D(self.f.createIfcCartesianPoint([0.0, 0.0, 0.0]), None, None)
@@ -102,12 +122,16 @@ class _Writer:
             self._root("IfcRelDefinesByProperties", RelatedObjects=list(objects), RelatingPropertyDefinition=pset)
         return pset
 
-    def _type(self, kind: str, diameter: float):
-        key = (kind, round(diameter, 9))
+    def _type(self, kind: str, diameter: float, cable: bool = False):
+        key = (kind, round(diameter, 9), cable)
         if key not in self.types:
             size = f"{diameter * 1000:g} mm"
             nominal = {"NominalDiameter": ("IfcPositiveLengthMeasure", diameter * self.unit)}
-            if kind == "segment":
+            if cable:  # a cable's route: conduit, its bends and tees (no standard pset has its diameter)
+                cls = "IfcCableCarrierSegmentType" if kind == "segment" else "IfcCableCarrierFittingType"
+                predefined = {"segment": "CONDUITSEGMENT", "tee": "TEE"}.get(kind, "BEND")
+                t = self._root(cls, Name=f"pipetool {kind} {size} conduit", PredefinedType=predefined)
+            elif kind == "segment":
                 t = self._root("IfcPipeSegmentType", Name=f"pipetool segment {size}", PredefinedType="RIGIDSEGMENT")
                 t.HasPropertySets = [self.pset("Pset_PipeSegmentTypeCommon", nominal)]
             elif kind == "tee":
@@ -145,17 +169,13 @@ class _Writer:
             rep_type, ref = "SolidModel", None
         shape = f.createIfcProductDefinitionShape(None, None, [
             f.createIfcShapeRepresentation(self.context, "Body", rep_type, [solid])])
-        place = f.createIfcLocalPlacement(None, self._axes(self.to_model(p.at), p.axis, ref))
-        seg = p.kind == "segment"
-        if self.old:
-            el = self._root("IfcFlowSegment" if seg else "IfcFlowFitting", Name=name, ObjectPlacement=place,
-                            Representation=shape)
-        else:
-            el = self._root("IfcPipeSegment" if seg else "IfcPipeFitting", Name=name, ObjectPlacement=place,
-                            Representation=shape, PredefinedType="RIGIDSEGMENT" if seg else "BEND")
-        self.typed.setdefault(self._type(p.kind, diameter), []).append(el)
+        place = self.placement(self.to_model(p.at), p.axis, ref)
+        el = self._element(p.kind, name, place, shape, system)
+        self.typed.setdefault(self._type(p.kind, diameter, system == "cable"), []).append(el)
+        self._dress(el, solid, system)
+        self._quantities(el, p, diameter, system)
         ports = self._ports(el, place, name, system, (("SINK", np.zeros(3)), ("SOURCE", end)))
-        if not self.old:
+        if not self.old and system != "cable":
             if p.kind == "bend":
                 bend = {"BendAngle": ("IfcPositivePlaneAngleMeasure", p.angle / self.angle_unit)}
                 if p.radius:
@@ -174,7 +194,8 @@ class _Writer:
         for flow, at in flows:
             port_place = f.createIfcLocalPlacement(place, f.createIfcAxis2Placement3D(
                 f.createIfcCartesianPoint(_point(at)), None, None))
-            kw = {} if self.old else {"PredefinedType": "PIPE", "SystemType": _SYSTEM_TYPE.get(system, "NOTDEFINED")}
+            kw = {} if self.old else {"PredefinedType": "CABLECARRIER" if system == "cable" else "PIPE",
+                                      "SystemType": _SYSTEM_TYPE.get(system, "USERDEFINED")}
             label = flow.lower() if len(flows) == 2 else f"{flow.lower()} {len(ports) + 1}"
             port = self._root("IfcDistributionPort", Name=f"{name} {label}", FlowDirection=flow,
                               ObjectPlacement=port_place, **kw)
@@ -192,13 +213,10 @@ class _Writer:
         solid = f.createIfcCsgSolid(f.createIfcSphere(self._origin3d(), diameter / 2 * self.unit))
         shape = f.createIfcProductDefinitionShape(None, None, [
             f.createIfcShapeRepresentation(self.context, "Body", "SolidModel", [solid])])
-        place = f.createIfcLocalPlacement(None, self._axes(self.to_model(at), np.array([0.0, 0.0, 1.0])))
-        if self.old:
-            el = self._root("IfcFlowFitting", Name=name, ObjectPlacement=place, Representation=shape)
-        else:
-            el = self._root("IfcPipeFitting", Name=name, ObjectPlacement=place, Representation=shape,
-                            PredefinedType="JUNCTION")
-        self.typed.setdefault(self._type("tee", diameter), []).append(el)
+        place = self.placement(self.to_model(at), np.array([0.0, 0.0, 1.0]))
+        el = self._element("tee", name, place, shape, system)
+        self.typed.setdefault(self._type("tee", diameter, system == "cable"), []).append(el)
+        self._dress(el, solid, system)
         flows = [("SINK", np.zeros(3))] * sinks + [("SOURCE", np.zeros(3))] * (3 - sinks)
         ports = self._ports(el, place, name, system, flows)
         self.products.append(el)
@@ -211,12 +229,85 @@ class _Writer:
     def connect(self, a_ports, b_ports) -> None:
         self._root("IfcRelConnectsPorts", RelatingPort=a_ports[1], RelatedPort=b_ports[0])
 
+    def _element(self, kind: str, name: str, place, shape, system: str):
+        """The occurrence of a piece: IFC4's pipe or cable carrier segment or fitting, IFC2X3's flow segment or
+        fitting (typed by the pipe or cable carrier type)."""
+        seg = kind == "segment"
+        if self.old:
+            return self._root("IfcFlowSegment" if seg else "IfcFlowFitting", Name=name, ObjectPlacement=place,
+                              Representation=shape)
+        if system == "cable":
+            return self._root("IfcCableCarrierSegment" if seg else "IfcCableCarrierFitting", Name=name,
+                              ObjectPlacement=place, Representation=shape,
+                              PredefinedType={"segment": "CONDUITSEGMENT", "tee": "TEE"}.get(kind, "BEND"))
+        return self._root("IfcPipeSegment" if seg else "IfcPipeFitting", Name=name, ObjectPlacement=place,
+                          Representation=shape,
+                          PredefinedType={"segment": "RIGIDSEGMENT", "tee": "JUNCTION"}.get(kind, "BEND"))
+
+    def _style(self, system: str):
+        """The system's surface style: the render's colour for it, opaque."""
+        if system not in self.styles:
+            from ..render import SYSTEM_COLOURS
+
+            f = self.f
+            r, g, b, _ = SYSTEM_COLOURS.get(system, SYSTEM_COLOURS["other"])
+            colour = f.create_entity("IfcColourRgb", Name=None, Red=r / 255, Green=g / 255, Blue=b / 255)
+            shading = f.create_entity("IfcSurfaceStyleRendering", SurfaceColour=colour, Transparency=0.0,
+                                      ReflectanceMethod="NOTDEFINED")
+            self.styles[system] = f.create_entity("IfcSurfaceStyle", Name=f"pipetool {system}", Side="BOTH",
+                                                  Styles=[shading])
+        return self.styles[system]
+
+    def _styled(self, item, system: str):
+        styles = [self._style(system)]
+        if self.old:  # IFC2X3 wraps styles in a presentation style assignment
+            styles = [self.f.create_entity("IfcPresentationStyleAssignment", Styles=styles)]
+        return self.f.create_entity("IfcStyledItem", Item=item, Styles=styles, Name=None)
+
+    def _dress(self, el, solid, system: str) -> None:
+        """The piece's solid in its system's surface style, and the element in its system's material."""
+        self._styled(solid, system)
+        if system not in self.materials:
+            f = self.f
+            name = f"{MATERIALS.get(system, MATERIALS['other'])} {system} pipe" if system != "cable" else \
+                f"{MATERIALS['cable']} cable conduit"
+            kw = {} if self.old else {"Category": "Pipe" if system != "cable" else "Conduit"}
+            material = f.create_entity("IfcMaterial", Name=name, **kw)
+            look = f.create_entity("IfcStyledRepresentation", ContextOfItems=self.context,
+                                   RepresentationIdentifier="Style", RepresentationType="Material",
+                                   Items=[self._styled(None, system)])
+            f.create_entity("IfcMaterialDefinitionRepresentation", Name=None, Description=None,
+                            Representations=[look], RepresentedMaterial=material)
+            self.materials[system] = (material, [])
+        self.materials[system][1].append(el)
+
+    def _quantities(self, el, p: Piece, diameter: float, system: str) -> None:
+        """Base quantities a take-off reads, in the model's units: a segment's length, cross-section and outer
+        surface; an elbow's the same along its centreline arc. Tight corners have no length to state."""
+        f, u = self.f, self.unit
+        d = diameter * u
+        if p.kind == "segment":
+            length = p.length * u
+        elif p.radius:
+            length = p.radius * u * p.angle
+        else:
+            return
+        section = "CrossSectionArea" if system == "cable" else "GrossCrossSectionArea"
+        qs = [f.create_entity("IfcQuantityLength", Name="Length", LengthValue=length),
+              f.create_entity("IfcQuantityArea", Name=section, AreaValue=math.pi * d * d / 4),
+              f.create_entity("IfcQuantityArea", Name="OuterSurfaceArea", AreaValue=math.pi * d * length)]
+        which = {("segment", False): "Qto_PipeSegmentBaseQuantities", ("bend", False): "Qto_PipeFittingBaseQuantities",
+                 ("segment", True): "Qto_CableCarrierSegmentBaseQuantities",
+                 ("bend", True): "Qto_CableCarrierFittingBaseQuantities"}[(p.kind, system == "cable")]
+        q = self._root("IfcElementQuantity", Name=which, Quantities=qs)
+        self._root("IfcRelDefinesByProperties", RelatedObjects=[el], RelatingPropertyDefinition=q)
+
     def system(self, name: str, system: str, members) -> None:
         if self.old:
             group = self._root("IfcSystem", Name=name, ObjectType=system)
-        else:
+        else:  # a system IFC has no name for is USERDEFINED, its name in ObjectType
             group = self._root("IfcDistributionSystem", Name=name, ObjectType=system,
-                               PredefinedType=_SYSTEM_TYPE.get(system, "NOTDEFINED"))
+                               PredefinedType=_SYSTEM_TYPE.get(system, "USERDEFINED"))
         self._root("IfcRelAssignsToGroup", RelatedObjects=list(members), RelatingGroup=group)
         building = next((r.RelatingObject for r in self.storey.Decomposes or ()
                          if r.RelatingObject.is_a("IfcBuilding")), None)
@@ -228,6 +319,8 @@ class _Writer:
             self._root("IfcRelDefinesByType", RelatedObjects=els, RelatingType=self.types[key])
         for pset, els in self.bend_psets.values():
             self._root("IfcRelDefinesByProperties", RelatedObjects=els, RelatingPropertyDefinition=pset)
+        for material, els in self.materials.values():
+            self._root("IfcRelAssociatesMaterial", RelatedObjects=els, RelatingMaterial=material)
         if self.products:
             self._root("IfcRelContainedInSpatialStructure", RelatedElements=self.products,
                        RelatingStructure=self.storey)
@@ -243,8 +336,26 @@ def _owner_history(model):
 
     app = model.create_entity("IfcApplication", ApplicationDeveloper=org, Version=__version__,
                               ApplicationFullName="pipetool", ApplicationIdentifier="pipetool")
+    now = int(_time.time())
     return model.create_entity("IfcOwnerHistory", OwningUser=who, OwningApplication=app, ChangeAction="ADDED",
-                               CreationDate=int(_time.time()))
+                               LastModifiedDate=now, CreationDate=now)
+
+
+def _placement_matrix(placement) -> np.ndarray:
+    import ifcopenshell.util.placement
+
+    return np.asarray(ifcopenshell.util.placement.get_local_placement(placement), dtype=np.float64)
+
+
+def _stamp_header(model) -> None:
+    """The file's header says pipetool wrote it, and when."""
+    import time as _time
+
+    from .. import __version__
+
+    name = model.header.file_name
+    name.time_stamp = _time.strftime("%Y-%m-%dT%H:%M:%S", _time.localtime())
+    name.originating_system = f"pipetool {__version__}"
 
 
 def _new_model(storey_name: str):
@@ -264,6 +375,8 @@ def _new_model(storey_name: str):
     ifcopenshell.api.run("aggregate.assign_object", f, products=[site], relating_object=project)
     ifcopenshell.api.run("aggregate.assign_object", f, products=[building], relating_object=site)
     ifcopenshell.api.run("aggregate.assign_object", f, products=[storey], relating_object=building)
+    storey.ObjectPlacement = f.createIfcLocalPlacement(None, f.createIfcAxis2Placement3D(
+        f.createIfcCartesianPoint([0.0, 0.0, 0.0]), None, None))
     return f, storey, body
 
 
@@ -306,6 +419,7 @@ def export_ifc(scene: Scene, layout, out_path, into: Optional[str] = None,
         w.system(f"pipetool {system}", system, members)
     out.systems = len(by_system)
     w.finish()
+    _stamp_header(model)
     _write_model(model, out_path)
     return out
 
@@ -379,7 +493,7 @@ def _pipe_elements(w: "_Writer", scene: Scene, r, pipe, bend_radius: float, out:
     nominal = ("IfcPositiveLengthMeasure", pipe.diameter * w.unit)
     w.pset("Pipetool_Pipe", {"PipeId": ("IfcIdentifier", pipe.id), "System": ("IfcLabel", pipe.system),
                              "NominalDiameter": nominal}, members)
-    if not w.old:  # IFC4 ports carry the pipe's size, as fittings' common psets have none
+    if not w.old and pipe.system != "cable":  # IFC4 ports carry the pipe's size, as fittings' psets have none
         w.pset("Pset_DistributionPortTypePipe", {"NominalDiameter": nominal}, ports_all)
     return members
 
