@@ -183,6 +183,7 @@ def route_scene(scene: Scene, solver: Solver, weights: Weights, scene_path: str,
         reasons.update(failed)
     if coordinate:
         _ripup(prep, seq, paths, solo, weights, solver, spent, tell)
+    falls = _continuous_falls(prep, seq, paths, weights, solver, spent)
     routes = []
     unit = float(integer_weights(weights)[3])  # an integer cost unit, in the metrics' cost
     says_router = getattr(solver, "fallback", None) is not None  # then every route says who laid it
@@ -200,9 +201,10 @@ def route_scene(scene: Scene, solver: Solver, weights: Weights, scene_path: str,
             continue
         start, end = ports
         metrics = route_metrics(c, start, end, prep.d[n], weights, scene.cell, spent[n])
-        note = "; ".join(t for t in (why, slope_note(pipe, c, scene.cell)) if t) or None
+        points, fall = falls.get(n) or (None, None)
+        note = "; ".join(t for t in (why, fall or slope_note(pipe, c, scene.cell)) if t) or None
         routes.append(Route(pipe=pipe.id, status="routed", cells=c, metrics=metrics,
-                            points=tuple(route_polyline(c, start, end, scene.cell, scene.room)),
+                            points=tuple(points or route_polyline(c, start, end, scene.cell, scene.room)),
                             note=note, router=by if says_router else None,
                             lone_cost=(round(lone.cost * unit, 6) if lone is not None and lone.cost is not None
                                        else None)))
@@ -370,6 +372,83 @@ class _Ahead:
     def close(self) -> None:
         if self.pool is not None:
             self.pool.shutdown(wait=True)
+
+
+#: Where a drainage route admits no continuous fall (fall.fall_profile), it is routed again with a drop at least
+#: every max_run / f cells, for each f here in turn: a staircase that falls faster leaves a sloped line more room.
+REFALL = (2, 4)
+#: A reroute for a continuous fall may cost at most this many times the stepped route's cost (the search gives
+#: up sooner where there is none; the stepped route's cost counts its drops' elbows, which the sloped pipe
+#: does not have).
+REFALL_COST = 2
+
+
+def _continuous_falls(prep: SceneProblems, seq, paths: dict, weights: Weights, solver: Solver,
+                      spent: dict) -> dict[int, tuple[Optional[list], str]]:
+    """Each falling drainage pipe's sloped centreline (fall.fall_profile) and the note that says what it is,
+    by pipe index; (None, why) where none fits, the route then staying stepped.
+
+    In routing order, each is sloped among the other pipes as laid and the cells the centrelines sloped
+    before it pass between (`fallen`), which it then joins. A pipe no line fits is routed again (REFALL, an
+    exact solver only) among the same, with the room the pipes still waiting need kept free (their cells and
+    REACH cells below and above), at most REFALL_COST times its cost. A reroute that fits replaces the pipe's cells in `paths`: the others are
+    obstacles to it, so the layout stays clash-free."""
+    from .fall import fall_profile, gradients
+
+    todo = [n for n in seq if paths[n] is not None and not is_tree(paths[n]) and prep.max_run[n] is not None]
+    out: dict[int, tuple[Optional[list], str]] = {}
+    fallen: list = []
+    waiting: list[tuple[int, str]] = []
+
+    def attempt(n: int, cells, extra=()):
+        placed = [(paths[o], prep.fps[o]) for o in paths if o != n and paths[o] is not None] + fallen + list(extra)
+        problem = prep.problem(n, placed)
+        start, end = prep.ports[n]
+        line = route_polyline(cells, start, end, prep.scene.cell, prep.scene.room)
+        return problem, fall_profile(cells, problem.usable, prep.scene.cell, prep.scene.pipes[n].min_slope,
+                                     line[0], line[-1])
+
+    def done(n: int, pts, held, rerouted=None) -> None:
+        fallen.append((held, prep.fps[n]))
+        gentlest = min(g for g in gradients(pts) if g is not None)
+        again = f", routed again with a drop at least every {rerouted} cells to fit it" if rerouted else ""
+        out[n] = (pts, f"min_slope {prep.scene.pipes[n].min_slope:g}: a continuous fall, at least "
+                       f"{gentlest * 100:.2f} % everywhere{again}")
+
+    for n in todo:
+        _, (pts, why, held) = attempt(n, paths[n])
+        if pts is None:
+            waiting.append((n, why))
+        else:
+            done(n, pts, held)
+    for k, (n, why) in enumerate(waiting):
+        reserve = [(_reach(paths[o], prep.scene.shape), prep.fps[o]) for o, _ in waiting[k + 1:]]
+        problem, _ = attempt(n, paths[n], reserve)
+        worth = REFALL_COST * _int_cost(prep, n, paths[n], weights)
+        for f in REFALL if solver.exact else ():
+            tighter = max(1, prep.max_run[n] // f)
+            res = solver.solve(replace(problem, max_run=tighter, memo={}, kept=None), weights, limit=worth)
+            spent[n] += res.time_s
+            if res.cells is None:
+                break
+            _, (pts, _, held) = attempt(n, res.cells)
+            if pts is not None:
+                paths[n] = res.cells
+                done(n, pts, held, tighter)
+                break
+        if n not in out:
+            out[n] = (None, f"min_slope {prep.scene.pipes[n].min_slope:g}: stepped, not sloped ({why})")
+    return out
+
+
+#: The cells above and below a waiting drainage pipe's route that a reroute keeps free for its slope.
+REACH = 2
+
+
+def _reach(cells: np.ndarray, shape) -> np.ndarray:
+    c = np.asarray(cells, dtype=np.int64)
+    out = np.concatenate([c + np.array([0, 0, dk]) for dk in range(-REACH, REACH + 1)])
+    return out[(out[:, 2] >= 0) & (out[:, 2] < shape[2])]
 
 
 def _drainage_terms(pipe) -> str:

@@ -30,6 +30,9 @@ class RouteScore:
     """routed, failed (the router gave up), or invalid (the file claims a route that is not valid)."""
     metrics: Optional[Metrics]
     problems: tuple[str, ...] = ()
+    min_gradient: Optional[float] = None
+    """A drainage pipe's smallest fall per unit of run over its pieces (its points; vertical ones left out): 0
+    where a level piece remains; None for other systems."""
 
 
 def score_layout(layout_path: str, scene_path: Optional[str] = None) -> list[RouteScore]:
@@ -83,13 +86,22 @@ def score_routes(scene: Scene, layout: Layout, layout_path: str = "<layout>",
                     problems.append(f"routes[{n}].metrics.{key}: the file says {getattr(r.metrics, key)}, "
                                     f"recomputed {v}")
         out.append(RouteScore(**base, status="invalid" if problems else "routed", metrics=m,
-                              problems=tuple(problems)))
+                              problems=tuple(problems), min_gradient=_min_gradient(pipe, r.points)))
     _pair_problems(scene, layout, out)
     for i in ids:
         if i not in order:
             out.append(RouteScore(layout=layout_path, scene=scene.name, method=layout.method, constraint=constraint,
                                   pipe=i, status="invalid", metrics=None, problems=(f"routes: no route for pipe {excerpt(i)}",)))
     return out
+
+
+def _min_gradient(pipe, points) -> Optional[float]:
+    from .fall import gradients
+
+    if pipe.system != "drainage" or len(points) < 2:
+        return None
+    falls = [g for g in gradients(points) if g is not None]
+    return round(min(falls), 9) + 0.0 if falls else None
 
 
 def _score_network(base: dict, n: int, r, pipe, problem, layout: Layout, scene: Scene) -> RouteScore:
@@ -211,13 +223,19 @@ def _keys(scores: list[RouteScore]) -> tuple[str, ...]:
     return _METRIC_KEYS
 
 
+def _falls(scores: list[RouteScore]) -> bool:
+    """Whether some route is a drainage pipe's, whose smallest gradient is then a column."""
+    return any(s.min_gradient is not None for s in scores)
+
+
 def scores_json(scores: list[RouteScore], rows: list[Aggregate]) -> str:
     """`score --json`: every route with its problems and metrics, and the aggregate rows."""
     import json
 
     doc = {"routes": [{"layout": s.layout, "scene": s.scene, "method": s.method, "constraint": s.constraint,
                        "pipe": s.pipe, "status": s.status, "problems": list(s.problems),
-                       **{k: None for k in _keys(scores)}, **(s.metrics.as_dict() if s.metrics else {})}
+                       **{k: None for k in _keys(scores)}, **(s.metrics.as_dict() if s.metrics else {}),
+                       **({"min_gradient": s.min_gradient} if _falls(scores) else {})}
                       for s in scores],
            "aggregate": [r.as_dict() for r in rows]}
     return json.dumps(doc, indent=2)
@@ -232,10 +250,14 @@ def scores_csv(scores: list[RouteScore], rows: list[Aggregate], per_route: bool 
     wr = csv.writer(buf, lineterminator="\n")
     if per_route:
         keys = _keys(scores)
-        wr.writerow(["layout", "scene", "method", "constraint", "pipe", "status", *keys])
+        falls = _falls(scores)
+        wr.writerow(["layout", "scene", "method", "constraint", "pipe", "status", *keys,
+                     *(("min_gradient",) if falls else ())])
         for s in scores:
             m = s.metrics.as_dict() if s.metrics else {}
-            wr.writerow([s.layout, s.scene, s.method, s.constraint, s.pipe, s.status, *(m.get(k, "") for k in keys)])
+            fall = ("" if s.min_gradient is None else s.min_gradient,) if falls else ()
+            wr.writerow([s.layout, s.scene, s.method, s.constraint, s.pipe, s.status, *(m.get(k, "") for k in keys),
+                         *fall])
     else:
         fields = list(rows[0].as_dict()) if rows else ["method", "constraint"]
         wr.writerow(fields)
@@ -263,17 +285,18 @@ def scores_tables(scores: list[RouteScore], rows: list[Aggregate], per_route: bo
     if per_route:
         t = Table(title="Routes")
         tees = any(s.metrics is not None and s.metrics.tees is not None for s in scores)
+        falls = _falls(scores)
         cols = ("scene", "pipe", "method", "constraint", "status", "length", "elbows", *(("tees",) if tees else ()),
-                "install", "cost", "time (ms)")
+                "install", "cost", "time (ms)", *(("least fall %",) if falls else ()))
         for c in cols:
-            t.add_column(c, justify="right" if c in ("length", "elbows", "tees", "install", "cost", "time (ms)")
-                         else "left")
+            t.add_column(c, justify="left" if c in ("scene", "pipe", "method", "constraint", "status") else "right")
         for s in scores:
             m = s.metrics
             tee = (((str(m.tees) if m and m.tees is not None else "-"),) if tees else ())
+            fall = (_fmt(s.min_gradient * 100 if s.min_gradient is not None else None),) if falls else ()
             t.add_row(*row(s.scene, s.pipe, s.method, s.constraint, s.status, str(m.length_cells) if m else "-",
                            str(m.elbows) if m else "-", *tee, _fmt(m.install_cells if m else None),
-                           _fmt(m.cost if m else None), _fmt(m.time_s * 1000 if m else None, 1)))
+                           _fmt(m.cost if m else None), _fmt(m.time_s * 1000 if m else None, 1), *fall))
         tables.append(t)
     t = Table(title="Table 2: means over routed pipes")
     for c in ("Algorithm", "Constraint", "Length", "Elbow", "Installation distance", "Cost", "Time (s)", "Success"):

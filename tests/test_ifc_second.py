@@ -19,6 +19,7 @@ import pytest
 
 ifcopenshell = pytest.importorskip("ifcopenshell")
 import ifcopenshell.api  # noqa: E402
+import ifcopenshell.util.element  # noqa: E402
 import ifcopenshell.util.placement  # noqa: E402
 import ifcopenshell.util.system  # noqa: E402
 
@@ -141,7 +142,7 @@ def model_mm(xyz) -> list[float]:
 PIPES = [  # house metres, off the cell centres (the cells are 0.1 m from the house's corner)
     {"id": "across", "start": (1.032, 1.071, 2.513), "end": (6.968, 4.917, 2.586), "diameter": 0.1},  # west to east
     {"id": "drain", "start": (0.537, 4.962, 2.041), "end": (3.428, 0.573, 0.519), "diameter": 0.1,
-     "system": "drainage"},
+     "system": "drainage", "min_slope": 0.01},
     {"id": "heat", "start": (4.561, 0.544, 2.733), "end": (7.437, 5.462, 0.381), "diameter": 0.2, "system": "heating"},
     {"id": "cab", "start": (4.333, 5.512, 2.852), "end": (7.612, 3.046, 2.848), "diameter": 0.05, "system": "cable"},
 ]
@@ -341,6 +342,13 @@ def test_the_export_carries_what_viewers_and_take_offs_read(house, routed, cli, 
                 assert q.Name.startswith("Qto_") and q.Name.endswith("BaseQuantities")
                 total += next(x.LengthValue for x in q.Quantities if x.Name == "Length")
     assert total / 1000 == pytest.approx(back["centreline_m"], abs=1e-6)
+    # The drain falls continuously: every segment states a gradient of at least its 1 %, or is a vertical stack.
+    drains = [e for e in f.by_type("IfcPipeSegment") if e.Name.startswith("drain ")]
+    assert drains
+    for e in drains:
+        occ = ifcopenshell.util.element.get_psets(e)["Pset_PipeSegmentOccurrence"]
+        axis = np.asarray(e.ObjectPlacement.RelativePlacement.Axis.DirectionRatios)
+        assert occ.get("Gradient", math.inf) >= 0.01 - 1e-9 and (("Gradient" in occ) or abs(axis[2]) > 1 - 1e-9)
     systems = {g.ObjectType: g.PredefinedType for g in f.by_type("IfcDistributionSystem")}
     assert systems == {"other": "USERDEFINED", "drainage": "DRAINAGE", "heating": "HEATING", "cable": "ELECTRICAL"}
     assert schema_problems(out) == [] and ids_failures(IDS / "pipes-ifc4.ids", out) == []

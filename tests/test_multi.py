@@ -232,7 +232,7 @@ def test_min_slope_falls_a_cell_every_run_limit():
     lay = route_scene(scene, make_solver("astar"), w, "x")
     r = lay.routes[0]
     assert r.routed and max(level_runs(r.cells)) <= 50 and 4 not in move_headings(r.cells)
-    assert "min_slope 0.02" in r.note and "finer than the 0.1 m grid" in r.note
+    assert "min_slope 0.02: a continuous fall, at least" in r.note  # its points slope (tests/test_fall.py)
     assert score_routes(scene, lay)[0].status == "routed"
     # Without the slope rule the cheapest route runs level for more than 50 moves.
     flat = scene_from_dict(tiny_scene(room=[6.0, 0.5, 1.0], obstacles=[], pipes=[

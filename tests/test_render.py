@@ -24,6 +24,24 @@ def routed(cli, write_yaml, tmp_path):
     return p, a, b
 
 
+def glb_colours(path) -> dict[str, tuple[int, int, int]]:
+    """The sRGB colour (0-255) each named node of a GLB is drawn in: its material's linear base colour (read
+    from the file, unrounded), converted back."""
+    import json
+    import struct
+
+    data = path.read_bytes()
+    n, _ = struct.unpack_from("<II", data, 12)
+    doc = json.loads(data[20:20 + n])
+    out = {}
+    for node in doc["nodes"]:
+        if "mesh" in node:
+            prim = doc["meshes"][node["mesh"]]["primitives"][0]
+            f = np.asarray(doc["materials"][prim["material"]]["pbrMetallicRoughness"]["baseColorFactor"][:3])
+            srgb = np.where(f <= 0.0031308, f * 12.92, 1.055 * f ** (1 / 2.4) - 0.055)
+            out[node["name"]] = tuple(int(round(v * 255)) for v in srgb)
+    return out
+
 def test_png_of_a_tiny_scene(cli, routed, tmp_path):
     from PIL import Image
 
@@ -95,8 +113,7 @@ def test_one_layout_is_coloured_by_system_with_a_legend_per_system(cli, write_ya
     out = tmp_path / "two.glb"
     assert cli("render", lay, "--out", out).exit_code == 0
     back = trimesh.load(out, force="scene")
-    colour = {n: tuple(int(v) for v in np.asarray(back.geometry[back.graph[n][1]].visual.vertex_colors)[0][:3])
-              for n in back.graph.nodes_geometry if n.startswith("pipe_")}
+    colour = {n: c for n, c in glb_colours(out).items() if n.startswith("pipe_")}
     assert colour == {"pipe_astar_w1": SYSTEM_COLOURS["water"][:3], "pipe_astar_d1": SYSTEM_COLOURS["drainage"][:3]}
     assert len({c[:3] for c in SYSTEM_COLOURS.values()}) == len(SYSTEM_COLOURS)  # every system its own colour
 
@@ -149,7 +166,7 @@ def test_overlay_and_glb_round_trip(cli, routed, tmp_path):
     pipes = sorted(n for n in names if n.startswith("pipe_"))
     assert pipes == ["pipe_astar (length+elbow+install)_p1", "pipe_dijkstra (length)_p1"]
     geom = {n: back.geometry[back.graph[n][1]] for n in names}
-    colour = lambda n: tuple(int(v) for v in np.asarray(geom[n].visual.vertex_colors)[0][:3])  # noqa: E731
+    colour = glb_colours(out).get
     assert colour(pipes[0]) == PIPE_COLOURS[0][:3] and colour(pipes[1]) == PIPE_COLOURS[1][:3]  # 2nd translucent
     lo, hi = geom["floor"].bounds
     assert np.allclose(hi[:2] - lo[:2], [1.0, 0.6])  # metres

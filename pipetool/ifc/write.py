@@ -174,6 +174,8 @@ class _Writer:
         self.typed.setdefault(self._type(p.kind, diameter, system == "cable"), []).append(el)
         self._dress(el, solid, system)
         self._quantities(el, p, diameter, system)
+        if system == "drainage" and p.kind == "segment":
+            self._fall(el, p, diameter)
         ports = self._ports(el, place, name, system, (("SINK", np.zeros(3)), ("SOURCE", end)))
         if not self.old and system != "cable":
             if p.kind == "bend":
@@ -301,6 +303,17 @@ class _Writer:
                  ("bend", True): "Qto_CableCarrierFittingBaseQuantities"}[(p.kind, system == "cable")]
         q = self._root("IfcElementQuantity", Name=which, Quantities=qs)
         self._root("IfcRelDefinesByProperties", RelatedObjects=[el], RelatingPropertyDefinition=q)
+
+    def _fall(self, el, p: Piece, diameter: float) -> None:
+        """A drainage segment's Pset_PipeSegmentOccurrence: its Gradient (fall per unit of run, in its flow
+        direction; none for a vertical stack) and InvertElevation, the bottom of the pipe at its lower end above
+        the storey's elevation, in the model's unit (pipetool knows no wall thickness: the outside's bottom)."""
+        run = math.hypot(p.axis[0], p.axis[1])
+        low = min(self.to_model(p.at)[2], self.to_model(p.at + p.axis * p.length)[2])
+        props = {"InvertElevation": ("IfcLengthMeasure", float(low - self.base_m[2, 3] - diameter / 2 * self.unit))}
+        if run > 1e-9 and -p.axis[2] / run > 0:
+            props = {"Gradient": ("IfcPositiveRatioMeasure", float(-p.axis[2] / run)), **props}
+        self.pset("Pset_PipeSegmentOccurrence", props, [el])
 
     def system(self, name: str, system: str, members) -> None:
         if self.old:

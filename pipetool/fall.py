@@ -1,0 +1,194 @@
+"""Continuous falls: a drainage route's grid staircase (level runs and one-cell drops) as straight sloped pieces.
+
+The grid route falls a cell at least every max_run cells of run; a fitter lays the pipe at a gradient instead.
+`fall_profile` finds a centreline over the route's plan path whose height falls at least `min_slope` per metre
+of run everywhere, and stays, column by column of the route, between the centres of cells the pipe may use
+there: the cells the route holds, and up to two free cells below or above them (a centreline falling evenly
+drifts up to a cell and a half below a staircase that falls a cell every max_run cells, half a cell from a port
+at the face and a cell over a full run, and it arrives at an end port from as far above). A pipe whose centreline lies
+between the centres of two cells it may use is covered by the bodies (and clearances) it would have at those
+two centres, so the sloped pipe is clear of everything the grid route is clear of (the router's grids grow
+obstacles and placed pipes by the body and the clearance). Between two columns the centreline crosses at a
+height both columns allow, for the same reason.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Optional
+
+import numpy as np
+
+#: Heights (metres) closer than this are the same; gradients are checked to this over a piece's run.
+_TOL = 1e-9
+
+
+@dataclass(frozen=True)
+class Column:
+    """A stretch of the route at one plan cell: its (i, j), the lowest and highest cell it holds, and the band
+    of centreline heights (metres) the pipe may take there."""
+
+    ij: tuple[int, int]
+    kmin: int
+    kmax: int
+    lo: float
+    hi: float
+
+
+#: How many usable cells below (above) the cells a column holds its band may reach.
+BELOW, ABOVE = 2, 2
+
+
+def columns(cells: np.ndarray, usable: np.ndarray, cell: float) -> list[Column]:
+    """The route's columns in order, each with its band: from the centre of the lowest to the centre of the highest
+    cell the pipe may use there, the cells held and up to BELOW usable cells under them and ABOVE over them."""
+    out: list[Column] = []
+    c = np.asarray(cells, dtype=np.int64)
+    start = 0
+    for n in range(1, len(c) + 1):
+        if n == len(c) or tuple(c[n, :2]) != tuple(c[start, :2]):
+            i, j = (int(v) for v in c[start, :2])
+            ks = c[start:n, 2]
+            kmin, kmax = int(ks.min()), int(ks.max())
+            lo, hi = kmin, kmax
+            while lo > max(kmin - BELOW, 0) and usable[i, j, lo - 1]:
+                lo -= 1
+            while hi < min(kmax + ABOVE, usable.shape[2] - 1) and usable[i, j, hi + 1]:
+                hi += 1
+            out.append(Column((i, j), kmin, kmax, (lo + 0.5) * cell, (hi + 0.5) * cell))
+            start = n
+    return out
+
+
+def fall_profile(cells: np.ndarray, usable: np.ndarray, cell: float, min_slope: float, start_xyz, end_xyz,
+                 ) -> tuple[Optional[list[tuple[float, float, float]]], str, np.ndarray]:
+    """(bend points from start_xyz to end_xyz, "", the cells whose centres bracket the centreline) of a sloped
+    centreline for the route `cells` (flowing from start to end), or (None, why, no cells) where no such
+    centreline was found. Every piece that is not vertical falls at least min_slope per unit of run (a vertical
+    piece is a stack); no piece is level. A pipe's body there lies within its bodies at the bracketing cells,
+    which is what a pipe laid after it must keep clear of."""
+    none = np.zeros((0, 3), dtype=np.int64)
+    cols = columns(cells, usable, cell)
+    if len(cols) < 2:
+        return None, "the route is one vertical stack", none
+    start, end = np.asarray(start_xyz, dtype=np.float64), np.asarray(end_xyz, dtype=np.float64)
+    plan = [start[:2]] + [np.array([(i + 0.5) * cell, (j + 0.5) * cell]) for i, j in (c.ij for c in cols)] + [end[:2]]
+    s = np.concatenate([[0.0], np.cumsum([float(np.linalg.norm(b - a)) for a, b in zip(plan[:-1], plan[1:])])])
+    # Constraints (arc position, lowest, highest height): the ports, and each crossing between two columns at a
+    # height both allow. A port right above or below its column (on the floor or ceiling, or on its centre line)
+    # is reached by a vertical piece: there the constraint is the column's band, below a start or above an end.
+    cons: list[tuple[float, float, float]] = []
+    first, last = cols[0], cols[-1]
+    if s[1] - s[0] > _TOL:
+        cons.append((s[0], start[2], start[2]))
+    else:
+        cons.append((s[1], first.lo, min(first.hi, start[2])))
+    for k in range(len(cols) - 1):
+        a, b = cols[k], cols[k + 1]
+        lo, hi = max(a.lo, b.lo), min(a.hi, b.hi)
+        if lo > hi + _TOL:
+            return None, f"no height at which it may cross from cell column {list(a.ij)} to {list(b.ij)}", none
+        cons.append(((s[k + 1] + s[k + 2]) / 2, lo, hi))
+    if s[-1] - s[-2] > _TOL:
+        cons.append((s[-1], end[2], end[2]))
+    else:
+        cons.append((s[-2], max(last.lo, end[2]), last.hi))
+    anchors = _greedy(cons, min_slope)
+    if anchors is None:
+        return None, f"no centreline falls {min_slope:g} everywhere within the cells beside the route", none
+    # The points: the plan's corners and the profile's breakpoints, in order along the run.
+    knots = sorted({round(v, 12) for v in [*s[1:-1], *(a for a, _ in anchors)] if anchors[0][0] < v < anchors[-1][0]})
+    at_s = [anchors[0][0], *knots, anchors[-1][0]]
+    za = np.array([z for _, z in anchors])
+    sa = np.array([a for a, _ in anchors])
+    pts = []
+    for v in at_s:
+        xy = _plan_at(plan, s, v)
+        pts.append((float(xy[0]), float(xy[1]), float(np.interp(v, sa, za))))
+    if s[1] - s[0] <= _TOL:
+        pts.insert(0, tuple(float(v) for v in start))
+    if s[-1] - s[-2] <= _TOL:
+        pts.append(tuple(float(v) for v in end))
+    # Per column, the cells whose centres bracket the heights the line takes across it (it is monotone, so its
+    # heights at the column's two crossings).
+    edges = np.concatenate([[cons[0][0]], [c[0] for c in cons[1:-1]], [cons[-1][0]]])
+    held = []
+    for k, c in enumerate(cols):
+        z0, z1 = np.interp(edges[k], sa, za), np.interp(edges[k + 1], sa, za)
+        lo_k = int(np.floor(min(z0, z1) / cell - 0.5 + 1e-9))
+        hi_k = int(np.ceil(max(z0, z1) / cell - 0.5 - 1e-9))
+        held += [(c.ij[0], c.ij[1], k2) for k2 in range(max(lo_k, 0), min(hi_k, usable.shape[2] - 1) + 1)]
+    return _straighten(pts), "", np.array(held, dtype=np.int64).reshape(-1, 3)
+
+
+def _greedy(cons: list[tuple[float, float, float]], m: float) -> Optional[list[tuple[float, float]]]:
+    """Anchors (s, z) of a piecewise-linear height through every constraint's [lo, hi] at its s, falling at
+    least m per unit of s; None where there is none.
+
+    First the highest such height at each constraint: the previous one less m times the run, or the
+    constraint's top where that is lower. Any height that meets the constraints lies at or under it, so where
+    it passes under a constraint's bottom there is no solution. Then straight pieces, as long as each can be
+    while it meets every constraint it spans and falls at least m, between points of that highest line."""
+    m = m * (1 + 1e-9) + 1e-12  # a hair more, so that rounding never leaves a piece under the gradient
+    s = np.array([c[0] for c in cons])
+    lo = np.array([c[1] for c in cons])
+    hi = np.array([c[2] for c in cons])
+    z = np.empty(len(cons))
+    z[0] = hi[0]
+    for k in range(1, len(cons)):
+        z[k] = min(z[k - 1] - m * (s[k] - s[k - 1]), hi[k])
+        if z[k] < lo[k] - _TOL:
+            return None
+    anchors = [(float(s[0]), float(z[0]))]
+    a = 0
+    while a < len(cons) - 1:
+        b = a + 1
+        for j in range(len(cons) - 1, a + 1, -1):  # the farthest point a straight piece reaches
+            ds = s[j] - s[a]
+            if ds <= _TOL or (z[a] - z[j]) / ds < m - 1e-12:
+                continue
+            mid = slice(a + 1, j)
+            line = z[a] + (z[j] - z[a]) * (s[mid] - s[a]) / ds
+            if np.all(line >= lo[mid] - _TOL) and np.all(line <= hi[mid] + _TOL):
+                b = j
+                break
+        anchors.append((float(s[b]), float(z[b])))
+        a = b
+    return anchors
+
+
+def _plan_at(plan: list[np.ndarray], s: np.ndarray, v: float) -> np.ndarray:
+    k = int(np.clip(np.searchsorted(s, v, side="right") - 1, 0, len(plan) - 2))
+    ds = s[k + 1] - s[k]
+    t = 0.0 if ds <= _TOL else (v - s[k]) / ds
+    return plan[k] + (plan[k + 1] - plan[k]) * t
+
+
+#: Radians: a point where the line turns by less is dropped (an export writes no bend there either).
+STRAIGHT = 1e-6
+
+
+def _straighten(pts: list[tuple[float, float, float]]) -> list[tuple[float, float, float]]:
+    """Drop repeated points and points where the line turns by less than STRAIGHT (moving a dropped point by
+    micrometres; the pieces either side of it fall at least the gradient, so their merger does too)."""
+    p = [np.asarray(pts[0])]
+    for q in pts[1:]:
+        if np.linalg.norm(np.asarray(q) - p[-1]) > 1e-9:
+            p.append(np.asarray(q))
+    out = [p[0]]
+    for k in range(1, len(p) - 1):
+        u, w = p[k] - out[-1], p[k + 1] - p[k]
+        if math.atan2(float(np.linalg.norm(np.cross(u, w))), float(u @ w)) >= STRAIGHT:
+            out.append(p[k])
+    out.append(p[-1])
+    return [tuple(float(v) for v in q) for q in out]
+
+
+def gradients(points) -> list[Optional[float]]:
+    """Each piece's fall per unit of run (None for a vertical piece); negative where it rises."""
+    out: list[Optional[float]] = []
+    for a, b in zip(points[:-1], points[1:]):
+        run = math.hypot(b[0] - a[0], b[1] - a[1])
+        out.append(None if run <= _TOL else (a[2] - b[2]) / run)
+    return out
