@@ -51,6 +51,15 @@ $(GLTF_VALIDATOR):
 	npm install --silent --no-audit --no-fund --prefix build/node gltf-validator@2.0.0-dev.3.10 || \
 	  echo "note: could not install gltf-validator with npm; the glTF validator tests will be skipped" >&2
 
+# web-ifc (npm), the IFC geometry engine of web viewers (That Open Engine / IFC.js): the tests check that it
+# meshes every piece we export; skipped with a note without npm.
+WEB_IFC := build/node/node_modules/web-ifc/package.json
+$(WEB_IFC): $(GLTF_VALIDATOR)
+	@command -v npm >/dev/null || { echo "note: npm not found; the web-ifc tests will be skipped" >&2; exit 0; }
+	@mkdir -p build/node
+	npm install --silent --no-audit --no-fund --prefix build/node web-ifc@0.0.66 || \
+	  echo "note: could not install web-ifc with npm; the web-ifc tests will be skipped" >&2
+
 # Chromium for the HTML view's browser tests: Debian's chromium package (playwright drives it and downloads no
 # browser); where apt cannot install it, the browser tests are skipped with a note.
 browser:
@@ -58,7 +67,7 @@ browser:
 	  { command -v apt-get >/dev/null && $(call apt,chromium); } || \
 	  echo "note: could not install chromium with apt; the HTML view's browser tests will be skipped" >&2
 
-test: $(STAMP) $(GLTF_VALIDATOR) browser  ## run the test suite
+test: $(STAMP) $(GLTF_VALIDATOR) $(WEB_IFC) browser  ## run the test suite
 	$(PY) -m pytest -n $(TEST_JOBS) --dist loadgroup
 
 bench: $(STAMP)  ## benchmarks: A*/Dijkstra on 100 rooms, a scipy baseline, scaling, start-up; the scale scenes; rendering

@@ -214,6 +214,27 @@ def pset(el, name: str) -> dict:
     return ifcopenshell.util.element.get_psets(el).get(name, {})
 
 
+WEB_IFC = Path(__file__).resolve().parents[1] / "build" / "node" / "node_modules" / "web-ifc"
+
+
+def webifc_unmeshed(path: Path) -> list[str]:
+    """The pieces of an exported IFC that web-ifc (the geometry engine of web BIM viewers) gives no mesh for;
+    skips where `make test` could not install it."""
+    import json
+    import shutil
+    import subprocess
+
+    if not (WEB_IFC / "package.json").exists() or shutil.which("node") is None:
+        pytest.skip("web-ifc is not installed (make test installs it with npm into build/node)")
+    script = Path(__file__).parent / "tools" / "webifc_mesh.js"
+    r = subprocess.run(["node", str(script), str(path)], capture_output=True, text=True, timeout=120,
+                       env={"WEBIFC_DIR": str(WEB_IFC), "PATH": "/usr/bin:/bin:/usr/local/bin"})
+    assert r.returncode == 0, r.stderr
+    doc = json.loads(r.stdout.strip().splitlines()[-1])
+    assert doc["pieces"] > 0
+    return doc["unmeshed"]
+
+
 def ids_failures(ids_path: Path, model_path: Path) -> list[str]:
     """ifctester's verdict: the specifications of an IDS file that a model fails, with their failures."""
     import ifctester.ids
@@ -299,6 +320,7 @@ def test_import_route_export_round_trip(schema, small, small2x3, tmp_path, cli, 
         assert back["schema"] == schema
         assert schema_problems(out) == []
         assert ids_failures(IDS / f"pipes-{schema.lower()}.ids", out) == []
+        assert webifc_unmeshed(out) == []  # tight corners too: triangulated balls, not CSG spheres
         assert f"{back['swept']} elbows" in r.stderr and f"{want_len:.2f} m of pipe" in r.stderr
         assert ("states no plane-angle unit" in r.stderr) == (into is not None)  # the test models state none
     assert hashlib.sha256(model.read_bytes()).hexdigest() == before  # the input is never modified

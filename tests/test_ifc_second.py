@@ -24,7 +24,8 @@ import ifcopenshell.util.placement  # noqa: E402
 import ifcopenshell.util.system  # noqa: E402
 
 from conftest import Run  # noqa: E402
-from test_ifc import IDS, ids_failures, placed as placed_at, run, schema_problems, triangulate  # noqa: E402
+from test_ifc import (IDS, ids_failures, placed as placed_at, run, schema_problems, triangulate,  # noqa: E402
+                      webifc_unmeshed)
 
 from pipetool.grid import blocked_grid  # noqa: E402
 from pipetool.ifc import read_back  # noqa: E402
@@ -352,6 +353,7 @@ def test_the_export_carries_what_viewers_and_take_offs_read(house, routed, cli, 
     systems = {g.ObjectType: g.PredefinedType for g in f.by_type("IfcDistributionSystem")}
     assert systems == {"other": "USERDEFINED", "drainage": "DRAINAGE", "heating": "HEATING", "cable": "ELECTRICAL"}
     assert schema_problems(out) == [] and ids_failures(IDS / "pipes-ifc4.ids", out) == []
+    assert webifc_unmeshed(out) == []
 
 
 def test_the_glb_runs_each_pipe_to_its_ports_exactly(routed, cli, tmp_path):

@@ -32,8 +32,8 @@ def _solid_ends(item, angle_unit: float) -> Optional[tuple[np.ndarray, np.ndarra
         w = np.asarray(item.Axis.Axis.DirectionRatios if item.Axis.Axis else (0.0, 0.0, 1.0), dtype=np.float64)
         end = centre + _rotate(-centre, w / np.linalg.norm(w), float(item.Angle) * angle_unit)
         return origin, origin + pos[:3, :3] @ end
-    if item.is_a("IfcCsgSolid"):
-        return origin, origin
+    if item.is_a("IfcCsgSolid") or item.is_a("IfcTriangulatedFaceSet") or item.is_a("IfcFacetedBrep"):
+        return origin, origin  # a ball where runs meet: both ends at its centre
     return None
 
 

@@ -105,6 +105,21 @@ class _Writer:
         local = rot.T @ (np.asarray(at_model, dtype=np.float64) - origin)
         return self.f.createIfcLocalPlacement(self.base, self._axes(local, rot.T @ axis, rot.T @ ref))
 
+    def ball(self, r: float):
+        """(item, representation type): a closed ball of radius r about the piece's origin, where runs meet (a
+        tight corner, a tee), as triangles: IFC4's IfcTriangulatedFaceSet, IFC2X3's IfcFacetedBrep. Viewers
+        such as web-ifc mesh these, not an IfcCsgSolid's sphere."""
+        f = self.f
+        verts, faces = _ball_mesh(r)
+        if not self.old:
+            pts = f.create_entity("IfcCartesianPointList3D", CoordList=[_point(v) for v in verts])
+            return f.create_entity("IfcTriangulatedFaceSet", Coordinates=pts, Closed=True,
+                                   CoordIndex=[[int(i) + 1 for i in t] for t in faces]), "Tessellation"
+        points = [f.createIfcCartesianPoint(_point(v)) for v in verts]
+        shell = f.createIfcClosedShell([f.createIfcFace([f.createIfcFaceOuterBound(
+            f.createIfcPolyLoop([points[i] for i in t]), True)]) for t in faces])
+        return f.createIfcFacetedBrep(shell), "Brep"
+
     def _origin3d(self):
         return self.f.createIfcAxis2Placement3D(self.f.createIfcCartesianPoint([0.0, 0.0, 0.0]), None, None)
 
@@ -163,10 +178,8 @@ class _Writer:
             rep_type, ref = "SweptSolid", p.toward
             end = np.array([big * (1 - math.cos(p.angle)), 0.0, big * math.sin(p.angle)])
         else:  # a tight corner
-            solid = f.createIfcCsgSolid(f.createIfcSphere(self._origin3d(), r))
-            # 'SolidModel', not 'CSG': IFC2X3's IfcShapeRepresentationTypes allows only IfcBooleanResult items
-            # under 'CSG', and an IfcCsgSolid is a solid model in both schemas.
-            rep_type, ref = "SolidModel", None
+            solid, rep_type = self.ball(r)
+            ref = None
         shape = f.createIfcProductDefinitionShape(None, None, [
             f.createIfcShapeRepresentation(self.context, "Body", rep_type, [solid])])
         place = self.placement(self.to_model(p.at), p.axis, ref)
@@ -212,9 +225,9 @@ class _Writer:
         """A network's tee: a junction fitting (a sphere of the pipe's size at the tee's centre, where the
         runs meet), with three ports there: `sinks` of them flowing in, the others out."""
         f = self.f
-        solid = f.createIfcCsgSolid(f.createIfcSphere(self._origin3d(), diameter / 2 * self.unit))
+        solid, rep_type = self.ball(diameter / 2 * self.unit)
         shape = f.createIfcProductDefinitionShape(None, None, [
-            f.createIfcShapeRepresentation(self.context, "Body", "SolidModel", [solid])])
+            f.createIfcShapeRepresentation(self.context, "Body", rep_type, [solid])])
         place = self.placement(self.to_model(at), np.array([0.0, 0.0, 1.0]))
         el = self._element("tee", name, place, shape, system)
         self.typed.setdefault(self._type("tee", diameter, system == "cable"), []).append(el)
@@ -337,6 +350,31 @@ class _Writer:
         if self.products:
             self._root("IfcRelContainedInSpatialStructure", RelatedElements=self.products,
                        RelatingStructure=self.storey)
+
+
+def _ball_mesh(r: float, rings: int = 6, sides: int = 12) -> tuple[np.ndarray, np.ndarray]:
+    """A closed triangulated sphere of radius r: its poles on z and `rings` - 1 circles of `sides` points
+    between, faces wound outward."""
+    verts = [(0.0, 0.0, r)]
+    for i in range(1, rings):
+        theta = math.pi * i / rings
+        for j in range(sides):
+            phi = 2 * math.pi * j / sides
+            verts.append((r * math.sin(theta) * math.cos(phi), r * math.sin(theta) * math.sin(phi),
+                          r * math.cos(theta)))
+    verts.append((0.0, 0.0, -r))
+    bottom = len(verts) - 1
+
+    def ring(i: int, j: int) -> int:
+        return 1 + (i - 1) * sides + j % sides
+
+    faces = [(0, ring(1, j), ring(1, j + 1)) for j in range(sides)]
+    for i in range(1, rings - 1):
+        for j in range(sides):
+            a, b, c, d = ring(i, j), ring(i, j + 1), ring(i + 1, j), ring(i + 1, j + 1)
+            faces += [(a, c, d), (a, d, b)]
+    faces += [(bottom, ring(rings - 1, j + 1), ring(rings - 1, j)) for j in range(sides)]
+    return np.array(verts), np.array(faces)
 
 
 def _owner_history(model):
