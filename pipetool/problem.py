@@ -16,9 +16,28 @@ from typing import Optional, Sequence
 
 import numpy as np
 
+import math
+
 from .grid import Port, blocked_grid, install_field, install_field_patched, pipe_ports, scene_supports
 from .occupancy import Footprint, Grown, carve, footprint, grown_parts, stamp_zone, usable_cells
 from .scene import Scene
+
+#: With a scene's `stubs`, a pipe runs straight out of (and into) a port on a room face for this many of its
+#: diameters, rounded up to whole cells, from the port's cell centre: a short-radius elbow (1 diameter) then
+#: fits at its first bend, with room for the short piece to an off-centre port's exact point.
+STUB_DIAMETERS = 2.0
+_NO_CELLS = np.zeros((0, 3), dtype=np.int64)
+
+
+def stub_length(diameter: float, cell: float) -> int:
+    """Cells of a port's stub beyond the port's own cell (STUB_DIAMETERS)."""
+    return max(1, math.ceil(STUB_DIAMETERS * diameter / cell - 1e-9))
+
+
+def _heading_vector(h: int) -> np.ndarray:
+    v = np.zeros(3, dtype=np.int64)
+    v[h // 2] = 1 if h % 2 == 0 else -1
+    return v
 
 
 def _frozen(a: np.ndarray) -> np.ndarray:
@@ -201,8 +220,14 @@ class SceneProblems:
         self.static = _frozen(blocked_grid(scene))
         support, faces = scene_supports(scene)
         self._support = _frozen(support & self.static)
-        self.ports: list[tuple[Port, ...]] = [pipe_ports(scene, p) for p in scene.pipes]
-        """Each pipe's (start, end), or a network's (root, *terminals)."""
+        self.face_ports: list[tuple[Port, ...]] = [pipe_ports(scene, p) for p in scene.pipes]
+        """Each pipe's (start, end) as the scene gives them, or a network's (root, *terminals)."""
+        self.ports: list[tuple[Port, ...]] = list(self.face_ports)
+        """The ports its searches run between: the scene's, or with stubs the ends of its stubs."""
+        self.heads: list[np.ndarray] = [_NO_CELLS] * len(scene.pipes)
+        """The cells of a pipe's start stub before its searches' start (from the face port's cell on)."""
+        self.tails: list[np.ndarray] = [_NO_CELLS] * len(scene.pipes)
+        """The cells of its end stub after its searches' end (up to the face port's cell)."""
         self.fps: list[Footprint] = [footprint(p, scene.cell) for p in scene.pipes]
         self.faces = faces
         self._grown: dict[Footprint, Grown] = {}
@@ -217,6 +242,54 @@ class SceneProblems:
         self._memo: OrderedDict[int, dict] = OrderedDict()
         self.kept = KeptSearches()  # for scenes of several pipes: one pipe is searched once
         self._zones: dict[Footprint, tuple] = {}
+        if scene.stubs:
+            self._plan_stubs()
+
+    def _plan_stubs(self) -> None:
+        """Each point-to-point pipe's stubs (stub_length cells straight on from a face port, along its heading),
+        where the cells are free for its body and no other port or stub takes them; a drainage pipe with a
+        min_slope keeps its ports (a stub would lengthen its first level run past what its search counts)."""
+        taken = {tuple(p.ijk) for ports in self.face_ports for p in ports}
+        shape = np.array(self.static.shape)
+        for n, pipe in enumerate(self.scene.pipes):
+            if pipe.network or pipe.max_run is not None:
+                continue
+            start, end = self.face_ports[n]
+            forbidden = self._own(n)[0]
+            k = stub_length(pipe.diameter, self.scene.cell)
+
+            def stub(port: Port, sign: int):
+                if port.face is None:
+                    return None
+                cells = [np.asarray(port.ijk) + sign * t * _heading_vector(port.heading) for t in range(k + 1)]
+                for c in cells[1:]:
+                    if (c < 0).any() or (c >= shape).any() or forbidden[tuple(c)] or tuple(c) in taken:
+                        return None
+                return cells
+
+            head, tail = stub(start, 1), stub(end, -1)
+            if head and tail and {tuple(c) for c in head} & {tuple(c) for c in tail}:
+                head = tail = None  # ports too close for both
+            s, e = start, end
+            if head:
+                s = Port(tuple(int(v) for v in head[-1]), start.heading)
+                self.heads[n] = np.array(head[:-1], dtype=np.int64)
+            if tail:
+                e = Port(tuple(int(v) for v in tail[-1]), end.heading)
+                self.tails[n] = np.array(tail[:-1][::-1], dtype=np.int64)
+            for c in (head or []) + (tail or []):
+                taken.add(tuple(int(v) for v in c))
+            self.ports[n] = (s, e)
+
+    def full_route(self, n: int, cells: np.ndarray) -> np.ndarray:
+        """A search's route of pipe n with its stubs: from its face port to its face port."""
+        if not (len(self.heads[n]) or len(self.tails[n])):
+            return cells
+        return np.concatenate([self.heads[n], np.asarray(cells, dtype=np.int64), self.tails[n]])
+
+    def _stubs_of_others(self, n: int) -> list:
+        return [(np.concatenate([self.heads[m], [self.ports[m][0].ijk], [self.ports[m][1].ijk], self.tails[m]]),
+                 self.fps[m]) for m in range(len(self.ports)) if m != n and (len(self.heads[m]) or len(self.tails[m]))]
 
     def build_shared(self) -> "SceneProblems":
         """Build every footprint's grid and installation field now (they are otherwise made when first asked
@@ -238,18 +311,33 @@ class SceneProblems:
         g = self._grown[fp]
         return g.forbidden, g.support, self._d_of[fp]
 
-    def _arrays(self, n: int) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
-        """(alone, support, d, hard) of pipe n."""
-        if n in self._cache:
-            self._cache.move_to_end(n)
-            return self._cache[n]
+    def _own(self, n: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """(forbidden, support, d) of pipe n's own grid: its footprint's, carved at its face ports."""
         fp = self.fps[n]
         forbidden, support, d = self._shared(fp)
         if not (fp.k == 1 and fp.gap == 0):  # a face port lets the body through its wall: this pipe's own grid
-            forbidden, support, boxes = carve(self._grown[fp], fp, self.ports[n])
+            forbidden, support, boxes = carve(self._grown[fp], fp, self.face_ports[n])
             if boxes:
                 d = install_field_patched(d, forbidden, support, self.faces, boxes)
-        out = tuple(_frozen(a) for a in (forbidden, support, d, usable_cells(forbidden, self.ports, n)))
+        return forbidden, support, d
+
+    def _arrays(self, n: int) -> tuple[np.ndarray, ...]:
+        """(alone, support, d, hard, stubs) of pipe n; `stubs`: where the other pipes' stubs keep it off (and
+        its own stub cells, which its searches start and end beyond), None without stubs."""
+        if n in self._cache:
+            self._cache.move_to_end(n)
+            return self._cache[n]
+        forbidden, support, d = self._own(n)
+        hard = usable_cells(forbidden, self.ports, n)
+        stubs = None
+        others = self._stubs_of_others(n)
+        if others or len(self.heads[n]) or len(self.tails[n]):
+            stubs = np.zeros(forbidden.shape, dtype=bool)
+            stamp_zone(stubs, self.fps[n], others)
+            for c in (*self.heads[n], *self.tails[n]):
+                stubs[tuple(c)] = True
+            hard &= ~stubs
+        out = tuple(_frozen(a) if a is not None else None for a in (forbidden, support, d, hard, stubs))
         self._cache[n] = out
         while len(self._cache) > KEEP_PIPES:
             self._cache.popitem(last=False)
@@ -278,15 +366,26 @@ class SceneProblems:
         return kept[2]
 
     def blocked(self, n: int, placed: Sequence[tuple[np.ndarray, Footprint]] = ()) -> np.ndarray:
-        """Cells pipe n's centreline may not use with `placed` (cells, footprint) routed: grown for its body."""
-        return self.alone[n] | self._zone(self.fps[n], placed) if placed else self.alone[n]
+        """Cells pipe n's centreline may not use with `placed` (cells, footprint) routed: grown for its body; with
+        stubs, kept off the others' and out of its own."""
+        stubs = self._arrays(n)[4]
+        out = self.alone[n] | self._zone(self.fps[n], placed) if placed else self.alone[n]
+        return out | stubs if stubs is not None else out
 
-    def problem(self, n: int, placed: Sequence[tuple[np.ndarray, Footprint]] = ()) -> PipeProblem:
-        """Pipe n's problem with `placed` (cells, footprint) as obstacles."""
-        alone, support, d, hard = self._arrays(n)
+    def problem(self, n: int, placed: Sequence[tuple[np.ndarray, Footprint]] = (), search: bool = True,
+                ) -> PipeProblem:
+        """Pipe n's problem with `placed` (cells, footprint) as obstacles: between the ends of its stubs for its
+        searches, or (search=False, for checking a route with its stubs) between its face ports, its own stub
+        cells usable."""
+        alone, support, d, hard, stubs = self._arrays(n)
         blocked = self.blocked(n, placed)
         usable = usable_cells(blocked, self.ports, n) if placed else hard
         ports = self.ports[n]
+        if not search and (len(self.heads[n]) or len(self.tails[n])):
+            usable = usable.copy()
+            for c in (*self.heads[n], *self.tails[n]):
+                usable[tuple(c)] = True
+            ports = self.face_ports[n]
         return PipeProblem(self.scene.pipes[n].id, usable, blocked, d, ports[0], ports[1], self.fps[n],
                            self.no_up[n], self.max_run[n], ports[1:] if self.scene.pipes[n].network else (), hard,
                            self.memo(n), alone, support, self.faces,

@@ -188,7 +188,7 @@ def route_scene(scene: Scene, solver: Solver, weights: Weights, scene_path: str,
     unit = float(integer_weights(weights)[3])  # an integer cost unit, in the metrics' cost
     says_router = getattr(solver, "fallback", None) is not None  # then every route says who laid it
     for n in seq:
-        pipe, ports = scene.pipes[n], prep.ports[n]
+        pipe = scene.pipes[n]
         c = paths[n]
         if c is None:
             routes.append(Route(pipe=pipe.id, status="failed", reason=reasons.get(n, "not routed")))
@@ -199,15 +199,18 @@ def route_scene(scene: Scene, solver: Solver, weights: Weights, scene_path: str,
             routes.append(_network_route(prep, n, c, weights, spent[n], unit, lone, bounds.get(n),
                                          by if says_router else None, why))
             continue
-        start, end = ports
+        start, end = prep.face_ports[n]
+        c = prep.full_route(n, c)  # with its stubs, where the scene has them
         metrics = route_metrics(c, start, end, prep.d[n], weights, scene.cell, spent[n])
         points, fall = falls.get(n) or (None, None)
         note = "; ".join(t for t in (why, fall or slope_note(pipe, c, scene.cell)) if t) or None
+        lone_cost = round(lone.cost * unit, 6) if lone is not None and lone.cost is not None else None
+        if lone_cost is not None and c is not paths[n] and lone.cells is not None:  # the lone route with its stubs
+            lone_cost = route_metrics(prep.full_route(n, lone.cells), start, end, prep.d[n], weights, scene.cell,
+                                      0.0).cost
         routes.append(Route(pipe=pipe.id, status="routed", cells=c, metrics=metrics,
                             points=tuple(points or route_polyline(c, start, end, scene.cell, scene.room)),
-                            note=note, router=by if says_router else None,
-                            lone_cost=(round(lone.cost * unit, 6) if lone is not None and lone.cost is not None
-                                       else None)))
+                            note=note, router=by if says_router else None, lone_cost=lone_cost))
     return Layout(scene=scene_path, scene_sha256=scene.sha256 or "", method=solver.name, weights=weights,
                   routes=tuple(routes), iterations=iterations, supports=scene.supports)
 
@@ -479,6 +482,7 @@ def _no_route(prep: SceneProblems, n: int) -> str:
     if prep.scene.pipes[n].network:
         return (f"no tree from its {'outlet' if prep.no_up[n] else 'source'} cell {list(ports[0].ijk)} to its "
                 f"{len(ports) - 1} terminals through free cells")
+    ports = prep.face_ports[n]
     return f"no route from start cell {list(ports[0].ijk)} to end cell {list(ports[1].ijk)} through free cells"
 
 

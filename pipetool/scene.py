@@ -98,6 +98,9 @@ class Scene:
     cell: float = DEFAULT_CELL
     supports: tuple[str, ...] = DEFAULT_SUPPORTS
     """What pipes may be fixed to (SUPPORT_KINDS); the installation distance counts cells to these only."""
+    stubs: bool = False
+    """Whether a pipe leaves and enters each port on a room face straight for as long as an elbow needs there
+    (problem.stub_length), so that its first bend is a fitting, not a tight corner at the wall."""
     sha256: Optional[str] = field(default=None, compare=False)
     ifc: Optional[dict] = field(default=None, compare=False)
     """For a scene imported from IFC: the model file, storey, schema and how scene coordinates map back:
@@ -162,6 +165,7 @@ class _SceneIn(_Strict):
     cell: float = DEFAULT_CELL
     room: tuple[float, float, float]
     supports: Optional[list[str]] = None
+    stubs: bool = False
     obstacles: list[_ObstacleIn] = []
     pipes: list[_PipeIn] = []
 
@@ -463,7 +467,7 @@ def _to_scene(s: _SceneIn, sha: Optional[str]) -> Scene:
     pipes = tuple(_to_pipe(p) for p in s.pipes)
     supports = DEFAULT_SUPPORTS if s.supports is None else tuple(s.supports)
     return Scene(name=s.name, room=tuple(s.room), obstacles=obstacles, pipes=pipes, cell=s.cell,  # type: ignore
-                 supports=supports, sha256=sha, ifc=s.ifc.model_dump(by_alias=True) if s.ifc else None)
+                 supports=supports, stubs=s.stubs, sha256=sha, ifc=s.ifc.model_dump(by_alias=True) if s.ifc else None)
 
 
 def _to_pipe(p: _PipeIn) -> Pipe:
@@ -526,6 +530,9 @@ def scene_to_dict(scene: Scene) -> dict:
     doc: dict[str, Any] = {"format": SCENE_FORMAT, "name": scene.name, "cell": _num(scene.cell),
                            "room": flow(_num(v) for v in scene.room), "supports": flow(scene.supports),
                            "obstacles": [], "pipes": []}
+    if scene.stubs:
+        doc = {**{k: doc[k] for k in ("format", "name", "cell", "room", "supports")}, "stubs": True,
+               "obstacles": [], "pipes": []}
     if scene.ifc:
         ifc = {k: v for k, v in scene.ifc.items() if v is not None}
         ifc["origin"] = flow(_num(v) for v in ifc["origin"])

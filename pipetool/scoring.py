@@ -48,7 +48,7 @@ def score_routes(scene: Scene, layout: Layout, layout_path: str = "<layout>",
     ids = [p.id for p in scene.pipes]
     problems_of = problems_of or SceneProblems(scene)
     index = {p.id: n for n, p in enumerate(scene.pipes)}
-    ports_by_id = {p.id: problems_of.ports[n] for n, p in enumerate(scene.pipes)}
+    ports_by_id = {p.id: problems_of.face_ports[n] for n, p in enumerate(scene.pipes)}
     order = [r.pipe for r in layout.routes if r.pipe in ports_by_id]
     constraint = layout.weights.preset or ",".join(f"{k}={v:g}" for k, v in layout.weights.as_dict().items())
     out = []
@@ -62,7 +62,7 @@ def score_routes(scene: Scene, layout: Layout, layout_path: str = "<layout>",
             out.append(RouteScore(**base, status="failed", metrics=None, problems=(r.reason or "failed",)))
             continue
         # The pipe's problem as the router saw it: the routes listed before it placed.
-        problem = problems_of.problem(index[r.pipe], _placed_before(scene, layout, n, index))
+        problem = problems_of.problem(index[r.pipe], _placed_before(scene, layout, n, index), search=False)
         start, end = problem.start, problem.end
         pipe = next(p for p in scene.pipes if p.id == r.pipe)
         if pipe.network or r.network:

@@ -155,6 +155,7 @@ def test_small_model_imports_exactly(small):
     scene, summary = import_storey(small, "Ground", cell=0.1)
     assert scene.ifc["schema"] == "IFC4" and scene.ifc["unit_scale"] == pytest.approx(0.001)
     assert scene.supports == ("column", "beam", "wall", "slab", "ceiling")  # pipes hang from the slab above
+    assert scene.stubs is True  # pipes leave the walls straight, for a fitting at their first bend
     # The space runs from the storey's floor to the underside of the slab above, over the storey's extent.
     assert scene.room[2] == pytest.approx(3.0)
     assert dict(summary.elements) == {"IfcBeam": 1, "IfcWall": 1, "IfcColumn": 2, "IfcMember": 1}

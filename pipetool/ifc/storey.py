@@ -240,7 +240,7 @@ def import_storey(model_path, storey_name: str, *, cell: float = DEFAULT_CELL, r
             "schema": model.schema, "unit_scale": scale,
             "origin": [round(float(v), 6) + 0.0 for v in origin], "boxes": len(obstacles), "voxel_error": 0}
     scene = Scene(name=name or f"{Path(path).stem} {storey_name}", room=room, obstacles=tuple(obstacles), cell=cell,
-                  supports=IMPORT_SUPPORTS, ifc=meta)
+                  supports=IMPORT_SUPPORTS, stubs=True, ifc=meta)
     # The merge must be exact: rasterize the boxes back the way every command will, and compare.
     summary.voxel_error = meta["voxel_error"] = int((blocked_grid(scene) != union).sum())
     # The pipes, validated against the finished room (ports in blocked cells, outside the room, ...).
