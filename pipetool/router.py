@@ -384,6 +384,10 @@ REFALL = (2, 4)
 #: up sooner where there is none; the stepped route's cost counts its drops' elbows, which the sloped pipe
 #: does not have).
 REFALL_COST = 2
+#: Reroutes for a fall run only on grids of at most this many cells: on a storey (11 M cells) the run-limited
+#: search with a tighter limit took 70-100 s and raised the peak memory from 4.6 to 7.8 GiB (make bench-ifc),
+#: and found nothing there.
+REFALL_CELLS = 2_000_000
 
 
 def _continuous_falls(prep: SceneProblems, seq, paths: dict, weights: Weights, solver: Solver,
@@ -393,8 +397,8 @@ def _continuous_falls(prep: SceneProblems, seq, paths: dict, weights: Weights, s
 
     In routing order, each is sloped among the other pipes as laid and the cells the centrelines sloped
     before it pass between (`fallen`), which it then joins. A pipe no line fits is routed again (REFALL, an
-    exact solver only) among the same, with the room the pipes still waiting need kept free (their cells and
-    REACH cells below and above), at most REFALL_COST times its cost. A reroute that fits replaces the pipe's cells in `paths`: the others are
+    exact solver only, on grids of at most REFALL_CELLS) among the same, with the room the pipes still waiting
+    need kept free (their cells and REACH cells below and above), at most REFALL_COST times its cost. A reroute that fits replaces the pipe's cells in `paths`: the others are
     obstacles to it, so the layout stays clash-free."""
     from .fall import fall_profile, gradients
 
@@ -428,7 +432,8 @@ def _continuous_falls(prep: SceneProblems, seq, paths: dict, weights: Weights, s
         reserve = [(_reach(paths[o], prep.scene.shape), prep.fps[o]) for o, _ in waiting[k + 1:]]
         problem, _ = attempt(n, paths[n], reserve)
         worth = REFALL_COST * _int_cost(prep, n, paths[n], weights)
-        for f in REFALL if solver.exact else ():
+        small = int(np.prod(prep.scene.shape)) <= REFALL_CELLS
+        for f in REFALL if solver.exact and small else ():
             tighter = max(1, prep.max_run[n] // f)
             res = solver.solve(replace(problem, max_run=tighter, memo={}, kept=None), weights, limit=worth)
             spent[n] += res.time_s
@@ -440,7 +445,8 @@ def _continuous_falls(prep: SceneProblems, seq, paths: dict, weights: Weights, s
                 done(n, pts, held, tighter)
                 break
         if n not in out:
-            out[n] = (None, f"min_slope {prep.scene.pipes[n].min_slope:g}: stepped, not sloped ({why})")
+            big = "" if small else f"; not routed again on a grid of over {REFALL_CELLS:,} cells"
+            out[n] = (None, f"min_slope {prep.scene.pipes[n].min_slope:g}: stepped, not sloped ({why}{big})")
     return out
 
 
