@@ -74,6 +74,7 @@ failed = [r for r in lay.routes if not r.routed]
 print(json.dumps({"pipes": len(lay.routes), "routed": len(lay.routes) - len(failed), "route_s": el,
                   "clash_free": all(s.status != "invalid" for s in scores), "peak_rss_mib": hwm,
                   "iterations": lay.iterations, "drainage_sloped": sum(1 for p in scene.pipes if p.min_slope),
+                  "falls_continuous": sum(1 for s in scores if s.min_gradient is not None and s.min_gradient > 0),
                   "phases_s": {k: round(v, 2) for k, v in phases.items()},
                   "search_s": [r.metrics.time_s for r in lay.routes if r.routed],
                   "failed": [f"{r.pipe}: {r.reason}" for r in failed][:5]}))
