@@ -136,6 +136,8 @@ def _greedy(cons: list[tuple[float, float, float]], m: float) -> Optional[list[t
     hi = np.array([c[2] for c in cons])
     z = np.empty(len(cons))
     z[0] = hi[0]
+    if z[0] < lo[0] - _TOL:  # a port above (below) its column's band: no height there to start from
+        return None
     for k in range(1, len(cons)):
         z[k] = min(z[k - 1] - m * (s[k] - s[k - 1]), hi[k])
         if z[k] < lo[k] - _TOL:

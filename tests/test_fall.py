@@ -144,3 +144,51 @@ def test_a_route_no_fall_fits_is_routed_again_with_more_drops(cli, write_yaml, t
     assert "routed again with a drop at least every" in d.note, d.note
     assert min(x for x in gradients(d.points) if x is not None) >= 0.01 - 1e-12
     assert clear_of_everything(load_scene(p), load_layout(out), "d") == []
+
+
+from hypothesis import given, settings  # noqa: E402
+from hypothesis import strategies as st  # noqa: E402
+
+
+@settings(max_examples=60, deadline=None)
+@given(st.integers(10, 60), st.lists(st.integers(0, 60), min_size=2, max_size=6), st.integers(0, 3))
+def test_in_open_space_every_staircase_the_run_limit_allows_gets_a_fall(max_run, runs, drop):
+    """A staircase with a drop (of 1 + `drop` cells) at least every max_run / 2 cells of run, from a wall port at
+    a cell's centre height to the far wall, in free space. Where it falls a cell more end to end than the
+    gradient 1 / max_run needs, fall_profile finds a line; every line it finds falls at least that everywhere,
+    keeps within two cells of the staircase and ends on both ports. (A staircase falling one cell over max_run
+    moves and the two half cells at its face ports falls less than 1 / max_run on average: no line there.)"""
+    from pipetool.fall import fall_profile
+
+    half = max_run // 2
+    runs = [max(1, min(runs[0], half))] + [min(r, half) for r in runs[1:]]
+    cell = 0.1
+    levels = sum(1 + drop for _ in runs[1:]) + 1
+    nz = levels + 6
+    cells, i, k = [], 0, nz - 3
+    for n, run in enumerate(runs):
+        for _ in range(run + 1 if n == 0 else run):
+            cells.append((i, 0, k))
+            i += 1
+        if n < len(runs) - 1:
+            for _ in range(1 + drop):
+                k -= 1
+                cells.append((i - 1, 0, k))
+    cells = np.array(cells)
+    nx = int(cells[:, 0].max()) + 1
+    usable = np.ones((nx, 1, nz), dtype=bool)
+    start = (0.0, 0.05, (cells[0, 2] + 0.5) * cell)
+    end = (nx * cell, 0.05, (cells[-1, 2] + 0.5) * cell)
+    m = 1.0 / max_run
+    pts, why, held = fall_profile(cells, usable, cell, m, start, end)
+    if cells[0, 2] - cells[-1, 2] >= m * nx + 1:  # it falls a cell more than the gradient needs end to end
+        assert pts is not None, why
+    if pts is None:
+        return
+    assert np.allclose(pts[0], start) and np.allclose(pts[-1], end)
+    falls = [g for g in gradients(pts) if g is not None]
+    assert falls and min(falls) >= m - 1e-12
+    # Within two cells of the staircase's column heights, everywhere along it.
+    for x, _, z in pts:
+        col = cells[cells[:, 0] == min(int(x / cell), nx - 1)]
+        assert col[:, 2].min() - 2 - 1e-9 <= z / cell - 0.5 <= col[:, 2].max() + 2 + 1e-9
