@@ -255,7 +255,7 @@ class SceneProblems:
             if pipe.network or pipe.max_run is not None:
                 continue
             start, end = self.face_ports[n]
-            forbidden = self._own(n)[0]
+            forbidden = self._own(n, with_d=False)[0]
             k = stub_length(pipe.diameter, self.scene.cell)
 
             def stub(port: Port, sign: int):
@@ -311,13 +311,14 @@ class SceneProblems:
         g = self._grown[fp]
         return g.forbidden, g.support, self._d_of[fp]
 
-    def _own(self, n: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """(forbidden, support, d) of pipe n's own grid: its footprint's, carved at its face ports."""
+    def _own(self, n: int, with_d: bool = True) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """(forbidden, support, d) of pipe n's own grid: its footprint's, carved at its face ports; with_d False
+        leaves d the footprint's (its patch near the ports is the costly part, and stub planning needs none)."""
         fp = self.fps[n]
         forbidden, support, d = self._shared(fp)
         if not (fp.k == 1 and fp.gap == 0):  # a face port lets the body through its wall: this pipe's own grid
             forbidden, support, boxes = carve(self._grown[fp], fp, self.face_ports[n])
-            if boxes:
+            if boxes and with_d:
                 d = install_field_patched(d, forbidden, support, self.faces, boxes)
         return forbidden, support, d
 

@@ -19,7 +19,7 @@ from .errors import ResourceError
 from .grid import route_polyline
 from .layout import Branch, Layout, Route
 from .network import branch_polylines, int_tree_cost, is_tree, reverse_note, tree_metrics
-from .objective import Weights, int_route_cost, integer_weights, level_runs, route_metrics
+from .objective import Weights, int_route_cost, integer_weights, route_metrics
 from .occupancy import Footprint, footprint, meets, routing_order, usable_cells, zone_count
 from .problem import KEEP_BYTES, SceneProblems
 from .scene import Scene
@@ -203,7 +203,7 @@ def route_scene(scene: Scene, solver: Solver, weights: Weights, scene_path: str,
         c = prep.full_route(n, c)  # with its stubs, where the scene has them
         metrics = route_metrics(c, start, end, prep.d[n], weights, scene.cell, spent[n])
         points, fall = falls.get(n) or (None, None)
-        note = "; ".join(t for t in (why, fall or slope_note(pipe, c, scene.cell)) if t) or None
+        note = "; ".join(t for t in (why, fall) if t) or None
         lone_cost = round(lone.cost * unit, 6) if lone is not None and lone.cost is not None else None
         if lone_cost is not None and c is not paths[n] and lone.cells is not None:  # the lone route with its stubs
             lone_cost = route_metrics(prep.full_route(n, lone.cells), start, end, prep.d[n], weights, scene.cell,
@@ -397,23 +397,27 @@ def _continuous_falls(prep: SceneProblems, seq, paths: dict, weights: Weights, s
 
     In routing order, each is sloped among the other pipes as laid and the cells the centrelines sloped
     before it pass between (`fallen`), which it then joins. A pipe no line fits is routed again (REFALL, an
-    exact solver only, on grids of at most REFALL_CELLS) among the same, with the room the pipes still waiting
-    need kept free (their cells and REACH cells below and above), at most REFALL_COST times its cost. A reroute that fits replaces the pipe's cells in `paths`: the others are
-    obstacles to it, so the layout stays clash-free."""
+    exact solver only, on grids of at most REFALL_CELLS) among the same, with the room the pipes still
+    waiting need kept free (their cells and REACH cells below and above), at most REFALL_COST times its
+    cost. A reroute that fits replaces the pipe's cells in `paths`: the others are obstacles to it, so the
+    layout stays clash-free."""
     from .fall import fall_profile, gradients
 
     todo = [n for n in seq if paths[n] is not None and not is_tree(paths[n]) and prep.max_run[n] is not None]
     out: dict[int, tuple[Optional[list], str]] = {}
     fallen: list = []
     waiting: list[tuple[int, str]] = []
+    small = int(np.prod(prep.scene.shape)) <= REFALL_CELLS
 
-    def attempt(n: int, cells, extra=()):
-        placed = [(paths[o], prep.fps[o]) for o in paths if o != n and paths[o] is not None] + fallen + list(extra)
-        problem = prep.problem(n, placed)
+    def problem_of(n: int, extra=()):
+        placed = [(paths[o], prep.fps[o]) for o in paths if o != n and paths[o] is not None]
+        return prep.problem(n, placed + fallen + list(extra))
+
+    def profile(n: int, cells):
         start, end = prep.ports[n]
         line = route_polyline(cells, start, end, prep.scene.cell, prep.scene.room)
-        return problem, fall_profile(cells, problem.usable, prep.scene.cell, prep.scene.pipes[n].min_slope,
-                                     line[0], line[-1])
+        return fall_profile(cells, problem_of(n).usable, prep.scene.cell, prep.scene.pipes[n].min_slope,
+                            line[0], line[-1])
 
     def done(n: int, pts, held, rerouted=None) -> None:
         fallen.append((held, prep.fps[n]))
@@ -423,27 +427,27 @@ def _continuous_falls(prep: SceneProblems, seq, paths: dict, weights: Weights, s
                        f"{gentlest * 100:.2f} % everywhere{again}")
 
     for n in todo:
-        _, (pts, why, held) = attempt(n, paths[n])
+        pts, why, held = profile(n, paths[n])
         if pts is None:
             waiting.append((n, why))
         else:
             done(n, pts, held)
     for k, (n, why) in enumerate(waiting):
-        reserve = [(_reach(paths[o], prep.scene.shape), prep.fps[o]) for o, _ in waiting[k + 1:]]
-        problem, _ = attempt(n, paths[n], reserve)
-        worth = REFALL_COST * _int_cost(prep, n, paths[n], weights)
-        small = int(np.prod(prep.scene.shape)) <= REFALL_CELLS
-        for f in REFALL if solver.exact and small else ():
-            tighter = max(1, prep.max_run[n] // f)
-            res = solver.solve(replace(problem, max_run=tighter, memo={}, kept=None), weights, limit=worth)
-            spent[n] += res.time_s
-            if res.cells is None:
-                break
-            _, (pts, _, held) = attempt(n, res.cells)
-            if pts is not None:
-                paths[n] = res.cells
-                done(n, pts, held, tighter)
-                break
+        if solver.exact and small:
+            reserve = [(_reach(paths[o], prep.scene.shape), prep.fps[o]) for o, _ in waiting[k + 1:]]
+            problem = problem_of(n, reserve)
+            worth = REFALL_COST * _int_cost(prep, n, paths[n], weights)
+            for f in REFALL:
+                tighter = max(1, prep.max_run[n] // f)
+                res = solver.solve(replace(problem, max_run=tighter, memo={}, kept=None), weights, limit=worth)
+                spent[n] += res.time_s
+                if res.cells is None:
+                    break
+                pts, _, held = profile(n, res.cells)
+                if pts is not None:
+                    paths[n] = res.cells
+                    done(n, pts, held, tighter)
+                    break
         if n not in out:
             big = "" if small else f"; not routed again on a grid of over {REFALL_CELLS:,} cells"
             out[n] = (None, f"min_slope {prep.scene.pipes[n].min_slope:g}: stepped, not sloped ({why}{big})")
@@ -465,22 +469,6 @@ def _drainage_terms(pipe) -> str:
         return (f" without rising and falling a cell at least every {pipe.max_run} cells of run (drainage, "
                 f"min_slope {pipe.min_slope:g})")
     return " without rising (drainage)" if pipe.system == "drainage" else ""
-
-
-def slope_note(pipe, cells: np.ndarray, cell: float) -> Optional[str]:
-    """For drainage with a min_slope, what the grid shows of the fall and what it cannot: a level stretch of
-    n cells needs n * min_slope cells of fall, under one cell, which the pipe takes up within its cells."""
-    if pipe.max_run is None:
-        return None
-    runs = level_runs(cells)
-    longest = max(runs)
-    drops = len(runs) - 1
-    text = (f"min_slope {pipe.min_slope:g}: falls {drops} cell(s) over {sum(runs)} cells of run, at least one "
-            f"every {pipe.max_run}")
-    if longest:
-        text += (f"; a level stretch (up to {longest} cells here) needs a fall of under one cell "
-                 f"({longest * pipe.min_slope:.2f} at most), finer than the {cell:g} m grid can show")
-    return text
 
 
 def _no_route(prep: SceneProblems, n: int) -> str:

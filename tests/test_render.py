@@ -112,7 +112,7 @@ def test_one_layout_is_coloured_by_system_with_a_legend_per_system(cli, write_ya
                                                           ("drainage", SYSTEM_COLOURS["drainage"])]
     out = tmp_path / "two.glb"
     assert cli("render", lay, "--out", out).exit_code == 0
-    back = trimesh.load(out, force="scene")
+    assert trimesh.load(out, force="scene").graph.nodes_geometry  # trimesh reads it
     colour = {n: c for n, c in glb_colours(out).items() if n.startswith("pipe_")}
     assert colour == {"pipe_astar_w1": SYSTEM_COLOURS["water"][:3], "pipe_astar_d1": SYSTEM_COLOURS["drainage"][:3]}
     assert len({c[:3] for c in SYSTEM_COLOURS.values()}) == len(SYSTEM_COLOURS)  # every system its own colour

@@ -77,7 +77,6 @@ class _Writer:
         self.products: list = []
         self.styles: dict[str, object] = {}  # system -> IfcSurfaceStyle
         self.materials: dict[str, tuple[object, list]] = {}  # system -> (IfcMaterial, its elements)
-        self.quantities: list[tuple[object, object]] = []  # (IfcElementQuantity, element)
         # Placements relative to the storey's, where it has one (BIM tools move a storey's contents with it).
         self.base = storey.ObjectPlacement
         self.base_m = _placement_matrix(self.base) if self.base is not None else np.eye(4)
@@ -87,10 +86,7 @@ class _Writer:
 
     def _axes(self, at, axis, ref=None):
         f = self.f
-        if ref is None:
-            ref = np.array([1.0, 0, 0]) if abs(axis[0]) < 0.9 else np.array([0, 1.0, 0])
-            ref = ref - axis * float(ref @ axis)
-            ref /= np.linalg.norm(ref)
+        ref = _ref_for(axis) if ref is None else ref
         return f.createIfcAxis2Placement3D(f.createIfcCartesianPoint(_point(at)), f.createIfcDirection(_point(axis)),
                                            f.createIfcDirection(_point(ref)))
 
@@ -98,10 +94,7 @@ class _Writer:
         """An IfcLocalPlacement at a model point, its z along `axis` (world directions), relative to the
         storey's placement."""
         rot, origin = self.base_m[:3, :3], self.base_m[:3, 3]
-        if ref is None:
-            ref = np.array([1.0, 0, 0]) if abs(axis[0]) < 0.9 else np.array([0, 1.0, 0])
-            ref = ref - axis * float(ref @ axis)
-            ref /= np.linalg.norm(ref)
+        ref = _ref_for(axis) if ref is None else ref
         local = rot.T @ (np.asarray(at_model, dtype=np.float64) - origin)
         return self.f.createIfcLocalPlacement(self.base, self._axes(local, rot.T @ axis, rot.T @ ref))
 
@@ -144,8 +137,7 @@ class _Writer:
             nominal = {"NominalDiameter": ("IfcPositiveLengthMeasure", diameter * self.unit)}
             if cable:  # a cable's route: conduit, its bends and tees (no standard pset has its diameter)
                 cls = "IfcCableCarrierSegmentType" if kind == "segment" else "IfcCableCarrierFittingType"
-                predefined = {"segment": "CONDUITSEGMENT", "tee": "TEE"}.get(kind, "BEND")
-                t = self._root(cls, Name=f"pipetool {kind} {size} conduit", PredefinedType=predefined)
+                t = self._root(cls, Name=f"pipetool {kind} {size} conduit", PredefinedType=_CONDUIT[kind])
             elif kind == "segment":
                 t = self._root("IfcPipeSegmentType", Name=f"pipetool segment {size}", PredefinedType="RIGIDSEGMENT")
                 t.HasPropertySets = [self.pset("Pset_PipeSegmentTypeCommon", nominal)]
@@ -253,11 +245,9 @@ class _Writer:
                               Representation=shape)
         if system == "cable":
             return self._root("IfcCableCarrierSegment" if seg else "IfcCableCarrierFitting", Name=name,
-                              ObjectPlacement=place, Representation=shape,
-                              PredefinedType={"segment": "CONDUITSEGMENT", "tee": "TEE"}.get(kind, "BEND"))
+                              ObjectPlacement=place, Representation=shape, PredefinedType=_CONDUIT[kind])
         return self._root("IfcPipeSegment" if seg else "IfcPipeFitting", Name=name, ObjectPlacement=place,
-                          Representation=shape,
-                          PredefinedType={"segment": "RIGIDSEGMENT", "tee": "JUNCTION"}.get(kind, "BEND"))
+                          Representation=shape, PredefinedType=_PIPE[kind])
 
     def _style(self, system: str):
         """The system's surface style: the render's colour for it, opaque."""
@@ -350,6 +340,18 @@ class _Writer:
         if self.products:
             self._root("IfcRelContainedInSpatialStructure", RelatedElements=self.products,
                        RelatingStructure=self.storey)
+
+
+#: PredefinedType of each kind of piece: a pipe's, and a cable's conduit.
+_PIPE = {"segment": "RIGIDSEGMENT", "bend": "BEND", "tee": "JUNCTION"}
+_CONDUIT = {"segment": "CONDUITSEGMENT", "bend": "BEND", "tee": "TEE"}
+
+
+def _ref_for(axis) -> np.ndarray:
+    """A unit direction square to `axis`: the placement's x, where the piece's shape does not fix it."""
+    ref = np.array([1.0, 0, 0]) if abs(axis[0]) < 0.9 else np.array([0, 1.0, 0])
+    ref = ref - axis * float(ref @ axis)
+    return ref / np.linalg.norm(ref)
 
 
 def _ball_mesh(r: float, rings: int = 6, sides: int = 12) -> tuple[np.ndarray, np.ndarray]:
