@@ -201,7 +201,7 @@ def _prepare_task(data: bytes, scene_path: str):
     from .scene import scene_from_bytes
 
     try:
-        return SceneProblems(scene_from_bytes(data, scene_path)).build_shared()
+        return SceneProblems(scene_from_bytes(data, scene_path), reserve=False).build_shared()
     except PipetoolError as e:
         return e
 

@@ -119,7 +119,7 @@ def fall_profile(cells: np.ndarray, usable: np.ndarray, cell: float, min_slope: 
         lo_k = int(np.floor(min(z0, z1) / cell - 0.5 + 1e-9))
         hi_k = int(np.ceil(max(z0, z1) / cell - 0.5 - 1e-9))
         held += [(c.ij[0], c.ij[1], k2) for k2 in range(max(lo_k, 0), min(hi_k, usable.shape[2] - 1) + 1)]
-    return _straighten(pts), "", np.array(held, dtype=np.int64).reshape(-1, 3)
+    return _on_micrometres(_straighten(pts), min_slope), "", np.array(held, dtype=np.int64).reshape(-1, 3)
 
 
 def _greedy(cons: list[tuple[float, float, float]], m: float) -> Optional[list[tuple[float, float]]]:
@@ -185,6 +185,26 @@ def _straighten(pts: list[tuple[float, float, float]]) -> list[tuple[float, floa
             out.append(p[k])
     out.append(p[-1])
     return [tuple(float(v) for v in q) for q in out]
+
+
+#: Decimals of a metre the layout keeps of a point (layout.py).
+DECIMALS = 6
+
+
+def _on_micrometres(pts: list[tuple[float, float, float]], m: float) -> list[tuple[float, float, float]]:
+    """The points as the layout keeps them, rounded to DECIMALS, each inner point's height lowered where the
+    rounding would leave the piece into it falling less than m (by under a micrometre; from the start on, so
+    every piece but the last keeps its gradient exactly, and the last one, ending on the port, nearly always
+    does: the line's last piece falls more than m unless the end port is exactly as low as it can reach)."""
+    q = 10.0 ** DECIMALS
+    out = [tuple(round(v, DECIMALS) + 0.0 for v in pts[0])]
+    for p in pts[1:-1]:
+        x, y, z = (round(v, DECIMALS) + 0.0 for v in p)
+        run = math.hypot(x - out[-1][0], y - out[-1][1])
+        top = math.floor((out[-1][2] - m * run) * q - 1e-3) / q  # a thousandth of the last decimal to spare
+        out.append((x, y, min(z, round(top, DECIMALS) + 0.0)))
+    out.append(tuple(round(v, DECIMALS) + 0.0 for v in pts[-1]))
+    return out
 
 
 def gradients(points) -> list[Optional[float]]:

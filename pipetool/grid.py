@@ -246,20 +246,27 @@ def cell_centre(ijk, cell: float) -> tuple[float, float, float]:
     return tuple(round((ijk[a] + 0.5) * cell, 9) for a in range(3))  # type: ignore[return-value]
 
 
+def port_point(port: Port, cell: float, room) -> Optional[tuple[float, float, float]]:
+    """Where a route ends at this port: its own point (Port.xyz), else a face port's cell centre moved onto
+    its face; None for a port at its cell's centre."""
+    if port.xyz is not None:
+        return tuple(round(float(v), 9) for v in port.xyz)
+    if port.face is not None:
+        axis, side = port.face
+        q = list(cell_centre(port.ijk, cell))
+        q[axis] = 0.0 if side == 0 else float(room[axis])
+        return tuple(q)
+    return None
+
+
 def route_polyline(cells: np.ndarray, start: Port, end: Port, cell: float, room) -> list[tuple[float, float, float]]:
     """Bend points (xyz) of a route: cell centres, and at each end the port's own point (Port.xyz) where it
     has one, reached by a short straight piece from its cell's centre; else a face port's end moved onto its
     face. A port on the cell's centre line through its face ends the route's last run there."""
     pts = [cell_centre(c, cell) for c in np.asarray(cells).tolist()]
     for port, first in ((start, True), (end, False)):
-        if port.xyz is not None:
-            p = tuple(round(float(v), 9) for v in port.xyz)
-        elif port.face is not None:
-            axis, side = port.face
-            q = list(cell_centre(port.ijk, cell))
-            q[axis] = 0.0 if side == 0 else float(room[axis])
-            p = tuple(q)
-        else:
+        p = port_point(port, cell, room)
+        if p is None:
             continue
         if p != (pts[0] if first else pts[-1]):
             pts.insert(0, p) if first else pts.append(p)

@@ -154,6 +154,20 @@ def level_runs(cells: np.ndarray) -> list[int]:
     return [int(v) for v in np.diff(bounds) - 1]
 
 
+def within_runs(cells: np.ndarray, max_run: int, ends) -> bool:
+    """Whether a drainage route keeps its run limits: at most max_run level moves between two moves down, and
+    at its ends (ends = first, last, drop) at most `first` before its first move down, and into its end cell
+    a move down after at most `drop` level moves or a level move ending at most `last` of them."""
+    runs = level_runs(cells)
+    first, last, drop = (int(v) for v in ends)
+    if max(runs) > max_run or runs[0] > first:
+        return False
+    heads = move_headings(cells)
+    if len(heads) and heads[-1] == 5:
+        return runs[-2] <= drop
+    return runs[-1] <= last
+
+
 def moves(cells: np.ndarray) -> int:
     return max(len(cells) - 1, 0)
 

@@ -18,7 +18,8 @@ import numpy as np
 
 import math
 
-from .grid import Port, blocked_grid, install_field, install_field_patched, pipe_ports, scene_supports
+from .grid import (Port, blocked_grid, cell_centre, install_field, install_field_patched, pipe_ports, port_point,
+                   scene_supports)
 from .occupancy import Footprint, Grown, carve, footprint, grown_parts, stamp_zone, usable_cells
 from .scene import Scene
 
@@ -68,6 +69,10 @@ class PipeProblem:
     """Drainage: never moves up (+z) along its flow."""
     max_run: Optional[int] = None
     """Drainage with a min_slope: at most this many level moves between two moves down."""
+    ends: Optional[tuple[int, int, int]] = None
+    """With max_run, for a pipe that falls continuously (fall_ends): at most `first` level moves before its
+    first move down, and into its end either a move down after at most `drop` level moves or a level run of at
+    most `last`; None: max_run for each."""
     terminals: tuple[Port, ...] = ()
     """A branched network's terminals (pipetool.network), `start` its root and `end` its first terminal;
     empty for a point-to-point pipe."""
@@ -154,6 +159,13 @@ class KeptSearches:
     def __setstate__(self, state: dict) -> None:
         self.__init__(state["limit"])
 
+    def forget(self, n: int) -> None:
+        """Drop pipe n's state: its grid has changed."""
+        with self._lock:
+            got = self._kept.pop(n, None)
+            if got is not None:
+                self._bytes -= got[1]
+
     def get(self, n: int):
         got = self._kept.get(n)
         return None if got is None else got[0]
@@ -205,6 +217,37 @@ class _PerPipe:
 KEEP_PIPES = 4
 
 
+def fall_ends(m: float, max_run: int, start: Port, end: Port, cell: float, room) -> tuple[int, int, int]:
+    """(first, last, drop) for PipeProblem.ends: the run limits at a falling pipe's ends under which a line
+    falling m per unit of run between its exact ports fits any staircase route that keeps the cell under each of
+    its cells (fall.py), however little room there is over the route.
+
+    In cells, with heights from the centre of the cell a port lies in: the line starts at the start port's point
+    (sigma over its cell's centre, d from it in plan) and may be no higher than the route's cells. Where the
+    route first crosses into its next column it lies eps = max(m (d + 1/2) - sigma, 0) under the start cell's
+    centre at most, and after r level moves under it by eps + (r - 1) m, which the cell kept under the route
+    allows up to 1: first <= 1 + (1 - eps) / m. A drop resets that lag to at most eps (runs of at most
+    max_run <= 1 / m cells), so the line enters each stretch at most eps under its level. Into the end port
+    (tau over its cell's centre, d_e from it in plan) a last level run of r moves leaves the line
+    eps + r m + m (d_e - 1/2) under the end cell's centre where it must reach tau: last <= (-tau - eps) / m + 1/2
+    - d_e; a drop into the end cell from the cell over it gives a cell more: drop <= last + 1 / m."""
+
+    def offset(port: Port) -> tuple[float, float]:
+        p = port_point(port, cell, room)
+        c = cell_centre(port.ijk, cell)
+        if p is None:
+            return 0.0, 0.0
+        return math.hypot(p[0] - c[0], p[1] - c[1]) / cell, (p[2] - c[2]) / cell
+
+    d, sigma = offset(start)
+    eps = max(m * (d + 0.5) - sigma, 0.0)
+    first = math.floor(1 + (1 - eps) / m + 1e-9)
+    d_e, tau = offset(end)
+    last = math.floor((-tau - eps) / m + 0.5 - d_e + 1e-9)
+    drop = math.floor((1 - tau - eps) / m + 0.5 - d_e + 1e-9)
+    return tuple(int(min(max(v, 0), max_run)) for v in (first, last, drop))
+
+
 class SceneProblems:
     """What routing a scene's pipes shares, built once: obstacles, ports, footprints, and for each pipe its
     grid grown for its body (`alone`, no other pipes), its usable cells alone (`hard`, other pipes' ports
@@ -215,7 +258,7 @@ class SceneProblems:
     (grid.install_field_patched). So a storey of many pipes holds a few grids, not one per pipe: a pipe's
     own arrays are made when asked for, and the last KEEP_PIPES kept."""
 
-    def __init__(self, scene: Scene):
+    def __init__(self, scene: Scene, reserve: bool = True):
         self.scene = scene
         self.static = _frozen(blocked_grid(scene))
         support, faces = scene_supports(scene)
@@ -239,6 +282,14 @@ class SceneProblems:
         self.hard = _PerPipe(self, 3)
         self.no_up = [p.system == "drainage" for p in scene.pipes]
         self.max_run = [p.max_run for p in scene.pipes]
+        self.falls = [reserve and p.max_run is not None and not p.network for p in scene.pipes]
+        """Per pipe, whether it keeps a cell under its route free for its continuous fall (`reserve`; drainage
+        with a min_slope, not a network): its centreline uses only cells whose cell below it may use too (its
+        ports excepted), and the pipes placed after it keep clear of both (`held`). A line falling evenly between
+        the centres of a route's cells and the cells under them then fits any of its exact routes (fall.py);
+        scoring, which checks what is laid, builds its problems without (reserve False)."""
+        self.stepped: dict[int, str] = {}
+        """Falling pipes routed without that cell (drop_reserve), and why."""
         self._memo: OrderedDict[int, dict] = OrderedDict()
         self.kept = KeptSearches()  # for scenes of several pipes: one pipe is searched once
         self._zones: dict[Footprint, tuple] = {}
@@ -323,12 +374,14 @@ class SceneProblems:
         return forbidden, support, d
 
     def _arrays(self, n: int) -> tuple[np.ndarray, ...]:
-        """(alone, support, d, hard, stubs) of pipe n; `stubs`: where the other pipes' stubs keep it off (and
-        its own stub cells, which its searches start and end beyond), None without stubs."""
+        """(alone, support, d, hard, stubs, plain) of pipe n; `stubs`: where the other pipes' stubs keep it off
+        (and its own stub cells, which its searches start and end beyond), None without stubs; `plain`: alone
+        without the cell kept under a falling pipe's route (the same array for the other pipes)."""
         if n in self._cache:
             self._cache.move_to_end(n)
             return self._cache[n]
-        forbidden, support, d = self._own(n)
+        plain, support, d = self._own(n)
+        forbidden = self._tall(n, plain, plain) if self.falls[n] else plain
         hard = usable_cells(forbidden, self.ports, n)
         stubs = None
         others = self._stubs_of_others(n)
@@ -338,7 +391,7 @@ class SceneProblems:
             for c in (*self.heads[n], *self.tails[n]):
                 stubs[tuple(c)] = True
             hard &= ~stubs
-        out = tuple(_frozen(a) if a is not None else None for a in (forbidden, support, d, hard, stubs))
+        out = tuple(_frozen(a) if a is not None else None for a in (forbidden, support, d, hard, stubs, plain))
         self._cache[n] = out
         while len(self._cache) > KEEP_PIPES:
             self._cache.popitem(last=False)
@@ -366,28 +419,70 @@ class SceneProblems:
         self._zones[fp] = (placed, len(placed), kept[2])
         return kept[2]
 
-    def blocked(self, n: int, placed: Sequence[tuple[np.ndarray, Footprint]] = ()) -> np.ndarray:
+    def blocked(self, n: int, placed: Sequence[tuple[np.ndarray, Footprint]] = (), plain: bool = False,
+                ) -> np.ndarray:
         """Cells pipe n's centreline may not use with `placed` (cells, footprint) routed: grown for its body; with
-        stubs, kept off the others' and out of its own."""
-        stubs = self._arrays(n)[4]
-        out = self.alone[n] | self._zone(self.fps[n], placed) if placed else self.alone[n]
-        return out | stubs if stubs is not None else out
+        stubs, kept off the others' and out of its own; for a falling pipe (unless `plain`) also the cells whose
+        cell below it may not use."""
+        arrays = self._arrays(n)
+        stubs = arrays[4]
+        extra = self._zone(self.fps[n], placed) if placed else None
+        if stubs is not None:
+            extra = stubs if extra is None else extra | stubs
+        alone = arrays[5] if plain else arrays[0]
+        if extra is None:
+            return alone
+        if plain or not self.falls[n]:
+            return alone | extra
+        return alone | self._tall(n, extra, arrays[5] | extra)
+
+    def _tall(self, n: int, mask: np.ndarray, at_ports: np.ndarray) -> np.ndarray:
+        """mask with every cell whose cell below is set (or is under the floor) set too, pipe n's ports as in
+        at_ports: where a falling pipe's centreline may not be, its cell below being taken."""
+        out = mask.copy()
+        out[:, :, 1:] |= mask[:, :, :-1]
+        out[:, :, 0] = True
+        for port in (*self.ports[n], *self.face_ports[n]):
+            out[port.ijk] = at_ports[port.ijk]
+        return out
+
+    def drop_reserve(self, n: int, why: str) -> None:
+        """Route falling pipe n from now on without the cell under its route (no route keeps it free): its fall
+        is then not assured, and its route may stay stepped."""
+        self.falls[n] = False
+        self.stepped[n] = why
+        self._cache.pop(n, None)
+        self._memo.pop(n, None)
+        self.kept.forget(n)
+
+    def held(self, n: int, cells) -> np.ndarray:
+        """What pipe n's route at `cells` keeps the pipes placed after it off (with its footprint): the cells, and
+        for a falling pipe the cells under them, which its continuous fall may take."""
+        c = np.asarray(cells, dtype=np.int64).reshape(-1, 3)
+        if not self.falls[n] or not len(c):
+            return c
+        below = c[c[:, 2] > 0] - np.array([0, 0, 1])
+        return np.unique(np.concatenate([c, below]), axis=0)
 
     def problem(self, n: int, placed: Sequence[tuple[np.ndarray, Footprint]] = (), search: bool = True,
-                ) -> PipeProblem:
+                plain: bool = False) -> PipeProblem:
         """Pipe n's problem with `placed` (cells, footprint) as obstacles: between the ends of its stubs for its
         searches, or (search=False, for checking a route with its stubs) between its face ports, its own stub
-        cells usable."""
-        alone, support, d, hard, stubs = self._arrays(n)
-        blocked = self.blocked(n, placed)
-        usable = usable_cells(blocked, self.ports, n) if placed else hard
+        cells usable; `plain`: without the cells a falling pipe keeps under its route (where its fall may go)."""
+        alone, support, d, hard, stubs, bare = self._arrays(n)
+        plain = plain and self.falls[n]
+        blocked = self.blocked(n, placed, plain)
+        usable = usable_cells(blocked, self.ports, n) if placed or plain else hard
         ports = self.ports[n]
         if not search and (len(self.heads[n]) or len(self.tails[n])):
             usable = usable.copy()
             for c in (*self.heads[n], *self.tails[n]):
                 usable[tuple(c)] = True
             ports = self.face_ports[n]
-        return PipeProblem(self.scene.pipes[n].id, usable, blocked, d, ports[0], ports[1], self.fps[n],
-                           self.no_up[n], self.max_run[n], ports[1:] if self.scene.pipes[n].network else (), hard,
-                           self.memo(n), alone, support, self.faces,
+        pipe = self.scene.pipes[n]
+        ends = (fall_ends(pipe.min_slope, pipe.max_run, ports[0], ports[1], self.scene.cell, self.scene.room)
+                if self.falls[n] and not plain else None)
+        return PipeProblem(pipe.id, usable, blocked, d, ports[0], ports[1], self.fps[n],
+                           self.no_up[n], self.max_run[n], ends, ports[1:] if pipe.network else (), hard,
+                           self.memo(n), bare, support, self.faces,
                            KeptSearch(self.kept, n) if len(self.scene.pipes) > 1 else None)

@@ -163,6 +163,8 @@ def route_scene(scene: Scene, solver: Solver, weights: Weights, scene_path: str,
         solo = _solo_routes(prep, [n for n in seq if n not in reasons], weights, solver, tell)
         for n, res in solo.items():
             spent[n] += res.time_s
+            if res.cells is None and prep.falls[n]:
+                solo[n] = _without_reserve(prep, n, [], solver, weights, spent)
     placed: list[tuple[np.ndarray, Footprint]] = []
     by_order = []
     bounds: dict[int, int] = {n: r.lower_bound for n, r in solo.items() if getattr(r, "lower_bound", None) is not None}
@@ -183,7 +185,7 @@ def route_scene(scene: Scene, solver: Solver, weights: Weights, scene_path: str,
         reasons.update(failed)
     if coordinate:
         _ripup(prep, seq, paths, solo, weights, solver, spent, tell)
-    falls = _continuous_falls(prep, seq, paths, weights, solver, spent)
+    falls = _continuous_falls(prep, seq, paths)
     routes = []
     unit = float(integer_weights(weights)[3])  # an integer cost unit, in the metrics' cost
     says_router = getattr(solver, "fallback", None) is not None  # then every route says who laid it
@@ -288,6 +290,18 @@ def _solo_routes(prep: SceneProblems, todo: Sequence[int], weights: Weights, sol
     return out
 
 
+#: Why a falling pipe is routed without the cell kept under it (SceneProblems.drop_reserve).
+NO_RESERVE = "no route keeps the cell under it free for a continuous fall"
+
+
+def _without_reserve(prep: SceneProblems, n: int, placed, solver: Solver, weights: Weights, spent):
+    """Falling pipe n's route where none keeps the cell under it free: searched again without (stepped)."""
+    prep.drop_reserve(n, NO_RESERVE + (f" with the {len(placed)} pipe(s) routed before it" if placed else ""))
+    res = solver.solve(prep.problem(n, placed), weights)
+    spent[n] += res.time_s
+    return res
+
+
 def _in_order(prep: SceneProblems, seq, solver: Solver, weights: Weights, solo, reasons, by_order, placed, paths,
               spent, ahead, bounds: dict, laid_by: dict, tell=lambda *a: None) -> None:
     """The routes in order, in place: each pipe on the grid of those placed before it (its lone route where
@@ -317,6 +331,8 @@ def _in_order(prep: SceneProblems, seq, solver: Solver, weights: Weights, solo, 
                     ahead.start(next((m for m in seq[i + 1:] if m not in reasons), None), placed, solo)
                 res = solver.solve(problem, weights)
                 spent[n] += res.time_s
+        if res.cells is None and prep.falls[n] and not res.reason:
+            res = _without_reserve(prep, n, placed, solver, weights, spent)
         if res.cells is None and res.reason:
             reasons[n] = res.reason  # the solver knows why (the learned router: trapped, or its step limit)
             continue
@@ -328,7 +344,7 @@ def _in_order(prep: SceneProblems, seq, solver: Solver, weights: Weights, solo, 
             reasons[n] = reason + _drainage_terms(prep.scene.pipes[n])
             continue
         paths[n] = res.cells
-        placed.append((res.cells, prep.fps[n]))
+        placed.append((prep.held(n, res.cells), prep.fps[n]))
         if getattr(res, "router", None):
             laid_by[n] = (res.router, res.note)
         tell("in order", i + 1, len(seq), n, res)
@@ -368,7 +384,7 @@ class _Ahead:
         res, k = self.pending.pop(m)
         res = res.result() if hasattr(res, "result") else res
         fp = self.prep.fps[m]
-        if res.cells is not None and any(meets(res.cells, fp, c, f) for c, f in placed[k:]):
+        if res.cells is not None and any(meets(self.prep.held(m, res.cells), fp, c, f) for c, f in placed[k:]):
             return None, res.time_s
         return res, res.time_s
 
@@ -377,91 +393,34 @@ class _Ahead:
             self.pool.shutdown(wait=True)
 
 
-#: Where a drainage route admits no continuous fall (fall.fall_profile), it is routed again with a drop at least
-#: every max_run / f cells, for each f here in turn: a staircase that falls faster leaves a sloped line more room.
-REFALL = (2, 4)
-#: A reroute for a continuous fall may cost at most this many times the stepped route's cost (the search gives
-#: up sooner where there is none; the stepped route's cost counts its drops' elbows, which the sloped pipe
-#: does not have).
-REFALL_COST = 2
-#: Reroutes for a fall run only on grids of at most this many cells: on a storey (11 M cells) the run-limited
-#: search with a tighter limit took 70-100 s and raised the peak memory from 4.6 to 7.8 GiB (make bench-ifc),
-#: and found nothing there.
-REFALL_CELLS = 2_000_000
-
-
-def _continuous_falls(prep: SceneProblems, seq, paths: dict, weights: Weights, solver: Solver,
-                      spent: dict) -> dict[int, tuple[Optional[list], str]]:
+def _continuous_falls(prep: SceneProblems, seq, paths: dict) -> dict[int, tuple[Optional[list], str]]:
     """Each falling drainage pipe's sloped centreline (fall.fall_profile) and the note that says what it is,
     by pipe index; (None, why) where none fits, the route then staying stepped.
 
-    In routing order, each is sloped among the other pipes as laid and the cells the centrelines sloped
-    before it pass between (`fallen`), which it then joins. A pipe no line fits is routed again (REFALL, an
-    exact solver only, on grids of at most REFALL_CELLS) among the same, with the room the pipes still
-    waiting need kept free (their cells and REACH cells below and above), at most REFALL_COST times its
-    cost. A reroute that fits replaces the pipe's cells in `paths`: the others are obstacles to it, so the
-    layout stays clash-free."""
+    In routing order, each is sloped among the other pipes as laid (with the cells kept under falling pipes)
+    and the cells the centrelines sloped before it pass between, which it then joins. An exact route that kept
+    the cell under it (SceneProblems.falls) and its ends' run limits (problem.fall_ends) always has one; a
+    route without (SceneProblems.drop_reserve, or one the learned router laid) may not."""
     from .fall import fall_profile, gradients
 
     todo = [n for n in seq if paths[n] is not None and not is_tree(paths[n]) and prep.max_run[n] is not None]
     out: dict[int, tuple[Optional[list], str]] = {}
     fallen: list = []
-    waiting: list[tuple[int, str]] = []
-    small = int(np.prod(prep.scene.shape)) <= REFALL_CELLS
-
-    def problem_of(n: int, extra=()):
-        placed = [(paths[o], prep.fps[o]) for o in paths if o != n and paths[o] is not None]
-        return prep.problem(n, placed + fallen + list(extra))
-
-    def profile(n: int, cells):
+    for n in todo:
+        placed = [(prep.held(o, paths[o]), prep.fps[o]) for o in paths if o != n and paths[o] is not None]
         start, end = prep.ports[n]
-        line = route_polyline(cells, start, end, prep.scene.cell, prep.scene.room)
-        return fall_profile(cells, problem_of(n).usable, prep.scene.cell, prep.scene.pipes[n].min_slope,
-                            line[0], line[-1])
-
-    def done(n: int, pts, held, rerouted=None) -> None:
+        line = route_polyline(paths[n], start, end, prep.scene.cell, prep.scene.room)
+        pts, why, held = fall_profile(paths[n], prep.problem(n, placed + fallen, plain=True).usable,
+                                      prep.scene.cell, prep.scene.pipes[n].min_slope, line[0], line[-1])
+        slope = f"min_slope {prep.scene.pipes[n].min_slope:g}"
+        if pts is None:
+            first = f"{prep.stepped[n]}; " if n in prep.stepped else ""
+            out[n] = (None, f"{slope}: stepped, not sloped ({first}{why})")
+            continue
         fallen.append((held, prep.fps[n]))
         gentlest = min(g for g in gradients(pts) if g is not None)
-        again = f", routed again with a drop at least every {rerouted} cells to fit it" if rerouted else ""
-        out[n] = (pts, f"min_slope {prep.scene.pipes[n].min_slope:g}: a continuous fall, at least "
-                       f"{gentlest * 100:.2f} % everywhere{again}")
-
-    for n in todo:
-        pts, why, held = profile(n, paths[n])
-        if pts is None:
-            waiting.append((n, why))
-        else:
-            done(n, pts, held)
-    for k, (n, why) in enumerate(waiting):
-        if solver.exact and small:
-            reserve = [(_reach(paths[o], prep.scene.shape), prep.fps[o]) for o, _ in waiting[k + 1:]]
-            problem = problem_of(n, reserve)
-            worth = REFALL_COST * _int_cost(prep, n, paths[n], weights)
-            for f in REFALL:
-                tighter = max(1, prep.max_run[n] // f)
-                res = solver.solve(replace(problem, max_run=tighter, memo={}, kept=None), weights, limit=worth)
-                spent[n] += res.time_s
-                if res.cells is None:
-                    break
-                pts, _, held = profile(n, res.cells)
-                if pts is not None:
-                    paths[n] = res.cells
-                    done(n, pts, held, tighter)
-                    break
-        if n not in out:
-            big = "" if small else f"; not routed again on a grid of over {REFALL_CELLS:,} cells"
-            out[n] = (None, f"min_slope {prep.scene.pipes[n].min_slope:g}: stepped, not sloped ({why}{big})")
+        out[n] = (pts, f"{slope}: a continuous fall, at least {gentlest * 100:.2f} % everywhere")
     return out
-
-
-#: The cells above and below a waiting drainage pipe's route that a reroute keeps free for its slope.
-REACH = 2
-
-
-def _reach(cells: np.ndarray, shape) -> np.ndarray:
-    c = np.asarray(cells, dtype=np.int64)
-    out = np.concatenate([c + np.array([0, 0, dk]) for dk in range(-REACH, REACH + 1)])
-    return out[(out[:, 2] >= 0) & (out[:, 2] < shape[2])]
 
 
 def _drainage_terms(pipe) -> str:
@@ -530,7 +489,7 @@ def _ripup(prep: SceneProblems, seq, paths, solo, weights: Weights, solver: Solv
             tried.add((q, cost[q] - solo[q].cost))
             target = solo[q].cells
             blockers = [m for m in seq if m != q and paths[m] is not None and
-                        meets(target, prep.fps[q], paths[m], prep.fps[m])]
+                        meets(prep.held(q, target), prep.fps[q], prep.held(m, paths[m]), prep.fps[m])]
             if len(blockers) > MAX_BLOCKERS:
                 continue
             tries += 1
@@ -538,7 +497,7 @@ def _ripup(prep: SceneProblems, seq, paths, solo, weights: Weights, solver: Solv
             trial, tcost = dict(paths), dict(cost)
             trial[q], tcost[q] = target, solo[q].cost
             for m in blockers:
-                placed = [(trial[o], prep.fps[o]) for o in seq if o != m and trial[o] is not None]
+                placed = [(prep.held(o, trial[o]), prep.fps[o]) for o in seq if o != m and trial[o] is not None]
                 usable = usable_cells(prep.blocked(m, placed), prep.ports, m)
                 if not all(usable[port.ijk] for port in prep.ports[m]):
                     break  # the search never tests its own ports; here another pipe's clearance may cover one
@@ -581,19 +540,24 @@ def negotiate(prep: SceneProblems, seq, pending, paths, weights: Weights, solver
     for iterations in range(1, max_iterations + 1):
         redo = [n for n in order if paths[n] is None or n in conflicts]
         for k, n in enumerate(redo):
-            occ = zone_count([(paths[m], prep.fps[m]) for m in order if m != n and paths[m] is not None],
+            occ = zone_count([(prep.held(m, paths[m]), prep.fps[m]) for m in order if m != n and paths[m] is not None],
                              prep.fps[n], shape)
-            extra = np.rint(wl * (20 * present * occ + 5 * history)).astype(np.int64)
+            if prep.falls[n]:  # the cell under each of its cells is its too
+                occ = occ.copy()
+                occ[:, :, 1:] += occ[:, :, :-1].copy()
+            # (capped: the costs stay exact integers however long the negotiation runs)
+            extra = np.minimum(np.rint(wl * (20 * present * occ + 5 * history)), MAX_CONGESTION).astype(np.int64)
             res = _find(prep, n, prep.hard[n], weights, solver, extra=extra)
             spent[n] += res.time_s
             paths[n] = res.cells
             tell(f"negotiation {iterations}", k + 1, len(redo), n, res)
-        conflicts = _conflicts(order, paths, prep.fps, shape)
+        conflicts = _conflicts(prep, order, paths)
         if not conflicts:
             break
         for n, others in conflicts.items():
             c = paths[n]
-            over = zone_count([(paths[m], prep.fps[m]) for m in others], prep.fps[n], shape) > 0
+            c = prep.held(n, c)
+            over = zone_count([(prep.held(m, paths[m]), prep.fps[m]) for m in others], prep.fps[n], shape) > 0
             hit = over[c[:, 0], c[:, 1], c[:, 2]]
             history[c[hit, 0], c[hit, 1], c[hit, 2]] += 1.0
         present *= 1.6
@@ -610,16 +574,23 @@ def negotiate(prep: SceneProblems, seq, pending, paths, weights: Weights, solver
                          f"negotiation iteration(s)" if c is not None else _no_route(prep, n))
             continue
         kept[n] = c
-        placed.append((c, prep.fps[n]))
+        placed.append((prep.held(n, c), prep.fps[n]))
     return iterations, kept, failed
 
 
-def _conflicts(order, paths, fps, shape) -> dict[int, set[int]]:
-    """For each pipe, the pipes it clashes with or comes within clearance of."""
+#: The most a cell's congestion may add to the cost of entering it, in integer cost units.
+MAX_CONGESTION = 1 << 24
+
+
+def _conflicts(prep: SceneProblems, order, paths) -> dict[int, set[int]]:
+    """For each pipe, the pipes it clashes with or comes within clearance of (a falling pipe with the cells
+    under its route)."""
     out: dict[int, set[int]] = {}
+    fps = prep.fps
     for i, n in enumerate(order):
         for m in order[i + 1:]:
-            if paths[n] is not None and paths[m] is not None and meets(paths[m], fps[m], paths[n], fps[n]):
+            if (paths[n] is not None and paths[m] is not None
+                    and meets(prep.held(m, paths[m]), fps[m], prep.held(n, paths[n]), fps[n])):
                 out.setdefault(n, set()).add(m)
                 out.setdefault(m, set()).add(n)
     return out

@@ -46,7 +46,7 @@ def score_routes(scene: Scene, layout: Layout, layout_path: str = "<layout>",
     Ray worker gets it from the object store, its grids and fields shared read-only by every layout of that
     scene)."""
     ids = [p.id for p in scene.pipes]
-    problems_of = problems_of or SceneProblems(scene)
+    problems_of = problems_of or SceneProblems(scene, reserve=False)
     index = {p.id: n for n, p in enumerate(scene.pipes)}
     ports_by_id = {p.id: problems_of.face_ports[n] for n, p in enumerate(scene.pipes)}
     order = [r.pipe for r in layout.routes if r.pipe in ports_by_id]

@@ -22,7 +22,7 @@ def clear_of_everything(scene, lay, pid: str, samples: int = 4000) -> list[str]:
     """Where the sloped centreline of `pid` leaves the cells its body may take: every point of it must lie, in
     its cell column, between the centres of two cells the pipe may use with the other pipes laid (then its body
     and clearance are covered by theirs there). Returns the places it does not."""
-    prep = SceneProblems(scene)
+    prep = SceneProblems(scene, reserve=False)
     index = {p.id: n for n, p in enumerate(scene.pipes)}
     n = index[pid]
     placed = [(np.asarray(r.cells), prep.fps[index[r.pipe]]) for r in lay.routes if r.pipe != pid and r.routed]
@@ -130,23 +130,56 @@ def test_ifc_export_states_each_drainage_segments_gradient(cli, write_yaml, tmp_
     assert all("Gradient" in ifcopenshell.util.element.get_psets(s)["Pset_PipeSegmentOccurrence"] for s in segs)
 
 
-def test_a_route_no_fall_fits_is_routed_again_with_more_drops(cli, write_yaml, tmp_path):
-    """The gap over the beam lies level with the start, so no continuous fall passes it; but the beam leaves
-    the far half of the room open: the pipe is routed again with more drops, round the beam, and falls."""
+def test_a_falling_pipe_keeps_the_cell_under_it_and_goes_round_what_leaves_it_none(cli, write_yaml, tmp_path):
+    """The gap over the beam is two cells, level with the start: a pipe there could not fall. The route keeps
+    the cell under each of its cells free for its fall, so it goes round the beam at once and falls, and the
+    other pipe, routed after it, keeps off that cell too."""
     pipes = [{"id": "d", "start": [0.0, 0.55, 0.85], "end": [6.0, 0.55, 0.25], "system": "drainage",
-              "min_slope": 0.01}]
+              "min_slope": 0.01},
+             {"id": "w", "start": [0.0, 1.55, 0.75], "end": [6.0, 1.55, 0.75], "system": "water"}]
     beam = {"kind": "beam", "min": [3.0, 0.0, 0.0], "max": [3.2, 1.2, 0.8]}
     p = write_yaml(room(pipes, [beam], size=(6.0, 2.4, 1.0)))
     out = tmp_path / "l.layout.yaml"
     r = cli("route", p, "--out", out)
     assert r.exit_code == 0, r.stderr
+    lay = load_layout(out)
+    d = next(x for x in lay.routes if x.pipe == "d")
+    assert d.note.startswith("min_slope 0.01: a continuous fall, at least ") and "again" not in d.note, d.note
+    assert min(x for x in gradients(d.points) if x is not None) >= 0.01 - 1e-12
+    assert clear_of_everything(load_scene(p), lay, "d") == []
+    w = next(x for x in lay.routes if x.pipe == "w")
+    under = {(i, j, k - 1) for i, j, k in np.asarray(d.cells).tolist()}
+    assert not under & {tuple(c) for c in np.asarray(w.cells).tolist()}
+
+
+def test_a_start_under_its_cells_centre_drops_sooner_so_that_its_line_fits(cli, write_yaml, tmp_path):
+    """The start lies 4 cm under its cell's centre, over a shelf that would keep the pipe at the start's level
+    for 7 m; a line falling 1 % from there leaves the cells beside such a route after 6 m. The search limits the
+    first level run for it (problem.fall_ends: 60 cells here), so the route leaves the shelf sideways sooner,
+    and falls on its first route."""
+    from pipetool.problem import fall_ends
+    from pipetool.grid import Port
+
+    pipes = [{"id": "d", "start": [0.0, 0.55, 0.81], "end": [10.0, 0.55, 0.25], "system": "drainage",
+              "min_slope": 0.01}]
+    shelf = {"kind": "beam", "min": [0.0, 0.0, 0.6], "max": [7.0, 1.2, 0.7]}
+    p = write_yaml(room(pipes, [shelf], size=(10.0, 2.4, 1.0)))
+    out = tmp_path / "l.layout.yaml"
+    r = cli("route", p, "--out", out)
+    assert r.exit_code == 0, r.stderr
     d = load_layout(out).routes[0]
-    assert "routed again with a drop at least every" in d.note, d.note
+    assert d.note.startswith("min_slope 0.01: a continuous fall"), d.note
     assert min(x for x in gradients(d.points) if x is not None) >= 0.01 - 1e-12
     assert clear_of_everything(load_scene(p), load_layout(out), "d") == []
+    runs = level_runs(np.asarray(d.cells))
+    assert runs[0] <= 60 < 70
+    start = Port((0, 5, 8), 0, (0, 0), (0.0, 0.55, 0.81))
+    end = Port((99, 5, 2), 0, (0, 1), (10.0, 0.55, 0.25))
+    assert fall_ends(0.01, 100, start, end, 0.1, (10.0, 2.4, 1.0)) == (60, 0, 59)
 
 
 from hypothesis import given, settings  # noqa: E402
+from pipetool.objective import level_runs  # noqa: E402
 from hypothesis import strategies as st  # noqa: E402
 
 
@@ -192,3 +225,69 @@ def test_in_open_space_every_staircase_the_run_limit_allows_gets_a_fall(max_run,
     for x, _, z in pts:
         col = cells[cells[:, 0] == min(int(x / cell), nx - 1)]
         assert col[:, 2].min() - 2 - 1e-9 <= z / cell - 0.5 <= col[:, 2].max() + 2 + 1e-9
+
+
+def test_a_falling_pipe_may_use_a_cell_only_with_the_cell_under_it_and_others_keep_off_both():
+    """SceneProblems with the reserve: a falling drainage pipe's blocked cells are the plain ones and every cell
+    over one of them (the floor layer too), its ports as they were; the cells a falling pipe holds for the pipes
+    after it are its route and the cells under it; other pipes are as without the reserve."""
+    from pipetool.generate import GenConfig, generate_room
+    from pipetool.scene import scene_to_dict, scene_from_dict
+
+    doc = scene_to_dict(generate_room(3, 0, GenConfig(pipes=4, size=(3.0, 2.5, 2.0))))
+    for pipe in doc["pipes"][1:]:
+        pipe.update(system="water", min_slope=None)
+    doc["pipes"][0].update(system="drainage", min_slope=0.02)
+    doc["pipes"][0]["end"][2] = 0.05
+    scene = scene_from_dict(doc)
+    prep, bare = SceneProblems(scene), SceneProblems(scene, reserve=False)
+    rng = np.random.default_rng(1)
+    shape = prep.static.shape
+    placed = [(np.stack([rng.integers(0, s, 15) for s in shape], axis=1), prep.fps[1])]
+    for n in range(len(scene.pipes)):
+        for extra in ([], placed):
+            plain = bare.blocked(n, extra)
+            if n == 0:
+                want = plain.copy()
+                want[:, :, 1:] |= plain[:, :, :-1]
+                want[:, :, 0] = True
+                for port in prep.ports[0]:
+                    want[port.ijk] = plain[port.ijk]
+                assert prep.falls[0] and (prep.blocked(0, extra) == want).all() and want.sum() > plain.sum()
+                assert (prep.blocked(0, extra, plain=True) == plain).all()
+            else:
+                assert not prep.falls[n] and (prep.blocked(n, extra) == plain).all()
+    cells = np.array([[1, 1, 0], [1, 1, 1], [2, 1, 1]])
+    assert sorted(map(tuple, prep.held(0, cells).tolist())) == [(1, 1, 0), (1, 1, 1), (2, 1, 0), (2, 1, 1)]
+    assert (prep.held(1, cells) == cells).all() and (bare.held(0, cells) == cells).all()
+
+
+@settings(max_examples=12, deadline=None)
+@given(st.integers(0, 10_000), st.sampled_from([0.01, 0.02, 0.05]))
+def test_every_exact_drainage_route_that_keeps_its_reserve_falls_continuously(seed, slope):
+    """A generated room's pipe, made drainage from its higher port to its lower: routed with A* it either keeps
+    the cell under its route and its ends' run limits, and then has a continuous fall clear of everything, or
+    says why it does not (no such route, or a port with no cell free under it)."""
+    from pipetool.generate import GenConfig, generate_room
+    from pipetool.methods import make_solver
+    from pipetool.objective import PRESETS
+    from pipetool.router import NO_RESERVE, route_scene
+    from pipetool.scene import scene_from_dict, scene_to_dict
+
+    doc = scene_to_dict(generate_room(seed, 0, GenConfig(pipes=1, size=(4.0, 3.0, 2.5))))
+    pipe = doc["pipes"][0]
+    if pipe["start"][2] < pipe["end"][2]:
+        pipe["start"], pipe["end"] = pipe["end"], pipe["start"]
+    pipe.update(system="drainage", min_slope=slope)
+    scene = scene_from_dict(doc)
+    lay = route_scene(scene, make_solver("astar"), PRESETS["length+elbow+install"], "x.yaml")
+    r = lay.routes[0]
+    if not r.routed:
+        return
+    prep = SceneProblems(scene)
+    under = [prep.static[p.ijk[0], p.ijk[1], p.ijk[2] - 1] if p.ijk[2] else True for p in prep.ports[0]]
+    if NO_RESERVE in r.note or any(under):
+        return
+    assert "a continuous fall" in r.note, r.note
+    assert min(x for x in gradients(r.points) if x is not None) >= slope - 1e-12
+    assert clear_of_everything(scene, lay, r.pipe) == []

@@ -103,7 +103,7 @@ def test_scene_problems_share_grids_and_patch_d_exactly():
     checked = carved = 0
     for seed in range(6):
         scene = generate_room(seed, 0, GenConfig(pipes=6, size=(3.0, 2.5, 2.0)))
-        prep = SceneProblems(scene)
+        prep = SceneProblems(scene, reserve=False)
         support, faces = scene_supports(scene)
         for n in range(len(scene.pipes)):
             forbidden, sup = forbidden_alone(prep.static, prep.fps[n], prep.ports[n], support, faces)
@@ -126,7 +126,7 @@ def test_placed_zones_stamped_incrementally_equal_the_dilation():
 
     rng = np.random.default_rng(5)
     scene = generate_room(3, 0, GenConfig(pipes=6, size=(3.0, 2.5, 2.0)))
-    prep = SceneProblems(scene)
+    prep = SceneProblems(scene, reserve=False)
     shape = prep.static.shape
     placed = []
     for step in range(8):

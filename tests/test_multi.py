@@ -199,7 +199,7 @@ def test_ripup_lowers_the_total_and_stays_above_the_lone_bounds():
 
     w = PRESETS["length+elbow+install"]
     lower = compared = 0
-    for seed in range(14, 24):
+    for seed in range(14, 36):
         scene = generate_room(seed, 0, GenConfig(pipes=4, size=(5.0, 5.0, 3.0)))
         ours = route_scene(scene, make_solver("astar"), w, "x")
         plain = route_scene(scene, make_solver("astar"), w, "x", order=routing_order(scene.pipes), negotiation=False)

@@ -817,9 +817,9 @@ def _drop_elbows(hxy, r, m, max_run):
 
 @numba.njit(cache=True, nogil=True)
 def slope_corridor(enter, shape, start, h0, end, hr, wl, we, table, max_run, limit, plans, bg, bslot, F, dry, pend,
-                   lmin):
+                   lmin, ends):
     """search.slope_search on a large grid: drainage that never rises and runs at most max_run cells level
-    between two moves down, over labels (cell, heading, run), guided by what `corridor_search` left of its
+    between two moves down (and within `ends`, as there), over labels (cell, heading, run), guided by what `corridor_search` left of its
     backward drainage search (bg, bslot, F, dry).
 
     The heuristic is the larger of two consistent bounds: that of the drainage route without the run limit
@@ -856,7 +856,7 @@ def slope_corridor(enter, shape, start, h0, end, hr, wl, we, table, max_run, lim
     goal_cost = -1
     cell = start
     hd = h0
-    run = 0
+    run = max_run - ends[0]  # the start's first level run may be shorter (ends)
     gs = np.int64(0)
     cur = -1
     while True:
@@ -881,6 +881,8 @@ def slope_corridor(enter, shape, start, h0, end, hr, wl, we, table, max_run, lim
                 r2 = 0 if m == 5 else run + 1
                 if r2 > max_run:
                     continue
+                if nb == end and (run > ends[2] if m == 5 else r2 > ends[1]):
+                    continue  # into the end: a drop after at most ends[2] level moves, else at most ends[1] level
                 g2 = gs + c + (we if hd != FREE and m != hd else 0)
                 ni = nb // syz
                 nj = (nb - ni * syz) // nz2

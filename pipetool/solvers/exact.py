@@ -13,7 +13,7 @@ import numpy as np
 
 from ..errors import UsageError
 from ..grid import Port
-from ..objective import Weights, integer_weights, level_runs
+from ..objective import Weights, integer_weights, level_runs, within_runs
 from ..problem import PipeProblem, RouteResult
 from ..scene import FREE
 from .search import MAX_BUCKET_BITS, cell_cost_to_go, elbow_table, forward_cost_to_go, search, slope_search
@@ -108,7 +108,8 @@ def _warm_corridor(slope: bool = False) -> None:
                           3, True, _NO_LIMIT, -1, _NO_LIMIT, plans, _NO_LIMIT, workspace(), _NO_LIMIT, no_keep())
     if slope:
         slope_corridor(enter.ravel(), enter.shape, 1 * 9 + 4, 0, 3 * 9 + 4, 0, 1, 1, elbow_table(), 5, _NO_LIMIT,
-                       plans, got[5], got[6], got[7], got[8], *plan_from_end(enter, 1 * 9 + 4, 3 * 9 + 4, 0, 1, 2))
+                       plans, got[5], got[6], got[7], got[8], *plan_from_end(enter, 1 * 9 + 4, 3 * 9 + 4, 0, 1, 2),
+                       np.array([5, 5, 5], dtype=np.int64))
 
 
 _WORK = threading.local()
@@ -117,7 +118,7 @@ _WORK = threading.local()
 
 def _corridor_route(enter, s, e, start: Port, end: Port, wl: int, we: int, emax: int, bits: int, klimit, banned: int,
                     max_run: Optional[int], kept=None, lone_enter: Optional[Callable[[], np.ndarray]] = None,
-                    first: bool = False):
+                    first: bool = False, ends=None):
     """find_route on a grid over CORRIDOR_CELLS: solvers.corridor's search, and for drainage whose route runs
     level too long its run-limited search on what the first left. Returns (cost, path, expanded), or None when
     the corridor's backward search gave up (CORRIDOR_FIRST) and the room search is to be used.
@@ -162,10 +163,11 @@ def _corridor_route(enter, s, e, start: Port, end: Port, wl: int, we: int, emax:
             kept.put((key, plans, state), kept_bytes(state) + plans.nbytes)
     if cost == -3:
         return None
-    if max_run is not None and cost >= 0 and max(level_runs(_cells(path, shape[1], shape[2]))) > max_run:
+    if max_run is not None and cost >= 0 and not within_runs(_cells(path, shape[1], shape[2]), max_run, ends):
         pend, lmin = plan_from_end(enter, s, e, end.heading, we, pbits)
         cost, path, more = slope_corridor(enter.ravel(), shape, s, start.heading, e, end.heading, wl, we, table,
-                                          int(max_run), klimit, plans, bg, bslot, front, dry, pend, lmin)
+                                          int(max_run), klimit, plans, bg, bslot, front, dry, pend, lmin,
+                                          np.asarray(ends, dtype=np.int64))
         expanded += more
     return cost, path, expanded
 
@@ -215,7 +217,7 @@ def _warm_slope(dtype: type) -> None:
     for hcell in (_NO_HCELL, np.zeros(enter.size, dtype=dtype)):
         for bits in (0, 3):
             slope_search(enter.ravel(), enter.shape, 1 * 9 + 4, 0, 3 * 9 + 4, 0, 1, np.zeros(n, dtype=dtype), 5,
-                         _NO_LIMIT, 1, elbow_table(), hcell, bits)
+                         _NO_LIMIT, 1, elbow_table(), hcell, bits, np.array([5, 5, 5], dtype=np.int64))
     forward_cost_to_go(np.zeros(n, dtype=dtype), enter.ravel(), 3 * 9 + 4, 1, np.int64(-1), np.zeros(n, dtype=dtype))
 
 
@@ -265,7 +267,7 @@ def find_route(free: np.ndarray, d: np.ndarray, start: Port, end: Port, weights:
                heuristic: bool = True, no_up: bool = False, extra: Optional[np.ndarray] = None,
                limit: Optional[int] = None, max_run: Optional[int] = None,
                slope_h: Optional[Callable[[int], np.ndarray]] = None, lone: Optional[np.ndarray] = None,
-               kept=None) -> RouteResult:
+               kept=None, ends: Optional[tuple[int, int, int]] = None) -> RouteResult:
     """Minimum-cost route between two ports, on arrays (the solvers below wrap it for a PipeProblem):
     A* with `heuristic`, else Dijkstra.
 
@@ -274,13 +276,18 @@ def find_route(free: np.ndarray, d: np.ndarray, start: Port, end: Port, weights:
     extra: (nx, ny, nz) int, an added cost of entering each cell (negotiation's congestion). With `limit`,
     only a route costing at most that is wanted: the search gives up (cells None) once it proves there is none.
     max_run (drainage with a minimum slope; implies no_up): at most that many horizontal moves between two
-    moves down, from the start and into the end. slope_h(bound), called only when the run limit binds, returns
+    moves down, from the start and into the end; ends (first, last, drop; default max_run each) limits the level
+    moves before the first move down, and into the end those of a last level run (or, before a move down into
+    it, those before that move): what a continuous fall between the exact ports needs (problem.fall_ends).
+    slope_h(bound), called only when the run limit binds, returns
     that search's heuristic (`slope_heuristic`), computed once on a grid this one only restricts.
     lone (the pipe's grid with nothing placed, which `free` only restricts) and kept (problem.KeptSearch): on
     a large grid the corridor search keeps the backward search of the pipe's search on `lone` and resumes a
     copy of it in the pipe's later searches (see _corridor_route).
     """
     wl, we, wi, _ = integer_weights(weights)
+    if max_run is not None and ends is None:
+        ends = (max_run, max_run, max_run)
     table = elbow_table()
     shape = tuple(n + 2 for n in free.shape)
     nstate = 6 * int(np.prod(shape))
@@ -325,7 +332,7 @@ def find_route(free: np.ndarray, d: np.ndarray, start: Port, end: Port, weights:
             return out
 
         got = _corridor_route(enter, s, e, start, end, wl, we, emax, cbits, klimit, banned, max_run,
-                              kept if lone is not None else None, lone_enter, first)
+                              kept if lone is not None else None, lone_enter, first, ends)
     else:
         got = None
     if got is not None:
@@ -389,6 +396,8 @@ def find_route(free: np.ndarray, d: np.ndarray, start: Port, end: Port, weights:
             runs = [max_run + 1]
         else:
             runs = level_runs(_cells(path, ny2, nz2)) if max_run is not None and cost >= 0 else [0]
+            if max_run is not None and cost >= 0 and not within_runs(_cells(path, ny2, nz2), max_run, ends):
+                runs = runs + [max_run + 1]  # its ends run too long level: the run-limited search too
         if max(runs) > (max_run or 0):
             tw = time.perf_counter()
             _warm_slope(dtype)  # compiling or loading these kernels is start-up too
@@ -410,7 +419,8 @@ def find_route(free: np.ndarray, d: np.ndarray, start: Port, end: Port, weights:
                                                                                 bound)
             sbits = dbits  # on a storey the drainage field guides it (see `directed` above)
             cost, path, more = slope_search(enter.ravel(), shape, s, start.heading, e, end.heading, we, hfield,
-                                            int(max_run), klimit, wl, table, hcell, sbits)
+                                            int(max_run), klimit, wl, table, hcell, sbits,
+                                            np.asarray(ends, dtype=np.int64))
             expanded += more
     elapsed = time.perf_counter() - t0
     if cost < 0:
@@ -446,7 +456,7 @@ class AStar:
                 return problem.memo[key]
         return find_route(problem.usable, problem.d, problem.start, problem.end, weights, self.heuristic,
                           no_up=problem.no_up, extra=extra, limit=limit, max_run=problem.max_run, slope_h=slope_h,
-                          lone=problem.lone, kept=problem.kept)
+                          lone=problem.lone, kept=problem.kept, ends=problem.ends)
 
 
 @dataclass(frozen=True)

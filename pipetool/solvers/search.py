@@ -412,9 +412,12 @@ def search(enter, shape, start, h0, end, hr, wl, we, use_h, table, bucket_bits, 
 
 
 @numba.njit(cache=True, nogil=True)
-def slope_search(enter, shape, start, h0, end, hr, we, hfield, max_run, limit, wl, table, hcell, bucket_bits):
+def slope_search(enter, shape, start, h0, end, hr, we, hfield, max_run, limit, wl, table, hcell, bucket_bits,
+                 ends):
     """A* (or Dijkstra, use_h False) for a drainage pipe with a minimum slope: it never moves up, and it moves
-    at most max_run cells horizontally between two moves down (from the start, and into the end).
+    at most max_run cells horizontally between two moves down (from the start, and into the end), and within
+    `ends` (int64 first, last, drop; exact.find_route): at most `first` before its first move down, and into the
+    end a move down after at most `drop` level moves, or a level move ending a run of at most `last`.
 
     The heuristic hfield (per state, -1 where the end cannot be reached: pruned) is the exact cost-to-go
     without the run limit (`forward_cost_to_go`) on this grid or on one it only restricts, with costs no higher:
@@ -460,7 +463,7 @@ def slope_search(enter, shape, start, h0, end, hr, we, hfield, max_run, limit, w
     # Label -1 is the start cell: heading h0, run 0.
     cell = start
     hd = h0
-    run = 0
+    run = max_run - ends[0]  # the start's first level run may be shorter (ends)
     gs = np.int64(0)
     cur = -1
     while True:
@@ -486,6 +489,8 @@ def slope_search(enter, shape, start, h0, end, hr, we, hfield, max_run, limit, w
                 r2 = 0 if m == 5 else run + 1
                 if r2 > max_run:
                     continue
+                if nb == end and (run > ends[2] if m == 5 else r2 > ends[1]):
+                    continue  # into the end: a drop after at most ends[2] level moves, else at most ends[1] level
                 s2 = nb * 6 + m
                 g2 = gs + c + (we if hd != FREE and m != hd else 0)
                 b = best[s2]
