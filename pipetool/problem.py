@@ -390,7 +390,7 @@ class SceneProblems:
             stamp_zone(stubs, self.fps[n], others)
             for c in (*self.heads[n], *self.tails[n]):
                 stubs[tuple(c)] = True
-            hard &= ~stubs
+            hard &= ~(self._tall(n, stubs, stubs) if self.falls[n] else stubs)
         out = tuple(_frozen(a) if a is not None else None for a in (forbidden, support, d, hard, stubs, plain))
         self._cache[n] = out
         while len(self._cache) > KEEP_PIPES:
@@ -437,11 +437,17 @@ class SceneProblems:
         return alone | self._tall(n, extra, arrays[5] | extra)
 
     def _tall(self, n: int, mask: np.ndarray, at_ports: np.ndarray) -> np.ndarray:
-        """mask with every cell whose cell below is set (or is under the floor) set too, pipe n's ports as in
-        at_ports: where a falling pipe's centreline may not be, its cell below being taken."""
+        """mask with every cell whose cell below is set (or is under the floor) or is another pipe's port set too,
+        pipe n's ports as in at_ports: where a falling pipe's centreline may not be, its cell below being taken."""
         out = mask.copy()
         out[:, :, 1:] |= mask[:, :, :-1]
         out[:, :, 0] = True
+        top = out.shape[2] - 1
+        for m in range(len(self.ports)):  # the other pipes' ports are theirs (usable_cells): so is the cell over them
+            if m != n:
+                for port in (*self.ports[m], *self.face_ports[m]):
+                    if port.ijk[2] < top:
+                        out[port.ijk[0], port.ijk[1], port.ijk[2] + 1] = True
         for port in (*self.ports[n], *self.face_ports[n]):
             out[port.ijk] = at_ports[port.ijk]
         return out

@@ -251,6 +251,10 @@ def test_a_falling_pipe_may_use_a_cell_only_with_the_cell_under_it_and_others_ke
                 want = plain.copy()
                 want[:, :, 1:] |= plain[:, :, :-1]
                 want[:, :, 0] = True
+                for other in prep.ports[1:]:
+                    for port in other:
+                        if port.ijk[2] + 1 < shape[2]:
+                            want[port.ijk[0], port.ijk[1], port.ijk[2] + 1] = True
                 for port in prep.ports[0]:
                     want[port.ijk] = plain[port.ijk]
                 assert prep.falls[0] and (prep.blocked(0, extra) == want).all() and want.sum() > plain.sum()
@@ -262,32 +266,47 @@ def test_a_falling_pipe_may_use_a_cell_only_with_the_cell_under_it_and_others_ke
     assert (prep.held(1, cells) == cells).all() and (bare.held(0, cells) == cells).all()
 
 
-@settings(max_examples=12, deadline=None)
-@given(st.integers(0, 10_000), st.sampled_from([0.01, 0.02, 0.05]))
-def test_every_exact_drainage_route_that_keeps_its_reserve_falls_continuously(seed, slope):
-    """A generated room's pipe, made drainage from its higher port to its lower: routed with A* it either keeps
-    the cell under its route and its ends' run limits, and then has a continuous fall clear of everything, or
-    says why it does not (no such route, or a port with no cell free under it)."""
+def _falls_where_assured(seed: int, slope: float, stubs: bool) -> int:
+    """A generated room of three pipes (with or without stubs), the first made drainage from its higher port to
+    its lower, routed with A*: each falling pipe either keeps the cell under its route and its ends' run limits,
+    and then has a continuous fall clear of everything, or says why it does not (no such route, or a port with
+    no cell free under it). Returns how many pipes it checked."""
     from pipetool.generate import GenConfig, generate_room
     from pipetool.methods import make_solver
     from pipetool.objective import PRESETS
     from pipetool.router import NO_RESERVE, route_scene
     from pipetool.scene import scene_from_dict, scene_to_dict
 
-    doc = scene_to_dict(generate_room(seed, 0, GenConfig(pipes=1, size=(4.0, 3.0, 2.5))))
+    doc = scene_to_dict(generate_room(seed, 0, GenConfig(pipes=3, size=(4.0, 3.0, 2.5))))
     pipe = doc["pipes"][0]
     if pipe["start"][2] < pipe["end"][2]:
         pipe["start"], pipe["end"] = pipe["end"], pipe["start"]
     pipe.update(system="drainage", min_slope=slope)
+    doc["stubs"] = stubs  # the other pipes' stubs: the drain keeps its cell under it off them too
     scene = scene_from_dict(doc)
     lay = route_scene(scene, make_solver("astar"), PRESETS["length+elbow+install"], "x.yaml")
-    r = lay.routes[0]
-    if not r.routed:
-        return
     prep = SceneProblems(scene)
-    under = [prep.static[p.ijk[0], p.ijk[1], p.ijk[2] - 1] if p.ijk[2] else True for p in prep.ports[0]]
-    if NO_RESERVE in r.note or any(under):
-        return
-    assert "a continuous fall" in r.note, r.note
-    assert min(x for x in gradients(r.points) if x is not None) >= slope - 1e-12
-    assert clear_of_everything(scene, lay, r.pipe) == []
+    index = {p.id: n for n, p in enumerate(scene.pipes)}
+    checked = 0
+    for r in lay.routes:
+        n = index[r.pipe]
+        if not r.routed or not prep.falls[n] or NO_RESERVE in r.note:
+            continue
+        if any(prep.static[p.ijk[0], p.ijk[1], p.ijk[2] - 1] if p.ijk[2] else True for p in prep.ports[n]):
+            continue
+        assert "a continuous fall" in r.note, (seed, slope, stubs, r.note)
+        assert min(x for x in gradients(r.points) if x is not None) >= scene.pipes[n].min_slope - 1e-12
+        assert clear_of_everything(scene, lay, r.pipe) == []
+        checked += 1
+    return checked
+
+
+@settings(max_examples=12, deadline=None)
+@given(st.integers(0, 10_000), st.sampled_from([0.01, 0.02, 0.05]), st.booleans())
+def test_every_exact_drainage_route_that_keeps_its_reserve_falls_continuously(seed, slope, stubs):
+    _falls_where_assured(seed, slope, stubs)
+
+
+def test_a_falling_pipe_keeps_the_cell_under_it_off_the_other_pipes_stubs():
+    """Two rooms where the drain's lone route once ran over another pipe's stub (its cell under it taken)."""
+    assert _falls_where_assured(6, 0.01, True) + _falls_where_assured(21, 0.05, True) >= 2
