@@ -37,8 +37,11 @@ class Footprint:
 
 
 def footprint(pipe: Pipe, cell: float) -> Footprint:
-    k = max(1, math.ceil(pipe.diameter / cell - _EPS))
-    return Footprint((k - 1) // 2, k // 2, max(0, math.ceil(pipe.clearance / cell - _EPS)))
+    """The cells a pipe's body takes round its centreline cell: every cell its round section reaches into, the
+    centreline running through the cell's centre (where every output draws it), so as many on each side: a
+    0.1 m pipe on a 0.1 m grid its own cell, a 0.15-0.3 m one a cell either side. Then its clearance."""
+    side = max(0, math.ceil(pipe.diameter / (2 * cell) - 0.5 - _EPS))
+    return Footprint(side, side, max(0, math.ceil(pipe.clearance / cell - _EPS)))
 
 
 def grow(mask: np.ndarray, neg: int, pos: int) -> np.ndarray:

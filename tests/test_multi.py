@@ -29,8 +29,11 @@ def gap_room(gap_m: float, diameter: float) -> dict:
 def test_a_thick_pipe_does_not_pass_a_narrow_gap():
     w = PRESETS["length"]
     assert route_scene(scene_from_dict(gap_room(0.2, 0.3)), make_solver("astar"), w, "x").routes[0].status == "failed"
-    for dia in (0.1, 0.2):
-        lay = route_scene(scene_from_dict(gap_room(0.2, dia)), make_solver("astar"), w, "x")
+    # The centreline runs through cell centres: a 0.2 m pipe takes a cell either side of its own, so it needs
+    # a gap of three cells; a 0.1 m pipe passes two.
+    assert route_scene(scene_from_dict(gap_room(0.2, 0.2)), make_solver("astar"), w, "x").routes[0].status == "failed"
+    for gap, dia in ((0.2, 0.1), (0.3, 0.2)):
+        lay = route_scene(scene_from_dict(gap_room(gap, dia)), make_solver("astar"), w, "x")
         assert lay.routes[0].status == "routed", dia
     lay = route_scene(scene_from_dict(gap_room(0.3, 0.3)), make_solver("dijkstra"), w, "x")
     assert lay.routes[0].status == "routed"
@@ -52,7 +55,7 @@ def test_grow_is_a_box_dilation():
 def test_pipes_keep_their_clearance():
     doc = tiny_scene(room=[2.0, 1.0, 1.0], obstacles=[], pipes=[
         {"id": "a", "start": [0.0, 0.45, 0.45], "end": [2.0, 0.45, 0.45], "diameter": 0.1, "clearance": 0.1},
-        {"id": "b", "start": [0.0, 0.65, 0.45], "end": [2.0, 0.45, 0.65], "diameter": 0.2, "clearance": 0.0}])
+        {"id": "b", "start": [0.0, 0.75, 0.45], "end": [2.0, 0.45, 0.75], "diameter": 0.2, "clearance": 0.0}])
     scene = scene_from_dict(doc)
     lay = route_scene(scene, make_solver("astar"), PRESETS["length+elbow+install"], "x")
     assert [r.status for r in lay.routes] == ["routed", "routed"]
@@ -359,3 +362,34 @@ def test_layouts_report_each_pipes_lone_cost(tmp_path):
     assert above > 0  # some pipes paid for the others
     one = generate_room(1, 0)
     assert route_scene(one, make_solver("astar"), w, "x").routes[0].lone_cost is None  # one pipe: its cost is it
+
+
+def test_a_thick_pipe_as_drawn_keeps_off_every_obstacle():
+    """The pipe every output draws, a cylinder of its diameter round the route's points (cell centres and the
+    exact ports), stays clear of every obstacle box of the scene, for diameters that take an even and an odd
+    number of cells' width: its body on the grid covers all of its section, not a cell-aligned square beside it."""
+    from pipetool.generate import GenConfig, generate_room
+    from pipetool.scene import scene_from_dict, scene_to_dict
+
+    checked = 0
+    for seed in range(4):
+        doc = scene_to_dict(generate_room(seed, 0, GenConfig(pipes=2, size=(4.0, 3.0, 2.5))))
+        for pipe, dia in zip(doc["pipes"], (0.15, 0.2)):
+            pipe.update(diameter=dia, system="water", min_slope=None, clearance=0.0)
+        scene = scene_from_dict(doc)
+        lay = route_scene(scene, make_solver("astar"), PRESETS["length+elbow+install"], "x")
+        lo = np.array([o.min for o in scene.obstacles])
+        hi = np.array([o.max for o in scene.obstacles])
+        for r in lay.routes:
+            if not r.routed:
+                continue
+            radius = next(p.diameter for p in scene.pipes if p.id == r.pipe) / 2
+            pts = np.asarray(r.points)
+            for a, b in zip(pts[:-1], pts[1:]):
+                n = max(2, int(np.linalg.norm(b - a) / 0.01))
+                for q in a + (b - a) * np.linspace(0.0, 1.0, n)[:, None]:
+                    gap = np.linalg.norm(np.maximum(np.maximum(lo - q, q - hi), 0.0), axis=1)
+                    # 1 mm: the voxels treat a face within a millimetre of a cell as reaching into it
+                    assert gap.min() >= radius - 1e-3 - 1e-9, (seed, r.pipe, q.tolist(), float(gap.min()))
+            checked += 1
+    assert checked >= 6
