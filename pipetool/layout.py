@@ -14,7 +14,7 @@ from .errors import InputError, PipetoolError
 from .fileio import dump_yaml, excerpt, flow, parse_yaml, read_bytes, write_atomic
 from .methods import METHOD_NAMES
 from .objective import Metrics, Weights, check_weights
-from .scene import SUPPORT_KINDS, Scene, load_scene, pydantic_problems
+from .scene import HEADINGS, SUPPORT_KINDS, Scene, load_scene, pydantic_problems
 
 LAYOUT_FORMAT = "pipetool/layout-1"
 
@@ -43,6 +43,8 @@ class Route:
     router: Optional[str] = None
     """The method that laid this route, written when the layout's method had a fallback (drl --fallback):
     the layout's method, or the fallback where that laid it (the note says why)."""
+    hangers: tuple = ()
+    """Its hangers (pipetool.hangers.Hanger), in flow order; for a network, branch by branch."""
 
     @property
     def routed(self) -> bool:
@@ -103,6 +105,17 @@ class _BranchIn(BaseModel):
     points: list[tuple[float, float, float]] = []
 
 
+class _HangerIn(BaseModel):
+    model_config = _CFG
+    at: tuple[float, float, float]
+    axis: Optional[Literal[HEADINGS]] = None  # type: ignore[valid-type]
+    rod: Optional[float] = None
+    end: Optional[tuple[float, float, float]] = None
+    support: Optional[Literal[SUPPORT_KINDS]] = None  # type: ignore[valid-type]
+    element: Optional[str] = None
+    reason: Optional[str] = None
+
+
 class _RouteIn(BaseModel):
     model_config = _CFG
     pipe: str
@@ -116,6 +129,7 @@ class _RouteIn(BaseModel):
     branches: Optional[list[_BranchIn]] = None
     lower_bound: Optional[float] = None
     router: Optional[Literal[METHOD_NAMES]] = None  # type: ignore[valid-type]
+    hangers: Optional[list[_HangerIn]] = None
 
 
 class _WeightsIn(BaseModel):
@@ -162,6 +176,8 @@ def layout_to_dict(layout: Layout) -> dict:
             d["lower_bound"] = r.lower_bound
         if r.router is not None:
             d["router"] = r.router
+        if r.hangers:
+            d["hangers"] = [_hanger_dict(h) for h in r.hangers]
         routes.append(d)
     return {"format": LAYOUT_FORMAT, "scene": layout.scene, "scene_sha256": layout.scene_sha256,
             "method": layout.method, "weights": layout.weights.as_dict(),
@@ -169,6 +185,16 @@ def layout_to_dict(layout: Layout) -> dict:
             "pipetool_version": layout.pipetool_version,
             **({"negotiation_iterations": layout.iterations} if layout.iterations is not None else {}),
             "routes": routes}
+
+
+def _hanger_dict(h) -> dict:
+    d: dict[str, Any] = {"at": flow(round(float(v), 6) + 0.0 for v in h.at)}
+    if h.reason is not None:
+        d["reason"] = h.reason
+        return d
+    d.update(axis=HEADINGS[h.axis], rod=round(float(h.rod), 6) + 0.0,
+             end=flow(round(float(v), 6) + 0.0 for v in h.end), support=h.support, element=h.element)
+    return d
 
 
 def save_layout(layout: Layout, path) -> None:
@@ -219,9 +245,15 @@ def _route_of(r: _RouteIn) -> Route:
                      for b in (r.branches or ()))
     cells = (TreeCells([(b.to, b.cells) for b in branches]) if branches
              else np.array(r.cells, dtype=np.int64).reshape(-1, 3))
+    from .hangers import Hanger
+
+    hangers = tuple(Hanger(tuple(h.at), HEADINGS.index(h.axis) if h.axis else None, h.rod,
+                           tuple(h.end) if h.end else None, h.support, h.element, h.reason)
+                    for h in (r.hangers or ()))
     return Route(pipe=r.pipe, status=r.status, reason=r.reason, cells=cells, points=tuple(r.points),
                  metrics=Metrics(**r.metrics.model_dump()) if r.metrics else None, note=r.note,
-                 lone_cost=r.lone_cost, branches=branches, lower_bound=r.lower_bound, router=r.router)
+                 lone_cost=r.lone_cost, branches=branches, lower_bound=r.lower_bound, router=r.router,
+                 hangers=hangers)
 
 
 def _exists(p: Path) -> bool:

@@ -213,8 +213,10 @@ def route_scene(scene: Scene, solver: Solver, weights: Weights, scene_path: str,
         routes.append(Route(pipe=pipe.id, status="routed", cells=c, metrics=metrics,
                             points=tuple(points or route_polyline(c, start, end, scene.cell, scene.room)),
                             note=note, router=by if says_router else None, lone_cost=lone_cost))
+    from .hangers import layout_hangers
+
     return Layout(scene=scene_path, scene_sha256=scene.sha256 or "", method=solver.name, weights=weights,
-                  routes=tuple(routes), iterations=iterations, supports=scene.supports)
+                  routes=tuple(layout_hangers(scene, routes)), iterations=iterations, supports=scene.supports)
 
 
 def _teller(scene: Scene, weights: Weights, progress: Optional[Progress]):

@@ -32,6 +32,8 @@ EPS = 1e-9
 _EPS = EPS
 MAX_TERMINALS = 64
 """The most terminals a branched network may have."""
+DEFAULT_MAX_ROD = 1.5
+"""The longest hanger rod, metres, unless the scene's `hangers.max_rod` says otherwise."""
 MIN_SLOPE = 1e-4
 """The smallest min_slope (0.01 %): a fall of one cell per 10,000 cells of run."""
 
@@ -68,6 +70,9 @@ class Pipe:
     """A network's ends (drainage: its starts); empty for a point-to-point pipe."""
     terminal_dirs: tuple[Optional[str], ...] = ()
     """Their headings (end_dirs, or a drainage network's start_dirs), None for any; empty when none given."""
+    hanger_spacing: Optional[float] = None
+    """The most metres between its hangers, instead of the scene's for its system or the table's
+    (pipetool.hangers)."""
 
     @property
     def network(self) -> bool:
@@ -98,6 +103,11 @@ class Scene:
     cell: float = DEFAULT_CELL
     supports: tuple[str, ...] = DEFAULT_SUPPORTS
     """What pipes may be fixed to (SUPPORT_KINDS); the installation distance counts cells to these only."""
+    hanger_spacing: tuple[tuple[str, float], ...] = ()
+    """(system, metres) pairs: the most between hangers of that system's pipes (pipetool.hangers's table
+    otherwise)."""
+    max_rod: float = DEFAULT_MAX_ROD
+    """The longest hanger rod, metres."""
     stubs: bool = False
     """Whether a pipe leaves and enters each port on a room face straight for as long as an elbow needs there
     (problem.stub_length), so that its first bend is a fitting, not a tight corner at the wall."""
@@ -140,6 +150,7 @@ class _PipeIn(_Strict):
     system: Literal[SYSTEMS] = "other"  # type: ignore[valid-type]
     priority: int = 0
     min_slope: Optional[float] = None
+    hanger_spacing: Optional[float] = None
 
     @field_validator("id", mode="before")
     @classmethod
@@ -158,10 +169,16 @@ class _IfcIn(_Strict):
     voxel_error: Optional[int] = None
 
 
+class _HangersIn(_Strict):
+    spacing: dict[Literal[SYSTEMS], float] = {}  # type: ignore[valid-type]
+    max_rod: float = DEFAULT_MAX_ROD
+
+
 class _SceneIn(_Strict):
     format: str
     name: str
     ifc: Optional[_IfcIn] = None
+    hangers: Optional[_HangersIn] = None
     cell: float = DEFAULT_CELL
     room: tuple[float, float, float]
     supports: Optional[list[str]] = None
@@ -275,6 +292,15 @@ def _check(s: _SceneIn) -> list[str]:
     if s.format != SCENE_FORMAT:
         problems.append(f"format: {excerpt(s.format)} is not supported (expected {SCENE_FORMAT!r})")
     problems += _support_problems(s.supports)
+    if s.hangers is not None:
+        for system, v in s.hangers.spacing.items():
+            if not v > 0:
+                problems.append(f"hangers.spacing.{system}: {_fmt(v)} must be a positive number of metres")
+        if not s.hangers.max_rod > 0:
+            problems.append(f"hangers.max_rod: {_fmt(s.hangers.max_rod)} must be a positive number of metres")
+    for n, p in enumerate(s.pipes):
+        if p.hanger_spacing is not None and not p.hanger_spacing > 0:
+            problems.append(f"pipes[{n}].hanger_spacing: {_fmt(p.hanger_spacing)} must be a positive number of metres")
     if not (s.cell > 0 and math.isfinite(s.cell)):
         return problems + [f"cell: {excerpt(s.cell)} must be a positive number of metres"]
     room_ok = True
@@ -430,7 +456,9 @@ def _fit_problem(p: _PipeIn, ports, cell: float, room: XYZ, shape) -> Optional[s
     axes along that face (on all three at an interior port), as the router requires. Computed in floats
     first, so that a diameter of 1e308 is an error, not an overflow."""
     across = p.diameter / cell + 2 * p.clearance / cell
-    k = math.ceil(p.diameter / cell - _EPS) if across <= 2 * max(shape) + 2 else None
+    # The body as occupancy.footprint makes it: as many cells either side of the centreline's as its section needs.
+    side = max(0, math.ceil(p.diameter / (2 * cell) - 0.5 - _EPS)) if across <= 2 * max(shape) + 2 else None
+    k = 2 * side + 1 if side is not None else None
     g = math.ceil(p.clearance / cell - _EPS) if k is not None else None
     head = f"{_fmt(p.diameter)} m with {_fmt(p.clearance)} m clearance does not fit the room at its"
     for where, pt, *_ in ports:
@@ -444,7 +472,7 @@ def _fit_problem(p: _PipeIn, ports, cell: float, room: XYZ, shape) -> Optional[s
                 need = _metres((k + 2 * g) * cell if k is not None else p.diameter + 2 * p.clearance)
                 return (f"{head} {key} port: it needs {need} across, the room is {_metres(room[a])} along "
                         f"{_AXIS[a]}")
-            below, above = (k - 1) // 2 + g, k // 2 + g
+            below = above = side + g
             if ijk[a] < below or ijk[a] + above > shape[a] - 1:
                 return (f"{head} {key} port: along {_AXIS[a]} it reaches {_metres((below + 0.5) * cell)} below "
                         f"and {_metres((above + 0.5) * cell)} above the port's centre line, which is "
@@ -466,8 +494,10 @@ def _to_scene(s: _SceneIn, sha: Optional[str]) -> Scene:
         for o in s.obstacles)
     pipes = tuple(_to_pipe(p) for p in s.pipes)
     supports = DEFAULT_SUPPORTS if s.supports is None else tuple(s.supports)
+    hangers = s.hangers or _HangersIn()
     return Scene(name=s.name, room=tuple(s.room), obstacles=obstacles, pipes=pipes, cell=s.cell,  # type: ignore
-                 supports=supports, stubs=s.stubs, sha256=sha, ifc=s.ifc.model_dump(by_alias=True) if s.ifc else None)
+                 supports=supports, hanger_spacing=tuple(sorted(hangers.spacing.items())), max_rod=hangers.max_rod,
+                 stubs=s.stubs, sha256=sha, ifc=s.ifc.model_dump(by_alias=True) if s.ifc else None)
 
 
 def _to_pipe(p: _PipeIn) -> Pipe:
@@ -478,7 +508,8 @@ def _to_pipe(p: _PipeIn) -> Pipe:
     end = tuple(p.end) if p.end is not None else terminals[0]
     return Pipe(id=p.id, start=start, end=end, diameter=p.diameter, start_dir=p.start_dir,  # type: ignore[arg-type]
                 end_dir=p.end_dir, clearance=p.clearance, system=p.system, priority=p.priority,
-                min_slope=p.min_slope, terminals=terminals, terminal_dirs=tuple(dirs) if dirs else ())  # type: ignore
+                min_slope=p.min_slope, terminals=terminals, terminal_dirs=tuple(dirs) if dirs else (),  # type: ignore
+                hanger_spacing=p.hanger_spacing)
 
 
 def _raw_port_keys(doc: dict) -> list[str]:
@@ -537,6 +568,15 @@ def scene_to_dict(scene: Scene) -> dict:
         ifc = {k: v for k, v in scene.ifc.items() if v is not None}
         ifc["origin"] = flow(_num(v) for v in ifc["origin"])
         doc = {"format": doc["format"], "name": doc["name"], "ifc": ifc, **{k: doc[k] for k in list(doc)[2:]}}
+    if scene.hanger_spacing or scene.max_rod != DEFAULT_MAX_ROD:
+        hangers: dict[str, Any] = {}
+        if scene.hanger_spacing:
+            hangers["spacing"] = {k: _num(v) for k, v in scene.hanger_spacing}
+        if scene.max_rod != DEFAULT_MAX_ROD:
+            hangers["max_rod"] = _num(scene.max_rod)
+        at = list(doc).index("obstacles")
+        items = list(doc.items())
+        doc = dict(items[:at] + [("hangers", hangers)] + items[at:])
     for o in scene.obstacles:
         doc["obstacles"].append({"kind": o.kind, "min": flow(_num(v) for v in o.min),
                                  "max": flow(_num(v) for v in o.max), **o.extra})
@@ -550,7 +590,7 @@ def scene_to_dict(scene: Scene) -> dict:
             else:
                 d[key] = flow(_num(v) for v in getattr(p, key))
         d["diameter"] = _num(p.diameter)
-        for key in ("start_dir", "end_dir", "clearance", "system", "priority", "min_slope"):
+        for key in ("start_dir", "end_dir", "clearance", "system", "priority", "min_slope", "hanger_spacing"):
             if getattr(p, key) != getattr(defaults, key):
                 d[key] = getattr(p, key)
         if many and p.terminal_dirs:

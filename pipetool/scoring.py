@@ -52,6 +52,7 @@ def score_routes(scene: Scene, layout: Layout, layout_path: str = "<layout>",
     order = [r.pipe for r in layout.routes if r.pipe in ports_by_id]
     constraint = layout.weights.preset or ",".join(f"{k}={v:g}" for k, v in layout.weights.as_dict().items())
     out = []
+    expected = _expected_hangers(scene, layout)
     for n, r in enumerate(layout.routes):
         base = dict(layout=layout_path, scene=scene.name, method=layout.method, constraint=constraint, pipe=r.pipe)
         if r.pipe not in ports_by_id:
@@ -85,6 +86,7 @@ def score_routes(scene: Scene, layout: Layout, layout_path: str = "<layout>",
                 if abs(getattr(r.metrics, key) - v) > _METRIC_TOL * max(1.0, abs(v)):
                     problems.append(f"routes[{n}].metrics.{key}: the file says {getattr(r.metrics, key)}, "
                                     f"recomputed {v}")
+        problems += _hanger_problems(n, r, expected.get(r.pipe, ()))
         out.append(RouteScore(**base, status="invalid" if problems else "routed", metrics=m,
                               problems=tuple(problems), min_gradient=_min_gradient(pipe, r.points)))
     _pair_problems(scene, layout, out)
@@ -92,6 +94,45 @@ def score_routes(scene: Scene, layout: Layout, layout_path: str = "<layout>",
         if i not in order:
             out.append(RouteScore(layout=layout_path, scene=scene.name, method=layout.method, constraint=constraint,
                                   pipe=i, status="invalid", metrics=None, problems=(f"routes: no route for pipe {excerpt(i)}",)))
+    return out
+
+
+def _expected_hangers(scene: Scene, layout: Layout) -> dict:
+    """Each route's hangers as pipetool.hangers places them on the layout's own points, where the layout records
+    hangers (a layout written before they were is scored without)."""
+    if not any(r.hangers for r in layout.routes):
+        return {}
+    from .hangers import layout_hangers
+
+    known = {p.id for p in scene.pipes}
+    return {r.pipe: r.hangers for r in layout_hangers(scene, [r for r in layout.routes if r.pipe in known])}
+
+
+#: Metres: a hanger's point, rod and end as recorded may differ from the recomputed ones by this much.
+_HANGER_TOL = 2e-6
+
+
+def _hanger_problems(n: int, r, want) -> list[str]:
+    """A recorded hanger that is not where the rules put it, or hangs from something else: moved, dropped,
+    added, or with its rod changed."""
+    if not r.hangers and not want:
+        return []
+    got = r.hangers
+    if len(got) != len(want):
+        return [f"routes[{n}].hangers: {len(got)} hanger(s), the route needs {len(want)}"]
+    out = []
+    for k, (g, w) in enumerate(zip(got, want)):
+        where = f"routes[{n}].hangers[{k}]"
+        if np.abs(np.subtract(g.at, w.at)).max() > _HANGER_TOL:
+            out.append(f"{where}.at: {list(g.at)} is not where the rules put it, {list(w.at)}")
+        elif (g.reason is None) != (w.reason is None):
+            out.append(f"{where}: {'has no rod' if g.reason else 'has a rod'}; recomputed: "
+                       f"{w.reason or f'a rod to a {w.support}'}")
+        elif g.reason is None and (g.axis != w.axis or g.support != w.support or g.element != w.element
+                                   or abs(g.rod - w.rod) > _HANGER_TOL
+                                   or np.abs(np.subtract(g.end, w.end)).max() > _HANGER_TOL):
+            out.append(f"{where}: a rod of {g.rod:g} m to {g.support} {g.element}; recomputed {w.rod:g} m to "
+                       f"{w.support} {w.element}")
     return out
 
 

@@ -136,15 +136,19 @@ def test_memory_estimate_counts_footprints_and_thick_bodies(monkeypatch):
                                         "it needs more than 1e308 m across, the room is 0.6 m along y"),
     ({"diameter": 50.0}, "diameter", "50 m with 0 m clearance does not fit the room at its start port: it needs "
                                      "50.0 m across, the room is 0.6 m along y"),
-    ({"diameter": 0.4, "clearance": 0.1}, "clearance", "0.4 m with 0.1 m clearance does not fit the room at its "
-                                                       "start port: along y it reaches 0.25 m below and 0.35 m "
-                                                       "above the port's centre line, which is 0.15 m and 0.45 m "
-                                                       "from the walls"),
-    # As wide as the room: it fits across, but not centred on the port's cell.
-    ({"diameter": 0.6, "start": [0.0, 0.35, 0.25]}, "diameter", "0.6 m with 0 m clearance does not fit the room at "
+    ({"diameter": 0.4, "clearance": 0.1, "start": [0.0, 0.25, 0.25], "end": [1.0, 0.25, 0.25]}, "clearance",
+     "0.4 m with 0.1 m clearance does not fit the room at its "
+                                                       "start port: it needs 0.7 m across, the room is 0.6 m along "
+                                                       "y"),  # alone (0.5 m across) it would fit
+    # Narrower than the room: it fits across, but not centred on the port's cell.
+    ({"diameter": 0.5, "start": [0.0, 0.15, 0.25]}, "diameter", "0.5 m with 0 m clearance does not fit the room at "
                                                                 "its start port: along y it reaches 0.25 m below and "
-                                                                "0.35 m above the port's centre line, which is 0.35 m "
-                                                                "and 0.25 m from the walls"),
+                                                                "0.25 m above the port's centre line, which is 0.15 m "
+                                                                "and 0.45 m from the walls"),
+    # As wide as the room: the body, centred on a cell, takes a cell more than the room has.
+    ({"diameter": 0.6, "start": [0.0, 0.35, 0.25]}, "diameter", "0.6 m with 0 m clearance does not fit the room at "
+                                                                "its start port: it needs 0.7 m across, the room is "
+                                                                "0.6 m along y"),
 ])
 def test_a_pipe_that_cannot_fit_the_room_is_a_clear_error(cli, write_yaml, pipe, field, message):
     doc = tiny_scene(obstacles=[])

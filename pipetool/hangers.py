@@ -1,0 +1,312 @@
+"""Hangers: where each routed pipe is fixed, and by what.
+
+Along every run that is not vertical a pipe gets hangers:
+- no further apart, measured along the pipe, than the maximum spacing for its material and size (SPACING, below;
+  a scene may set `hanger_spacing` per pipe or per system), and from each of its ends to the nearest hanger at most
+  half of it;
+- one within BEND_GAP (0.3 m) of every change of direction, on the longer of the runs either side that is not
+  vertical (a vertical stack is held where it meets the runs, by those hangers, and by the floors it passes).
+
+Each hanger hangs from the nearest support of a kind the scene's `supports` allow: a straight rod along one axis
+across the run, from the pipe's outside to the first thing that axis meets, which must be such a support (an
+obstacle box or a room face: `ceiling`, `floor`, `wall` for the four side faces) and no further than `max_rod`
+(MAX_ROD, 1.5 m, unless the scene sets it), and must pass no other pipe. A hanger with no such rod is kept with
+the reason, not dropped. Everything here is computed from the route's points and the scene's boxes, not the grid.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Optional, Sequence
+
+import numpy as np
+
+from .scene import DEFAULT_MAX_ROD
+
+#: Metres per foot.
+FT = 0.3048
+#: Inches in metres.
+INCH = 0.0254
+#: Outside diameters (inches) of steel pipe by nominal size (ASME B36.10M): NPS 1, 2, 3, 4, 6, 8, 12, 16, 20, 24.
+STEEL_OD_IN = ((1, 1.315), (2, 2.375), (3, 3.5), (4, 4.5), (6, 6.625), (8, 8.625), (12, 12.75), (16, 16.0),
+               (20, 20.0), (24, 24.0))
+#: ASME B31.1 Table 121.5, suggested maximum span between supports of steel pipe in water service: NPS -> feet.
+B31_1_WATER_FT = {1: 7, 2: 10, 3: 12, 4: 14, 6: 17, 8: 19, 12: 23, 16: 27, 20: 30, 24: 32}
+#: IRC Table P2605.1, maximum horizontal spacing, feet: copper or copper-alloy tubing of 1 1/4 in and smaller 6, of
+#: 1 1/2 in and larger 10; PVC pipe 4.
+IRC_COPPER_SMALL_FT, IRC_COPPER_LARGE_FT, IRC_PVC_FT = 6, 10, 4
+SOURCES = {"Steel": "ASME B31.1 Table 121.5 (water service)", "Copper": "IRC Table P2605.1 (copper tubing)",
+           "PVC-U": "IRC Table P2605.1 (PVC pipe)"}
+#: The pipe material of each system (as exported to IFC).
+MATERIALS = {"drainage": "PVC-U", "water": "Copper", "heating": "Steel", "gas": "Steel", "sprinkler": "Steel",
+             "cable": "Steel", "other": "Unspecified"}
+#: A hanger within this of every change of direction (metres, from the bend's corner along the run).
+BEND_GAP = 0.3
+#: Where it goes: this far from the corner (or half the run, if that is shorter).
+BEND_AT = 0.25
+#: The longest rod, metres, unless the scene says otherwise.
+MAX_ROD = DEFAULT_MAX_ROD
+#: A run is vertical when its direction is within this many radians of the z axis.
+VERTICAL = math.radians(5)
+#: The rod's own radius for its clearance to other pipes, metres (an M10 threaded rod).
+ROD_RADIUS = 0.005
+
+
+def max_spacing(diameter: float, system: str) -> tuple[float, str]:
+    """(metres, source) for a pipe of this outside diameter (metres) and system: its material's table, at the
+    largest listed size that is not larger than the pipe (so never more than the table allows). An unknown
+    material takes the smallest of the tables."""
+    material = MATERIALS.get(system, "Unspecified")
+    od_in = diameter / INCH
+    nps = max((n for n, od in STEEL_OD_IN if od <= od_in + 1e-9), default=1)
+    steel = B31_1_WATER_FT[nps] * FT
+    # Copper tube's outside diameter is its nominal size + 1/8 in.
+    copper = (IRC_COPPER_LARGE_FT if od_in - 0.125 >= 1.5 - 1e-9 else IRC_COPPER_SMALL_FT) * FT
+    pvc = IRC_PVC_FT * FT
+    if material == "Steel":
+        return steel, SOURCES["Steel"]
+    if material == "Copper":
+        return copper, SOURCES["Copper"]
+    if material == "PVC-U":
+        return pvc, SOURCES["PVC-U"]
+    return min(steel, copper, pvc), "the smallest of " + ", ".join(SOURCES.values())
+
+
+@dataclass(frozen=True)
+class Hanger:
+    """One hanger: `at` on the pipe's centreline; its rod leaves the pipe's outside along `axis` (a heading, 0-5:
+    +x, -x, +y, -y, +z, -z) and runs `rod` metres to `end`, on `support` (an obstacle kind or a room face)
+    `element` (the obstacle's IFC GlobalId where it has one, else its place in the scene's list, or the face);
+    `reason` instead where no rod reaches a support."""
+
+    at: tuple[float, float, float]
+    axis: Optional[int] = None
+    rod: Optional[float] = None
+    end: Optional[tuple[float, float, float]] = None
+    support: Optional[str] = None
+    element: Optional[str] = None
+    reason: Optional[str] = None
+
+    @property
+    def hung(self) -> bool:
+        return self.reason is None
+
+
+_AXES = np.array([[1, 0, 0], [-1, 0, 0], [0, 1, 0], [0, -1, 0], [0, 0, 1], [0, 0, -1]], dtype=np.float64)
+_FACE_NAMES = ("wall", "wall", "wall", "wall", "ceiling", "floor")
+
+
+def positions(points: Sequence, spacing: float, tee_start: bool = False) -> list[np.ndarray]:
+    """Hanger points along a route's bend points under the rules above (module docstring); `tee_start`: the
+    points start at a tee (a network's branch), which then counts as a change of direction."""
+    pts = np.asarray(points, dtype=np.float64)
+    runs = [(a, b) for a, b in zip(pts[:-1], pts[1:]) if np.linalg.norm(b - a) > 1e-9]
+    if not runs:
+        return []
+    lengths = [float(np.linalg.norm(b - a)) for a, b in runs]
+    level = [abs((b - a)[2]) / n < math.cos(VERTICAL) for (a, b), n in zip(runs, lengths)]
+    out: list[np.ndarray] = []
+    # Chains of runs that are not vertical; a vertical run, or the route's end, ends a chain.
+    k = 0
+    while k < len(runs):
+        if not level[k]:
+            k += 1
+            continue
+        j = k
+        while j + 1 < len(runs) and level[j + 1]:
+            j += 1
+        tee = tee_start and k == 0
+        out += _chain(runs[k:j + 1], lengths[k:j + 1], spacing, k == 0 and not tee, j == len(runs) - 1,
+                      bend_before=k > 0 or tee, bend_after=j < len(runs) - 1)
+        k = j + 1
+    return out
+
+
+def _chain(runs, lengths, spacing: float, route_start: bool, route_end: bool, bend_before: bool,
+           bend_after: bool) -> list[np.ndarray]:
+    """The hangers of one chain of runs, by arc length along it: one by each bend (inside the chain, and at
+    its ends where a vertical run meets it), then as many more, evenly between those, as keep every gap within
+    `spacing` and each end of the route within half of it."""
+    cum = np.concatenate([[0.0], np.cumsum(lengths)])
+    total = float(cum[-1])
+
+    def near(corner: float, run: int, forward: bool) -> float:
+        t = min(BEND_AT, lengths[run] / 2)
+        return corner + t if forward else corner - t
+
+    fixed = [near(cum[i], i, True) if lengths[i] >= lengths[i - 1] else near(cum[i], i - 1, False)
+             for i in range(1, len(runs))]  # bends inside the chain: on the longer run either side
+    if bend_before:
+        fixed.append(near(0.0, 0, True))
+    if bend_after:
+        fixed.append(near(total, len(runs) - 1, False))
+    # A route's end counts as a hanger half a spacing beyond it: the first real one is within half a spacing.
+    seq = ([-spacing / 2] if route_start else []) + sorted(fixed) + ([total + spacing / 2] if route_end else [])
+    extra = []
+    for a, b in zip(seq[:-1], seq[1:]):
+        need = math.ceil((b - a) / spacing - 1e-9) - 1
+        extra += [a + (b - a) * (q + 1) / (need + 1) for q in range(max(need, 0))]
+    where = sorted(min(max(v, 0.0), total) for v in fixed + extra)
+    return [_at(runs, cum, v) for v in where]
+
+
+def _at(runs, cum, v: float) -> np.ndarray:
+    i = int(np.clip(np.searchsorted(cum, v, side="right") - 1, 0, len(runs) - 1))
+    a, b = runs[i]
+    t = (v - cum[i]) / max(cum[i + 1] - cum[i], 1e-12)
+    return a + (b - a) * t
+
+
+def _run_axis(points, at: np.ndarray) -> np.ndarray:
+    """The unit direction of the route's run through `at`."""
+    pts = np.asarray(points, dtype=np.float64)
+    best, d = None, math.inf
+    for a, b in zip(pts[:-1], pts[1:]):
+        ab = b - a
+        n = float(ab @ ab)
+        if n <= 1e-18:
+            continue
+        t = float(np.clip((at - a) @ ab / n, 0.0, 1.0))
+        e = float(np.linalg.norm(a + ab * t - at))
+        if e < d:
+            best, d = ab / math.sqrt(n), e
+    return best
+
+
+def _segment_distance(p, q, a, b) -> np.ndarray:
+    """Distances between segment pq and each segment a[i]b[i] (arrays (n, 3))."""
+    d1 = q - p
+    d2 = b - a
+    r = p - a
+    aa = float(d1 @ d1)
+    ee = np.einsum("ij,ij->i", d2, d2)
+    ff = np.einsum("ij,ij->i", d2, r)
+    cc = r @ d1
+    bb = d2 @ d1
+    denom = aa * ee - bb * bb
+    s = np.where(denom > 1e-18, np.clip((bb * ff - cc * ee) / np.where(denom > 1e-18, denom, 1.0), 0, 1), 0.0)
+    t = np.where(ee > 1e-18, (bb * s + ff) / np.where(ee > 1e-18, ee, 1.0), 0.0)
+    t = np.clip(t, 0.0, 1.0)
+    s = np.clip(np.where(aa > 1e-18, (bb * t - cc) / max(aa, 1e-18), 0.0), 0.0, 1.0)
+    c1 = p + np.outer(s, d1)
+    c2 = a + d2 * t[:, None]
+    return np.linalg.norm(c1 - c2, axis=1)
+
+
+def hang(at: np.ndarray, run: np.ndarray, radius: float, scene, others: Sequence[tuple[np.ndarray, float]],
+         max_rod: float) -> Hanger:
+    """The hanger at `at` (on a run along `run`, of a pipe of this radius): its shortest rod to a support, or why
+    there is none. `others`: the other pipes' pieces, (segments (n, 2, 3), radius) each."""
+    lo = np.array([o.min for o in scene.obstacles], dtype=np.float64).reshape(-1, 3)
+    hi = np.array([o.max for o in scene.obstacles], dtype=np.float64).reshape(-1, 3)
+    room = np.asarray(scene.room, dtype=np.float64)
+    allowed = set(scene.supports)
+    best: Optional[Hanger] = None
+    why = []
+    for h, u in enumerate(_AXES):
+        if abs(float(u @ run)) > 0.5:  # along the run: not a rod that leaves the pipe
+            continue
+        axis = h // 2
+        o = at + u * radius
+        # The room face this way, then the first box the ray enters (a box it starts in is hit at 0).
+        t_face = (room[axis] - o[axis]) if u[axis] > 0 else o[axis]
+        hit, what, element = t_face, _FACE_NAMES[h], _FACE_NAMES[h]
+        if len(lo):
+            with np.errstate(divide="ignore", invalid="ignore"):
+                inv = np.where(u != 0, 1.0 / np.where(u != 0, u, 1.0), np.inf)
+                t1 = (lo - o) * inv
+                t2 = (hi - o) * inv
+            tmin = np.where(u != 0, np.minimum(t1, t2), -np.inf)
+            tmax = np.where(u != 0, np.maximum(t1, t2), np.inf)
+            # The other two axes: the ray's line must lie within the box's span there.
+            inside = (o >= lo - 1e-9) & (o <= hi + 1e-9)
+            tmin = np.where(u != 0, tmin, np.where(inside, -np.inf, np.inf))
+            tmax = np.where(u != 0, tmax, np.where(inside, np.inf, -np.inf))
+            enter = tmin.max(axis=1)
+            leave = tmax.min(axis=1)
+            ok = (enter <= leave) & (leave >= 0)
+            if ok.any():
+                enter = np.where(ok, np.maximum(enter, 0.0), np.inf)
+                b = int(np.argmin(enter))
+                if enter[b] < hit:
+                    hit = float(enter[b])
+                    obstacle = scene.obstacles[b]
+                    what = obstacle.kind
+                    element = str(obstacle.extra.get("global_id", f"obstacles[{b}]"))
+        if what not in allowed and not (what == "wall" and "wall" in allowed):
+            why.append(f"{_NAMES[h]}: a {what} first, not a support")
+            continue
+        if hit > max_rod + 1e-9:
+            why.append(f"{_NAMES[h]}: {hit:.2f} m to a {what}")
+            continue
+        end = o + u * hit
+        clash = next((k for k, (segs, r) in enumerate(others)
+                      if len(segs) and _segment_distance(o, end, segs[:, 0], segs[:, 1]).min() < r + ROD_RADIUS), None)
+        if clash is not None:
+            why.append(f"{_NAMES[h]}: another pipe in the way")
+            continue
+        if best is None or hit < best.rod:
+            best = Hanger(tuple(round(float(v), 6) + 0.0 for v in at), h, round(hit, 6),
+                          tuple(round(float(v), 6) + 0.0 for v in end), what, element)
+    if best is not None:
+        return best
+    return Hanger(tuple(round(float(v), 6) + 0.0 for v in at),
+                  reason=f"no {'/'.join(sorted(allowed))} within {max_rod:g} m ({'; '.join(why)})")
+
+
+_NAMES = ("+x", "-x", "+y", "-y", "+z", "-z")
+
+
+def route_hangers(points, diameter: float, system: str, scene, others: Sequence[tuple[np.ndarray, float]] = (),
+                  spacing: Optional[float] = None, max_rod: float = MAX_ROD, tee_start: bool = False) -> list[Hanger]:
+    """Every hanger of one route (its bend points), each with its rod or the reason it has none."""
+    gap = max_spacing(diameter, system)[0] if spacing is None else spacing
+    out = []
+    for q in positions(points, gap, tee_start):
+        out.append(hang(q, _run_axis(points, q), diameter / 2, scene, others, max_rod))
+    return out
+
+
+def spacing_for(scene, pipe) -> float:
+    """The most metres between a pipe's hangers: its own `hanger_spacing`, its system's in the scene's
+    `hangers.spacing`, else the table's for its material and size."""
+    if pipe.hanger_spacing is not None:
+        return pipe.hanger_spacing
+    by_system = dict(scene.hanger_spacing)
+    return by_system[pipe.system] if pipe.system in by_system else max_spacing(pipe.diameter, pipe.system)[0]
+
+
+def _paths(route) -> list[tuple[tuple, bool]]:
+    """A route's polylines: its points, or a network's branches (all but the first from a tee)."""
+    if route.branches:
+        return [(b.points, k > 0) for k, b in enumerate(route.branches)]
+    return [(route.points, False)]
+
+
+def layout_hangers(scene, routes) -> list:
+    """The routes with their hangers: every routed pipe's, each rod kept off the other pipes as drawn."""
+    from dataclasses import replace
+
+    pipes = {p.id: p for p in scene.pipes}
+    drawn = {r.pipe: (np.concatenate([pieces(pts) for pts, _ in _paths(r)] or [np.zeros((0, 2, 3))]),
+                      pipes[r.pipe].diameter / 2) for r in routes if r.routed and r.pipe in pipes}
+    out = []
+    for r in routes:
+        if not r.routed or r.pipe not in pipes:
+            out.append(r)
+            continue
+        pipe = pipes[r.pipe]
+        others = [v for k, v in drawn.items() if k != r.pipe]
+        got: list[Hanger] = []
+        for pts, tee in _paths(r):
+            got += route_hangers(pts, pipe.diameter, pipe.system, scene, others, spacing_for(scene, pipe),
+                                 scene.max_rod, tee)
+        out.append(replace(r, hangers=tuple(got)))
+    return out
+
+
+def pieces(points) -> np.ndarray:
+    """A route's straight pieces as (n, 2, 3) segments."""
+    pts = np.asarray(points, dtype=np.float64).reshape(-1, 3)
+    return np.stack([pts[:-1], pts[1:]], axis=1) if len(pts) > 1 else np.zeros((0, 2, 3))
