@@ -97,16 +97,46 @@ _AXES = np.array([[1, 0, 0], [-1, 0, 0], [0, 1, 0], [0, -1, 0], [0, 0, 1], [0, 0
 _FACE_NAMES = ("wall", "wall", "wall", "wall", "ceiling", "floor")
 
 
-def positions(points: Sequence, spacing: float, tee_start: bool = False) -> list[np.ndarray]:
-    """Hanger points along a route's bend points under the rules above (module docstring); `tee_start`: the
-    points start at a tee (a network's branch), which then counts as a change of direction."""
+@dataclass
+class _Chain:
+    """A stretch of runs that are not vertical, and its hangers by arc length along it: `where`, with the
+    corner each bend hanger belongs to (None for one that only keeps the spacing)."""
+
+    runs: list
+    cum: np.ndarray
+    where: list[float]
+    corners: list[Optional[float]]
+    route_start: bool
+    route_end: bool
+
+    @property
+    def total(self) -> float:
+        return float(self.cum[-1])
+
+    def point(self, v: float) -> np.ndarray:
+        return _at(self.runs, self.cum, v)
+
+    def room(self, i: int, spacing: float) -> tuple[float, float]:
+        """How far hanger i may move along the chain, the others where they are, and keep the rules: within
+        BEND_GAP of its corner, or within `spacing` of its neighbours (a route's end counting as one half a
+        spacing beyond it)."""
+        if self.corners[i] is not None:
+            c = self.corners[i]
+            return max(c - BEND_GAP, 0.0), min(c + BEND_GAP, self.total)
+        prev = self.where[i - 1] if i else (-spacing / 2 if self.route_start else 0.0)
+        nxt = self.where[i + 1] if i + 1 < len(self.where) else (self.total + spacing / 2 if self.route_end
+                                                                 else self.total)
+        return max(nxt - spacing, 0.0), min(prev + spacing, self.total)
+
+
+def _chains(points: Sequence, spacing: float, tee_start: bool) -> list[_Chain]:
     pts = np.asarray(points, dtype=np.float64)
     runs = [(a, b) for a, b in zip(pts[:-1], pts[1:]) if np.linalg.norm(b - a) > 1e-9]
     if not runs:
         return []
     lengths = [float(np.linalg.norm(b - a)) for a, b in runs]
     level = [abs((b - a)[2]) / n < math.cos(VERTICAL) for (a, b), n in zip(runs, lengths)]
-    out: list[np.ndarray] = []
+    out = []
     # Chains of runs that are not vertical; a vertical run, or the route's end, ends a chain.
     k = 0
     while k < len(runs):
@@ -117,23 +147,30 @@ def positions(points: Sequence, spacing: float, tee_start: bool = False) -> list
         while j + 1 < len(runs) and level[j + 1]:
             j += 1
         tee = tee_start and k == 0
-        out += _chain(runs[k:j + 1], lengths[k:j + 1], spacing, k == 0 and not tee, j == len(runs) - 1,
-                      bend_before=k > 0 or tee, bend_after=j < len(runs) - 1)
+        out.append(_chain(runs[k:j + 1], lengths[k:j + 1], spacing, k == 0 and not tee, j == len(runs) - 1,
+                          bend_before=k > 0 or tee, bend_after=j < len(runs) - 1))
         k = j + 1
     return out
 
 
+def positions(points: Sequence, spacing: float, tee_start: bool = False) -> list[np.ndarray]:
+    """Hanger points along a route's bend points under the rules above (module docstring), before any moves
+    to clear a rod (route_hangers); `tee_start`: the points start at a tee (a network's branch), which then
+    counts as a change of direction."""
+    return [c.point(v) for c in _chains(points, spacing, tee_start) for v in c.where]
+
+
 def _chain(runs, lengths, spacing: float, route_start: bool, route_end: bool, bend_before: bool,
-           bend_after: bool) -> list[np.ndarray]:
+           bend_after: bool) -> _Chain:
     """The hangers of one chain of runs, by arc length along it: one by each bend (inside the chain, and at
     its ends where a vertical run meets it), then as many more, evenly between those, as keep every gap within
     `spacing` and each end of the route within half of it."""
     cum = np.concatenate([[0.0], np.cumsum(lengths)])
     total = float(cum[-1])
 
-    def near(corner: float, run: int, forward: bool) -> float:
+    def near(corner: float, run: int, forward: bool) -> tuple[float, float]:
         t = min(BEND_AT, lengths[run] / 2)
-        return corner + t if forward else corner - t
+        return (corner + t if forward else corner - t), corner
 
     fixed = [near(cum[i], i, True) if lengths[i] >= lengths[i - 1] else near(cum[i], i - 1, False)
              for i in range(1, len(runs))]  # bends inside the chain: on the longer run either side
@@ -141,14 +178,21 @@ def _chain(runs, lengths, spacing: float, route_start: bool, route_end: bool, be
         fixed.append(near(0.0, 0, True))
     if bend_after:
         fixed.append(near(total, len(runs) - 1, False))
+    fixed.sort()
     # A route's end counts as a hanger half a spacing beyond it: the first real one is within half a spacing.
-    seq = ([-spacing / 2] if route_start else []) + sorted(fixed) + ([total + spacing / 2] if route_end else [])
+    seq = ([-spacing / 2] if route_start else []) + [v for v, _ in fixed] + ([total + spacing / 2] if route_end
+                                                                             else [])
     extra = []
     for a, b in zip(seq[:-1], seq[1:]):
         need = math.ceil((b - a) / spacing - 1e-9) - 1
-        extra += [a + (b - a) * (q + 1) / (need + 1) for q in range(max(need, 0))]
-    where = sorted(min(max(v, 0.0), total) for v in fixed + extra)
-    return [_at(runs, cum, v) for v in where]
+        extra += [(a + (b - a) * (q + 1) / (need + 1), None) for q in range(max(need, 0))]
+    both = sorted((min(max(v, 0.0), total), c) for v, c in fixed + extra)
+    return _Chain(runs, cum, [v for v, _ in both], [c for _, c in both], route_start, route_end)
+
+
+#: Metres: a hanger whose rod is blocked moves along its run by multiples of this, nearest first, as far as
+#: the rules allow, to find a clear rod (past a pipe crossing over it, say).
+SHIFT = 0.05
 
 
 def _at(runs, cum, v: float) -> np.ndarray:
@@ -263,8 +307,45 @@ def route_hangers(points, diameter: float, system: str, scene, others: Sequence[
     """Every hanger of one route (its bend points), each with its rod or the reason it has none."""
     gap = max_spacing(diameter, system)[0] if spacing is None else spacing
     out = []
-    for q in positions(points, gap, tee_start):
-        out.append(hang(q, _run_axis(points, q), diameter / 2, scene, others, max_rod))
+
+    def at(v: float, chain: _Chain) -> Hanger:
+        q = chain.point(v)
+        return hang(q, _run_axis(points, q), diameter / 2, scene, others, max_rod)
+
+    for chain in _chains(points, gap, tee_start):
+        i = 0
+        while i < len(chain.where):
+            v = chain.where[i]
+            h = at(v, chain)
+            if h.hung:
+                out.append(h)
+                i += 1
+                continue
+            # Blocked: move it along the run, nearest first, as far as the rules allow.
+            lo, hi = chain.room(i, gap)
+            steps = sorted({round(k * SHIFT, 9) for k in range(-int((v - lo) / SHIFT + 1e-9),
+                                                               int((hi - v) / SHIFT + 1e-9) + 1)} - {0.0},
+                           key=lambda d: (abs(d), d))
+            moved = next(((v + d, m) for d in steps for m in [at(v + d, chain)] if m.hung), None)
+            if moved is None and chain.corners[i] is None:
+                # No room to move (its neighbours a full spacing away): two hangers, one either side of what
+                # blocks it, no further apart than the spacing, do what it did.
+                prev = chain.where[i - 1] if i else 0.0
+                nxt = chain.where[i + 1] if i + 1 < len(chain.where) else chain.total
+                left = next(((v - k * SHIFT, m) for k in range(1, int((v - prev) / SHIFT + 1e-9) + 1)
+                             for m in [at(v - k * SHIFT, chain)] if m.hung), None)
+                right = next(((v + k * SHIFT, m) for k in range(1, int((nxt - v) / SHIFT + 1e-9) + 1)
+                              for m in [at(v + k * SHIFT, chain)] if m.hung), None)
+                if left and right and right[0] - left[0] <= gap + 1e-9:
+                    chain.where[i:i + 1] = [left[0], right[0]]
+                    chain.corners[i:i + 1] = [None, None]
+                    out += [left[1], right[1]]
+                    i += 2
+                    continue
+            if moved is not None:
+                chain.where[i], h = moved
+            out.append(h)
+            i += 1
     return out
 
 

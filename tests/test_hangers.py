@@ -175,3 +175,25 @@ def test_route_records_hangers_and_score_rejects_a_tampered_one(cli, write_yaml,
     data["routes"][0]["hangers"].pop()
     out.write_text(yaml.safe_dump(data, sort_keys=False))
     assert "hanger(s), the route needs" in (lambda r: r.stdout + r.stderr)(cli("score", out, "--json"))
+
+
+def test_a_hanger_under_a_crossing_pipe_moves_along_its_run_within_the_rules():
+    scene = Scene("x", (6.0, 6.0, 3.0), (), (), 0.1, ("ceiling",))
+    pts = [(0.0, 3.0, 2.0), (6.0, 3.0, 2.0)]
+    before = positions(pts, 1.5)
+    assert [round(float(q[0]), 6) for q in before] == [0.75, 2.25, 3.75, 5.25]
+    crossing = (pieces([(2.25, 0.0, 2.4), (2.25, 6.0, 2.4)]), 0.05)  # right over the second hanger
+    got = route_hangers(pts, 0.1, "water", scene, [crossing], spacing=1.5)
+    assert all(h.hung and h.support == "ceiling" for h in got)
+    xs = [h.at[0] for h in got]
+    # Its neighbours are a full spacing away, so it cannot move: two take its place, either side of the pipe
+    # over it, at the nearest places whose rods keep 5 mm + 5 cm off that pipe.
+    assert xs == [0.75, 2.15, 2.35, 3.75, 5.25]
+    gaps = np.diff([-0.75] + xs + [6.75])
+    assert gaps.max() <= 1.5 + 1e-9
+    # With room to move (at 1.6 m the hangers are 1.52 m apart), it moves instead: 5 cm, its rod then 6 cm off.
+    moved = [h.at[0] for h in route_hangers(pts, 0.1, "water", scene, [crossing], spacing=1.6)]
+    assert moved == [0.72, 2.19, 3.76, 5.28]
+    assert np.diff([-0.8] + moved + [6.8]).max() <= 1.6 + 1e-9
+    blocked = route_hangers(pts, 0.1, "water", scene, [(pieces([(0.0, 3.0, 2.4), (6.0, 3.0, 2.4)]), 0.05)], 1.5)
+    assert not any(h.hung for h in blocked) and all("another pipe in the way" in h.reason for h in blocked)
