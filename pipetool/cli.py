@@ -768,7 +768,46 @@ def export(
     if s.angle_unit_added:
         _err(f"note: {into} states no plane-angle unit; the copy states radians, IFC's default, which its angles "
              f"and the elbows' are in")
+    from .bom import bom, summary_line
+
+    _err(summary_line(bom([(str(layout), lay, scene)], bend_radius)["total"]))
     _failed_exit([(layout, lay)], "not in the file")
+
+
+@app.command("bom")
+@_guard
+def bill_of_materials(
+    layouts: List[Path] = typer.Argument(..., help="Layout files (pipetool route's output)."),
+    csv_out: Optional[Path] = typer.Option(None, "--csv", help="Write the rows as CSV to this file (replaced "
+                                                               "whole), instead of the tables."),
+    as_json: bool = typer.Option(False, "--json", help="Print JSON instead of the tables."),
+    bend_radius: float = typer.Option(1.5, "--bend-radius", min=1.0, help="As for export: the elbows' radius "
+                                                                           "in pipe diameters."),
+) -> None:
+    """What to order: per layout, system and nominal diameter, the pipe's length in metres, segments, elbows by
+    angle, tight corners, tees, hangers and their rods' total length; per-layout and grand totals."""
+    from .bom import bom, bom_csv, bom_json, bom_tables
+    from .fileio import write_atomic
+    from .layout import load_layout_with_scene
+
+    if as_json and csv_out is not None:
+        raise UsageError("--json and --csv: choose one")
+    items = []
+    for p in layouts:
+        lay, scene = load_layout_with_scene(p)
+        items.append((str(p), lay, scene))
+    doc = bom(items, bend_radius)
+    if as_json:
+        typer.echo(bom_json(doc))
+    elif csv_out is not None:
+        write_atomic(csv_out, bom_csv(doc))
+        _err(f"wrote {csv_out}: {sum(len(x['lines']) for x in doc['layouts'])} row(s) and the totals")
+    else:
+        from rich.console import Console
+
+        console = Console(width=max(Console().width, 120))
+        for table in bom_tables(doc):
+            console.print(table)
 
 
 report_app = typer.Typer(no_args_is_help=True, help="Regenerate the paper's Table 2 and Figures 2 and 3 from our "

@@ -42,12 +42,36 @@ class Piece:
         return 2.0 * self.radius * math.tan(self.angle / 2) if self.radius else 0.0
 
 
+#: Metres: a bend point this close to the straight line between its neighbours is no bend (the exact end's
+#: micrometres off its cell's centre line, or a fall whose gradient changes by a hair): the run goes straight
+#: through, moving by less than this.
+FAIR = 5e-4
+
+
+def _fair(pts: np.ndarray) -> np.ndarray:
+    """The points without those within FAIR of the line between their neighbours (the ends always kept)."""
+    keep = list(range(len(pts)))
+    changed = True
+    while changed and len(keep) > 2:
+        changed = False
+        for k in range(1, len(keep) - 1):
+            a, p, b = pts[keep[k - 1]], pts[keep[k]], pts[keep[k + 1]]
+            ab = b - a
+            n = float(ab @ ab)
+            t = float(np.clip((p - a) @ ab / n, 0.0, 1.0)) if n > 0 else 0.0
+            if 0.0 < t < 1.0 and np.linalg.norm(a + ab * t - p) < FAIR:
+                del keep[k]
+                changed = True
+                break
+    return pts[keep]
+
+
 def pipe_pieces(points, diameter: float, bend_radius: float = BEND_RADIUS) -> list[Piece]:
     """A route's bend points as pieces in flow order: segments trimmed to meet swept elbows of `bend_radius`
     diameters. A bend gets less where a run is too short for the elbows at its ends (an inner run is shared
     half and half, an end run is the bend's alone); under MIN_BEND_RADIUS it becomes a tight corner. The
     segments' lengths and the bends' `legs` add up to the route's length."""
-    pts = np.asarray(points, dtype=np.float64)
+    pts = _fair(np.asarray(points, dtype=np.float64))
     runs = [(a, b) for a, b in zip(pts[:-1], pts[1:]) if np.linalg.norm(b - a) > _EPS]
     if not runs:
         return []
@@ -88,3 +112,33 @@ def pipe_pieces(points, diameter: float, bend_radius: float = BEND_RADIUS) -> li
             else:
                 pieces.append(Piece("bend", b, v, angle=angle))
     return pieces
+
+
+def route_paths(scene, route, pipe) -> list[tuple[tuple, tuple, list]]:
+    """The polylines a route is exported as, in flow order: (first cell, last cell, points) for each; a network's
+    key paths (network.key_paths, a drainage network's reversed to flow to its outlet), else its points."""
+    if not route.branches:
+        return [((), (), list(route.points))]
+    from ..grid import Port, pipe_ports, route_polyline
+    from ..network import key_paths
+    from ..scene import FREE
+
+    ports = pipe_ports(scene, pipe)
+    root, terms = ports[0], ports[1:]
+    by_cell = {tuple(t.ijk): t for t in terms}
+    out = []
+    for path in key_paths([(b.to, b.cells) for b in route.branches], root, terms):
+        a, b = tuple(int(v) for v in path[0]), tuple(int(v) for v in path[-1])
+        start = root if a == tuple(root.ijk) else Port(a, FREE, None)
+        pts = route_polyline(path, start, by_cell.get(b, Port(b, FREE, None)), scene.cell, scene.room)
+        out.append((a, b, pts[::-1] if pipe.system == "drainage" else pts))
+    return out
+
+
+def tee_count(route) -> int:
+    """A network's tees (junction fittings), as exported; 0 for a point-to-point route."""
+    if not route.branches:
+        return 0
+    from ..network import tee_cells
+
+    return len(dict.fromkeys(tee_cells([(b.to, b.cells) for b in route.branches])))

@@ -16,7 +16,7 @@ import numpy as np
 
 from ..errors import InputError
 from ..fileio import write_atomic
-from ..scene import FREE, Scene
+from ..scene import Scene
 from .model import _ifcopenshell, open_model
 from .pieces import BEND_RADIUS, MIN_BEND_RADIUS, Piece, pipe_pieces
 
@@ -556,25 +556,15 @@ def _network_pieces(w: _Writer, scene: Scene, r, pipe, bend_radius: float, membe
     """A network's pieces: each key path of its tree (network.key_paths) as segments and elbows in flow order,
     a junction fitting at each tee, ports connected along the flow (a drainage network's towards its
     outlet, its tree's root)."""
-    from ..grid import Port, pipe_ports, route_polyline
-    from ..network import key_paths, tee_cells
+    from ..network import tee_cells
+    from .pieces import route_paths
 
-    ports = pipe_ports(scene, pipe)
-    root, terms = ports[0], ports[1:]
-    branches = [(b.to, b.cells) for b in r.branches]
-    tees = {c: n for n, c in enumerate(dict.fromkeys(tee_cells(branches)))}
-    by_cell = {tuple(t.ijk): t for t in terms}
+    tees = {c: n for n, c in enumerate(dict.fromkeys(tee_cells([(b.to, b.cells) for b in r.branches])))}
     drain = pipe.system == "drainage"
     # Per tee: the pieces' ports that meet it, (port, flows into the tee?).
     meet: dict[tuple, list] = {c: [] for c in tees}
     counts: Counter = Counter()
-    for path in key_paths(branches, root, terms):
-        a, b = tuple(int(v) for v in path[0]), tuple(int(v) for v in path[-1])
-        start = root if a == tuple(root.ijk) else Port(a, FREE, None)
-        end = by_cell.get(b, Port(b, FREE, None))
-        pts = route_polyline(path, start, end, scene.cell, scene.room)
-        if drain:
-            pts = pts[::-1]
+    for a, b, pts in route_paths(scene, r, pipe):
         prev, first = None, None
         for p in pipe_pieces(pts, pipe.diameter, bend_radius):
             counts[p.kind] += 1
