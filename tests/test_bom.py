@@ -103,3 +103,33 @@ def test_hangers_and_rods_come_from_the_layout_and_the_csv_has_the_totals(routed
     assert sum(int(x["pipes"]) for x in water) == 2
     r = runner.invoke(app, ["bom", str(out), "--csv", str(csv_path), "--json"])
     assert r.exit_code == 2
+
+
+def test_hangers_are_ifc_elements_viewers_list_and_the_ids_checks(routed):
+    """IFC4 here; the IFC2X3 round trip in test_ifc exports into a model with its own IDS, hangers included."""
+    pytest.importorskip("ifctester")
+    import ifcopenshell
+    import ifcopenshell.util.element as ue
+    from pathlib import Path
+
+    from pipetool.layout import load_layout
+    from test_ifc import ids_failures, schema_problems, webifc_unmeshed
+
+    runner, app, out, tmp = routed
+    ifc = tmp / "h.ifc"
+    r = runner.invoke(app, ["export", str(out), "--ifc", str(ifc)])
+    assert r.exit_code == 0, r.output
+    lay = load_layout(out)
+    hung = [h for x in lay.routes for h in x.hangers if h.hung]
+    f = ifcopenshell.open(str(ifc))
+    acc = [e for e in f.by_type("IfcDiscreteAccessory") if e.ObjectType == "PIPEHANGER"]
+    assert len(acc) == len(hung) > 10 and all(e.PredefinedType == "USERDEFINED" for e in acc)
+    scale = 1000.0 if any(u.Prefix == "MILLI" for u in f.by_type("IfcSIUnit") if u.UnitType == "LENGTHUNIT") else 1.0
+    rods = sum(ue.get_psets(e)["Pipetool_Hanger"]["RodLength"] for e in acc) / scale
+    assert rods == pytest.approx(sum(h.rod for h in hung), abs=1e-2)
+    got = json.loads(runner.invoke(app, ["bom", str(out), "--json"]).output)["total"]
+    assert got["hangers"] == len(acc) and got["rod_m"] == pytest.approx(rods, abs=2e-3)
+    assert {ue.get_psets(e)["Pipetool_Hanger"]["Support"] for e in acc} <= {"beam", "column", "wall", "ceiling"}
+    assert schema_problems(ifc) == []
+    assert ids_failures(Path(__file__).parent / "data" / "pipes-ifc4.ids", ifc) == []
+    assert webifc_unmeshed(ifc) == []

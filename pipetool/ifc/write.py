@@ -34,6 +34,7 @@ class ExportSummary:
     bends: int = 0  # swept elbows
     tight: int = 0  # tight corners: bends whose runs are too short for an elbow of MIN_BEND_RADIUS
     tees: int = 0  # networks' junction fittings
+    hangers: int = 0  # hung hangers (IfcDiscreteAccessory)
     length_m: float = 0.0  # the routes' length: the segments plus each elbow's legs
     systems: int = 0
     pipes: int = 0
@@ -235,6 +236,33 @@ class _Writer:
 
     def connect(self, a_ports, b_ports) -> None:
         self._root("IfcRelConnectsPorts", RelatingPort=a_ports[1], RelatedPort=b_ports[0])
+
+    def hanger(self, h, name: str, pipe) -> None:
+        """One hung hanger: IfcDiscreteAccessory (USERDEFINED, ObjectType "PIPEHANGER" in IFC4, whose predefined
+        types are anchor plates, brackets and shoes; ObjectType alone in IFC2X3, which has no predefined type for
+        it), a rod from the pipe's outside to its support, with pipetool's hanger pset and its rod's length as
+        a quantity."""
+        from ..hangers import ROD_RADIUS, _AXES
+
+        f, u = self.f, self.unit
+        axis = _AXES[h.axis]
+        start = np.asarray(h.at, dtype=np.float64) + axis * (pipe.diameter / 2)
+        solid = f.createIfcExtrudedAreaSolid(self._circle(ROD_RADIUS * u), self._origin3d(),
+                                             f.createIfcDirection([0.0, 0.0, 1.0]), max(h.rod, 1e-6) * u)
+        self._styled(solid, "hanger")
+        shape = f.createIfcProductDefinitionShape(None, None, [
+            f.createIfcShapeRepresentation(self.context, "Body", "SweptSolid", [solid])])
+        kw = {} if self.old else {"PredefinedType": "USERDEFINED"}
+        el = self._root("IfcDiscreteAccessory", Name=name, ObjectType="PIPEHANGER",
+                        ObjectPlacement=self.placement(self.to_model(start), axis), Representation=shape, **kw)
+        self.pset("Pipetool_Hanger", {"PipeId": ("IfcIdentifier", pipe.id),
+                                      "Support": ("IfcLabel", h.support),
+                                      "SupportElement": ("IfcIdentifier", h.element),
+                                      "RodLength": ("IfcPositiveLengthMeasure", max(h.rod, 1e-6) * u)}, [el])
+        q = self._root("IfcElementQuantity", Name="Qto_PipetoolHanger", Quantities=[
+            f.create_entity("IfcQuantityLength", Name="RodLength", LengthValue=max(h.rod, 1e-6) * u)])
+        self._root("IfcRelDefinesByProperties", RelatedObjects=[el], RelatingPropertyDefinition=q)
+        self.products.append(el)
 
     def _element(self, kind: str, name: str, place, shape, system: str):
         """The occurrence of a piece: IFC4's pipe or cable carrier segment or fitting, IFC2X3's flow segment or
@@ -465,6 +493,9 @@ def export_ifc(scene: Scene, layout, out_path, into: Optional[str] = None,
     for r in layout.routes:
         if r.routed and r.pipe in pipes:
             members = _pipe_elements(w, scene, r, pipes[r.pipe], bend_radius, out)
+            for k, h in enumerate((h for h in r.hangers if h.hung), 1):
+                w.hanger(h, f"{r.pipe} hanger {k}", pipes[r.pipe])
+                out.hangers += 1
             if members:
                 by_system.setdefault(pipes[r.pipe].system, []).extend(members)
                 out.pipes += 1
