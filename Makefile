@@ -23,7 +23,7 @@ METHODS := dijkstra astar drl
 RUNS := $(foreach m,$(METHODS),$(foreach w,$(PRESETS),$(m)__$(w)))
 .SECONDEXPANSION:
 
-.PHONY: help setup browser test bench bench-ray bench-view view-screenshot bench-drl bench-multi bench-networks demo-networks bench-ifc bench-storey demo-ifc compare-training reproduce clean train ablations
+.PHONY: help setup browser test bench bench-ray bench-view view-screenshot bench-drl bench-multi bench-networks demo-networks bench-ifc bench-storey demo-ifc demo-order compare-training reproduce clean train ablations
 
 # $(call apt,PACKAGES): install Debian packages, with sudo when not root.
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
@@ -106,6 +106,14 @@ demo-networks: $(STAMP)  ## route three branched networks in a generated room, s
 	$(PIPETOOL) score $(DEMO)/networks_0000.layout.yaml
 	$(PIPETOOL) export $(DEMO)/networks_0000.layout.yaml --ifc $(DEMO)/networks_0000.ifc
 	$(PIPETOOL) render $(DEMO)/networks_0000.layout.yaml --out renders/networks.png --labels --title "Three branched networks (make demo-networks)"
+
+# `make demo-order`: from layout to order: a small room's pipes with their hangers, the picture and the BOM.
+demo-order: $(STAMP)  ## route examples/hangers-room.yaml, render renders/hangers.png, write the bill of materials (DEMO/hangers-room.bom.csv)
+	@mkdir -p $(DEMO) renders
+	$(PIPETOOL) route examples/hangers-room.yaml --out $(DEMO)/hangers-room.layout.yaml
+	$(PIPETOOL) render $(DEMO)/hangers-room.layout.yaml --out renders/hangers.png --size 1100x750 --title "Hangers: each pipe's clamps and rods (make demo-order)"
+	$(PIPETOOL) bom $(DEMO)/hangers-room.layout.yaml
+	$(PIPETOOL) bom $(DEMO)/hangers-room.layout.yaml --csv $(DEMO)/hangers-room.bom.csv
 
 # `make demo-ifc`: a real building, in and out. Outputs under DEMO; the picture goes to renders/.
 IFC_MODEL ?= ../shared/data/ifc/hhs-office-construction.ifc

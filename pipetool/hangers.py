@@ -202,19 +202,20 @@ def _at(runs, cum, v: float) -> np.ndarray:
     return a + (b - a) * t
 
 
-def _run_axis(points, at: np.ndarray) -> np.ndarray:
-    """The unit direction of the route's run through `at`."""
-    pts = np.asarray(points, dtype=np.float64)
+def run_axis(lines, at: np.ndarray) -> Optional[np.ndarray]:
+    """The unit direction of the run through `at`, of the polylines `lines` (its nearest piece); None if none."""
     best, d = None, math.inf
-    for a, b in zip(pts[:-1], pts[1:]):
-        ab = b - a
-        n = float(ab @ ab)
-        if n <= 1e-18:
-            continue
-        t = float(np.clip((at - a) @ ab / n, 0.0, 1.0))
-        e = float(np.linalg.norm(a + ab * t - at))
-        if e < d:
-            best, d = ab / math.sqrt(n), e
+    for points in lines:
+        pts = np.asarray(points, dtype=np.float64)
+        for a, b in zip(pts[:-1], pts[1:]):
+            ab = b - a
+            n = float(ab @ ab)
+            if n <= 1e-18:
+                continue
+            t = float(np.clip((at - a) @ ab / n, 0.0, 1.0))
+            e = float(np.linalg.norm(a + ab * t - at))
+            if e < d:
+                best, d = ab / math.sqrt(n), e
     return best
 
 
@@ -310,7 +311,7 @@ def route_hangers(points, diameter: float, system: str, scene, others: Sequence[
 
     def at(v: float, chain: _Chain) -> Hanger:
         q = chain.point(v)
-        return hang(q, _run_axis(points, q), diameter / 2, scene, others, max_rod)
+        return hang(q, run_axis([points], q), diameter / 2, scene, others, max_rod)
 
     for chain in _chains(points, gap, tee_start):
         i = 0

@@ -52,6 +52,11 @@ PIPE_COLOURS = [(220, 40, 40, 255), (30, 100, 230, 255), (240, 160, 20, 255), (1
                 (20, 170, 150, 255), (230, 90, 170, 255)]
 OVERLAY_ALPHA = 120  # layouts after the first: a wider, translucent sleeve, so that coincident runs show both
 TEE_COLOUR = (60, 60, 70, 255)
+HANGER_COLOUR = (95, 95, 105, 255)
+#: A hanger with no support, drawn where it should be.
+UNHUNG_COLOUR = (230, 30, 30, 255)
+#: The rods' radius as drawn, metres (thicker than an M10 rod, so that a storey's picture shows them).
+ROD_DRAWN = 0.012
 """A network's tees, drawn as fittings (boxes) where a branch leaves."""
 START_COLOUR = (30, 190, 60, 255)
 END_COLOUR = (40, 40, 40, 255)
@@ -108,6 +113,33 @@ def _pipe_mesh(points: Sequence, radius: float, colour, simplify: bool = False):
     return m
 
 
+#: A hanger's clamp as drawn: this long along the pipe, metres.
+CLAMP = 0.05
+
+
+def _clamp(h, lines, radius: float):
+    """A hanger's clamp as drawn: a short sleeve along the pipe's run at the hanger."""
+    from .hangers import run_axis
+
+    at = np.asarray(h.at, dtype=np.float64)
+    best = run_axis(lines, at)
+    if best is None:
+        return None
+    return np.stack([at - best * CLAMP / 2, at + best * CLAMP / 2])
+
+
+def _rod(h, radius: float):
+    """A hanger's rod as drawn: from the pipe's outside to its support."""
+    from .hangers import _AXES
+
+    u = _AXES[h.axis]
+    start = np.asarray(h.at, dtype=np.float64) + u * radius
+    end = np.asarray(h.end, dtype=np.float64)
+    if np.linalg.norm(end - start) < 1e-3:  # a pipe against its support: a stub of rod
+        end = start + u * 1e-3
+    return np.stack([start, end])
+
+
 def _marker(p, radius, colour, subdivisions: int = 2):
     import trimesh
 
@@ -162,7 +194,7 @@ def build_model(scene: Scene, layouts: Sequence[Layout] = (), labels: Optional[S
     ts.metadata["layout_rgba"] = [None if by_system else list(PIPE_COLOURS[k % len(PIPE_COLOURS)])
                                   for k in range(len(layouts))]  # each layout's colour, where it has one
     tags = []  # for --labels: per pipe of the first layout, its id and its runs' midpoints, longest first
-    has_tees = False
+    has_tees = has_hangers = has_unhung = False
     for k, (lay, label) in enumerate(zip(layouts, labels)):
         colour = PIPE_COLOURS[k % len(PIPE_COLOURS)]
         if not by_system:
@@ -180,6 +212,25 @@ def build_model(scene: Scene, layouts: Sequence[Layout] = (), labels: Optional[S
             own = SYSTEM_COLOURS[system] if by_system else colour
             mesh = trimesh.util.concatenate([_pipe_mesh(pts, radius, own, simplify) for pts in lines])
             add(f"pipe_{label}_{r.pipe}", mesh, "pipe", layout=k, pipe=r.pipe, system=system)
+            rods = [_rod(h, 0.5 * (pipe.diameter if pipe else 0.1)) for h in r.hangers if h.hung]
+            if rods:
+                # Each hanger: its rod, and a clamp round the pipe (a pipe against a wall hangs by its clamp).
+                clamps = [_clamp(h, lines, radius) for h in r.hangers if h.hung]
+                mesh = trimesh.util.concatenate([trimesh.creation.cylinder(radius=ROD_DRAWN, segment=ab,
+                                                                           sections=DETAIL[simplify][0])
+                                                 for ab in rods] +
+                                                [trimesh.creation.cylinder(radius=1.3 * radius, segment=ab,
+                                                                           sections=DETAIL[simplify][0])
+                                                 for ab in clamps if ab is not None])
+                mesh.visual.face_colors = HANGER_COLOUR
+                add(f"hangers_{label}_{r.pipe}", mesh, "hanger", layout=k, pipe=r.pipe, system=system)
+                has_hangers = True
+            missing = [h for h in r.hangers if not h.hung]
+            if missing:
+                add(f"unhung_{label}_{r.pipe}", trimesh.util.concatenate(
+                    [_marker(h.at, 1.3 * radius, UNHUNG_COLOUR, 1) for h in missing]), "hanger", layout=k,
+                    pipe=r.pipe, system=system, missing=True)
+                has_unhung = True
             for i, at in enumerate(tee_points(r, scene.cell)):
                 add(f"tee_{label}_{r.pipe}_{i}", _box(at - 1.6 * radius, at + 1.6 * radius, TEE_COLOUR), "tee",
                     layout=k, pipe=r.pipe, system=system)
@@ -190,6 +241,10 @@ def build_model(scene: Scene, layouts: Sequence[Layout] = (), labels: Optional[S
                 tags.append((r.pipe, [(a + b) / 2 for a, b in runs]))
     if has_tees:
         legend.append(Legend("tee", TEE_COLOUR))
+    if has_hangers:
+        legend.append(Legend("hanger", HANGER_COLOUR))
+    if has_unhung:
+        legend.append(Legend("no support", UNHUNG_COLOUR))
     ts.metadata["pipe_tags"] = tags
     # For the camera: sample points along the pipes, and the obstacle boxes that may hide them.
     samples = []
@@ -502,6 +557,8 @@ def _material_name(info: dict) -> str:
         return f"obstacle {info.get('kind', 'other')}"
     if group == "port":
         return f"port {info.get('end', '')}".strip()
+    if group == "hanger":
+        return "hanger without support" if info.get("missing") else "hanger"
     return {"room": "room wall"}.get(group, group)
 
 

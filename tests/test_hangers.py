@@ -197,3 +197,32 @@ def test_a_hanger_under_a_crossing_pipe_moves_along_its_run_within_the_rules():
     assert np.diff([-0.8] + moved + [6.8]).max() <= 1.6 + 1e-9
     blocked = route_hangers(pts, 0.1, "water", scene, [(pieces([(0.0, 3.0, 2.4), (6.0, 3.0, 2.4)]), 0.05)], 1.5)
     assert not any(h.hung for h in blocked) and all("another pipe in the way" in h.reason for h in blocked)
+
+
+def test_render_draws_each_pipes_hangers_and_marks_those_without_support(cli, write_yaml, tmp_path):
+    from pipetool.layout import load_layout_with_scene
+    from pipetool.render import build_model
+
+    doc = {"format": "pipetool/scene-1", "name": "drawn", "cell": 0.1, "room": [6.0, 3.0, 3.0],
+           "supports": ["ceiling"], "hangers": {"max_rod": 1.0},
+           "pipes": [{"id": "hi", "start": [0.0, 1.05, 2.55], "end": [6.0, 1.05, 2.55], "system": "water"},
+                     {"id": "lo", "start": [0.0, 2.05, 0.55], "end": [6.0, 2.05, 0.55], "system": "water"}]}
+    out = tmp_path / "l.layout.yaml"
+    assert cli("route", write_yaml(doc), "--out", out, "--weights", "length").exit_code == 0
+    lay, scene = load_layout_with_scene(out)
+    hi = next(r for r in lay.routes if r.pipe == "hi")
+    lo = next(r for r in lay.routes if r.pipe == "lo")
+    assert all(h.hung for h in hi.hangers) and not any(h.hung for h in lo.hangers)  # 2.4 m to the ceiling
+    model, legend = build_model(scene, [lay])
+    nodes = model.metadata["nodes"]
+    assert nodes["hangers_astar_hi"]["group"] == "hanger" and "unhung_astar_lo" in nodes
+    assert {x.label for x in legend} >= {"hanger", "no support"}
+    glb = tmp_path / "x.glb"
+    assert cli("render", out, "--out", glb).exit_code == 0
+    import json
+    import struct
+
+    data = glb.read_bytes()
+    size = struct.unpack_from("<I", data, 12)[0]
+    gltf = json.loads(data[20:20 + size])
+    assert {"hanger", "hanger without support"} <= {m["name"] for m in gltf["materials"]}

@@ -108,8 +108,8 @@ def test_one_layout_is_coloured_by_system_with_a_legend_per_system(cli, write_ya
     lay = two_systems(tmp_path, cli, write_yaml)
     layout = load_layout(lay)
     _, legend = build_model(layout_scene(layout, str(lay)), [layout])
-    assert [(i.label, i.colour) for i in legend][2:] == [("water", SYSTEM_COLOURS["water"]),
-                                                          ("drainage", SYSTEM_COLOURS["drainage"])]
+    systems = [(i.label, i.colour) for i in legend if i.label not in ("hanger", "no support")]
+    assert systems[2:] == [("water", SYSTEM_COLOURS["water"]), ("drainage", SYSTEM_COLOURS["drainage"])]
     out = tmp_path / "two.glb"
     assert cli("render", lay, "--out", out).exit_code == 0
     assert trimesh.load(out, force="scene").graph.nodes_geometry  # trimesh reads it

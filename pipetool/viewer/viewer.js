@@ -128,7 +128,7 @@
 
   function keysOf(info) {
     switch (info.group) {
-      case "pipe": case "tee": return [`layout:${info.layout}`, `system:${info.system}`];
+      case "pipe": case "tee": case "hanger": return [`layout:${info.layout}`, `system:${info.system}`];
       case "obstacle": return [`kind:${info.kind}`];
       case "room": return ["room:walls"];
       case "floor": return ["room:floor"];
@@ -229,7 +229,7 @@
   function details(entry) {
     // What `pipetool score` reports for a pipe; for an obstacle, its kind and what the scene says of it.
     const i = entry.info, rows = [];
-    if (i.group === "pipe" || i.group === "tee") {
+    if (i.group === "pipe" || i.group === "tee" || i.group === "hanger") {
       const p = meta.pipes.find((q) => q.layout === i.layout && q.id === i.pipe) || {};
       rows.push(["id", p.id], ["layout", meta.layouts[p.layout].label], ["system", p.system],
         ["diameter", p.diameter == null ? "–" : `${Math.round(p.diameter * 1000)} mm`],
