@@ -31,6 +31,7 @@ KIND_COLOURS = {
     "wall": (175, 175, 170, 255),
     "slab": (150, 150, 150, 255),
     "duct": (120, 180, 215, 255),
+    "cable_tray": (205, 175, 95, 255),
     "pipe": (90, 90, 90, 255),
     "equipment": (110, 170, 110, 255),
     "opening": (150, 210, 225, 255),  # doors, windows and curtain walls: glass

@@ -13,7 +13,7 @@ from .errors import InputError
 from .fileio import dump_yaml, excerpt, flow, parse_yaml, read_bytes, write_atomic
 
 SCENE_FORMAT = "pipetool/scene-1"
-OBSTACLE_KINDS = ("column", "beam", "wall", "slab", "duct", "pipe", "equipment", "opening", "other")
+OBSTACLE_KINDS = ("column", "beam", "wall", "slab", "duct", "pipe", "equipment", "opening", "other", "cable_tray")
 SUPPORT_FACES = ("floor", "ceiling")
 SUPPORT_KINDS = OBSTACLE_KINDS + SUPPORT_FACES
 """What a pipe may be fixed to: an obstacle kind, or a room face (`wall` also means the four side faces)."""

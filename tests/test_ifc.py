@@ -622,3 +622,37 @@ def test_export_into_finds_the_storey_by_its_global_id(small, cli, tmp_path, wri
         assert cli("export", str(layout), "--ifc", str(out), "--into", str(twins)).exit_code == 0
         g = ifcopenshell.open(str(out))
         assert {p.ContainedInStructure[0].RelatingStructure.GlobalId for p in g.by_type("IfcPipeSegment")} == {want}
+
+
+@pytest.mark.parametrize("schema", ["IFC4", "IFC2X3"])
+def test_a_models_pipes_and_cable_trays_import_as_obstacles_of_their_kinds(schema, small, small2x3, tmp_path, cli,
+                                                                           write_yaml):
+    """Pipes and a cable exported into the model, imported again: each piece is an obstacle of its kind (IFC4 by
+    class, IFC2X3's generic flow segments and fittings by their types), and a new pipe is routed round them."""
+    model = small if schema == "IFC4" else small2x3
+    ports = write_yaml({"coords": "model", "pipes": [
+        {"id": "w", "start": [0.0, 3500.0, 2500.0], "end": [6000.0, 500.0, 2500.0], "system": "water"},
+        {"id": "c", "start": [0.0, 2500.0, 1500.0], "end": [6000.0, 2500.0, 1500.0], "system": "cable"}]},
+        "ports.yaml")
+    scene_path, lay_path, out = tmp_path / "s.yaml", tmp_path / "s.layout.yaml", tmp_path / "with.ifc"
+    assert cli("import", str(model), "--storey", "Ground", "--region", "0,0,6,4", "--ports", str(ports),
+               "--out", str(scene_path)).exit_code == 0
+    assert cli("route", str(scene_path), "--out", str(lay_path)).exit_code == 0
+    assert cli("export", str(lay_path), "--ifc", str(out), "--into", str(model)).exit_code == 0
+    again = tmp_path / "again.yaml"
+    new = write_yaml({"coords": "model", "pipes": [
+        {"id": "n", "start": [0.0, 3000.0, 2000.0], "end": [6000.0, 1500.0, 2000.0], "system": "heating"}]},
+        "new.yaml")
+    r = cli("import", str(out), "--storey", "Ground", "--region", "0,0,6,4", "--ports", str(new),
+            "--out", str(again))
+    assert r.exit_code == 0, r.stderr
+    kinds = {}
+    for o in load_scene(again).obstacles:
+        kinds.setdefault(o.kind, set()).add(o.extra["ifc_class"])
+    flows = ({"IfcPipeSegment", "IfcPipeFitting"}, {"IfcCableCarrierSegment", "IfcCableCarrierFitting"}) \
+        if schema == "IFC4" else ({"IfcFlowSegment", "IfcFlowFitting"},) * 2
+    assert kinds["pipe"] & flows[0] and kinds["cable_tray"] & flows[1]
+    assert "IfcDiscreteAccessory" not in {c for v in kinds.values() for c in v}  # hangers are not obstacles
+    lay2 = tmp_path / "again.layout.yaml"
+    assert cli("route", str(again), "--out", str(lay2)).exit_code == 0
+    assert cli("score", str(lay2)).exit_code == 0  # clear of the pipes and the tray

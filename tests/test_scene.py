@@ -49,9 +49,9 @@ def test_defaults_and_extra_obstacle_keys():
     (dict(room=[1.05, 0.6, 0.5]), "room[0]: 1.05 is not a multiple of cell 0.1"),
     (dict(cell=0), "cell: 0.0 must be a positive number of metres"),
     (dict(supports=["column", "roof"]), "supports[1]: 'roof' is not one of column, beam, wall, slab, duct, pipe, "
-                                       "equipment, opening, other, floor, ceiling"),
+                                       "equipment, opening, other, cable_tray, floor, ceiling"),
     (dict(supports=[]), "supports: an empty list; name what pipes may be fixed to, from column, beam, wall, slab, "
-                        "duct, pipe, equipment, opening, other, floor, ceiling (default column, beam, wall)"),
+                        "duct, pipe, equipment, opening, other, cable_tray, floor, ceiling (default column, beam, wall)"),
     (dict(supports=["beam", "wall", "beam"]), "supports[2]: 'beam' is listed already at supports[0]"),
     (dict(supports="wall"), "supports: input should be a valid list, got 'wall'"),
 ])
@@ -61,7 +61,7 @@ def test_bad_top_level(change, expected):
 
 def test_supports_problems_come_with_the_others():
     assert problems(tiny_scene(room=[1.0, -0.6, 0.5], supports=["roof"])) == [
-        "supports[0]: 'roof' is not one of column, beam, wall, slab, duct, pipe, equipment, opening, other, floor, ceiling",
+        "supports[0]: 'roof' is not one of column, beam, wall, slab, duct, pipe, equipment, opening, other, cable_tray, floor, ceiling",
         "room[1]: -0.6 must be positive"]
     assert problems(tiny_scene(supports=None)) == [
         "supports: empty; leave the key out for the default (column, beam, wall) or list what pipes may be fixed to"]
@@ -91,7 +91,7 @@ def test_unknown_pipe_key_and_bad_kind():
     doc["pipes"][0]["colour"] = "red"
     doc["obstacles"][0]["kind"] = "tree"
     assert problems(doc) == [
-        "obstacles[0].kind: 'tree' is not one of 'column', 'beam', 'wall', 'slab', 'duct', 'pipe', 'equipment', 'opening' or 'other'",
+        "obstacles[0].kind: 'tree' is not one of 'column', 'beam', 'wall', 'slab', 'duct', 'pipe', 'equipment', 'opening', 'other' or 'cable_tray'",
         "pipes[0].colour: unknown key",
     ]
 

@@ -24,14 +24,30 @@ from .model import _peak_mib, open_model
 #: The IFC classes imported as obstacles by default (subclasses included); a schema lacking one skips it.
 DEFAULT_CLASSES = ("IfcColumn", "IfcBeam", "IfcWall", "IfcSlab", "IfcMember", "IfcStair", "IfcStairFlight",
                    "IfcRailing", "IfcDoor", "IfcWindow", "IfcPlate", "IfcCurtainWall", "IfcDuctSegment",
-                   "IfcDuctFitting", "IfcPipeSegment", "IfcPipeFitting", "IfcFlowSegment", "IfcFlowFitting")
+                   "IfcDuctFitting", "IfcPipeSegment", "IfcPipeFitting", "IfcCableCarrierSegment",
+                   "IfcCableCarrierFitting", "IfcFlowSegment", "IfcFlowFitting")
 #: Elements that block the whole opening they fill (IfcRelFillsElement), through the wall, besides their own
 #: body: no pipe runs through a doorway or a window's reveal.
 OPENING_FILLERS = ("IfcDoor", "IfcWindow")
 _KIND = {"IfcColumn": "column", "IfcBeam": "beam", "IfcWall": "wall", "IfcWallStandardCase": "wall",
          "IfcSlab": "slab", "IfcDoor": "opening", "IfcWindow": "opening", "IfcCurtainWall": "opening",
          "IfcDuctSegment": "duct", "IfcDuctFitting": "duct", "IfcPipeSegment": "pipe",
-         "IfcPipeFitting": "pipe", "IfcFlowSegment": "pipe", "IfcFlowFitting": "pipe"}
+         "IfcPipeFitting": "pipe", "IfcCableCarrierSegment": "cable_tray", "IfcCableCarrierFitting": "cable_tray",
+         "IfcFlowSegment": "pipe", "IfcFlowFitting": "pipe"}
+#: A flow segment or fitting of no more specific class (IFC2X3's are all such) takes its kind from its type.
+_TYPE_KIND = {"IfcDuctSegmentType": "duct", "IfcDuctFittingType": "duct", "IfcCableCarrierSegmentType": "cable_tray",
+              "IfcCableCarrierFittingType": "cable_tray", "IfcPipeSegmentType": "pipe", "IfcPipeFittingType": "pipe"}
+
+
+def _kind_of(el) -> str:
+    """An element's obstacle kind: by its class, and for a generic flow segment or fitting by its type."""
+    kind = next((_KIND[c] for c in _KIND if el.is_a(c)), "other")
+    if el.is_a() in ("IfcFlowSegment", "IfcFlowFitting"):
+        import ifcopenshell.util.element
+
+        t = ifcopenshell.util.element.get_type(el)
+        kind = next((k for c, k in _TYPE_KIND.items() if t is not None and t.is_a(c)), kind)
+    return kind
 IMPORT_SUPPORTS = ("column", "beam", "wall", "slab", "ceiling")
 """What an imported storey's pipes may be fixed to: in a real storey they hang from the slab above (the
 routing space's ceiling is its underside), besides running along walls, columns and beams."""
@@ -344,7 +360,7 @@ def _obstacles(shapes: list, shape, origin: np.ndarray, room, cell: float, summa
         union[a[0]:b[0], a[1]:b[1], a[2]:b[2]] |= sub
         cls = el.is_a()
         summary.elements[cls] += 1
-        kind = next((_KIND[c] for c in _KIND if el.is_a(c)), "other")
+        kind = _kind_of(el)
         for i0, j0, k0, i1, j1, k1 in merge_boxes(sub):
             lo_c = (a + np.array([i0, j0, k0])) * cell
             hi_c = (a + np.array([i1, j1, k1]) + 1) * cell
