@@ -120,13 +120,14 @@ class _Chain:
         """How far hanger i may move along the chain, the others where they are, and keep the rules: within
         BEND_GAP of its corner, or within `spacing` of its neighbours (a route's end counting as one half a
         spacing beyond it)."""
-        if self.corners[i] is not None:
-            c = self.corners[i]
-            return max(c - BEND_GAP, 0.0), min(c + BEND_GAP, self.total)
         prev = self.where[i - 1] if i else (-spacing / 2 if self.route_start else 0.0)
         nxt = self.where[i + 1] if i + 1 < len(self.where) else (self.total + spacing / 2 if self.route_end
                                                                  else self.total)
-        return max(nxt - spacing, 0.0), min(prev + spacing, self.total)
+        lo, hi = max(nxt - spacing, 0.0), min(prev + spacing, self.total)
+        if self.corners[i] is not None:  # and within BEND_GAP of its corner
+            c = self.corners[i]
+            lo, hi = max(lo, c - BEND_GAP), min(hi, c + BEND_GAP)
+        return lo, hi
 
 
 def _chains(points: Sequence, spacing: float, tee_start: bool) -> list[_Chain]:
@@ -186,7 +187,11 @@ def _chain(runs, lengths, spacing: float, route_start: bool, route_end: bool, be
     for a, b in zip(seq[:-1], seq[1:]):
         need = math.ceil((b - a) / spacing - 1e-9) - 1
         extra += [(a + (b - a) * (q + 1) / (need + 1), None) for q in range(max(need, 0))]
-    both = sorted((min(max(v, 0.0), total), c) for v, c in fixed + extra)
+    both = []
+    for v, c in sorted((min(max(v, 0.0), total), c) for v, c in fixed + extra):
+        if both and v - both[-1][0] < 1e-6:  # one hanger serves two bends a short run apart
+            continue
+        both.append((v, c))
     return _Chain(runs, cum, [v for v, _ in both], [c for _, c in both], route_start, route_end)
 
 
@@ -240,9 +245,10 @@ def _segment_distance(p, q, a, b) -> np.ndarray:
 
 
 def hang(at: np.ndarray, run: np.ndarray, radius: float, scene, others: Sequence[tuple[np.ndarray, float]],
-         max_rod: float) -> Hanger:
+         max_rod: float, own: Optional[np.ndarray] = None) -> Hanger:
     """The hanger at `at` (on a run along `run`, of a pipe of this radius): its shortest rod to a support, or why
-    there is none. `others`: the other pipes' pieces, (segments (n, 2, 3), radius) each."""
+    there is none. `others`: the other pipes' pieces, (segments (n, 2, 3), radius) each; `own`: the pipe's own
+    pieces, which the rod may not pass through either (it leaves the pipe's outside across the run it holds)."""
     lo = np.array([o.min for o in scene.obstacles], dtype=np.float64).reshape(-1, 3)
     hi = np.array([o.max for o in scene.obstacles], dtype=np.float64).reshape(-1, 3)
     room = np.asarray(scene.room, dtype=np.float64)
@@ -291,6 +297,10 @@ def hang(at: np.ndarray, run: np.ndarray, radius: float, scene, others: Sequence
         if clash is not None:
             why.append(f"{_NAMES[h]}: another pipe in the way")
             continue
+        if own is not None and len(own) and _segment_distance(o + u * ROD_RADIUS, end, own[:, 0],
+                                                              own[:, 1]).min() < radius - 1e-6:
+            why.append(f"{_NAMES[h]}: its own pipe in the way")
+            continue
         if best is None or hit < best.rod:
             best = Hanger(tuple(round(float(v), 6) + 0.0 for v in at), h, round(hit, 6),
                           tuple(round(float(v), 6) + 0.0 for v in end), what, element)
@@ -304,14 +314,17 @@ _NAMES = ("+x", "-x", "+y", "-y", "+z", "-z")
 
 
 def route_hangers(points, diameter: float, system: str, scene, others: Sequence[tuple[np.ndarray, float]] = (),
-                  spacing: Optional[float] = None, max_rod: float = MAX_ROD, tee_start: bool = False) -> list[Hanger]:
-    """Every hanger of one route (its bend points), each with its rod or the reason it has none."""
+                  spacing: Optional[float] = None, max_rod: float = MAX_ROD, tee_start: bool = False,
+                  own: Optional[np.ndarray] = None) -> list[Hanger]:
+    """Every hanger of one route (its bend points), each with its rod or the reason it has none; `own`, the
+    pipe's pieces (default: these points'; a network's, all its branches')."""
     gap = max_spacing(diameter, system)[0] if spacing is None else spacing
+    own = pieces(points) if own is None else own
     out = []
 
     def at(v: float, chain: _Chain) -> Hanger:
         q = chain.point(v)
-        return hang(q, run_axis([points], q), diameter / 2, scene, others, max_rod)
+        return hang(q, run_axis([points], q), diameter / 2, scene, others, max_rod, own)
 
     for chain in _chains(points, gap, tee_start):
         i = 0
@@ -383,7 +396,7 @@ def layout_hangers(scene, routes) -> list:
         got: list[Hanger] = []
         for pts, tee in _paths(r):
             got += route_hangers(pts, pipe.diameter, pipe.system, scene, others, spacing_for(scene, pipe),
-                                 scene.max_rod, tee)
+                                 scene.max_rod, tee, drawn[r.pipe][0])
         out.append(replace(r, hangers=tuple(got)))
     return out
 

@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import statistics
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import Optional
 
 import numpy as np
@@ -67,7 +67,11 @@ def score_routes(scene: Scene, layout: Layout, layout_path: str = "<layout>",
         start, end = problem.start, problem.end
         pipe = next(p for p in scene.pipes if p.id == r.pipe)
         if pipe.network or r.network:
-            out.append(_score_network(base, n, r, pipe, problem, layout, scene))
+            got = _score_network(base, n, r, pipe, problem, layout, scene)
+            hangers = _hanger_problems(n, r, expected.get(r.pipe, ()))
+            if hangers:
+                got = replace(got, status="invalid", problems=tuple(got.problems) + tuple(hangers))
+            out.append(got)
             continue
         problems = [f"routes[{n}].{p}" for p in route_problems(r.cells, start, end, problem.usable)]
         if pipe.system == "drainage" and not problems:
@@ -123,6 +127,9 @@ def _hanger_problems(n: int, r, want) -> list[str]:
     out = []
     for k, (g, w) in enumerate(zip(got, want)):
         where = f"routes[{n}].hangers[{k}]"
+        if g.reason is None and (g.axis is None or g.rod is None or g.end is None or g.support is None):
+            out.append(f"{where}: a hanger without a reason needs axis, rod, end and support")
+            continue
         if np.abs(np.subtract(g.at, w.at)).max() > _HANGER_TOL:
             out.append(f"{where}.at: {list(g.at)} is not where the rules put it, {list(w.at)}")
         elif (g.reason is None) != (w.reason is None):

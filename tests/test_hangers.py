@@ -226,3 +226,45 @@ def test_render_draws_each_pipes_hangers_and_marks_those_without_support(cli, wr
     size = struct.unpack_from("<I", data, 12)[0]
     gltf = json.loads(data[20:20 + size])
     assert {"hanger", "hanger without support"} <= {m["name"] for m in gltf["materials"]}
+
+
+def test_a_bend_hanger_that_moves_keeps_the_spacing_and_no_rod_passes_its_own_pipe():
+    """Found in review: a bend's hanger moved within 0.3 m of its corner without regard to its neighbours, and a
+    rod could run through the pipe's own other run."""
+    from pipetool.scene import Obstacle
+
+    pts = [(0.0, 2.0, 2.0), (5.0, 2.0, 2.0), (5.0, 2.6, 2.0)]
+    duct = Obstacle("duct", (4.6, 0.0, 2.3), (5.0, 2.02, 2.5))  # over the last 0.4 m before the corner
+    scene = Scene("x", (6.0, 4.0, 3.0), (duct,), (), 0.1, ("ceiling",))
+    got = route_hangers(pts, 0.1, "water", scene, [], spacing=1.0)
+    arc = [h.at[0] if abs(h.at[1] - 2.0) < 1e-9 else 5.0 + h.at[1] - 2.0 for h in got]
+    assert not got[5].hung and "no ceiling" in got[5].reason  # boxed in by the rules: kept, with the reason
+    assert np.diff([-0.5] + arc + [6.1]).max() <= 1.0 + 1e-9  # every place within the spacing, hung or not
+    # A pipe doubling back 0.4 m over itself: its lower run's rods may not go up through the upper run.
+    up = Scene("u", (6.0, 4.0, 3.0), (), (), 0.1, ("ceiling",))
+    loop = [(0.0, 2.0, 1.5), (4.0, 2.0, 1.5), (4.0, 2.0, 1.9), (0.0, 2.0, 1.9)]
+    for h in route_hangers(loop, 0.1, "water", up, [], spacing=3.0):
+        if h.at[2] == 1.5:
+            assert not h.hung and "its own pipe in the way" in h.reason
+
+
+def test_score_checks_a_networks_hangers_and_a_hanger_without_a_rod(cli, tmp_path):
+    from pathlib import Path
+
+    import yaml
+
+    room = Path(__file__).parents[1] / "examples" / "hangers-room.yaml"
+    out = tmp_path / "l.layout.yaml"
+    assert cli("route", room, "--out", out).exit_code == 0
+    doc = yaml.safe_load(out.read_text())
+    net = next(k for k, r in enumerate(doc["routes"]) if "branches" in r)
+    doc["routes"][net]["hangers"][0]["rod"] += 0.5
+    bad = tmp_path / "net.layout.yaml"
+    bad.write_text(yaml.safe_dump(doc, sort_keys=False))
+    r = cli("score", bad)
+    assert r.exit_code == 1 and f"routes[{net}].hangers[0]" in r.stderr
+    doc = yaml.safe_load(out.read_text())
+    del doc["routes"][0]["hangers"][0]["rod"]
+    bad.write_text(yaml.safe_dump(doc, sort_keys=False))
+    r = cli("score", bad)
+    assert r.exit_code == 1 and "needs axis, rod, end and support" in r.stderr and "Traceback" not in r.stderr
