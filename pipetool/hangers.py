@@ -22,7 +22,7 @@ from typing import Optional, Sequence
 
 import numpy as np
 
-from .scene import DEFAULT_MAX_ROD
+from .scene import DEFAULT_MAX_ROD, HEADINGS, MATERIALS
 
 #: Metres per foot.
 FT = 0.3048
@@ -38,9 +38,6 @@ B31_1_WATER_FT = {1: 7, 2: 10, 3: 12, 4: 14, 6: 17, 8: 19, 12: 23, 16: 27, 20: 3
 IRC_COPPER_SMALL_FT, IRC_COPPER_LARGE_FT, IRC_PVC_FT = 6, 10, 4
 SOURCES = {"Steel": "ASME B31.1 Table 121.5 (water service)", "Copper": "IRC Table P2605.1 (copper tubing)",
            "PVC-U": "IRC Table P2605.1 (PVC pipe)"}
-#: The pipe material of each system (as exported to IFC).
-MATERIALS = {"drainage": "PVC-U", "water": "Copper", "heating": "Steel", "gas": "Steel", "sprinkler": "Steel",
-             "cable": "Steel", "other": "Unspecified"}
 #: A hanger within this of every change of direction (metres, from the bend's corner along the run).
 BEND_GAP = 0.3
 #: Where it goes: this far from the corner (or half the run, if that is shorter).
@@ -286,20 +283,20 @@ def hang(at: np.ndarray, run: np.ndarray, radius: float, scene, others: Sequence
                     what = obstacle.kind
                     element = str(obstacle.extra.get("global_id", f"obstacles[{b}]"))
         if what not in allowed and not (what == "wall" and "wall" in allowed):
-            why.append(f"{_NAMES[h]}: a {what} first, not a support")
+            why.append(f"{HEADINGS[h]}: a {what} first, not a support")
             continue
         if hit > max_rod + 1e-9:
-            why.append(f"{_NAMES[h]}: {hit:.2f} m to a {what}")
+            why.append(f"{HEADINGS[h]}: {hit:.2f} m to a {what}")
             continue
         end = o + u * hit
         clash = next((k for k, (segs, r) in enumerate(others)
                       if len(segs) and _segment_distance(o, end, segs[:, 0], segs[:, 1]).min() < r + ROD_RADIUS), None)
         if clash is not None:
-            why.append(f"{_NAMES[h]}: another pipe in the way")
+            why.append(f"{HEADINGS[h]}: another pipe in the way")
             continue
         if own is not None and len(own) and _segment_distance(o + u * ROD_RADIUS, end, own[:, 0],
                                                               own[:, 1]).min() < radius - 1e-6:
-            why.append(f"{_NAMES[h]}: its own pipe in the way")
+            why.append(f"{HEADINGS[h]}: its own pipe in the way")
             continue
         if best is None or hit < best.rod:
             best = Hanger(tuple(round(float(v), 6) + 0.0 for v in at), h, round(hit, 6),
@@ -310,7 +307,6 @@ def hang(at: np.ndarray, run: np.ndarray, radius: float, scene, others: Sequence
                   reason=f"no {'/'.join(sorted(allowed))} within {max_rod:g} m ({'; '.join(why)})")
 
 
-_NAMES = ("+x", "-x", "+y", "-y", "+z", "-z")
 
 
 def route_hangers(points, diameter: float, system: str, scene, others: Sequence[tuple[np.ndarray, float]] = (),

@@ -20,6 +20,9 @@ SUPPORT_KINDS = OBSTACLE_KINDS + SUPPORT_FACES
 DEFAULT_SUPPORTS = ("column", "beam", "wall")
 """The paper's: "the closest distance from the agent's position to a column, beam, or wall"."""
 SYSTEMS = ("drainage", "water", "heating", "gas", "sprinkler", "cable", "other")
+MATERIALS = {"drainage": "PVC-U", "water": "Copper", "heating": "Steel", "gas": "Steel", "sprinkler": "Steel",
+             "cable": "Steel", "other": "Unspecified"}
+"""Each system's pipe material: what IFC export names and the hanger table (pipetool.hangers) reads."""
 
 #: Heading names; index h is axis h // 2, positive when h is even. `FREE` means "any heading".
 HEADINGS = ("+x", "-x", "+y", "-y", "+z", "-z")

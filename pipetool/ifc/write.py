@@ -16,7 +16,7 @@ import numpy as np
 
 from ..errors import InputError
 from ..fileio import write_atomic
-from ..scene import Scene
+from ..scene import MATERIALS, Scene
 from .model import _ifcopenshell, open_model
 from .pieces import BEND_RADIUS, MIN_BEND_RADIUS, Piece, pipe_pieces
 
@@ -24,8 +24,6 @@ _SYSTEM_TYPE = {"drainage": "DRAINAGE", "water": "DOMESTICCOLDWATER", "heating":
                 "sprinkler": "FIREPROTECTION", "cable": "ELECTRICAL", "other": "USERDEFINED"}
 #: The material each system's pipes are written in (IfcMaterial, one per system, in its surface style): what
 #: such pipes are commonly made of. A scene does not choose it yet.
-MATERIALS = {"drainage": "PVC-U", "water": "Copper", "heating": "Steel", "gas": "Steel", "sprinkler": "Steel",
-             "cable": "Steel", "other": "Unspecified"}
 
 
 @dataclass
