@@ -23,7 +23,7 @@ METHODS := dijkstra astar drl
 RUNS := $(foreach m,$(METHODS),$(foreach w,$(PRESETS),$(m)__$(w)))
 .SECONDEXPANSION:
 
-.PHONY: help setup browser test bench bench-ray bench-view view-screenshot bench-drl bench-multi bench-networks demo-networks bench-ifc bench-storey demo-ifc demo-order compare-training reproduce clean train ablations
+.PHONY: help setup browser test bench bench-ray bench-view view-screenshot bench-drl bench-multi bench-networks demo-networks bench-ifc bench-keep bench-storey demo-ifc demo-keep demo-order compare-training reproduce clean train ablations
 
 # $(call apt,PACKAGES): install Debian packages, with sudo when not root.
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
@@ -87,6 +87,9 @@ bench-networks: $(STAMP)  ## branched networks: exact against fast (2-4 terminal
 bench-ifc: $(STAMP)  ## importing a storey of the shared office model: time and peak memory (fresh processes)
 	$(PY) benchmarks/bench_ifc.py
 
+bench-keep: $(STAMP)  ## add 3 pipes to the office storey's 10 with route --keep, against routing all 13 (fresh processes, median of 3)
+	$(PY) benchmarks/bench_keep.py
+
 bench-ray: $(STAMP)  ## Ray's overhead: 200 paper rooms with --backend ray against --jobs 2 and 1; PPO with 2 envs in Ray actors against local
 	$(PY) benchmarks/bench_ray.py
 
@@ -127,6 +130,17 @@ demo-ifc: $(STAMP)  ## import Level 2 of the shared office model, route 10 pipes
 	$(PIPETOOL) export $(DEMO)/level2.layout.yaml --ifc $(DEMO)/hhs-office-with-pipes.ifc --into $(IFC_MODEL)
 	$(PIPETOOL) render $(DEMO)/level2.layout.yaml --out renders/ifc-demo.png --view top --size 1400x1150 --labels --title "HHS office, Level 2: 10 pipes routed with A*, coloured by system"
 	$(PIPETOOL) render $(DEMO)/level2.layout.yaml --out renders/ifc-demo.html --title "HHS office, Level 2: 10 pipes routed with A*"
+	$(PIPETOOL) bom $(DEMO)/level2.layout.yaml --csv $(DEMO)/level2.bom.csv
+	$(PIPETOOL) clash $(DEMO)/level2.layout.yaml --ifc $(IFC_MODEL) --bcf $(DEMO)/level2-clashes.bcf
+
+# `make demo-keep`, after demo-ifc: three more pipes on the same storey, the ten routes kept as they are.
+demo-keep: $(STAMP)  ## after demo-ifc: add 3 pipes to its storey and route only them (route --keep), score, export
+	@test -f $(DEMO)/level2.layout.yaml || { echo "error: $(DEMO)/level2.layout.yaml not found (run make demo-ifc first)" >&2; exit 1; }
+	$(PIPETOOL) import $(IFC_MODEL) --storey "Level 2" --ports examples/hhs-office-level2-ports.yaml --ports examples/hhs-office-level2-three-more.yaml --out $(DEMO)/level2-13.yaml
+	$(PIPETOOL) route $(DEMO)/level2-13.yaml --keep $(DEMO)/level2.layout.yaml --out $(DEMO)/level2-13.layout.yaml
+	$(PIPETOOL) score $(DEMO)/level2-13.layout.yaml
+	$(PIPETOOL) export $(DEMO)/level2-13.layout.yaml --ifc $(DEMO)/hhs-office-13-pipes.ifc --into $(IFC_MODEL)
+	$(PIPETOOL) clash $(DEMO)/level2-13.layout.yaml --ifc $(IFC_MODEL)
 
 # The README's screenshot of the HTML view (headless Chromium): `make demo-ifc` first writes renders/ifc-demo.html.
 view-screenshot: $(STAMP) browser  ## renders/ifc-demo-view.png, the README's screenshot of renders/ifc-demo.html with a pipe clicked

@@ -29,6 +29,9 @@ class SceneResult:
     code: int = 0
     node: Optional[str] = None
     """The Ray node it was routed on (--backend ray)."""
+    kept: Optional[tuple[tuple[str, ...], tuple[tuple[str, str], ...], tuple[str, ...]]] = None
+    """With --keep: (the pipes whose routes were kept, ((pipe, why it was routed again), ...), the layout's
+    pipes the scene has no more)."""
 
 
 def layout_name(scene: Path) -> str:
@@ -58,11 +61,13 @@ def layout_targets(scenes: Sequence[Path], out: Optional[Path]) -> list[Optional
 
 def route_file(scene_path: str, solver: Solver, weights: Weights, out: Optional[str],
                raise_errors: bool = False, data: Optional[bytes] = None, write: bool = True,
-               progress: Optional[Callable] = None) -> SceneResult:
+               progress: Optional[Callable] = None, keep: Optional[str] = None,
+               reroute: Sequence[str] = ()) -> SceneResult:
     """Route one scene file and write its layout atomically to `out` (None: return it as text). A bad file is
     a SceneResult with its error, unless raise_errors. Runs in worker processes too: a Ray worker gets the
     scene's bytes (`data`, read by the driver) and returns the layout as text (`write` False) for the driver
-    to write. progress: router.Progress, for this scene's pipes."""
+    to write. progress: router.Progress, for this scene's pipes. keep: a layout whose routes that still hold
+    are kept (pipetool.keep), but those of the pipes named in `reroute`."""
     from .fileio import dump_yaml, read_bytes
     from .layout import layout_to_dict, save_layout
     from .router import route_scene
@@ -70,8 +75,20 @@ def route_file(scene_path: str, solver: Solver, weights: Weights, out: Optional[
 
     try:
         scene = scene_from_bytes(read_bytes(scene_path) if data is None else data, scene_path)
+        kept = None
+        if keep is not None:
+            from .keep import select
+            from .layout import load_layout
+
+            unknown = [i for i in reroute if i not in {p.id for p in scene.pipes}]
+            if unknown:
+                raise UsageError(f"--reroute: {scene_path} has no pipe {unknown[0]!r}")
+            from .router import check_memory
+
+            check_memory(scene, scene_path)  # before the kept routes are checked on the scene's grids
+            kept = select(scene, load_layout(keep), keep, reroute, solver.name, weights)
         layout = route_scene(scene, solver, weights, scene_path,
-                             progress=progress(scene) if progress is not None else None)
+                             progress=progress(scene) if progress is not None else None, keep=kept)
         text = None
         if out is None or not write:
             text = dump_yaml(layout_to_dict(layout))
@@ -81,7 +98,8 @@ def route_file(scene_path: str, solver: Solver, weights: Weights, out: Optional[
         if raise_errors:
             raise
         return SceneResult(scene_path, error=str(e), code=e.exit_code)
-    return SceneResult(scene_path, out, text, scene.name, layout.iterations, route_rows(layout))
+    return SceneResult(scene_path, out, text, scene.name, layout.iterations, route_rows(layout),
+                       kept=(tuple(kept.routes), tuple(kept.why.items()), kept.dropped) if kept else None)
 
 
 def route_rows(layout) -> tuple:
@@ -119,7 +137,8 @@ def up_to_date(scene_path: str, out: Optional[str], method: str, weights: Weight
 
 def route_files(scenes: Sequence[str], solver: Solver, weights: Weights, targets: Sequence[Optional[str]],
                 jobs: int = 1, advance: Optional[Callable[[], None]] = None,
-                raise_errors: bool = False, progress: Optional[Callable] = None) -> list[SceneResult]:
+                raise_errors: bool = False, progress: Optional[Callable] = None, keep: Optional[str] = None,
+                reroute: Sequence[str] = ()) -> list[SceneResult]:
     """Route each scene to its target, with `jobs` worker processes for more than one; results in the scenes'
     order. `advance` is called as each scene finishes. progress(scene) -> a router.Progress for that scene's
     pipes, or None; in this process only (jobs 1)."""
@@ -127,7 +146,8 @@ def route_files(scenes: Sequence[str], solver: Solver, weights: Weights, targets
     results: list[SceneResult] = []
     if jobs == 1:
         for s, t in zip(scenes, targets):
-            results.append(route_file(str(s), solver, weights, t, raise_errors, progress=progress))
+            results.append(route_file(str(s), solver, weights, t, raise_errors, progress=progress, keep=keep,
+                                      reroute=reroute))
             if advance:
                 advance()
         return results

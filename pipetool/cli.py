@@ -134,6 +134,9 @@ class _NoBar:
     def advance(self, *args, **kwargs) -> None:
         return None
 
+    def update(self, *args, **kwargs) -> None:
+        return None
+
 
 def _progress(total: int, label: str):
     if total < 2:
@@ -305,6 +308,11 @@ def route(
     tree: str = typer.Option("auto", "--tree", help="Branched networks (astar, dijkstra): exact (Dreyfus-Wagner "
                              "over terminal subsets, proven optimal), fast (shortest paths from the tree, then "
                              "improved; a lower bound beside the cost), or auto: exact up to 4 terminals."),
+    keep: Optional[Path] = typer.Option(None, "--keep", help="A layout of this scene routed before: its routes "
+                                        "whose pipes are unchanged are kept as they are, and the other pipes are "
+                                        "routed around them (one scene; the same --method and --weights)."),
+    reroute: List[str] = typer.Option([], "--reroute", help="With --keep: route this pipe (an id) again all the "
+                                      "same; may be given more than once."),
 ) -> None:
     """Route every pipe of each scene with the exact minimum-cost search. Exit 3 if some pipe failed."""
     from .batch import layout_targets, route_files, up_to_date
@@ -322,6 +330,10 @@ def route(
         raise UsageError("--beam, --topk: only with --method drl")
     if tree not in ("auto", "exact", "fast"):
         raise UsageError(f"--tree: {tree!r} is not one of auto, exact, fast")
+    if reroute and keep is None:
+        raise UsageError("--reroute: only with --keep")
+    if keep is not None and (len(scenes) != 1 or backend != "local" or resume):
+        raise UsageError("--keep: one scene, --backend local, without --resume")
     w = parse_weights(weights)
     solver = make_solver(entry.name, **({"tree": tree} if entry.exact else
                                         {"model": model, "weights": w, "beam": beam, "topk": topk,
@@ -355,7 +367,8 @@ def route(
             pipes = _PipeProgresses() if len(scenes_todo) == 1 else None
             try:
                 fresh = _in_thread(route_files, scenes_todo, solver, w, targets_todo, jobs,
-                                   advance=lambda: bar.advance(task), raise_errors=_state["debug"], progress=pipes)
+                                   advance=lambda: bar.advance(task), raise_errors=_state["debug"], progress=pipes,
+                                   keep=str(keep) if keep is not None else None, reroute=tuple(reroute))
             finally:
                 if pipes is not None:
                     pipes.close()
@@ -371,6 +384,13 @@ def route(
             continue
         if r.text is not None:
             sys.stdout.write(r.text)
+        kept_ids = set(r.kept[0]) if r.kept is not None else set()
+        if r.kept is not None:
+            why, dropped = r.kept[1], r.kept[2]
+            _err(f"--keep: kept {len(kept_ids)} route(s) of {keep}" + (f"; routed again: {len(why)}" if why else "")
+                 + (f"; dropped, not in the scene: {', '.join(dropped)}" if dropped else ""))
+            for pipe, because in why:
+                _err(f"{r.name}: pipe {pipe}: {because}")
         if r.iterations is not None:
             _err(f"{r.scene}: routing in order left pipes unrouted; negotiation ran {r.iterations} iteration(s)")
         for pipe, status, reason, m, note in r.routes:
@@ -379,11 +399,13 @@ def route(
                 failed += 1
                 _err(f"{r.scene}: pipe {pipe}: failed: {reason}")
             else:
-                times.append(m["time_s"])
+                if pipe not in kept_ids:
+                    times.append(m["time_s"])
                 if len(scenes) == 1:
                     tees = f", {m['tees']} tees" if m.get("tees") is not None else ""
+                    took = "kept" if pipe in kept_ids else f"{m['time_s'] * 1000:.1f} ms"
                     _err(f"{r.name}: pipe {pipe}: {m['length_cells']} cells, {m['elbows']} elbows{tees}, "
-                         f"install {m['install_cells']:.2f}, cost {m['cost']:g} ({m['time_s'] * 1000:.1f} ms)")
+                         f"install {m['install_cells']:.2f}, cost {m['cost']:g} ({took})")
                 if note:
                     _err(f"{r.name}: pipe {pipe}: {note}")
     ok_scenes = [r for r in results if r.error is None]
@@ -674,8 +696,9 @@ def import_(
                                                                   "(default: up to the underside of the slab "
                                                                   "above)."),
     pipe: List[str] = typer.Option([], "--pipe", help="id=x,y,z:x,y,z, a pipe's start and end; repeatable."),
-    ports: Optional[Path] = typer.Option(None, "--ports", help="A YAML file: pipes: [{id, start, end, ...}], "
-                                                               "and optionally coords: model|scene."),
+    ports: List[Path] = typer.Option([], "--ports", help="A YAML file: pipes: [{id, start, end, ...}], and "
+                                                           "optionally coords: model|scene; repeatable (the "
+                                                           "files' pipes in turn)."),
     coords: Optional[str] = typer.Option(None, "--coords", help="model (the model's units and coordinates) or "
                                                                 "scene (metres from the routing space's "
                                                                 "corner, the default)."),
@@ -703,11 +726,16 @@ def import_(
     reg = _floats(region, 4, "--region") if region else None
     pipes = [parse_pipe_arg(t, n) for n, t in enumerate(pipe)]
     file_coords = None
-    if ports is not None:
-        more, file_coords = load_ports(ports)
+    for f in ports:
+        more, said = load_ports(f)
         pipes += more
-    if coords and file_coords and coords != file_coords:
-        raise UsageError(f"--coords {coords} contradicts coords: {file_coords} in {ports}")
+        if said and file_coords and said != file_coords[0]:
+            raise UsageError(f"--ports: coords: {said} in {f} contradicts coords: {file_coords[0]} in "
+                             f"{file_coords[1]}")
+        if said and coords and coords != said:
+            raise UsageError(f"--coords {coords} contradicts coords: {said} in {f}")
+        file_coords = file_coords or ((said, f) if said else None)
+    file_coords = file_coords[0] if file_coords else None
     cls = tuple(c.strip() for c in classes.split(",") if c.strip()) if classes else DEFAULT_CLASSES
     with _progress(2, "import: elements") as bar:
         task = bar.add_task("import", total=None)
@@ -715,7 +743,8 @@ def import_(
         def tick(done: int, total: int) -> None:
             bar.update(task, completed=done, total=total)
 
-        source = (f"{ports} (after the {len(pipe)} --pipe)" if pipe and ports else str(ports) if ports else "--pipe")
+        files = " and ".join(str(f) for f in ports)
+        source = f"{files} (after the {len(pipe)} --pipe)" if pipe and ports else files if ports else "--pipe"
         scene, summary = import_storey(model, storey, cell=cell, region=reg, height=height, classes=cls,
                                        pipes=pipes, coords=coords or file_coords or "scene", progress=tick,
                                        pipes_from=source)
@@ -808,6 +837,59 @@ def bill_of_materials(
         console = Console(width=max(Console().width, 120))
         for table in bom_tables(doc):
             console.print(table)
+
+
+@app.command()
+@_guard
+def clash(
+    layout: Path = typer.Argument(..., help="A layout file of a scene imported from an IFC model."),
+    ifc: Path = typer.Option(..., "--ifc", help="The model to test against: the one the scene was imported from "
+                                                "(or a copy with the pipes exported into it; they are skipped)."),
+    bcf: Optional[Path] = typer.Option(None, "--bcf", help="Also write the clashes as BCF 2.1 topics (a .bcf "
+                                                           "file), each with a viewpoint and the two GlobalIds."),
+    tolerance: float = typer.Option(0.005, "--tolerance", min=0.0, help="Metres a piece may reach into an element "
+                                                                        "before it is a clash."),
+    as_json: bool = typer.Option(False, "--json", help="Print JSON instead of the table."),
+    bend_radius: float = typer.Option(1.5, "--bend-radius", min=1.0, help="As for export: the elbows' radius in "
+                                                                          "pipe diameters."),
+) -> None:
+    """Every piece export writes (segments, elbows, tees, hanger rods) against every element of the model, those
+    import left out included. Exit 3 if any clash."""
+    import datetime
+    import json
+
+    from .ifc.clash import find_clashes, write_bcf
+    from .layout import load_layout_with_scene
+
+    lay, scene = load_layout_with_scene(layout)
+    with _progress(2, "clash: elements") as bar:
+        task = bar.add_task("clash", total=None)
+        clashes, pieces, elements = find_clashes(scene, lay, str(ifc), tolerance, bend_radius,
+                                                 progress=lambda d, t: bar.update(task, completed=d, total=t))
+    if bcf is not None:
+        when = datetime.datetime.now(datetime.timezone.utc).replace(microsecond=0).isoformat()
+        write_bcf(clashes, bcf, ifc.name, when)
+    if as_json:
+        typer.echo(json.dumps({"layout": str(layout), "model": str(ifc), "tolerance_m": tolerance,
+                               "pieces": pieces, "elements": elements,
+                               "clashes": [c.as_dict() for c in clashes]}, indent=2))
+    elif clashes:
+        from rich.console import Console
+        from rich.table import Table
+
+        t = Table(title=f"Clashes: {layout} against {ifc.name}")
+        for col in ("pipe", "piece", "element", "element GlobalId", "depth (mm)", "at (m, model)"):
+            t.add_column(col, justify="right" if col.startswith("depth") else "left")
+        for c in clashes:
+            t.add_row(c.pipe, c.piece, f"{c.element_class} {c.element_name}".strip(), c.element_guid,
+                      f"{c.depth * 1000:.0f}", ", ".join(f"{v:.2f}" for v in c.at))
+        Console(width=max(Console().width, 140)).print(t)
+    pairs = len({(c.pipe, c.element_guid) for c in clashes})
+    wrote = f"; wrote {bcf} ({len(clashes)} topic(s))" if bcf is not None else ""
+    _err(f"{pieces} piece(s) against {elements} element(s) of {ifc.name}, tolerance {tolerance * 1000:g} mm: "
+         f"{len(clashes)} clash(es)" + (f" ({pairs} pipe-element pair(s))" if clashes else "") + wrote)
+    if clashes:
+        raise typer.Exit(EXIT_UNROUTED)
 
 
 report_app = typer.Typer(no_args_is_help=True, help="Regenerate the paper's Table 2 and Figures 2 and 3 from our "

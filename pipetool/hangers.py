@@ -375,8 +375,10 @@ def _paths(route) -> list[tuple[tuple, bool]]:
     return [(route.points, False)]
 
 
-def layout_hangers(scene, routes) -> list:
-    """The routes with their hangers: every routed pipe's, each rod kept off the other pipes as drawn."""
+def layout_hangers(scene, routes, keep=frozenset()) -> list:
+    """The routes with their hangers: every routed pipe's, each rod kept off the other pipes as drawn. A route
+    of a pipe in `keep` (route --keep) keeps its own hangers, as recorded, where they are still the ones the
+    rules place; else it takes those, and its note says so."""
     from dataclasses import replace
 
     pipes = {p.id: p for p in scene.pipes}
@@ -393,6 +395,13 @@ def layout_hangers(scene, routes) -> list:
         for pts, tee in _paths(r):
             got += route_hangers(pts, pipe.diameter, pipe.system, scene, others, spacing_for(scene, pipe),
                                  scene.max_rod, tee, drawn[r.pipe][0])
+        if r.pipe in keep:
+            why = hanger_problems(0, r, got)
+            if not why:
+                out.append(r)
+                continue
+            note = f"its route kept, its hangers placed again ({why[0].split(': ', 1)[-1]})"
+            r = replace(r, note="; ".join(t for t in (r.note, note) if t))
         out.append(replace(r, hangers=tuple(got)))
     return out
 
@@ -401,3 +410,34 @@ def pieces(points) -> np.ndarray:
     """A route's straight pieces as (n, 2, 3) segments."""
     pts = np.asarray(points, dtype=np.float64).reshape(-1, 3)
     return np.stack([pts[:-1], pts[1:]], axis=1) if len(pts) > 1 else np.zeros((0, 2, 3))
+
+
+#: Metres: a hanger's point, rod and end as recorded may differ from the recomputed ones by this much.
+_HANGER_TOL = 2e-6
+
+
+def hanger_problems(n: int, r, want) -> list[str]:
+    """A recorded hanger that is not where the rules put it, or hangs from something else: moved, dropped,
+    added, or with its rod changed."""
+    if not r.hangers and not want:
+        return []
+    got = r.hangers
+    if len(got) != len(want):
+        return [f"routes[{n}].hangers: {len(got)} hanger(s), the route needs {len(want)}"]
+    out = []
+    for k, (g, w) in enumerate(zip(got, want)):
+        where = f"routes[{n}].hangers[{k}]"
+        if g.reason is None and (g.axis is None or g.rod is None or g.end is None or g.support is None):
+            out.append(f"{where}: a hanger without a reason needs axis, rod, end and support")
+            continue
+        if np.abs(np.subtract(g.at, w.at)).max() > _HANGER_TOL:
+            out.append(f"{where}.at: {list(g.at)} is not where the rules put it, {list(w.at)}")
+        elif (g.reason is None) != (w.reason is None):
+            out.append(f"{where}: {'has no rod' if g.reason else 'has a rod'}; recomputed: "
+                       f"{w.reason or f'a rod to a {w.support}'}")
+        elif g.reason is None and (g.axis != w.axis or g.support != w.support or g.element != w.element
+                                   or abs(g.rod - w.rod) > _HANGER_TOL
+                                   or np.abs(np.subtract(g.end, w.end)).max() > _HANGER_TOL):
+            out.append(f"{where}: a rod of {g.rod:g} m to {g.support} {g.element}; recomputed {w.rod:g} m to "
+                       f"{w.support} {w.element}")
+    return out

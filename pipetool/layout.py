@@ -45,6 +45,9 @@ class Route:
     the layout's method, or the fallback where that laid it (the note says why)."""
     hangers: tuple = ()
     """Its hangers (pipetool.hangers.Hanger), in flow order; for a network, branch by branch."""
+    pipe_sha256: Optional[str] = None
+    """The hash of the pipe as the scene defined it when this route was laid (scene.pipe_sha256): `route --keep`
+    keeps the route while the pipe is unchanged."""
 
     @property
     def routed(self) -> bool:
@@ -130,6 +133,7 @@ class _RouteIn(BaseModel):
     lower_bound: Optional[float] = None
     router: Optional[Literal[METHOD_NAMES]] = None  # type: ignore[valid-type]
     hangers: Optional[list[_HangerIn]] = None
+    pipe_sha256: Optional[Annotated[str, Field(pattern="^[0-9a-f]{64}$")]] = None
 
 
 class _WeightsIn(BaseModel):
@@ -157,6 +161,8 @@ def layout_to_dict(layout: Layout) -> dict:
     routes = []
     for r in layout.routes:
         d: dict[str, Any] = {"pipe": r.pipe, "status": r.status}
+        if r.pipe_sha256:
+            d["pipe_sha256"] = r.pipe_sha256
         if r.reason:
             d["reason"] = r.reason
         if r.branches:
@@ -253,7 +259,7 @@ def _route_of(r: _RouteIn) -> Route:
     return Route(pipe=r.pipe, status=r.status, reason=r.reason, cells=cells, points=tuple(r.points),
                  metrics=Metrics(**r.metrics.model_dump()) if r.metrics else None, note=r.note,
                  lone_cost=r.lone_cost, branches=branches, lower_bound=r.lower_bound, router=r.router,
-                 hangers=hangers)
+                 hangers=hangers, pipe_sha256=r.pipe_sha256)
 
 
 def _exists(p: Path) -> bool:

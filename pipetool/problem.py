@@ -258,11 +258,18 @@ class SceneProblems:
     (grid.install_field_patched). So a storey of many pipes holds a few grids, not one per pipe: a pipe's
     own arrays are made when asked for, and the last KEEP_PIPES kept."""
 
-    def __init__(self, scene: Scene, reserve: bool = True):
+    def __init__(self, scene: Scene, reserve: bool = True, like: Optional["SceneProblems"] = None):
+        """`like`: another SceneProblems of this scene, whose obstacle grid and footprints' grids and fields
+        this one shares (read-only) instead of computing them again."""
         self.scene = scene
-        self.static = _frozen(blocked_grid(scene))
-        support, faces = scene_supports(scene)
-        self._support = _frozen(support & self.static)
+        if like is not None and like.scene is not scene:
+            raise ValueError("like: a SceneProblems of another scene")
+        if like is not None:
+            self.static, self._support, faces = like.static, like._support, like.faces
+        else:
+            self.static = _frozen(blocked_grid(scene))
+            support, faces = scene_supports(scene)
+            self._support = _frozen(support & self.static)
         self.face_ports: list[tuple[Port, ...]] = [pipe_ports(scene, p) for p in scene.pipes]
         """Each pipe's (start, end) as the scene gives them, or a network's (root, *terminals)."""
         self.ports: list[tuple[Port, ...]] = list(self.face_ports)
@@ -273,13 +280,14 @@ class SceneProblems:
         """The cells of its end stub after its searches' end (up to the face port's cell)."""
         self.fps: list[Footprint] = [footprint(p, scene.cell) for p in scene.pipes]
         self.faces = faces
-        self._grown: dict[Footprint, Grown] = {}
-        self._d_of: dict[Footprint, np.ndarray] = {}
+        self._grown: dict[Footprint, Grown] = like._grown if like is not None else {}
+        self._d_of: dict[Footprint, np.ndarray] = like._d_of if like is not None else {}
         self._cache: OrderedDict[int, tuple] = OrderedDict()
         self.alone = _PerPipe(self, 0)
         self.support = _PerPipe(self, 1)
         self.d = _PerPipe(self, 2)
         self.hard = _PerPipe(self, 3)
+        self.open = _PerPipe(self, 6)
         self.no_up = [p.system == "drainage" for p in scene.pipes]
         self.max_run = [p.max_run for p in scene.pipes]
         self.falls = [reserve and p.max_run is not None and not p.network for p in scene.pipes]
@@ -293,6 +301,8 @@ class SceneProblems:
         self._memo: OrderedDict[int, dict] = OrderedDict()
         self.kept = KeptSearches()  # for scenes of several pipes: one pipe is searched once
         self._zones: dict[Footprint, tuple] = {}
+        self.fixed: list[tuple[np.ndarray, Footprint]] = []
+        """(cells, footprint) that every pipe's problems keep off, as they do the placed pipes (`fix`)."""
         if scene.stubs:
             self._plan_stubs()
 
@@ -374,8 +384,9 @@ class SceneProblems:
         return forbidden, support, d
 
     def _arrays(self, n: int) -> tuple[np.ndarray, ...]:
-        """(alone, support, d, hard, stubs, plain) of pipe n; `stubs`: where the other pipes' stubs keep it off
-        (and its own stub cells, which its searches start and end beyond), None without stubs; `plain`: alone
+        """(alone, support, d, hard, stubs, plain, open) of pipe n; `stubs`: where the other pipes' stubs and what
+        is fixed (`fix`) keep it off (and its own stub cells, which its searches start and end beyond), None
+        without; `open`: hard without what is fixed (the same array when nothing is); `plain`: alone
         without the cell kept under a falling pipe's route (the same array for the other pipes)."""
         if n in self._cache:
             self._cache.move_to_end(n)
@@ -391,7 +402,13 @@ class SceneProblems:
             for c in (*self.heads[n], *self.tails[n]):
                 stubs[tuple(c)] = True
             hard &= ~(self._tall(n, stubs, stubs) if self.falls[n] else stubs)
-        out = tuple(_frozen(a) if a is not None else None for a in (forbidden, support, d, hard, stubs, plain))
+        open_hard = hard
+        if self.fixed:  # what `fix` keeps it off joins the stubs' mask, which every grid of the pipe has
+            stubs = np.zeros(forbidden.shape, dtype=bool) if stubs is None else stubs.copy()
+            stamp_zone(stubs, self.fps[n], self.fixed)
+            hard = hard & ~(self._tall(n, stubs, stubs) if self.falls[n] else stubs)
+        out = tuple(_frozen(a) if a is not None else None
+                    for a in (forbidden, support, d, hard, stubs, plain, open_hard))
         self._cache[n] = out
         while len(self._cache) > KEEP_PIPES:
             self._cache.popitem(last=False)
@@ -452,6 +469,14 @@ class SceneProblems:
             out[port.ijk] = at_ports[port.ijk]
         return out
 
+    def fix(self, fixed: Sequence[tuple[np.ndarray, Footprint]]) -> None:
+        """Keep every pipe's problems off these (cells, footprint), as off placed pipes: the routes `route
+        --keep` keeps and their hangers' rods. Call it before any problem is built. A pipe's lone grid (its
+        heuristics' and its first search's, problem(open=True)) stays without them, as without placed pipes."""
+        self.fixed = [(np.asarray(c, dtype=np.int64).reshape(-1, 3), fp) for c, fp in fixed]
+        self._cache.clear()
+        self._memo.clear()
+
     def drop_reserve(self, n: int, why: str) -> None:
         """Route falling pipe n from now on without the cell under its route (no route keeps it free): its fall
         is then not assured, and its route may stay stepped."""
@@ -471,14 +496,16 @@ class SceneProblems:
         return np.unique(np.concatenate([c, below]), axis=0)
 
     def problem(self, n: int, placed: Sequence[tuple[np.ndarray, Footprint]] = (), search: bool = True,
-                plain: bool = False) -> PipeProblem:
+                plain: bool = False, open: bool = False) -> PipeProblem:
         """Pipe n's problem with `placed` (cells, footprint) as obstacles: between the ends of its stubs for its
         searches, or (search=False, for checking a route with its stubs) between its face ports, its own stub
-        cells usable; `plain`: without the cells a falling pipe keeps under its route (where its fall may go)."""
-        alone, support, d, hard, stubs, bare = self._arrays(n)
+        cells usable; `plain`: without the cells a falling pipe keeps under its route (where its fall may go).
+        What is fixed (`fix`) is an obstacle too, but with `open` (nothing placed): its lone problem without it,
+        whose route bounds the cost of every route it has, and whose search its later searches resume."""
+        alone, support, d, hard, stubs, bare, open_hard = self._arrays(n)
         plain = plain and self.falls[n]
         blocked = self.blocked(n, placed, plain)
-        usable = usable_cells(blocked, self.ports, n) if placed or plain else hard
+        usable = usable_cells(blocked, self.ports, n) if placed or plain else open_hard if open else hard
         ports = self.ports[n]
         if not search and (len(self.heads[n]) or len(self.tails[n])):
             usable = usable.copy()
@@ -489,6 +516,6 @@ class SceneProblems:
         ends = (fall_ends(pipe.min_slope, pipe.max_run, ports[0], ports[1], self.scene.cell, self.scene.room)
                 if self.falls[n] and not plain else None)
         return PipeProblem(pipe.id, usable, blocked, d, ports[0], ports[1], self.fps[n],
-                           self.no_up[n], self.max_run[n], ends, ports[1:] if pipe.network else (), hard,
+                           self.no_up[n], self.max_run[n], ends, ports[1:] if pipe.network else (), open_hard,
                            self.memo(n), bare, support, self.faces,
                            KeptSearch(self.kept, n) if len(self.scene.pipes) > 1 else None)

@@ -134,7 +134,7 @@ Progress = Callable[[str, int, int, Optional[str], Optional[float], float], None
 
 def route_scene(scene: Scene, solver: Solver, weights: Weights, scene_path: str,
                 order: Optional[Sequence[int]] = None, negotiation: bool = True,
-                progress: Optional[Progress] = None) -> Layout:
+                progress: Optional[Progress] = None, keep=None) -> Layout:
     """A layout with one route per pipe, listed in routing order (occupancy.routing_order: drainage, then
     larger diameters, then higher priority, then file order). A pipe that cannot be routed is marked failed
     with the reason; the others are still routed. `solver` (pipetool.solvers.Solver; methods.make_solver) routes
@@ -145,11 +145,22 @@ def route_scene(scene: Scene, solver: Solver, weights: Weights, scene_path: str,
     negotiation reroutes them (`negotiate`). Then rip-up for cost: the pipe furthest above its bound takes its
     lone route and the pipes in its way are rerouted around it, kept when the total cost falls.
     `order` (pipe indices) with negotiation=False gives plain sequential routing, for comparisons.
-    `progress` (Progress) is called as each pipe of each phase is done, on this thread."""
+    `progress` (Progress) is called as each pipe of each phase is done, on this thread.
+
+    `keep` (pipetool.keep.Kept, of route --keep): routes laid already, which stay as they are, listed first;
+    every other pipe keeps off them and their hangers' rods as off placed pipes, and a pipe routed again because
+    its kept route no longer fitted says so in its note."""
     check_memory(scene, scene_path)
-    prep = SceneProblems(scene)
+    prep = SceneProblems(scene, like=keep.problems if keep is not None else None)
+    kept = keep.routes if keep is not None else {}
+    index = {p.id: n for n, p in enumerate(scene.pipes)}
+    if kept:
+        from .keep import fixed_cells
+
+        prep.fix(fixed_cells(prep, [(index[i], r) for i, r in kept.items()]))
     seq = routing_order(scene.pipes) if order is None else [int(n) for n in order]
-    coordinate = negotiation and solver.exact and len(scene.pipes) > 1
+    seq = [n for n in seq if scene.pipes[n].id not in kept]
+    coordinate = negotiation and solver.exact and len(seq) > 1
     spent = {n: 0.0 for n in seq}
     paths: dict[int, Optional[np.ndarray]] = {n: None for n in seq}
     reasons: dict[int, str] = {}
@@ -186,7 +197,7 @@ def route_scene(scene: Scene, solver: Solver, weights: Weights, scene_path: str,
     if coordinate:
         _ripup(prep, seq, paths, solo, weights, solver, spent, tell)
     falls = _continuous_falls(prep, seq, paths)
-    routes = []
+    routes = list(kept.values())
     unit = float(integer_weights(weights)[3])  # an integer cost unit, in the metrics' cost
     says_router = getattr(solver, "fallback", None) is not None  # then every route says who laid it
     for n in seq:
@@ -214,9 +225,16 @@ def route_scene(scene: Scene, solver: Solver, weights: Weights, scene_path: str,
                             points=tuple(points or route_polyline(c, start, end, scene.cell, scene.room)),
                             note=note, router=by if says_router else None, lone_cost=lone_cost))
     from .hangers import layout_hangers
+    from .scene import pipe_sha256
 
+    again = keep.again if keep is not None else {}
+    for k in range(len(kept), len(routes)):
+        r = routes[k]
+        note = "; ".join(t for t in (again.get(r.pipe), r.note) if t) or None
+        routes[k] = replace(r, pipe_sha256=pipe_sha256(scene.pipes[index[r.pipe]]), note=note)
     return Layout(scene=scene_path, scene_sha256=scene.sha256 or "", method=solver.name, weights=weights,
-                  routes=tuple(layout_hangers(scene, routes)), iterations=iterations, supports=scene.supports)
+                  routes=tuple(layout_hangers(scene, routes, keep=set(kept))), iterations=iterations,
+                  supports=scene.supports)
 
 
 def _teller(scene: Scene, weights: Weights, progress: Optional[Progress]):
@@ -265,14 +283,16 @@ def workers() -> int:
 
 def _solo_routes(prep: SceneProblems, todo: Sequence[int], weights: Weights, solver: Solver,
                  tell=lambda *a: None) -> dict:
-    """Each pipe's route alone (its lower bound), on `workers()` threads: the search kernels release the GIL,
+    """Each pipe's route alone (its lower bound; without the routes --keep keeps, SceneProblems.fix, so that it
+    is the cheap search on the pipe's lone grid that its later searches resume), on `workers()` threads: the
+    search kernels release the GIL,
     and each problem is built here, just before its search, so that only as many pipes' arrays are alive
     as there are searches running. The results do not depend on the threads."""
     out: dict[int, object] = {}
     threads = min(workers(), len(todo))
     if threads <= 1:
         for n in todo:
-            out[n] = solver.solve(prep.problem(n), weights)
+            out[n] = solver.solve(prep.problem(n, open=True), weights)
             tell("lone routes", len(out), len(todo), n, out[n])
         return out
     with ThreadPoolExecutor(threads) as pool:
@@ -284,7 +304,7 @@ def _solo_routes(prep: SceneProblems, todo: Sequence[int], weights: Weights, sol
                     m = running.pop(f)
                     out[m] = f.result()
                     tell("lone routes", len(out), len(todo), m, out[m])
-            running[pool.submit(solver.solve, prep.problem(n), weights)] = n
+            running[pool.submit(solver.solve, prep.problem(n, open=True), weights)] = n
         for f in list(running):
             m = running[f]
             out[m] = f.result()
@@ -340,8 +360,12 @@ def _in_order(prep: SceneProblems, seq, solver: Solver, weights: Weights, solo, 
             continue
         if res.cells is None:
             reason = _no_route(prep, n)
-            if (lone.cells is not None) if lone is not None else bool(placed):
-                reason += f" with the {len(placed)} pipe(s) routed before it as obstacles"
+            kept = " and the routes kept (--keep)" if prep.fixed else ""
+            if not placed and kept:  # only the kept routes are in its way, if any: they stay, negotiation cannot help
+                if lone is None or lone.cells is not None:
+                    reason += " with the routes kept (--keep) as obstacles"
+            elif (lone.cells is not None) if lone is not None else bool(placed):
+                reason += f" with the {len(placed)} pipe(s) routed before it{kept} as obstacles"
                 by_order.append(n)
             reasons[n] = reason + _drainage_terms(prep.scene.pipes[n])
             continue
@@ -460,7 +484,8 @@ def _port_problem(prep: SceneProblems, n: int, placed, usable: Optional[np.ndarr
         named = [("start", start), ("end", end)]
     for at, port in named:
         if not usable[port.ijk]:
-            by = " next to the pipes routed before it" if placed and prep.hard[n][port.ijk] else ""
+            by = (" next to the pipes routed before it" if placed and prep.hard[n][port.ijk] else
+                  " next to the routes kept (--keep)" if prep.fixed and prep.open[n][port.ijk] else "")
             return f"no room for a {pipe.diameter:g} m pipe with {pipe.clearance:g} m clearance at its {at} port{by}"
     return None
 
@@ -490,6 +515,8 @@ def _ripup(prep: SceneProblems, seq, paths, solo, weights: Weights, solver: Solv
                 break
             tried.add((q, cost[q] - solo[q].cost))
             target = solo[q].cells
+            if not prep.hard[q][tuple(np.asarray(target).T)].all():
+                continue  # its lone route meets a kept route (route --keep), which stays
             blockers = [m for m in seq if m != q and paths[m] is not None and
                         meets(prep.held(q, target), prep.fps[q], prep.held(m, paths[m]), prep.fps[m])]
             if len(blockers) > MAX_BLOCKERS:

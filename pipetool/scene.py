@@ -515,6 +515,15 @@ def _to_pipe(p: _PipeIn) -> Pipe:
                 hanger_spacing=p.hanger_spacing)
 
 
+def pipe_sha256(pipe: Pipe) -> str:
+    """The hash of a pipe's definition (its id, ends, size, system and every other key, as read), which a layout
+    records with its route: `route --keep` keeps a route whose pipe still hashes the same."""
+    import json
+    from dataclasses import asdict
+
+    return hashlib.sha256(json.dumps(asdict(pipe), sort_keys=True).encode()).hexdigest()
+
+
 def _raw_port_keys(doc: dict) -> list[str]:
     """The missing port keys of each pipe mapping, for when the schema has failed elsewhere (start and end
     are optional to the schema, since a network gives starts or ends instead)."""

@@ -9,6 +9,7 @@ from typing import Optional
 import numpy as np
 
 from .fileio import excerpt
+from .hangers import hanger_problems
 from .layout import Layout, layout_scene, load_layout
 from .methods import METHOD_NAMES
 from .objective import PRESETS, Metrics, level_runs, move_headings, route_metrics, route_problems
@@ -68,7 +69,7 @@ def score_routes(scene: Scene, layout: Layout, layout_path: str = "<layout>",
         pipe = next(p for p in scene.pipes if p.id == r.pipe)
         if pipe.network or r.network:
             got = _score_network(base, n, r, pipe, problem, layout, scene)
-            hangers = _hanger_problems(n, r, expected.get(r.pipe, ()))
+            hangers = hanger_problems(n, r, expected.get(r.pipe, ()))
             if hangers:
                 got = replace(got, status="invalid", problems=tuple(got.problems) + tuple(hangers))
             out.append(got)
@@ -90,7 +91,7 @@ def score_routes(scene: Scene, layout: Layout, layout_path: str = "<layout>",
                 if abs(getattr(r.metrics, key) - v) > _METRIC_TOL * max(1.0, abs(v)):
                     problems.append(f"routes[{n}].metrics.{key}: the file says {getattr(r.metrics, key)}, "
                                     f"recomputed {v}")
-        problems += _hanger_problems(n, r, expected.get(r.pipe, ()))
+        problems += hanger_problems(n, r, expected.get(r.pipe, ()))
         out.append(RouteScore(**base, status="invalid" if problems else "routed", metrics=m,
                               problems=tuple(problems), min_gradient=_min_gradient(pipe, r.points)))
     _pair_problems(scene, layout, out)
@@ -110,37 +111,6 @@ def _expected_hangers(scene: Scene, layout: Layout) -> dict:
 
     known = {p.id for p in scene.pipes}
     return {r.pipe: r.hangers for r in layout_hangers(scene, [r for r in layout.routes if r.pipe in known])}
-
-
-#: Metres: a hanger's point, rod and end as recorded may differ from the recomputed ones by this much.
-_HANGER_TOL = 2e-6
-
-
-def _hanger_problems(n: int, r, want) -> list[str]:
-    """A recorded hanger that is not where the rules put it, or hangs from something else: moved, dropped,
-    added, or with its rod changed."""
-    if not r.hangers and not want:
-        return []
-    got = r.hangers
-    if len(got) != len(want):
-        return [f"routes[{n}].hangers: {len(got)} hanger(s), the route needs {len(want)}"]
-    out = []
-    for k, (g, w) in enumerate(zip(got, want)):
-        where = f"routes[{n}].hangers[{k}]"
-        if g.reason is None and (g.axis is None or g.rod is None or g.end is None or g.support is None):
-            out.append(f"{where}: a hanger without a reason needs axis, rod, end and support")
-            continue
-        if np.abs(np.subtract(g.at, w.at)).max() > _HANGER_TOL:
-            out.append(f"{where}.at: {list(g.at)} is not where the rules put it, {list(w.at)}")
-        elif (g.reason is None) != (w.reason is None):
-            out.append(f"{where}: {'has no rod' if g.reason else 'has a rod'}; recomputed: "
-                       f"{w.reason or f'a rod to a {w.support}'}")
-        elif g.reason is None and (g.axis != w.axis or g.support != w.support or g.element != w.element
-                                   or abs(g.rod - w.rod) > _HANGER_TOL
-                                   or np.abs(np.subtract(g.end, w.end)).max() > _HANGER_TOL):
-            out.append(f"{where}: a rod of {g.rod:g} m to {g.support} {g.element}; recomputed {w.rod:g} m to "
-                       f"{w.support} {w.element}")
-    return out
 
 
 def _min_gradient(pipe, points) -> Optional[float]:

@@ -160,3 +160,23 @@ def test_the_learned_router_sees_the_structure_d_not_the_pipes_before_it():
     assert (placed.usable != alone.usable).any()  # the first pipe is in the way ...
     task = RoutingTask(placed)
     assert (task.d == alone.d).all() and (task.d == problems.d[second]).all()  # ... but not in d
+
+
+def test_every_picture_and_page_the_docs_show_is_in_the_repository():
+    """A file under renders/ that the README or a doc links to is committed (not only on this machine): a clean
+    clone shows it."""
+    import re
+    import subprocess
+
+    root = PKG.parent
+    try:
+        tracked = set(subprocess.run(["git", "ls-files", "renders"], cwd=root, capture_output=True, text=True,
+                                     check=True).stdout.split())
+    except (OSError, subprocess.CalledProcessError):
+        import pytest
+
+        pytest.skip("not a git checkout")
+    linked = set()
+    for doc in [root / "README.md", *sorted((root / "docs").glob("*.md"))]:
+        linked |= set(re.findall(r"\]\((?:\.\./)?(renders/[\w.-]+)\)", doc.read_text()))  # links and pictures
+    assert linked and linked <= tracked, sorted(linked - tracked)

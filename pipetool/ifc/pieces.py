@@ -142,3 +142,44 @@ def tee_count(route) -> int:
     from ..network import tee_cells
 
     return len(dict.fromkeys(tee_cells([(b.to, b.cells) for b in route.branches])))
+
+
+def element_guid(scene, route, name: str) -> str:
+    """The GlobalId `export` gives the element of this name (a piece, tee or hanger) of a route: derived from the
+    storey and place the scene was imported from (scene.ifc's storey_id and origin), the route's pipe, its
+    geometry and the name, so that the same route exports with the same GlobalIds (a kept route keeps them;
+    `clash` names them before export). `export` refuses a model that has one of them already."""
+    import hashlib
+    import uuid
+
+    import ifcopenshell.guid
+
+    meta = scene.ifc or {}
+    h = hashlib.sha256(repr((meta.get("storey_id") or meta.get("storey"),
+                             [round(float(v), 6) for v in meta.get("origin", ())])).encode())
+    h.update(b"\0" + route.pipe.encode())
+    geometry = [route.points] if not route.branches else [b.points for b in route.branches]
+    h.update(repr([[tuple(round(float(v), 6) for v in p) for p in pts] for pts in geometry]).encode())
+    h.update(b"\0" + name.encode())
+    return ifcopenshell.guid.compress(uuid.UUID(bytes=h.digest()[:16]).hex)
+
+
+def named_pieces(scene, route, pipe, bend_radius: float = BEND_RADIUS) -> list[tuple[str, Piece, bool, bool]]:
+    """A routed pipe's pieces as `export` writes and names them, in its order: each polyline's segments and
+    bends (route_paths), then a network's tees (kind "tee", `at` the tee cell's centre). With each, whether it
+    is the first and whether the last of its polyline (where the pipe ends open, at a port, or at a tee)."""
+    from collections import Counter
+
+    out, counts = [], Counter()
+    for _, _, pts in route_paths(scene, route, pipe):
+        pieces = pipe_pieces(pts, pipe.diameter, bend_radius)
+        for k, p in enumerate(pieces):
+            counts[p.kind] += 1
+            out.append((f"{pipe.id} {p.kind} {counts[p.kind]}", p, k == 0, k == len(pieces) - 1))
+    if route.branches:
+        from ..network import tee_cells
+
+        for n, c in enumerate(dict.fromkeys(tee_cells([(b.to, b.cells) for b in route.branches]))):
+            at = (np.asarray(c, dtype=np.float64) + 0.5) * scene.cell
+            out.append((f"{pipe.id} tee {n + 1}", Piece("tee", at, np.array([0.0, 0.0, 1.0])), False, False))
+    return out

@@ -18,7 +18,7 @@ from ..errors import InputError
 from ..fileio import write_atomic
 from ..scene import MATERIALS, Scene
 from .model import _ifcopenshell, open_model
-from .pieces import BEND_RADIUS, MIN_BEND_RADIUS, Piece, pipe_pieces
+from .pieces import BEND_RADIUS, MIN_BEND_RADIUS, Piece, element_guid, pipe_pieces
 
 _SYSTEM_TYPE = {"drainage": "DRAINAGE", "water": "DOMESTICCOLDWATER", "heating": "HEATING", "gas": "GAS",
                 "sprinkler": "FIREPROTECTION", "cable": "ELECTRICAL", "other": "USERDEFINED"}
@@ -59,13 +59,15 @@ class _Writer:
     """Creates the entities of the pipes in one model, for its schema and units."""
 
     def __init__(self, model, storey, context, to_model: Callable[[np.ndarray], np.ndarray], unit: float,
-                 angle_unit: float):
+                 angle_unit: float, source: str = "<model>"):
         import ifcopenshell.guid
 
         self.f, self.storey, self.context, self.to_model = model, storey, context, to_model
         self.unit = unit  # model length units per metre
         self.angle_unit = angle_unit  # radians per model plane-angle unit
         self.guid = ifcopenshell.guid.new
+        self.taken: Optional[set] = None  # the model's GlobalIds, read when first needed
+        self.source = source
         self.old = model.schema == "IFC2X3"
         # pipetool's own elements are owned by pipetool (an IfcApplication, added now), whatever owns the rest
         # of a model given to --into.
@@ -80,8 +82,16 @@ class _Writer:
         self.base = storey.ObjectPlacement
         self.base_m = _placement_matrix(self.base) if self.base is not None else np.eye(4)
 
-    def _root(self, cls: str, **kw):
-        return self.f.create_entity(cls, GlobalId=self.guid(), OwnerHistory=self.oh, **kw)
+    def _root(self, cls: str, guid: Optional[str] = None, **kw):
+        if guid is not None:  # a piece's or hanger's own (pieces.element_guid): never one the model has
+            if self.taken is None:
+                self.taken = {e.GlobalId for e in self.f.by_type("IfcRoot")}
+            if guid in self.taken:
+                raise InputError(self.source, f"GlobalId {guid} ({kw.get('Name')}) is in the model already: "
+                                              f"these pipes were exported into it before; export into the model "
+                                              f"without them")
+            self.taken.add(guid)
+        return self.f.create_entity(cls, GlobalId=guid or self.guid(), OwnerHistory=self.oh, **kw)
 
     def _axes(self, at, axis, ref=None):
         f = self.f
@@ -151,8 +161,9 @@ class _Writer:
             self.types[key] = t
         return key
 
-    def piece(self, p: Piece, name: str, diameter: float, system: str):
-        """The element for one piece, typed by its kind and diameter, with a port at each end (placed there)."""
+    def piece(self, p: Piece, name: str, diameter: float, system: str, guid: Optional[str] = None):
+        """The element for one piece, typed by its kind and diameter, with a port at each end (placed there);
+        `guid`, its GlobalId (pieces.element_guid)."""
         f, u = self.f, self.unit
         r = diameter / 2 * u
         end = np.zeros(3)  # the far port, in the piece's own coordinates
@@ -174,7 +185,7 @@ class _Writer:
         shape = f.createIfcProductDefinitionShape(None, None, [
             f.createIfcShapeRepresentation(self.context, "Body", rep_type, [solid])])
         place = self.placement(self.to_model(p.at), p.axis, ref)
-        el = self._element(p.kind, name, place, shape, system)
+        el = self._element(p.kind, name, place, shape, system, guid)
         self.typed.setdefault(self._type(p.kind, diameter, system == "cable"), []).append(el)
         self._dress(el, solid, system)
         self._quantities(el, p, diameter, system)
@@ -212,7 +223,7 @@ class _Writer:
             self._root("IfcRelNests", RelatingObject=el, RelatedObjects=ports)
         return ports
 
-    def tee(self, at, name: str, diameter: float, system: str, sinks: int):
+    def tee(self, at, name: str, diameter: float, system: str, sinks: int, guid: Optional[str] = None):
         """A network's tee: a junction fitting (a sphere of the pipe's size at the tee's centre, where the
         runs meet), with three ports there: `sinks` of them flowing in, the others out."""
         f = self.f
@@ -220,7 +231,7 @@ class _Writer:
         shape = f.createIfcProductDefinitionShape(None, None, [
             f.createIfcShapeRepresentation(self.context, "Body", rep_type, [solid])])
         place = self.placement(self.to_model(at), np.array([0.0, 0.0, 1.0]))
-        el = self._element("tee", name, place, shape, system)
+        el = self._element("tee", name, place, shape, system, guid)
         self.typed.setdefault(self._type("tee", diameter, system == "cable"), []).append(el)
         self._dress(el, solid, system)
         flows = [("SINK", np.zeros(3))] * sinks + [("SOURCE", np.zeros(3))] * (3 - sinks)
@@ -235,7 +246,7 @@ class _Writer:
     def connect(self, a_ports, b_ports) -> None:
         self._root("IfcRelConnectsPorts", RelatingPort=a_ports[1], RelatedPort=b_ports[0])
 
-    def hanger(self, h, name: str, pipe) -> None:
+    def hanger(self, h, name: str, pipe, guid: Optional[str] = None) -> None:
         """One hung hanger: IfcDiscreteAccessory (USERDEFINED, ObjectType "PIPEHANGER" in IFC4, whose predefined
         types are anchor plates, brackets and shoes; ObjectType alone in IFC2X3, which has no predefined type for
         it), a rod from the pipe's outside to its support, with pipetool's hanger pset and its rod's length as
@@ -251,7 +262,7 @@ class _Writer:
         shape = f.createIfcProductDefinitionShape(None, None, [
             f.createIfcShapeRepresentation(self.context, "Body", "SweptSolid", [solid])])
         kw = {} if self.old else {"PredefinedType": "USERDEFINED"}
-        el = self._root("IfcDiscreteAccessory", Name=name, ObjectType="PIPEHANGER",
+        el = self._root("IfcDiscreteAccessory", guid, Name=name, ObjectType="PIPEHANGER",
                         ObjectPlacement=self.placement(self.to_model(start), axis), Representation=shape, **kw)
         self.pset("Pipetool_Hanger", {"PipeId": ("IfcIdentifier", pipe.id),
                                       "Support": ("IfcLabel", h.support),
@@ -262,17 +273,17 @@ class _Writer:
         self._root("IfcRelDefinesByProperties", RelatedObjects=[el], RelatingPropertyDefinition=q)
         self.products.append(el)
 
-    def _element(self, kind: str, name: str, place, shape, system: str):
+    def _element(self, kind: str, name: str, place, shape, system: str, guid: Optional[str] = None):
         """The occurrence of a piece: IFC4's pipe or cable carrier segment or fitting, IFC2X3's flow segment or
         fitting (typed by the pipe or cable carrier type)."""
         seg = kind == "segment"
         if self.old:
-            return self._root("IfcFlowSegment" if seg else "IfcFlowFitting", Name=name, ObjectPlacement=place,
+            return self._root("IfcFlowSegment" if seg else "IfcFlowFitting", guid, Name=name, ObjectPlacement=place,
                               Representation=shape)
         if system == "cable":
-            return self._root("IfcCableCarrierSegment" if seg else "IfcCableCarrierFitting", Name=name,
+            return self._root("IfcCableCarrierSegment" if seg else "IfcCableCarrierFitting", guid, Name=name,
                               ObjectPlacement=place, Representation=shape, PredefinedType=_CONDUIT[kind])
-        return self._root("IfcPipeSegment" if seg else "IfcPipeFitting", Name=name, ObjectPlacement=place,
+        return self._root("IfcPipeSegment" if seg else "IfcPipeFitting", guid, Name=name, ObjectPlacement=place,
                           Representation=shape, PredefinedType=_PIPE[kind])
 
     def _style(self, system: str):
@@ -485,14 +496,15 @@ def export_ifc(scene: Scene, layout, out_path, into: Optional[str] = None,
     angle_unit = float(ifcopenshell.util.unit.calculate_unit_scale(model, "PLANEANGLEUNIT")) or 1.0
     unit = 1.0 / scale
     origin = np.array((scene.ifc or {}).get("origin", (0.0, 0.0, 0.0)), dtype=np.float64)
-    w = _Writer(model, storey, context, lambda p: (np.asarray(p) + origin) * unit, unit, angle_unit)
+    w = _Writer(model, storey, context, lambda p: (np.asarray(p) + origin) * unit, unit, angle_unit,
+                str(into or out_path))
     pipes = {p.id: p for p in scene.pipes}
     by_system: dict[str, list] = {}
     for r in layout.routes:
         if r.routed and r.pipe in pipes:
             members = _pipe_elements(w, scene, r, pipes[r.pipe], bend_radius, out)
             for k, h in enumerate((h for h in r.hangers if h.hung), 1):
-                w.hanger(h, f"{r.pipe} hanger {k}", pipes[r.pipe])
+                w.hanger(h, f"{r.pipe} hanger {k}", pipes[r.pipe], element_guid(scene, r, f"{r.pipe} hanger {k}"))
                 out.hangers += 1
             if members:
                 by_system.setdefault(pipes[r.pipe].system, []).extend(members)
@@ -563,7 +575,8 @@ def _pipe_elements(w: "_Writer", scene: Scene, r, pipe, bend_radius: float, out:
         prev, counts = None, Counter()
         for p in pipe_pieces(r.points, pipe.diameter, bend_radius):
             counts[p.kind] += 1
-            el, ports = w.piece(p, f"{pipe.id} {p.kind} {counts[p.kind]}", pipe.diameter, pipe.system)
+            name = f"{pipe.id} {p.kind} {counts[p.kind]}"
+            el, ports = w.piece(p, name, pipe.diameter, pipe.system, element_guid(scene, r, name))
             if prev is not None:
                 w.connect(prev, ports)
             prev = ports
@@ -597,7 +610,8 @@ def _network_pieces(w: _Writer, scene: Scene, r, pipe, bend_radius: float, membe
         prev, first = None, None
         for p in pipe_pieces(pts, pipe.diameter, bend_radius):
             counts[p.kind] += 1
-            el, pp = w.piece(p, f"{pipe.id} {p.kind} {counts[p.kind]}", pipe.diameter, pipe.system)
+            name = f"{pipe.id} {p.kind} {counts[p.kind]}"
+            el, pp = w.piece(p, name, pipe.diameter, pipe.system, element_guid(scene, r, name))
             if prev is not None:
                 w.connect(prev, pp)
             first = first or pp
@@ -616,7 +630,8 @@ def _network_pieces(w: _Writer, scene: Scene, r, pipe, bend_radius: float, membe
         ins = [p for p, into in meet[cell] if into]
         outs = [p for p, into in meet[cell] if not into]
         at = (np.asarray(cell, dtype=np.float64) + 0.5) * scene.cell
-        el, tp = w.tee(at, f"{pipe.id} tee {n + 1}", pipe.diameter, pipe.system, len(ins))
+        name = f"{pipe.id} tee {n + 1}"
+        el, tp = w.tee(at, name, pipe.diameter, pipe.system, len(ins), element_guid(scene, r, name))
         for port, mine in zip(ins, tp[:len(ins)]):
             w.link(port, mine)
         for port, mine in zip(outs, tp[len(ins):]):
