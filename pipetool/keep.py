@@ -72,7 +72,7 @@ def select(scene: Scene, layout: Layout, layout_path: str, reroute: Sequence[str
     routes: dict[str, Route] = {}
     problems = SceneProblems(scene, reserve=False)
     if candidates:  # each as score checks it, the candidates before it placed; hangers are checked at the end
-        trial = replace(layout, routes=tuple(replace(r, hangers=()) for r in candidates))
+        trial = replace(layout, routes=tuple(replace(r, hangers=(), pipe_sha256=None) for r in candidates))
         for r, sc in zip(candidates, score_routes(scene, trial, layout_path, problems)):
             if sc.status == "routed":
                 routes[r.pipe] = r

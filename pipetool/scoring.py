@@ -82,6 +82,13 @@ def score_routes(scene: Scene, layout: Layout, layout_path: str = "<layout>",
             elif pipe.max_run is not None and max(level_runs(r.cells)) > pipe.max_run:
                 problems.append(f"routes[{n}].cells: drainage runs {max(level_runs(r.cells))} cells level, more "
                                 f"than the {pipe.max_run} its min_slope {pipe.min_slope:g} allows between falls")
+        if not problems:
+            falls = None
+            if pipe.max_run is not None:  # its fall among every other pipe as laid
+                others = [(c, f) for k, (c, f) in enumerate(_placed_before(scene, layout, len(layout.routes), index))
+                          if k != _routed_index(layout, n, index)]
+                falls = problems_of.problem(index[r.pipe], others, search=False).usable
+            problems = [f"routes[{n}].{p}" for p in points_problems(r.points, r.cells, start, end, scene, falls)]
         if problems:
             out.append(RouteScore(**base, status="invalid", metrics=None, problems=tuple(problems)))
             continue
@@ -102,10 +109,69 @@ def score_routes(scene: Scene, layout: Layout, layout_path: str = "<layout>",
     return out
 
 
+#: Metres: a route's points may lie this far outside its cells (they are written to the micrometre).
+_POINT_TOL = 2e-6
+
+
+def points_problems(points, cells, start, end, scene: Scene, usable: Optional[np.ndarray] = None) -> list[str]:
+    """What is wrong with a route's bend points, which every output draws and exports, against its cells, which
+    score checks: they must run from the start port's point to the end port's (grid.port_point, else the cell's
+    centre), and every point of the polyline between them must lie in a cell of the route. A drain with a
+    min_slope falls through the cell columns of its route (fall.fall_profile): given `usable`, the cells its
+    centreline may take with every other pipe of the layout laid, each point must lie over a cell of the route,
+    and both cells whose centres bracket its height there must be usable."""
+    from .grid import cell_centre, port_point
+
+    pts = np.asarray(points, dtype=np.float64).reshape(-1, 3)
+    if len(pts) < 2:
+        return [f"points: {len(pts)} point(s); a routed pipe's polyline needs its two ends at least"]
+    out = []
+    for at, port, k in (("first", start, 0), ("last", end, -1)):
+        if port is None:  # a network's branch from a tee
+            continue
+        want = port_point(port, scene.cell, scene.room) or cell_centre(port.ijk, scene.cell)
+        if np.abs(pts[k] - np.asarray(want)).max() > _POINT_TOL:
+            out.append(f"points[{k if k == 0 else len(pts) - 1}]: {list(pts[k])}, the route's {at} point, is not "
+                       f"its port's point {list(want)}")
+    c = np.asarray(cells, dtype=np.int64).reshape(-1, 3)
+    if usable is not None:  # a fall: over the route's cells, at any height
+        c = c.copy()
+        c[:, 2] = 0
+    shape = np.array(scene.shape, dtype=np.int64) + 2  # one cell of margin each side, for the keys
+    allowed = np.unique(((c[:, 0] + 1) * shape[1] + c[:, 1] + 1) * shape[2] + c[:, 2] + 1)
+    step = scene.cell / 4
+    nz = scene.shape[2]
+    for i, (a, b) in enumerate(zip(pts[:-1], pts[1:])):
+        k = max(1, int(np.ceil(np.linalg.norm(b - a) / step)))
+        q = a + np.outer(np.linspace(0.0, 1.0, k + 1), b - a)
+        if i == 0 or i == len(pts) - 2:  # an end's piece from a port up to half a cell outside the room
+            q = np.clip(q, 0.0, np.asarray(scene.room, dtype=np.float64))
+        inside = np.zeros(len(q), dtype=bool)
+        for corner in range(8):  # a point on a cell face or edge lies in each cell that shares it
+            off = np.array([(corner >> j) & 1 for j in range(3)], dtype=np.float64) * 2 - 1
+            ijk = np.floor((q + off * _POINT_TOL) / scene.cell).astype(np.int64) + 1
+            if usable is not None:
+                ijk[:, 2] = 1
+            inside |= np.isin((ijk[:, 0] * shape[1] + ijk[:, 1]) * shape[2] + ijk[:, 2], allowed)
+        where = "outside the route's cells"
+        if inside.all() and usable is not None:  # and the cells bracketing each point's height are free
+            where = "where its body would meet an obstacle or another pipe"
+            ij = np.clip(np.floor(q[:, :2] / scene.cell).astype(np.int64), 0, np.array(scene.shape[:2]) - 1)
+            below = np.clip(np.floor(q[:, 2] / scene.cell - 0.5 + _POINT_TOL).astype(np.int64), 0, nz - 1)
+            above = np.clip(np.ceil(q[:, 2] / scene.cell - 0.5 - _POINT_TOL).astype(np.int64), 0, nz - 1)
+            inside = usable[ij[:, 0], ij[:, 1], below] & usable[ij[:, 0], ij[:, 1], above]
+        if not inside.all():
+            bad = q[np.argmin(inside)]
+            out.append(f"points[{i}]-points[{i + 1}]: passes {[round(float(v), 6) for v in bad]}, {where}")
+            break
+    return out
+
+
 def _expected_hangers(scene: Scene, layout: Layout) -> dict:
     """Each route's hangers as pipetool.hangers places them on the layout's own points, where the layout records
-    hangers (a layout written before they were is scored without)."""
-    if not any(r.hangers for r in layout.routes):
+    hangers or was written since every route has them (its routes record pipe_sha256): a layout written before
+    hangers were is scored without."""
+    if not any(r.hangers for r in layout.routes) and not any(r.pipe_sha256 for r in layout.routes):
         return {}
     from .hangers import layout_hangers
 
@@ -136,6 +202,11 @@ def _score_network(base: dict, n: int, r, pipe, problem, layout: Layout, scene: 
     branches = [(b.to, b.cells) for b in r.branches]
     problems = [f"routes[{n}].{p}" for p in tree_problems(branches, problem.start, problem.terminals, problem.usable,
                                                           DOWN if problem.no_up else -1)]
+    ends = {k: t for k, t in enumerate(problem.terminals)}
+    for k, b in enumerate(r.branches):
+        if not problems:
+            problems = [f"routes[{n}].branches[{k}].{p}" for p in points_problems(
+                b.points, b.cells, problem.start if k == 0 else None, ends.get(b.to), scene)]
     if problems:
         return RouteScore(**base, status="invalid", metrics=None, problems=tuple(problems))
     m = tree_metrics(branches, problem.start, problem.terminals, problem.d, layout.weights, scene.cell,
@@ -145,6 +216,11 @@ def _score_network(base: dict, n: int, r, pipe, problem, layout: Layout, scene: 
         if have is None or abs(have - v) > _METRIC_TOL * max(1.0, abs(v)):
             problems.append(f"routes[{n}].metrics.{key}: the file says {have}, recomputed {v}")
     return RouteScore(**base, status="invalid" if problems else "routed", metrics=m, problems=tuple(problems))
+
+
+def _routed_index(layout: Layout, n: int, index: dict[str, int]) -> int:
+    """Route n's place in _placed_before's list of every route."""
+    return sum(1 for r in layout.routes[:n] if r.routed and len(r.cells) and r.pipe in index)
 
 
 def _placed_before(scene: Scene, layout: Layout, upto: int, index: dict[str, int]) -> list:
