@@ -82,8 +82,8 @@ def layout_lines(layout_path: str, layout, scene, bend_radius: float = BEND_RADI
                 else:
                     line.tight += 1
         line.tees += tee_count(r)
-        for h in r.hangers:
-            line.hangers += 1
+        for h in r.hangers:  # `hangers`: those with a rod, as export writes them; the others apart
+            line.hangers += h.hung
             line.unhung += not h.hung
             line.rod_m += h.rod or 0.0
     return [rows[k] for k in sorted(rows)]
@@ -145,7 +145,7 @@ def bom_tables(doc: dict) -> list:
             t.add_column(name, justify="left" if name in ("system", "elbows") else "right")
         for x in (*p["lines"], p["total"]):
             d = x.as_dict()
-            hangers = f"{d['hangers']}" + (f" ({d['hangers_without_support']} without support)"
+            hangers = f"{d['hangers']}" + (f" (+{d['hangers_without_support']} without a support)"
                                            if d["hangers_without_support"] else "")
             t.add_row(d["system"], "" if d["dn_mm"] is None else str(d["dn_mm"]), str(d["pipes"]),
                       f"{d['pipe_m']:.2f}", str(d["segments"]), _elbow_text(d["elbows"]) or "-",
@@ -161,4 +161,5 @@ def summary_line(total: Line) -> str:
     return (f"bill of materials: {d['pipe_m']:.2f} m of pipe in {d['segments']} segments, "
             f"{d['elbows_total']} elbows ({_elbow_text(d['elbows']) or 'none'}), {d['tight_corners']} tight corners, "
             f"{d['tees']} tees, {d['hangers']} hangers on {d['rod_m']:.2f} m of rod"
-            + (f" ({d['hangers_without_support']} without a support)" if d["hangers_without_support"] else ""))
+            + (f" (and {d['hangers_without_support']} without a support, not in the IFC)"
+               if d["hangers_without_support"] else ""))

@@ -91,11 +91,13 @@ def test_hangers_and_rods_come_from_the_layout_and_the_csv_has_the_totals(routed
     assert r.exit_code == 0, r.output
     rows = list(csv.DictReader(io.StringIO(csv_path.read_text())))
     by = {(x["layout"], x["system"], x["dn_mm"]): x for x in rows}
-    hangers = sum(len(x.hangers) for x in lay.routes)
+    hangers = sum(h.hung for x in lay.routes for h in x.hangers)  # with a rod, as export writes them
+    unhung = sum(not h.hung for x in lay.routes for h in x.hangers)
     rods = sum(h.rod for x in lay.routes for h in x.hangers if h.hung)
     assert hangers > 10
     one = by[(str(out), "all", "")]
     assert int(one["hangers"]) == hangers and float(one["rod_m"]) == pytest.approx(rods, abs=2e-3)
+    assert int(one["hangers_without_support"]) == unhung
     grand = by[("all", "all", "")]
     assert int(grand["hangers"]) == 2 * hangers and float(grand["pipe_m"]) == pytest.approx(2 * float(one["pipe_m"]),
                                                                                            abs=2e-3)
@@ -133,3 +135,27 @@ def test_hangers_are_ifc_elements_viewers_list_and_the_ids_checks(routed):
     assert schema_problems(ifc) == []
     assert ids_failures(Path(__file__).parent / "data" / "pipes-ifc4.ids", ifc) == []
     assert webifc_unmeshed(ifc) == []
+
+
+def test_hangers_without_a_support_are_listed_apart_and_are_not_in_the_ifc(tmp_path):
+    """Only a beam may hold the pipes and there is none: every hanger is without a rod; the BOM's hangers equal
+    the IFC's (none), and the others are listed apart."""
+    pytest.importorskip("ifcopenshell")
+    import ifcopenshell
+    import yaml
+    from typer.testing import CliRunner
+
+    from pipetool.cli import app
+
+    doc = {**scene_doc(), "supports": ["beam"], "obstacles": []}
+    doc["pipes"] = doc["pipes"][:1]
+    scene = tmp_path / "s.yaml"
+    scene.write_text(yaml.safe_dump(doc, sort_keys=False))
+    out, ifc = tmp_path / "l.layout.yaml", tmp_path / "l.ifc"
+    runner = CliRunner()
+    assert runner.invoke(app, ["route", str(scene), "--out", str(out)]).exit_code == 0
+    r = runner.invoke(app, ["export", str(out), "--ifc", str(ifc)])
+    assert r.exit_code == 0 and "0 hangers on 0.00 m of rod (and" in r.output and "not in the IFC" in r.output
+    got = json.loads(runner.invoke(app, ["bom", str(out), "--json"]).output)["total"]
+    assert got["hangers"] == len(ifcopenshell.open(str(ifc)).by_type("IfcDiscreteAccessory")) == 0
+    assert got["hangers_without_support"] >= 4
