@@ -1,4 +1,4 @@
-"""`make bench-drl`: the learned router on the hold-out families (pipetool.holdout), which training never
+"""`make bench-drl`: the learned router on the hold-out families (benchmarks/holdout.py), which training never
 samples, against the exact optimum.
 
 For each family, each of its rooms (100 by default) and each constraint preset: A*'s optimal route and its
@@ -29,7 +29,7 @@ os.environ.setdefault("OMP_NUM_THREADS", "1")
 os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
 
 from pipetool.generate import storey_pipes  # noqa: E402
-from pipetool.holdout import FAMILIES  # noqa: E402
+from holdout import FAMILIES  # noqa: E402  (benchmarks/holdout.py, beside this script)
 from pipetool.objective import PRESETS  # noqa: E402
 from pipetool.problem import SceneProblems  # noqa: E402
 from pipetool.rl.config import DEFAULT_BEAM, DEFAULT_TOPK  # noqa: E402

@@ -1,5 +1,5 @@
 """`make compare-training`: does PPO matter? Three ways to train the length+elbow+install router, each judged
-on the hold-out families (pipetool.holdout), which none of them trains on:
+on the hold-out families (benchmarks/holdout.py), which none of them trains on:
 
   warm          the warm start alone: behaviour cloning + DAgger on the exact router, no PPO (timesteps 0)
   warm+ppo      the default: that warm start (resumed from its checkpoint), then 150,000 steps of masked
@@ -27,7 +27,7 @@ from pathlib import Path
 
 os.environ.setdefault("NUMBA_NUM_THREADS", "1")
 
-from pipetool.holdout import FAMILIES  # noqa: E402
+from holdout import FAMILIES  # noqa: E402  (benchmarks/holdout.py, beside this script)
 from pipetool.objective import PRESETS  # noqa: E402
 from pipetool.problem import SceneProblems  # noqa: E402
 from pipetool.rl.config import DEFAULT_BEAM, DEFAULT_TOPK, TrainConfig  # noqa: E402

@@ -1,16 +1,21 @@
-"""Hold-out room families (pipetool.holdout): reproducible, valid, and shaped as each family promises."""
+"""Hold-out room families (benchmarks/holdout.py): reproducible, valid, and shaped as each family promises."""
 
 from __future__ import annotations
 
 import functools
+import sys
+from pathlib import Path
 
 import pytest
 from scipy import ndimage
 
 from pipetool.errors import UsageError
 from pipetool.grid import blocked_grid, pipe_ports
-from pipetool.holdout import DOOR_H, FAMILIES, MIN_APART, holdout_room
 from pipetool.scene import dump_scene, port_faces, scene_from_dict, scene_to_dict
+
+BENCH = Path(__file__).resolve().parents[1] / "benchmarks"
+sys.path.insert(0, str(BENCH))  # the hold-out families measure the product and are not part of it
+from holdout import DOOR_H, FAMILIES, MIN_APART, holdout_room  # noqa: E402
 
 SAMPLE = (1, 2, 3)
 
@@ -129,6 +134,17 @@ def test_import_is_light():
     import subprocess
     import sys
 
-    code = "import sys, pipetool.holdout; print('numba' in sys.modules, 'pipetool.grid' in sys.modules)"
+    code = (f"import sys; sys.path.insert(0, {str(BENCH)!r}); import holdout; "
+            f"print('numba' in sys.modules, 'pipetool.grid' in sys.modules)")
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout
     assert out.split() == ["False", "False"]
+
+
+def test_the_hold_out_families_are_not_in_the_package_and_training_never_reads_them():
+    import pipetool
+
+    pkg = Path(pipetool.__file__).parent
+    assert not (pkg / "holdout.py").exists()
+    for p in pkg.rglob("*.py"):
+        text = p.read_text()
+        assert "import holdout" not in text and "from holdout" not in text, p

@@ -10,7 +10,7 @@ A wider world than the paper's offices, so that the learned router meets what us
 - the pipe: the paper's 0.1 m one, or thick (0.15-0.3 m, some with 0.05 m clearance), or drainage
   (starting at the higher port, some with a 1 % minimum slope).
 
-The hold-out families (pipetool.holdout) are other generators, which training never calls.
+The hold-out families (benchmarks/holdout.py, outside the package) are other generators, which training never calls.
 """
 
 from __future__ import annotations

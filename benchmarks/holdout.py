@@ -1,4 +1,6 @@
 """Hold-out room families: rooms no training generator draws, for measuring how a learned router generalizes.
+This module lives beside the benchmarks that use it, outside the installed package: it measures the product
+and is not part of it.
 
 Training samples `pipetool.rl.rooms.training_room` (and, with `--rooms paper`, `pipetool.generate`'s
 offices): single storeys of 3-30 m a side, the paper's structure or columns on a grid or off it, with
@@ -44,8 +46,8 @@ from typing import Callable, Optional, Sequence
 
 import numpy as np
 
-from .errors import UsageError
-from .scene import DEFAULT_CELL, Obstacle, Pipe, Scene
+from pipetool.errors import UsageError
+from pipetool.scene import DEFAULT_CELL, Obstacle, Pipe, Scene
 
 CELL = DEFAULT_CELL
 MAX_ATTEMPTS = 30
@@ -207,7 +209,7 @@ def _with_pipe(name: str, boxes: _Boxes, draw: Draw, min_apart: int = MIN_APART,
     both clear, at least min_apart apart and connected through free cells; None if PORT_TRIES pairs fail."""
     from scipy import ndimage
 
-    from .grid import blocked_grid  # numba; imported here so that importing this module stays fast
+    from pipetool.grid import blocked_grid  # numba; imported here so that importing this module stays fast
 
     n = boxes.n
     scene = Scene(name=name, room=tuple(round(v * CELL, 4) + 0.0 for v in n),  # type: ignore[arg-type]
