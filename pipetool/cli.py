@@ -488,7 +488,9 @@ def train(
                                                  "(the paper's variant: -20)."),
     drop: List[str] = typer.Option([], "--drop", help="Leave out an observation group (repeatable), e.g. angle."),
     rooms: str = typer.Option(TrainConfig.rooms, "--rooms", help="What training samples: wide (3-30 m rooms with "
-                              "clutter, thick pipes and drainage, small first) or paper (the paper's offices)."),
+                              "clutter, thick pipes and drainage, small first; the shipped models'), world (wide, "
+                              "and lattices, storeys joined by shafts, sparse supports, ends in free space) or "
+                              "paper (the paper's offices)."),
     eval_every: int = typer.Option(TrainConfig.eval_every, "--eval-every", min=1, help="PPO steps between evaluations."),
     eval_rooms: int = typer.Option(TrainConfig.eval_rooms, "--eval-rooms", min=1,
                                    help="Fixed evaluation rooms, never trained on."),
@@ -532,8 +534,8 @@ def train(
             raise UsageError(f"--drop: {g!r} is not an observation group ({', '.join(GROUPS)})")
     if resume is not None and not resume.exists():
         raise UsageError(f"--resume: {resume} does not exist")
-    if rooms not in ("wide", "paper"):
-        raise UsageError(f"--rooms: {rooms!r} is not wide or paper")
+    if rooms not in ("wide", "world", "paper"):
+        raise UsageError(f"--rooms: {rooms!r} is not wide, world or paper")
     from .rl.train import train as run_training
 
     cfg = TrainConfig(preset=weights, timesteps=timesteps, seed=seed, net=widths, bc_rooms=bc_rooms,

@@ -18,15 +18,19 @@ EVAL_SEED = 4242
 """Evaluation rooms during training: generate_room(EVAL_SEED, i) for i >= 1 (paper rooms), or
 training_room(EVAL_WIDE + i) (wide rooms, from seeds training never draws: it draws below 2**31 - 1)."""
 EVAL_WIDE = 2**31
-ROOM_KINDS = ("wide", "paper")
+ROOM_KINDS = ("wide", "paper", "world")
 
 
 def train_room(kind: str, seed: int, stage: float = 1.0):
-    """A training room of `kind` (TrainConfig.rooms) from its seed, at curriculum stage (wide rooms only)."""
+    """A training room of `kind` (TrainConfig.rooms) from its seed, at curriculum stage (wide and world rooms)."""
     if kind == "paper":
         from ..generate import generate_room
 
         return generate_room(seed, TRAIN_INDEX)
+    if kind == "world":
+        from .worlds import world_room
+
+        return world_room(seed, stage)
     from .rooms import training_room
 
     return training_room(seed, stage)
@@ -85,7 +89,9 @@ class TrainConfig:
     does not change)."""
     rooms: str = "wide"
     """What training samples: `wide` (rl.rooms.training_room: 3-30 m rooms, clutter, thick pipes, drainage,
-    small rooms first) or `paper` (generate_room's paper-like offices, as models before it were trained)."""
+    small rooms first; the shipped models'), `world` (rl.worlds.world_room: the wide rooms and lattices, storeys
+    joined by shafts, sparse supports and ends in free space) or `paper` (generate_room's paper-like offices, as
+    models before it were trained)."""
     critic_warmup_rooms: int = 100
     """Before PPO, fit the value head (trunk frozen) to the warm-started policy's returns on these rooms."""
 

@@ -158,8 +158,8 @@ class PipeRoutingEnv(gym.Env):
     def _draw(self) -> tuple[Scene, int]:
         if self.scenes:
             scene = load_scene(self.scenes[int(self.np_random.integers(len(self.scenes)))])
-        elif self.rooms == "wide":
-            scene = train_room("wide", int(self.np_random.integers(2**31 - 1)))
+        elif self.rooms in ("wide", "world"):
+            scene = train_room(self.rooms, int(self.np_random.integers(2**31 - 1)))
         else:
             scene = generate_room(int(self.np_random.integers(2**31 - 1)), TRAIN_INDEX, self.gen)
         return scene, int(self.np_random.integers(len(scene.pipes)))

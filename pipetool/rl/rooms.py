@@ -16,6 +16,7 @@ The hold-out families (benchmarks/holdout.py, outside the package) are other gen
 from __future__ import annotations
 
 import math
+from typing import Optional
 
 import numpy as np
 
@@ -86,6 +87,51 @@ def _extras(rng: np.random.Generator, n) -> list:
     return obs
 
 
+def _free_point(rng: np.random.Generator, n, blocked, labels, near) -> Optional[tuple[float, float, float]]:
+    """A free cell's centre in the same free region as cell `near`, for a pipe's end in free space."""
+    for _ in range(50):
+        c = tuple(int(rng.integers(1, n[a] - 1)) for a in range(3))
+        if not blocked[c] and labels[c] == labels[near]:
+            return tuple(round((v + 0.5) * CELL, 4) + 0.0 for v in c)  # type: ignore[return-value]
+    return None
+
+
+def pick_pipe(rng: np.random.Generator, scene: Scene, blocked, labels, n, free_end: float = 0.0,
+              across: float = 0.0) -> Optional[Pipe]:
+    """The room's pipe: between two wall ports in one free region (up to 100 tries), the paper's 0.1 m pipe, a
+    thick one or drainage; with `free_end` that share of the pipes that are not drainage end in free space (a
+    free cell's centre in the same region) instead, and with `across` that share of them run between opposite
+    walls. None when no try gave one."""
+    for _ in range(100):
+        w0, w1 = rng.choice(4, size=2, replace=False)
+        if across and rng.random() < across:
+            w1 = int(w0) ^ 1  # walls 0 and 1 face each other, as 2 and 3 do
+        a, b = _wall_port(rng, n, int(w0)), _wall_port(rng, n, int(w1))
+        ca, cb = point_cell(a, CELL, n), point_cell(b, CELL, n)
+        if blocked[ca] or blocked[cb] or labels[ca] != labels[cb]:
+            continue
+        u = rng.random()
+        if free_end and u < 0.8 and rng.random() < free_end:
+            b = _free_point(rng, n, blocked, labels, ca) or b
+        if u < 0.6:
+            pipe = Pipe(id="p1", start=a, end=b, diameter=0.1)
+        elif u < 0.8:
+            pipe = Pipe(id="p1", start=a, end=b, diameter=float(rng.choice((0.15, 0.2, 0.3))),
+                        system="heating" if rng.random() < 0.5 else "water",
+                        clearance=0.05 if rng.random() < 0.5 else 0.0)
+        else:
+            if a[2] < b[2]:
+                a, b = b, a
+            run = (abs(a[0] - b[0]) + abs(a[1] - b[1])) / CELL
+            falls = rng.random() < 0.5 and (a[2] - b[2]) / CELL >= 2 * run * DRAIN_SLOPE + 1
+            pipe = Pipe(id="p1", start=a, end=b, diameter=0.1, system="drainage",
+                        min_slope=DRAIN_SLOPE if falls else None)
+        if pipe.diameter > 0.1 and not _ports_fit(scene, blocked, pipe):
+            continue
+        return pipe
+    return None
+
+
 def training_room(seed: int, stage: float = 1.0, name: str = "train") -> Scene:
     """Training room `seed` at curriculum `stage` (0: sides up to 10 m; 1: up to 30 m), with one pipe."""
     from scipy import ndimage
@@ -109,27 +155,7 @@ def training_room(seed: int, stage: float = 1.0, name: str = "train") -> Scene:
         scene = Scene(name=name, room=room, obstacles=tuple(obstacles), cell=CELL)  # type: ignore[arg-type]
         blocked = blocked_grid(scene)
         labels, _ = ndimage.label(~blocked)
-        for _ in range(100):
-            w0, w1 = rng.choice(4, size=2, replace=False)
-            a, b = _wall_port(rng, n, int(w0)), _wall_port(rng, n, int(w1))
-            ca, cb = point_cell(a, CELL, n), point_cell(b, CELL, n)
-            if blocked[ca] or blocked[cb] or labels[ca] != labels[cb]:
-                continue
-            u = rng.random()
-            if u < 0.6:
-                pipe = Pipe(id="p1", start=a, end=b, diameter=0.1)
-            elif u < 0.8:
-                pipe = Pipe(id="p1", start=a, end=b, diameter=float(rng.choice((0.15, 0.2, 0.3))),
-                            system="heating" if rng.random() < 0.5 else "water",
-                            clearance=0.05 if rng.random() < 0.5 else 0.0)
-            else:
-                if a[2] < b[2]:
-                    a, b = b, a
-                run = (abs(a[0] - b[0]) + abs(a[1] - b[1])) / CELL
-                falls = rng.random() < 0.5 and (a[2] - b[2]) / CELL >= 2 * run * DRAIN_SLOPE + 1
-                pipe = Pipe(id="p1", start=a, end=b, diameter=0.1, system="drainage",
-                            min_slope=DRAIN_SLOPE if falls else None)
-            if pipe.diameter > 0.1 and not _ports_fit(scene, blocked, pipe):
-                continue
+        pipe = pick_pipe(rng, scene, blocked, labels, n)
+        if pipe is not None:
             return Scene(name=name, room=room, obstacles=tuple(obstacles), pipes=(pipe,), cell=CELL)  # type: ignore
     raise RuntimeError(f"training_room({seed}, {stage}): no room with a routable pipe in 50 draws")

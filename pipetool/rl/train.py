@@ -20,7 +20,6 @@ from ..objective import PRESETS, cost_of, elbows, install_sum, integer_weights, 
 from ..scene import FREE
 from ..solvers.exact import AStar, reverse_cost_field
 from .config import EVAL_SEED, EVAL_WIDE, TrainConfig, train_room
-from .rooms import training_room
 from .env import PipeRoutingEnv, RoutingTask
 from .features import obs_size
 from .modelfile import (CKPT_META, N_ACTIONS, checkpoint_bytes, policy_arrays, read_checkpoint, read_model_metadata,
@@ -39,11 +38,12 @@ class EvalSet:
     @classmethod
     def build(cls, n: int, preset: str, drop: tuple[str, ...], seed: int = EVAL_SEED, first: int = 1,
               rooms: str = "paper") -> "EvalSet":
-        """n rooms: paper rooms generate_room(seed, i), or with rooms="wide" training_room(EVAL_WIDE + i)."""
+        """n rooms: paper rooms generate_room(seed, i), or with rooms "wide" or "world" that kind's training room
+        EVAL_WIDE + i."""
         tasks, opt = [], []
         w = PRESETS[preset]
         for i in range(first, first + n):
-            scene = generate_room(seed, i) if rooms == "paper" else training_room(EVAL_WIDE + i)
+            scene = generate_room(seed, i) if rooms == "paper" else train_room(rooms, EVAL_WIDE + i)
             task = RoutingTask.for_pipe(scene, 0, drop)
             res = AStar().solve(task.problem, w)
             tasks.append(task)
