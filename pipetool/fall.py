@@ -214,3 +214,53 @@ def gradients(points) -> list[Optional[float]]:
         run = math.hypot(b[0] - a[0], b[1] - a[1])
         out.append(None if run <= _TOL else (a[2] - b[2]) / run)
     return out
+
+
+def route_columns(cells) -> list[tuple[int, int]]:
+    """The plan cells (i, j) of a route's columns, in order (as `columns` groups them)."""
+    c = np.asarray(cells, dtype=np.int64).reshape(-1, 3)
+    out = [tuple(int(v) for v in c[0, :2])] if len(c) else []
+    for ij in c[1:, :2]:
+        if tuple(int(v) for v in ij) != out[-1]:
+            out.append(tuple(int(v) for v in ij))
+    return out
+
+
+def plan_positions(points, cols, cell: float, tol: float) -> tuple[np.ndarray, np.ndarray, Optional[int]]:
+    """(each point's arc position along the plan, the plan's vertices' arc positions, None) for a sloped
+    centreline over the plan fall_profile lays it on: its first point's (x, y), the columns' centres, its last
+    point's; or (.., .., k) where point k is off that plan, or goes back along it."""
+    pts = np.asarray(points, dtype=np.float64).reshape(-1, 3)
+    plan = np.array([pts[0, :2], *((np.asarray(ij) + 0.5) * cell for ij in cols), pts[-1, :2]])
+    seg = np.diff(plan, axis=0)
+    lens = np.linalg.norm(seg, axis=1)
+    arc = np.concatenate([[0.0], np.cumsum(lens)])
+    s_pts = np.zeros(len(pts))
+    last = 0.0
+    for k, p in enumerate(pts):
+        t = np.clip(np.einsum("ij,ij->i", p[:2] - plan[:-1], seg) / np.where(lens > 0, lens ** 2, 1.0), 0.0, 1.0)
+        dist = np.linalg.norm(plan[:-1] + seg * t[:, None] - p[:2], axis=1)
+        ok = np.flatnonzero((dist <= tol) & (arc[:-1] + t * lens >= last - tol))
+        if not len(ok):
+            return s_pts, arc, k
+        last = s_pts[k] = float(arc[ok[0]] + t[ok[0]] * lens[ok[0]])
+    return s_pts, arc, None
+
+
+def bracket_cells(points, s_pts, arc, cols, cell: float, nz: int, tol: float, ends: bool = True) -> list:
+    """Per column, (i, j, lowest k, highest k): the cells whose centres bracket the heights the centreline takes
+    over the column (a height within `tol` metres of a centre is at it); its stretch of the plan runs between
+    the crossings to the next columns, and at the route's ends from its port (`ends`) or from the column's
+    centre (where the port's own point, off the grid, is not the route's to keep clear)."""
+    pts = np.asarray(points, dtype=np.float64).reshape(-1, 3)
+    centres = arc[1:-1]
+    edges = np.concatenate([[arc[0] if ends else centres[0]], (centres[:-1] + centres[1:]) / 2,
+                            [arc[-1] if ends else centres[-1]]])
+    out = []
+    for k, (i, j) in enumerate(cols):
+        a, b = edges[k], edges[k + 1]
+        z = np.interp(np.concatenate([[a, b], s_pts[(s_pts > a) & (s_pts < b)]]), s_pts, pts[:, 2])
+        lo = max(0, int(np.floor(z.min() / cell - 0.5 + tol / cell)))
+        hi = min(nz - 1, int(np.ceil(z.max() / cell - 0.5 - tol / cell)))
+        out.append((i, j, lo, hi))
+    return out

@@ -111,7 +111,7 @@ def _in_the_way(problems, routes: dict[str, Route]) -> list[tuple[str, str]]:
             cells = np.asarray(r.cells, dtype=np.int64).reshape(-1, 3)
             own = scene.pipes[n]
             if own.max_run is not None and not own.network:
-                cells = np.concatenate([cells, cells[cells[:, 2] > 0] - np.array([0, 0, 1])])
+                cells = np.concatenate([cells, cells[cells[:, 2] > 0] - np.array([0, 0, 1]), _fall_cells(scene, n, r)])
             if meets(ends, problems.fps[m], cells, problems.fps[n]):
                 out.append((k, pipe.id))
                 gone.add(k)
@@ -137,14 +137,33 @@ def rod_cells(h, cell: float, shape) -> np.ndarray:
     return np.stack(np.meshgrid(*axes, indexing="ij"), axis=-1).reshape(-1, 3)
 
 
+def _fall_cells(scene, n: int, r: Route) -> np.ndarray:
+    """The cells a kept drain's sloped centreline brackets, column by column from port to port (fall.py): its
+    body lies within its bodies at those cells' centres, so what is routed after it keeps off them."""
+    from .fall import bracket_cells, plan_positions, route_columns
+
+    pipe = scene.pipes[n]
+    if pipe.max_run is None or pipe.network or len(r.points) < 2:
+        return np.zeros((0, 3), dtype=np.int64)
+    cols = route_columns(r.cells)
+    s_pts, arc, off = plan_positions(r.points, cols, scene.cell, 2e-6)
+    if off is not None:  # a stepped drain: its cells are its body
+        return np.zeros((0, 3), dtype=np.int64)
+    return np.array([(i, j, k) for i, j, lo, hi in bracket_cells(r.points, s_pts, arc, cols, scene.cell,
+                                                                  scene.shape[2], 2e-6) for k in range(lo, hi + 1)],
+                    dtype=np.int64).reshape(-1, 3)
+
+
 def fixed_cells(prep, kept: Sequence[tuple[int, Route]]) -> list[tuple[np.ndarray, Footprint]]:
-    """What the kept routes (pipe index, route) keep every other pipe off: each route's cells (and for a
-    falling pipe the cells under them, SceneProblems.held) with its footprint, and its hangers' rods."""
+    """What the kept routes (pipe index, route) keep every other pipe off: each route's cells (for a falling
+    pipe the cells under them, SceneProblems.held, and those its sloped centreline brackets) with its footprint,
+    and its hangers' rods."""
     scene = prep.scene
     out = []
     bare = Footprint(0, 0, 0)
     for n, r in kept:
-        out.append((prep.held(n, np.asarray(r.cells)), prep.fps[n]))
+        cells = np.concatenate([prep.held(n, np.asarray(r.cells)), _fall_cells(scene, n, r)])
+        out.append((np.unique(cells, axis=0), prep.fps[n]))
         rods = [rod_cells(h, scene.cell, scene.shape) for h in r.hangers if h.hung]
         if rods:
             out.append((np.unique(np.concatenate(rods), axis=0), bare))

@@ -88,7 +88,8 @@ def score_routes(scene: Scene, layout: Layout, layout_path: str = "<layout>",
                 others = [(c, f) for k, (c, f) in enumerate(_placed_before(scene, layout, len(layout.routes), index))
                           if k != _routed_index(layout, n, index)]
                 falls = problems_of.problem(index[r.pipe], others, search=False).usable
-            problems = [f"routes[{n}].{p}" for p in points_problems(r.points, r.cells, start, end, scene, falls)]
+            problems = [f"routes[{n}].{p}" for p in points_problems(r.points, r.cells, start, end, scene, falls,
+                                                                    pipe.min_slope if falls is not None else None)]
         if problems:
             out.append(RouteScore(**base, status="invalid", metrics=None, problems=tuple(problems)))
             continue
@@ -109,62 +110,68 @@ def score_routes(scene: Scene, layout: Layout, layout_path: str = "<layout>",
     return out
 
 
-#: Metres: a route's points may lie this far outside its cells (they are written to the micrometre).
+#: Metres: a route's points may differ from the ones recomputed by this much (they are written to the micrometre).
 _POINT_TOL = 2e-6
 
 
-def points_problems(points, cells, start, end, scene: Scene, usable: Optional[np.ndarray] = None) -> list[str]:
-    """What is wrong with a route's bend points, which every output draws and exports, against its cells, which
-    score checks: they must run from the start port's point to the end port's (grid.port_point, else the cell's
-    centre), and every point of the polyline between them must lie in a cell of the route. A drain with a
-    min_slope falls through the cell columns of its route (fall.fall_profile): given `usable`, the cells its
-    centreline may take with every other pipe of the layout laid, each point must lie over a cell of the route,
-    and both cells whose centres bracket its height there must be usable."""
-    from .grid import cell_centre, port_point
+def _as_points(points) -> np.ndarray:
+    return np.asarray(points, dtype=np.float64).reshape(-1, 3)
 
-    pts = np.asarray(points, dtype=np.float64).reshape(-1, 3)
+
+def points_problems(points, cells, start, end, scene: Scene, usable: Optional[np.ndarray] = None,
+                    min_slope: Optional[float] = None) -> list[str]:
+    """What is wrong with a route's bend points, which every output draws and exports, against its cells, which
+    score checks. They are the grid polyline itself (grid.route_polyline: cell centres at the bends, each end on
+    its port's own point), or for a drain with a min_slope (`min_slope`, and `usable`: the cells its centreline
+    may take with every other pipe of the layout laid) a continuous fall as fall.fall_profile lays one: from
+    port to port over the plan of the route's cell columns, every piece falling at least min_slope (a vertical
+    one never rising), and between its columns' first and last centres every cell bracketing its height
+    usable."""
+    from .grid import route_polyline
+
+    pts = _as_points(points)
     if len(pts) < 2:
         return [f"points: {len(pts)} point(s); a routed pipe's polyline needs its two ends at least"]
-    out = []
-    for at, port, k in (("first", start, 0), ("last", end, -1)):
-        if port is None:  # a network's branch from a tee
-            continue
-        want = port_point(port, scene.cell, scene.room) or cell_centre(port.ijk, scene.cell)
-        if np.abs(pts[k] - np.asarray(want)).max() > _POINT_TOL:
-            out.append(f"points[{k if k == 0 else len(pts) - 1}]: {list(pts[k])}, the route's {at} point, is not "
-                       f"its port's point {list(want)}")
-    c = np.asarray(cells, dtype=np.int64).reshape(-1, 3)
-    if usable is not None:  # a fall: over the route's cells, at any height
-        c = c.copy()
-        c[:, 2] = 0
-    shape = np.array(scene.shape, dtype=np.int64) + 2  # one cell of margin each side, for the keys
-    allowed = np.unique(((c[:, 0] + 1) * shape[1] + c[:, 1] + 1) * shape[2] + c[:, 2] + 1)
-    step = scene.cell / 4
-    nz = scene.shape[2]
-    for i, (a, b) in enumerate(zip(pts[:-1], pts[1:])):
-        k = max(1, int(np.ceil(np.linalg.norm(b - a) / step)))
-        q = a + np.outer(np.linspace(0.0, 1.0, k + 1), b - a)
-        if i == 0 or i == len(pts) - 2:  # an end's piece from a port up to half a cell outside the room
-            q = np.clip(q, 0.0, np.asarray(scene.room, dtype=np.float64))
-        inside = np.zeros(len(q), dtype=bool)
-        for corner in range(8):  # a point on a cell face or edge lies in each cell that shares it
-            off = np.array([(corner >> j) & 1 for j in range(3)], dtype=np.float64) * 2 - 1
-            ijk = np.floor((q + off * _POINT_TOL) / scene.cell).astype(np.int64) + 1
-            if usable is not None:
-                ijk[:, 2] = 1
-            inside |= np.isin((ijk[:, 0] * shape[1] + ijk[:, 1]) * shape[2] + ijk[:, 2], allowed)
-        where = "outside the route's cells"
-        if inside.all() and usable is not None:  # and the cells bracketing each point's height are free
-            where = "where its body would meet an obstacle or another pipe"
-            ij = np.clip(np.floor(q[:, :2] / scene.cell).astype(np.int64), 0, np.array(scene.shape[:2]) - 1)
-            below = np.clip(np.floor(q[:, 2] / scene.cell - 0.5 + _POINT_TOL).astype(np.int64), 0, nz - 1)
-            above = np.clip(np.ceil(q[:, 2] / scene.cell - 0.5 - _POINT_TOL).astype(np.int64), 0, nz - 1)
-            inside = usable[ij[:, 0], ij[:, 1], below] & usable[ij[:, 0], ij[:, 1], above]
-        if not inside.all():
-            bad = q[np.argmin(inside)]
-            out.append(f"points[{i}]-points[{i + 1}]: passes {[round(float(v), 6) for v in bad]}, {where}")
-            break
-    return out
+    want = _as_points(route_polyline(np.asarray(cells, dtype=np.int64).reshape(-1, 3), start, end, scene.cell,
+                                     scene.room))
+    if len(want) == len(pts) and np.abs(pts - want).max() <= _POINT_TOL:
+        return []
+    if min_slope is None or usable is None:
+        if len(want) != len(pts):
+            return [f"points: {len(pts)} point(s), the route's cells give {len(want)} (its bends and ends)"]
+        k = int(np.argmax(np.abs(pts - want).max(axis=1)))
+        return [f"points[{k}]: {[round(float(v), 6) for v in pts[k]]} is not where the route's cells put it, "
+                f"{[round(float(v), 6) for v in want[k]]}"]
+    return _fall_problems(pts, want, cells, scene, usable, min_slope)
+
+
+def _fall_problems(pts: np.ndarray, grid: np.ndarray, cells, scene: Scene, usable: np.ndarray,
+                   min_slope: float) -> list[str]:
+    """points_problems for a sloped drain: `grid` is its grid polyline (its ends, the ports' points)."""
+    for at, k in (("first", 0), ("last", len(pts) - 1)):
+        if np.abs(pts[k] - grid[-1 if k else 0]).max() > _POINT_TOL:
+            return [f"points[{k}]: {list(pts[k])}, the route's {at} point, is not its port's point "
+                    f"{list(grid[-1 if k else 0])}"]
+    from .fall import bracket_cells, plan_positions, route_columns
+
+    cols = route_columns(cells)
+    s_pts, arc, off = plan_positions(pts, cols, scene.cell, _POINT_TOL)
+    if off is not None:
+        return [f"points[{off}]: {[round(float(v), 6) for v in pts[off]]} is off the plan of the route's cell "
+                f"columns (or goes back along it)"]
+    for k, (a, b) in enumerate(zip(pts[:-1], pts[1:])):
+        run = float(np.hypot(*(b[:2] - a[:2])))
+        if (run <= _POINT_TOL and b[2] > a[2] + _POINT_TOL) or (
+                run > _POINT_TOL and a[2] - b[2] < min_slope * run - _POINT_TOL):
+            what = "rises" if b[2] > a[2] else f"falls {(a[2] - b[2]) / run:.6g}, less than its min_slope {min_slope:g}"
+            return [f"points[{k}]-points[{k + 1}]: {what}"]
+    # Per column, between its first and last centres: the cells bracketing the heights the line takes there.
+    for i, j, lo, hi in bracket_cells(pts, s_pts, arc, cols, scene.cell, usable.shape[2], _POINT_TOL, ends=False):
+        bad = [k for k in range(lo, hi + 1) if not usable[i, j, k]]
+        if bad:
+            return [f"points: the fall passes cell {[i, j, bad[0]]}, where its body would meet an obstacle or "
+                    f"another pipe"]
+    return []
 
 
 def _expected_hangers(scene: Scene, layout: Layout) -> dict:
@@ -176,7 +183,14 @@ def _expected_hangers(scene: Scene, layout: Layout) -> dict:
     from .hangers import layout_hangers
 
     known = {p.id for p in scene.pipes}
-    return {r.pipe: r.hangers for r in layout_hangers(scene, [r for r in layout.routes if r.pipe in known])}
+    room = np.asarray(scene.room, dtype=np.float64)
+
+    def inside(r) -> bool:  # points far outside the room are rejected anyway, before anything is placed on them
+        pts = [_as_points(b.points) for b in r.branches] if r.branches else [_as_points(r.points)]
+        return all(not len(p) or ((p >= -scene.cell) & (p <= room + scene.cell)).all() for p in pts)
+
+    return {r.pipe: r.hangers for r in layout_hangers(scene, [r for r in layout.routes
+                                                              if r.pipe in known and inside(r)])}
 
 
 def _min_gradient(pipe, points) -> Optional[float]:
@@ -202,11 +216,14 @@ def _score_network(base: dict, n: int, r, pipe, problem, layout: Layout, scene: 
     branches = [(b.to, b.cells) for b in r.branches]
     problems = [f"routes[{n}].{p}" for p in tree_problems(branches, problem.start, problem.terminals, problem.usable,
                                                           DOWN if problem.no_up else -1)]
-    ends = {k: t for k, t in enumerate(problem.terminals)}
-    for k, b in enumerate(r.branches):
+    from .grid import Port
+    from .scene import FREE
+
+    for k, b in enumerate(r.branches):  # as network.branch_polylines lays them; a later branch from its tee cell
         if not problems:
+            first = problem.start if k == 0 else Port(tuple(int(v) for v in np.asarray(b.cells)[0]), FREE, None)
             problems = [f"routes[{n}].branches[{k}].{p}" for p in points_problems(
-                b.points, b.cells, problem.start if k == 0 else None, ends.get(b.to), scene)]
+                b.points, b.cells, first, problem.terminals[b.to], scene)]
     if problems:
         return RouteScore(**base, status="invalid", metrics=None, problems=tuple(problems))
     m = tree_metrics(branches, problem.start, problem.terminals, problem.d, layout.weights, scene.cell,

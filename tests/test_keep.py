@@ -169,3 +169,22 @@ def test_a_kept_route_in_the_way_of_a_new_pipes_port_is_routed_again(cli, write_
     lay = {x.pipe: x for x in load_layout(out).routes}
     assert "in the way of pipe b's port" in lay["a"].note
     assert all(s["status"] == "routed" for s in _scores(cli, out))
+
+
+def test_a_new_pipe_keeps_off_a_kept_drains_sloped_line_not_only_its_cells(cli, write_yaml, tmp_path):
+    """A kept drain's sloped centreline passes cells its grid route does not hold (a cell and a half off its
+    staircase); a new pipe across it must keep off those too (it did not, and score then found their bodies
+    1 cm into each other)."""
+    drain = {"id": "d", "start": [0.0, 0.55, 0.95], "end": [8.0, 0.55, 0.75], "system": "drainage",
+             "min_slope": 0.02}
+    doc = {"format": "pipetool/scene-1", "name": "fall", "cell": 0.1, "room": [8.0, 1.0, 1.0], "obstacles": [],
+           "pipes": [drain]}
+    first = tmp_path / "a.layout.yaml"
+    assert cli("route", write_yaml(doc, "a.yaml"), "--out", first, "--weights", "length").exit_code == 0
+    assert "continuous fall" in load_layout(first).routes[0].note
+    cross = {"id": "w", "start": [4.45, 0.0, 0.75], "end": [4.45, 1.0, 0.75]}
+    out = tmp_path / "b.layout.yaml"
+    r = cli("route", write_yaml({**doc, "pipes": [drain, cross]}, "b.yaml"), "--keep", first, "--out", out,
+            "--weights", "length")
+    assert r.exit_code == 0 and "kept 1 route(s)" in r.stderr, r.stderr
+    assert all(s["status"] == "routed" for s in _scores(cli, out))

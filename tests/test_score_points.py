@@ -29,32 +29,42 @@ def test_a_moved_bend_point_or_end_is_rejected(cli, write_yaml, tmp_path):
     bend = [list(p) for p in pts]
     bend[1][1] += 0.2  # two cells across: the pipe drawn and exported would not be where score checked it
     code, text = _score(cli, out, {**data, "routes": [{**data["routes"][0], "points": bend}]})
-    assert code == 1 and "outside the route's cells" in text and "routes[0].points[" in text
+    assert code == 1 and "is not where the route's cells put it" in text and "routes[0].points[1]" in text
     end = [list(p) for p in pts]
     end[-1][2] += 0.03  # within its cell, but not the port
     code, text = _score(cli, out, {**data, "routes": [{**data["routes"][0], "points": end}]})
-    assert code == 1 and "is not its port's point" in text
+    assert code == 1 and "routes[0].points[" in text and "is not where the route's cells put it" in text
     code, text = _score(cli, out, {**data, "routes": [{**data["routes"][0], "points": pts[:1]}]})
     assert code == 1 and "needs its two ends" in text
     code, _ = _score(cli, out, data)
     assert code == 0
 
 
-def test_a_fall_lowered_into_the_pipe_below_is_rejected(cli, write_yaml, tmp_path):
-    doc = {"format": "pipetool/scene-1", "name": "fall", "cell": 0.1, "room": [4.0, 1.0, 1.0], "obstacles": [],
-           "pipes": [{"id": "d", "start": [0.0, 0.55, 0.85], "end": [4.0, 0.55, 0.35], "system": "drainage",
-                      "min_slope": 0.01},
-                     {"id": "w", "start": [0.0, 0.55, 0.15], "end": [4.0, 0.55, 0.15], "system": "water"}]}
+def test_a_fall_laid_through_an_obstacle_or_off_its_gradient_is_rejected(cli, write_yaml, tmp_path):
+    # the drain passes over a box on the floor; a straight line from port to port would pass through it
+    doc = {"format": "pipetool/scene-1", "name": "fall", "cell": 0.1, "room": [4.0, 1.0, 1.0],
+           "obstacles": [{"kind": "equipment", "min": [1.5, 0.0, 0.0], "max": [2.5, 1.0, 0.45]}],
+           "pipes": [{"id": "d", "start": [0.0, 0.55, 0.85], "end": [4.0, 0.55, 0.15], "system": "drainage",
+                      "min_slope": 0.01}]}
     out, data = _layout(cli, write_yaml, tmp_path, doc, "--weights", "length")
-    k = next(i for i, r in enumerate(data["routes"]) if r["pipe"] == "d")
-    assert "continuous fall" in data["routes"][k]["note"]
-    pts = [list(p) for p in data["routes"][k]["points"]]
-    mid = len(pts) // 2
-    pts[mid][2] = 0.15  # down onto the water pipe, still over the drain's own cells
-    routes = list(data["routes"])
-    routes[k] = {**routes[k], "points": pts}
-    code, text = _score(cli, out, {**data, "routes": routes})
-    assert code == 1 and f"routes[{k}].points[" in text and "would meet an obstacle or another pipe" in text
+    route = data["routes"][0]
+    assert "continuous fall" in route["note"]
+    pts = [list(p) for p in route["points"]]
+
+    def tampered(q):
+        return _score(cli, out, {**data, "routes": [{**route, "points": q}]})
+
+    code, text = tampered([pts[0], pts[-1]])  # on the plan, falling, but through the box
+    assert code == 1 and "routes[0].points: the fall passes cell" in text and "would meet an obstacle" in text
+    for bad, says in ((lambda q: q.insert(2, [(q[1][0] + q[2][0]) / 2, q[1][1], q[1][2] + 0.05]), "rises"),
+                      (lambda q: q.__setitem__(-2, [q[-2][0], q[-2][1], q[-1][2] + 1e-4]), "less than its min_slope"),
+                      (lambda q: q.__setitem__(1, [q[1][0], q[1][1] + 0.049, q[1][2]]), "off the plan")):
+        q = [list(p) for p in pts]
+        bad(q)
+        code, text = tampered(q)
+        assert code == 1 and says in text, (says, text[-300:])
+    code, _ = tampered(pts)
+    assert code == 0
 
 
 def test_a_layout_with_its_hangers_removed_is_rejected(cli, write_yaml, tmp_path):
