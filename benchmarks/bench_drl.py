@@ -162,15 +162,28 @@ def main() -> None:
     ap.add_argument("--no-multi", action="store_true", help="skip the 10-pipe rooms (keep --out's)")
     ap.add_argument("--out", default=str(ROOT / "benchmarks" / "results" / "bench_drl.json"))
     ap.add_argument("--figure", default=str(ROOT / "renders" / "drl-holdout.png"))
+    ap.add_argument("--model", action="append", default=[], metavar="PRESET=PATH",
+                    help="measure this model file for PRESET instead of the shipped one (repeatable); with it, "
+                         "give --out and --figure elsewhere than the shipped models' results")
     args = ap.parse_args()
+    files = {p: SHIPPED_MODELS / f"drl-{p}.zip" for p in PRESETS}
+    for spec in args.model:
+        preset, _, path = spec.partition("=")
+        if preset not in PRESETS or not path:
+            ap.error(f"--model: {spec!r} is not PRESET=PATH with PRESET one of {', '.join(PRESETS)}")
+        files[preset] = Path(path)
+    if args.model and (Path(args.out).resolve() == (ROOT / "benchmarks" / "results" / "bench_drl.json").resolve()
+                       or Path(args.figure).resolve() == (ROOT / "renders" / "drl-holdout.png").resolve()):
+        ap.error("--model: give --out and --figure elsewhere (the defaults hold the shipped models' figures)")
     if args.quick:
         args.rooms, args.multi_rooms = 5, 2
     log = lambda s: print(s, file=sys.stderr, flush=True)  # noqa: E731
-    policies = {p: load_policy(SHIPPED_MODELS / f"drl-{p}.zip") for p in PRESETS}
+    policies = {p: load_policy(files[p]) for p in PRESETS}
     solvers = {(p, d): LearnedSolver(policies[p], None, *DECODERS[d][:2], widen=DECODERS[d][2])
                for p in PRESETS for d in DECODERS}
-    models = {p: {k: read_model_metadata(SHIPPED_MODELS / f"drl-{p}.zip").get(k)
-                  for k in ("wall_time_s", "time_to_95_success_s", "timesteps")} for p in PRESETS}
+    models = {p: {"file": str(files[p]), **{k: read_model_metadata(files[p]).get(k)
+                                            for k in ("wall_time_s", "time_to_95_success_s", "timesteps")}}
+              for p in PRESETS}
     presets = args.presets.split(",")
     out = Path(args.out)
     old = json.loads(out.read_text()) if out.exists() and not args.quick else {}
