@@ -85,8 +85,7 @@ def select(scene: Scene, layout: Layout, layout_path: str, reroute: Sequence[str
                     f"routed again")
         why[k] = again[k]
         del routes[k]
-    problems._cache.clear()  # the kept pipes' own arrays: routing needs only the shared grids
-    problems._memo.clear()
+    problems.forget_pipes()  # the kept pipes' own arrays: routing needs only the shared grids
     return Kept(routes, again, why, problems, tuple(dropped))
 
 

@@ -474,6 +474,10 @@ class SceneProblems:
         --keep` keeps and their hangers' rods. Call it before any problem is built. A pipe's lone grid (its
         heuristics' and its first search's, problem(open=True)) stays without them, as without placed pipes."""
         self.fixed = [(np.asarray(c, dtype=np.int64).reshape(-1, 3), fp) for c, fp in fixed]
+        self.forget_pipes()
+
+    def forget_pipes(self) -> None:
+        """Drop the pipes' own arrays and memos (made again when asked for); the footprints' shared grids stay."""
         self._cache.clear()
         self._memo.clear()
 

@@ -164,22 +164,39 @@ def element_guid(scene, route, name: str) -> str:
     return ifcopenshell.guid.compress(uuid.UUID(bytes=h.digest()[:16]).hex)
 
 
-def named_pieces(scene, route, pipe, bend_radius: float = BEND_RADIUS) -> list[tuple[str, Piece, bool, bool]]:
-    """A routed pipe's pieces as `export` writes and names them, in its order: each polyline's segments and
-    bends (route_paths), then a network's tees (kind "tee", `at` the tee cell's centre). With each, whether it
-    is the first and whether the last of its polyline (where the pipe ends open, at a port, or at a tee)."""
+def named_paths(scene, route, pipe, bend_radius: float = BEND_RADIUS) -> list[tuple[tuple, tuple, list]]:
+    """A routed pipe's polylines as `export` writes and names their pieces: (first cell, last cell, [(name,
+    Piece), ...]) per route_paths polyline, the pieces counted by kind along the whole pipe ("w1 segment 3")."""
     from collections import Counter
 
     out, counts = [], Counter()
-    for _, _, pts in route_paths(scene, route, pipe):
-        pieces = pipe_pieces(pts, pipe.diameter, bend_radius)
-        for k, p in enumerate(pieces):
+    for a, b, pts in route_paths(scene, route, pipe):
+        named = []
+        for p in pipe_pieces(pts, pipe.diameter, bend_radius):
             counts[p.kind] += 1
-            out.append((f"{pipe.id} {p.kind} {counts[p.kind]}", p, k == 0, k == len(pieces) - 1))
-    if route.branches:
-        from ..network import tee_cells
+            named.append((f"{pipe.id} {p.kind} {counts[p.kind]}", p))
+        out.append((a, b, named))
+    return out
 
-        for n, c in enumerate(dict.fromkeys(tee_cells([(b.to, b.cells) for b in route.branches]))):
-            at = (np.asarray(c, dtype=np.float64) + 0.5) * scene.cell
-            out.append((f"{pipe.id} tee {n + 1}", Piece("tee", at, np.array([0.0, 0.0, 1.0])), False, False))
+
+def named_tees(scene, route, pipe) -> list[tuple[str, tuple, np.ndarray]]:
+    """A network's tees as `export` writes them: (name, tee cell, its centre in metres); none for a pipe."""
+    if not route.branches:
+        return []
+    from ..network import tee_cells
+
+    cells = dict.fromkeys(tee_cells([(b.to, b.cells) for b in route.branches]))
+    return [(f"{pipe.id} tee {n + 1}", c, (np.asarray(c, dtype=np.float64) + 0.5) * scene.cell)
+            for n, c in enumerate(cells)]
+
+
+def named_pieces(scene, route, pipe, bend_radius: float = BEND_RADIUS) -> list[tuple[str, Piece, bool, bool]]:
+    """A routed pipe's pieces as `export` writes and names them, in its order: each polyline's (named_paths),
+    then a network's tees (kind "tee", `at` the tee cell's centre). With each, whether it is the first and
+    whether the last of its polyline (where the pipe ends open, at a port, or at a tee)."""
+    out = []
+    for _, _, named in named_paths(scene, route, pipe, bend_radius):
+        out += [(name, p, k == 0, k == len(named) - 1) for k, (name, p) in enumerate(named)]
+    out += [(name, Piece("tee", at, np.array([0.0, 0.0, 1.0])), False, False)
+            for name, _, at in named_tees(scene, route, pipe)]
     return out

@@ -7,7 +7,6 @@ IfcFlowFitting typed by IfcPipeSegmentType and IfcPipeFittingType, and IfcSystem
 from __future__ import annotations
 
 import math
-from collections import Counter
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Callable, Optional
@@ -18,7 +17,7 @@ from ..errors import InputError
 from ..fileio import write_atomic
 from ..scene import MATERIALS, Scene
 from .model import _ifcopenshell, open_model
-from .pieces import BEND_RADIUS, MIN_BEND_RADIUS, Piece, element_guid, pipe_pieces
+from .pieces import BEND_RADIUS, MIN_BEND_RADIUS, Piece, element_guid, named_paths, named_tees
 
 _SYSTEM_TYPE = {"drainage": "DRAINAGE", "water": "DOMESTICCOLDWATER", "heating": "HEATING", "gas": "GAS",
                 "sprinkler": "FIREPROTECTION", "cable": "ELECTRICAL", "other": "USERDEFINED"}
@@ -572,10 +571,8 @@ def _pipe_elements(w: "_Writer", scene: Scene, r, pipe, bend_radius: float, out:
     if r.branches:
         _network_pieces(w, scene, r, pipe, bend_radius, members, ports_all, out)
     else:
-        prev, counts = None, Counter()
-        for p in pipe_pieces(r.points, pipe.diameter, bend_radius):
-            counts[p.kind] += 1
-            name = f"{pipe.id} {p.kind} {counts[p.kind]}"
+        prev = None
+        for name, p in named_paths(scene, r, pipe, bend_radius)[0][2]:
             el, ports = w.piece(p, name, pipe.diameter, pipe.system, element_guid(scene, r, name))
             if prev is not None:
                 w.connect(prev, ports)
@@ -598,19 +595,13 @@ def _network_pieces(w: _Writer, scene: Scene, r, pipe, bend_radius: float, membe
     """A network's pieces: each key path of its tree (network.key_paths) as segments and elbows in flow order,
     a junction fitting at each tee, ports connected along the flow (a drainage network's towards its
     outlet, its tree's root)."""
-    from ..network import tee_cells
-    from .pieces import route_paths
-
-    tees = {c: n for n, c in enumerate(dict.fromkeys(tee_cells([(b.to, b.cells) for b in r.branches])))}
+    tees = named_tees(scene, r, pipe)
     drain = pipe.system == "drainage"
     # Per tee: the pieces' ports that meet it, (port, flows into the tee?).
-    meet: dict[tuple, list] = {c: [] for c in tees}
-    counts: Counter = Counter()
-    for a, b, pts in route_paths(scene, r, pipe):
+    meet: dict[tuple, list] = {c: [] for _, c, _ in tees}
+    for a, b, named in named_paths(scene, r, pipe, bend_radius):
         prev, first = None, None
-        for p in pipe_pieces(pts, pipe.diameter, bend_radius):
-            counts[p.kind] += 1
-            name = f"{pipe.id} {p.kind} {counts[p.kind]}"
+        for name, p in named:
             el, pp = w.piece(p, name, pipe.diameter, pipe.system, element_guid(scene, r, name))
             if prev is not None:
                 w.connect(prev, pp)
@@ -626,11 +617,9 @@ def _network_pieces(w: _Writer, scene: Scene, r, pipe, bend_radius: float, membe
             meet[up].append((first[0], False))
         if down in meet:
             meet[down].append((prev[1], True))
-    for cell, n in tees.items():
+    for name, cell, at in tees:
         ins = [p for p, into in meet[cell] if into]
         outs = [p for p, into in meet[cell] if not into]
-        at = (np.asarray(cell, dtype=np.float64) + 0.5) * scene.cell
-        name = f"{pipe.id} tee {n + 1}"
         el, tp = w.tee(at, name, pipe.diameter, pipe.system, len(ins), element_guid(scene, r, name))
         for port, mine in zip(ins, tp[:len(ins)]):
             w.link(port, mine)
