@@ -123,7 +123,8 @@ def bench_training(steps: int) -> dict:
 
     def make(cfg, rank: int):
         def f():
-            env = PipeRoutingEnv(reward=cfg.scaled_reward(), drop=cfg.drop, rooms=cfg.rooms)
+            env = PipeRoutingEnv(reward=cfg.scaled_reward(), drop=cfg.drop, rooms=cfg.rooms,
+                                 guide_block=cfg.guide_block)
             env.reset(seed=cfg.seed * 1000 + rank)
             return env
         return f

@@ -91,7 +91,7 @@ def last_ppo_policy(ckpt: Path):
     sd = dict(stored)
     for name, src in meta["aliases"].items():
         sd[name] = stored[src]
-    return NumpyPolicy.from_state_dict(sd, cfg.preset, tuple(cfg.drop))
+    return NumpyPolicy.from_state_dict(sd, cfg.preset, tuple(cfg.drop), cfg.guide_block)
 
 
 def main() -> None:

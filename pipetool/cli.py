@@ -487,10 +487,10 @@ def train(
     elbow_reward: Optional[float] = typer.Option(None, "--elbow-reward", help="Override the elbow reward "
                                                  "(the paper's variant: -20)."),
     drop: List[str] = typer.Option([], "--drop", help="Leave out an observation group (repeatable), e.g. angle."),
-    rooms: str = typer.Option(TrainConfig.rooms, "--rooms", help="What training samples: wide (3-30 m rooms with "
-                              "clutter, thick pipes and drainage, small first; the shipped models'), world (wide, "
-                              "and lattices, storeys joined by shafts, sparse supports, ends in free space) or "
-                              "paper (the paper's offices)."),
+    rooms: str = typer.Option(TrainConfig.rooms, "--rooms", help="What training samples: world (the wide rooms, "
+                              "and lattices, storeys joined by shafts, sparse supports, ends in free space; the "
+                              "shipped models'), wide (3-30 m rooms with clutter, thick pipes and drainage, small "
+                              "first) or paper (the paper's offices)."),
     eval_every: int = typer.Option(TrainConfig.eval_every, "--eval-every", min=1, help="PPO steps between evaluations."),
     eval_rooms: int = typer.Option(TrainConfig.eval_rooms, "--eval-rooms", min=1,
                                    help="Fixed evaluation rooms, never trained on."),

@@ -1,5 +1,6 @@
 """Route every pipe of a scene: in the coordination order, each routed pipe an obstacle for the next; then,
-for the exact methods, negotiation when that order leaves pipes out, and rip-up for cost.
+when that order leaves pipes out, negotiation (the exact methods) or repair by rip-up (the learned router),
+and rip-up for cost.
 
 A pipe is fixed to structure, not to other pipes, so its installation distances count the scene's supports
 only. Each pipe's cost is then a function of its own route, and the layout's total cost does
@@ -160,7 +161,7 @@ def route_scene(scene: Scene, solver: Solver, weights: Weights, scene_path: str,
         prep.fix(fixed_cells(prep, [(index[i], r) for i, r in kept.items()]))
     seq = routing_order(scene.pipes) if order is None else [int(n) for n in order]
     seq = [n for n in seq if scene.pipes[n].id not in kept]
-    coordinate = negotiation and solver.exact and len(seq) > 1
+    coordinate = negotiation and len(seq) > 1  # the learned router too: repair and rip-up need no bound
     spent = {n: 0.0 for n in seq}
     paths: dict[int, Optional[np.ndarray]] = {n: None for n in seq}
     reasons: dict[int, str] = {}
@@ -179,7 +180,7 @@ def route_scene(scene: Scene, solver: Solver, weights: Weights, scene_path: str,
     placed: list[tuple[np.ndarray, Footprint]] = []
     by_order = []
     bounds: dict[int, int] = {n: r.lower_bound for n, r in solo.items() if getattr(r, "lower_bound", None) is not None}
-    ahead = _Ahead(prep, solver, weights) if coordinate else None
+    ahead = _Ahead(prep, solver, weights) if coordinate and solver.exact else None
     laid_by: dict[int, tuple[str, Optional[str]]] = {}
     try:
         _in_order(prep, seq, solver, weights, solo, reasons, by_order, placed, paths, spent, ahead, bounds, laid_by,
@@ -188,7 +189,9 @@ def route_scene(scene: Scene, solver: Solver, weights: Weights, scene_path: str,
         if ahead is not None:
             ahead.close()
     iterations = None
-    if coordinate and by_order:
+    if coordinate and by_order and not solver.exact:
+        _repair(prep, seq, by_order, paths, reasons, solo, weights, solver, spent, laid_by, tell)
+    elif coordinate and by_order:
         iterations, paths, failed = negotiate(prep, seq, [n for n in seq if n not in reasons or n in by_order],
                                               paths, weights, solver, spent, tell=tell)
         for n in by_order:
@@ -206,7 +209,7 @@ def route_scene(scene: Scene, solver: Solver, weights: Weights, scene_path: str,
         if c is None:
             routes.append(Route(pipe=pipe.id, status="failed", reason=reasons.get(n, "not routed")))
             continue
-        lone = solo.get(n)
+        lone = solo.get(n) if solver.exact else None  # the learned router's lone route bounds nothing
         by, why = laid_by.get(n, (solver.name, None))
         if is_tree(c):
             routes.append(_network_route(prep, n, c, weights, spent[n], unit, lone, bounds.get(n),
@@ -357,6 +360,10 @@ def _in_order(prep: SceneProblems, seq, solver: Solver, weights: Weights, solo, 
             res = _without_reserve(prep, n, placed, solver, weights, spent)
         if res.cells is None and res.reason:
             reasons[n] = res.reason  # the solver knows why (the learned router: trapped, or its step limit)
+            if not solver.exact and placed and lone is not None and lone.cells is not None:
+                by_order.append(n)  # it reached its end alone: the pipes before it are in its way
+                reasons[n] += (f" among the {len(placed)} pipe(s) routed before it (alone it reaches its end; "
+                               f"repair by rip-up found no way)")
             continue
         if res.cells is None:
             reason = _no_route(prep, n)
@@ -550,6 +557,67 @@ def _ripup(prep: SceneProblems, seq, paths, solo, weights: Weights, solver: Solv
                     break  # the excesses have changed: sort again
         if not changed:
             return
+
+
+#: Repair (the learned router) tries at most this many rip-ups, a deterministic budget.
+MAX_REPAIRS = 20
+
+
+def _repair(prep: SceneProblems, seq, pending, paths, reasons, solo, weights: Weights, solver: Solver, spent,
+            laid_by: dict, tell=lambda *a: None) -> None:
+    """Repair by rip-up, in place, for a solver that is not exact (the learned router: it sees no soft costs,
+    so negotiation cannot guide it). Each pending pipe (one that reached its end alone but not among the pipes
+    before it), in routing order: routed among the pipes as they are now, if it can be; else it takes its lone
+    route, the pipes that route meets are lifted and routed again in order around everything else, and the
+    change is kept when every one of them finds a route, so the pipes laid only grow. At most MAX_REPAIRS
+    rip-ups, skipping a pipe whose lone route meets more than MAX_BLOCKERS pipes. Every route stays the
+    solver's own."""
+    tries = 0
+    for q in [n for n in seq if n in pending]:
+        placed = [(prep.held(o, paths[o]), prep.fps[o]) for o in seq if o != q and paths[o] is not None]
+        usable = usable_cells(prep.blocked(q, placed), prep.ports, q)
+        if all(usable[port.ijk] for port in prep.ports[q]):
+            res = _find(prep, q, usable, weights, solver)
+            spent[q] += res.time_s
+            if res.cells is not None:
+                paths[q] = res.cells
+                reasons.pop(q, None)
+                if getattr(res, "router", None):
+                    laid_by[q] = (res.router, res.note)
+                tell("repair", tries, MAX_REPAIRS, q, res)
+                continue
+        target = solo[q].cells
+        if tries >= MAX_REPAIRS or not prep.hard[q][tuple(np.asarray(target).T)].all():
+            continue  # out of budget, or its lone route meets a kept route (route --keep), which stays
+        blockers = [m for m in seq if m != q and paths[m] is not None and
+                    meets(prep.held(q, target), prep.fps[q], prep.held(m, paths[m]), prep.fps[m])]
+        if not blockers or len(blockers) > MAX_BLOCKERS:
+            continue
+        tries += 1
+        trial = dict(paths)
+        trial[q] = target
+        for m in blockers:
+            trial[m] = None
+        found: dict[int, object] = {}
+        for m in blockers:
+            placed = [(prep.held(o, trial[o]), prep.fps[o]) for o in seq if o != m and trial[o] is not None]
+            usable = usable_cells(prep.blocked(m, placed), prep.ports, m)
+            if not all(usable[port.ijk] for port in prep.ports[m]):
+                break
+            res = _find(prep, m, usable, weights, solver)
+            spent[m] += res.time_s
+            if res.cells is None:
+                break
+            trial[m], found[m] = res.cells, res
+        else:
+            paths.update(trial)
+            reasons.pop(q, None)
+            laid_by.pop(q, None)
+            for m, res in found.items():
+                laid_by.pop(m, None)
+                if getattr(res, "router", None):
+                    laid_by[m] = (res.router, res.note)
+        tell("repair", tries, MAX_REPAIRS, q, None)
 
 
 def negotiate(prep: SceneProblems, seq, pending, paths, weights: Weights, solver: Solver, spent,

@@ -15,7 +15,8 @@ from pipetool.grid import MAX_INSTALL, STEP, free_runs, support_runs
 from pipetool.objective import PRESETS, int_route_cost, integer_weights, route_problems
 from pipetool.problem import SceneProblems
 from pipetool.rl.env import RoutingTask
-from pipetool.rl.features import (GUIDE_BLOCK, _segment_free, free_run_at, guide_field, guide_shape, obs_size,
+from pipetool.rl.features import (GUIDE_BLOCK, GUIDE_BLOCK_OLD, _segment_free, free_run_at, guide_field,
+                                  guide_shape, obs_size,
                                   support_run_at)
 from pipetool.rl.modelfile import load_policy
 from pipetool.rl.policy import NumpyPolicy, beam_route, greedy_route
@@ -64,10 +65,9 @@ def test_segment_test_is_any_obstacle_on_the_segment(g, data):
     assert _segment_free(blocked, axis, a0, a1, u, v) == (not any(line))
 
 
-def _block_bfs(usable, end):
+def _block_bfs(usable, end, k):
     """Breadth-first block steps from the end's block over open blocks, written from the definition."""
-    k = GUIDE_BLOCK
-    shape = guide_shape(usable.shape)
+    shape = guide_shape(usable.shape, k)
     open_ = np.zeros(shape, bool)
     for b in np.ndindex(*shape):
         open_[b] = usable[b[0] * k:(b[0] + 1) * k, b[1] * k:(b[1] + 1) * k, b[2] * k:(b[2] + 1) * k].all()
@@ -95,23 +95,25 @@ def test_guide_is_block_breadth_first_search(g, data):
     usable = ~blocked
     s = tuple(data.draw(st.integers(0, n - 1)) for n in shape)
     e = tuple(data.draw(st.integers(0, n - 1)) for n in shape)
-    gs = guide_shape(shape)
+    k = data.draw(st.sampled_from([GUIDE_BLOCK, GUIDE_BLOCK_OLD]))  # cells (today's models) or 2-cell blocks
+    gs = guide_shape(shape, k)
     D = np.zeros(gs, np.int32)
     state = np.zeros(gs, np.int8)
-    guide_field(usable, *s, *e, GUIDE_BLOCK, 1e9, D, state, np.empty(D.size, np.int64))
-    assert np.array_equal(D, _block_bfs(usable, e))
+    guide_field(usable, *s, *e, k, 1e9, D, state, np.empty(D.size, np.int64))
+    assert np.array_equal(D, _block_bfs(usable, e, k))
 
 
-def test_guide_work_grows_with_the_route_not_the_room():
+@pytest.mark.parametrize("k", [GUIDE_BLOCK, GUIDE_BLOCK_OLD])
+def test_guide_work_grows_with_the_route_not_the_room(k):
     """The same ports, 3 m apart, in empty rooms of 30 x 30 and 60 x 60 m: the guide tests the same blocks."""
     touched = []
     for side in (300, 600):
         usable = np.ones((side, side, 40), bool)
-        gs = guide_shape(usable.shape)
+        gs = guide_shape(usable.shape, k)
         D = np.zeros(gs, np.int32)
         state = np.zeros(gs, np.int8)
-        start = guide_field(usable, 10, 10, 20, 40, 10, 20, GUIDE_BLOCK, 1.5, D, state, np.empty(D.size, np.int64))
-        assert start == 16  # 15 block steps from the end's block
+        start = guide_field(usable, 10, 10, 20, 40, 10, 20, k, 1.5, D, state, np.empty(D.size, np.int64))
+        assert start == 30 // k + 1  # 30 cells, 30 // k block steps from the end's block
         touched.append(np.count_nonzero(state))
     assert touched[0] == touched[1] > 0
 
@@ -259,3 +261,19 @@ def test_a_layout_with_an_unknown_router_is_refused(cli, write_yaml, tmp_path):
     bad.write_text(yaml.safe_dump(doc))
     r = cli("score", bad)
     assert r.exit_code == 1 and "routes.0.router" in r.output.replace("[", ".").replace("]", ""), r.output
+
+
+def test_the_kernels_mlp_gives_the_policys_logits_four_routes_at_a_time_and_the_rest():
+    from pipetool.rl.policy import _mlp
+
+    policy = load_policy(SHIPPED_MODELS / "drl-length+elbow.zip")
+    Ws, bs, Wh, bh = policy.kernel_weights()
+    rng = np.random.default_rng(0)
+    for nb in (1, 4, 7, 16):  # four at a time, and the routes left over
+        x = rng.uniform(-1, 1, (16, Ws[0].shape[1])).astype(np.float32)
+        out = np.zeros((16, 6), np.float32)
+        h1, h2 = np.zeros((16, 256), np.float32), np.zeros((16, 256), np.float32)
+        _mlp(Ws, bs, Wh, bh, x, nb, out, h1, h2)
+        want = np.array([policy.logits(v) for v in x[:nb]])
+        assert np.allclose(out[:nb], want, rtol=1e-4, atol=1e-4)
+        assert not out[nb:].any()

@@ -147,6 +147,38 @@ def test_negotiation_resolves_a_failure_caused_by_order(cli, write_yaml, tmp_pat
     assert cli("score", out).exit_code == 0
 
 
+class _NotExact:
+    """A router that is not exact, as the learned router is not (route_scene then repairs by rip-up instead of
+    negotiating): A*'s routes, each failure with a reason, as the learned router gives one."""
+
+    name, exact = "stand-in", False
+
+    def solve(self, problem, weights, **kw):
+        from dataclasses import replace
+
+        from pipetool.solvers.exact import AStar
+
+        res = AStar().solve(problem, weights)
+        return res if res.cells is not None else replace(res, reason="did not reach the end")
+
+
+def test_repair_by_ripup_resolves_a_failure_caused_by_order_for_a_router_that_is_not_exact():
+    scene = scene_from_dict(ORDER_ROOM)
+    w = PRESETS["length+elbow+install"]
+    in_order = route_scene(scene, _NotExact(), w, "order.yaml", negotiation=False)
+    assert [(x.pipe, x.status) for x in in_order.routes] == [("b", "routed"), ("a", "failed")]
+    # a reaches its end alone; repair gives it that route and lays b again around it, over the top.
+    lay = route_scene(scene, _NotExact(), w, "order.yaml")
+    assert [x.status for x in lay.routes] == ["routed", "routed"], [x.reason for x in lay.routes]
+    assert lay.iterations is None and all(x.lone_cost is None for x in lay.routes)
+    cells = {x.pipe: x.cells for x in lay.routes}
+    assert cells["b"][:, 2].max() == 1 and not in_order.routes[0].cells[:, 2].any()
+    assert not {tuple(c) for c in cells["a"]} & {tuple(c) for c in cells["b"]}
+    from pipetool.scoring import score_routes
+
+    assert [s.status for s in score_routes(scene, lay)] == ["routed", "routed"]
+
+
 def test_generated_multi_pipe_rooms_have_no_clashes():
     from pipetool.generate import GenConfig, generate_room
     from pipetool.scoring import score_routes

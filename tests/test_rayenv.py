@@ -20,11 +20,12 @@ STEPS = 240  # with seed(7) and this rng, an env hits its step limit (224 moves)
 
 def factories(n: int = N_ENVS) -> list:
     """Env factories as pipetool.rl.train builds them (make(rank))."""
-    cfg = TrainConfig()
+    cfg = TrainConfig(rooms="wide")  # small rooms first: episodes end, some at the step limit, within STEPS
 
     def make(rank: int):
         def f():
-            env = PipeRoutingEnv(reward=cfg.scaled_reward(), drop=cfg.drop, rooms=cfg.rooms)
+            env = PipeRoutingEnv(reward=cfg.scaled_reward(), drop=cfg.drop, rooms=cfg.rooms,
+                                 guide_block=cfg.guide_block)
             env.reset(seed=cfg.seed * 1000 + rank)
             return env
         return f
@@ -131,8 +132,8 @@ def test_attr_and_method_round_trip(shared_venv):
     assert len(masks) == 1 and masks[0].dtype == bool and masks[0].shape == (6,)
     obs, info = ray_venv.env_method("reset", seed=3, indices=1)[0]  # goes to the actor, not the mask cache
     assert obs.shape == ray_venv.observation_space.shape and info == {}
-    cfg = TrainConfig()
-    local = PipeRoutingEnv(reward=cfg.scaled_reward(), drop=cfg.drop, rooms=cfg.rooms)
+    cfg = TrainConfig(rooms="wide")  # small rooms first: episodes end, some at the step limit, within STEPS
+    local = PipeRoutingEnv(reward=cfg.scaled_reward(), drop=cfg.drop, rooms=cfg.rooms, guide_block=cfg.guide_block)
     local.reset(seed=3)
     np.testing.assert_array_equal(ray_venv.env_method("action_masks", indices=1)[0], local.action_masks())
     assert ray_venv.env_is_wrapped(TimeLimit) == [False, False, False]

@@ -425,6 +425,27 @@ def _meta_edit(**over):
     return change
 
 
+def _config_edit(**over):
+    def change(entries):
+        meta = yaml.safe_load(entries["pipetool-model.yaml"])
+        meta["config"].update(over)
+        for k in [k for k, v in over.items() if v is None]:
+            del meta["config"][k]
+        entries["pipetool-model.yaml"] = yaml.safe_dump(meta).encode()
+    return change
+
+
+def test_a_model_records_its_guide_block_and_one_without_is_from_before_issue_29(tiny_model, tmp_path):
+    from pipetool.rl.features import GUIDE_BLOCK, GUIDE_BLOCK_OLD
+    from pipetool.rl.modelfile import load_policy, read_model_metadata
+
+    assert read_model_metadata(tiny_model[0])["config"]["guide_block"] == GUIDE_BLOCK == 1
+    assert load_policy(tiny_model[0]).guide_block == GUIDE_BLOCK
+    old = tmp_path / "old.zip"
+    old.write_bytes(_tiny_model_bytes(tiny_model[0], _config_edit(guide_block=None)))
+    assert load_policy(old).guide_block == GUIDE_BLOCK_OLD == 2
+
+
 MALFORMED = {
     "object array": (lambda e, m: e.__setitem__("head.bias.npy", _npy(np.array([_Payload(m)] * 6, dtype=object), True)),
                      "entry `head.bias.npy` holds Python objects or records (object); pipetool reads only plain "
@@ -445,6 +466,8 @@ MALFORMED = {
     "observation size": (lambda e, m: _meta_edit(observation_size=78)(e),
                          "model expects 78 observation features, this pipetool computes 112 (drop=[]): retrain it "
                          "with `pipetool train`"),
+    "guide block": (lambda e, m: _config_edit(guide_block=0)(e),
+                    "pipetool-model.yaml: config.guide_block: 0 is not a whole number from 1 to 4"),
     "extra entry": (lambda e, m: e.__setitem__("notes.txt", b"hi"),
                     "unexpected entry `notes.txt`; expected a model (pipetool/model-2 zip: pipetool-model.yaml and "
                     ".npy arrays)"),

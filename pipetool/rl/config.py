@@ -74,6 +74,9 @@ class TrainConfig:
     trains on the preset's weights with w_elbow = -elbow_reward / REWARD_SCALE; None keeps the preset's."""
     drop: tuple[str, ...] = ()
     """Observation groups left out (the paper's ablation drops 'angle')."""
+    guide_block: int = 1
+    """The guide's block side on grids that are not large (features.GUIDE_BLOCK: 1, exact steps to the end;
+    models from before issue 29 were trained with 2)."""
     eval_every: int = 25_000
     """PPO steps between evaluations."""
     eval_rooms: int = 50
@@ -87,11 +90,11 @@ class TrainConfig:
     reward_scale: float = 0.01
     """PPO sees the paper's rewards times this, so that returns are near 1 for the critic (the optimal policy
     does not change)."""
-    rooms: str = "wide"
-    """What training samples: `wide` (rl.rooms.training_room: 3-30 m rooms, clutter, thick pipes, drainage,
-    small rooms first; the shipped models'), `world` (rl.worlds.world_room: the wide rooms and lattices, storeys
-    joined by shafts, sparse supports and ends in free space) or `paper` (generate_room's paper-like offices, as
-    models before it were trained)."""
+    rooms: str = "world"
+    """What training samples: `world` (rl.worlds.world_room: the wide rooms and lattices, storeys joined by
+    shafts, sparse supports and ends in free space; the shipped models' since issue 29), `wide`
+    (rl.rooms.training_room: 3-30 m rooms, clutter, thick pipes, drainage, small rooms first) or `paper`
+    (generate_room's paper-like offices, as models before issue 21 were trained)."""
     critic_warmup_rooms: int = 100
     """Before PPO, fit the value head (trunk frozen) to the warm-started policy's returns on these rooms."""
 

@@ -22,9 +22,10 @@ ENV_ID = "pipetool/PipeRouting-v0"
 _BIT = np.uint64(1)
 
 
-def guide_for(problem: PipeProblem) -> tuple[np.ndarray, int]:
-    """features.guide_field for the problem's usable cells and ports: (block grid int32, block side)."""
-    k = guide_block(problem.usable.shape)
+def guide_for(problem: PipeProblem, small: int = GUIDE_BLOCK) -> tuple[np.ndarray, int]:
+    """features.guide_field for the problem's usable cells and ports: (block grid int32, block side); small:
+    the block side on grids that are not large (features.guide_block)."""
+    k = guide_block(problem.usable.shape, small)
     shape = guide_shape(problem.usable.shape, k)
     D = np.zeros(shape, dtype=np.int32)
     state = np.zeros(shape, dtype=np.int8)
@@ -41,7 +42,7 @@ class RoutingTask:
     cost nothing until touched): the pipe's own cells. The installation distances are the problem's (the objective's d, to the structure); the distance features see
     the problem's `blocked` grid, placed pipes included."""
 
-    def __init__(self, problem: PipeProblem, drop: Sequence[str] = ()):
+    def __init__(self, problem: PipeProblem, drop: Sequence[str] = (), guide_block: int = GUIDE_BLOCK):
         self.problem = problem
         self.no_up = problem.no_up  # drainage: never along +z
         self.max_run = problem.max_run  # drainage with a minimum slope: horizontal moves between two moves down
@@ -53,7 +54,7 @@ class RoutingTask:
         self.closed = np.zeros(problem.usable.shape, dtype=np.uint64)  # a bit per route (rl.policy.beam_route)
         self.start, self.end = problem.start, problem.end
         self.groups = group_mask(tuple(drop))
-        self.guide, self.guide_block = (guide_for(problem) if "guide" not in drop else
+        self.guide, self.guide_block = (guide_for(problem, guide_block) if "guide" not in drop else
                                         (np.zeros((1, 1, 1), dtype=np.int32), GUIDE_BLOCK))
         self.table = elbow_table()
         self.obs = np.zeros(obs_size(tuple(drop)), dtype=np.float32)
@@ -105,9 +106,10 @@ class RoutingTask:
         return turn, dist1 - dist0, reached
 
     @classmethod
-    def for_pipe(cls, scene: Scene, index: int, drop: Sequence[str] = ()) -> "RoutingTask":
+    def for_pipe(cls, scene: Scene, index: int, drop: Sequence[str] = (),
+                 guide_block: int = GUIDE_BLOCK) -> "RoutingTask":
         """The task of pipe `index` of a scene, alone (the other pipes' ports reserved)."""
-        return cls(SceneProblems(scene).problem(index), drop)
+        return cls(SceneProblems(scene).problem(index), drop, guide_block)
 
 
 class PipeRoutingEnv(gym.Env):
@@ -142,8 +144,9 @@ class PipeRoutingEnv(gym.Env):
 
     def __init__(self, preset: str = "length+elbow+install", reward: Optional[Reward] = None,
                  scenes: Optional[Sequence[str]] = None, gen: GenConfig = GenConfig(), drop: Sequence[str] = (),
-                 max_steps: Optional[int] = None, rooms: str = "paper"):
+                 max_steps: Optional[int] = None, rooms: str = "paper", guide_block: int = GUIDE_BLOCK):
         super().__init__()
+        self.guide_block = guide_block
         self.rooms = rooms
         self.reward_cfg = reward or Reward(PRESETS[preset])
         self.scenes = list(scenes) if scenes else None
@@ -171,7 +174,7 @@ class PipeRoutingEnv(gym.Env):
             self.task.reset()
         else:
             self.scene, index = self._draw()
-            self.task = RoutingTask.for_pipe(self.scene, index, self.drop)
+            self.task = RoutingTask.for_pipe(self.scene, index, self.drop, self.guide_block)
         s, e = self.task.start.ijk, self.task.end.ijk
         manhattan = sum(abs(a - b) for a, b in zip(s, e))
         self.limit = self.max_steps or 4 * manhattan + 64

@@ -122,9 +122,13 @@ def _segment_free(grid, axis, a0, a1, u, v):
     return True
 
 
-GUIDE_BLOCK = 2
-"""The guide's blocks: GUIDE_BLOCK^3 cells each. A block is open when all its cells are usable, so every
-passage at least 2 x GUIDE_BLOCK - 1 cells wide is open on the block grid."""
+GUIDE_BLOCK = 1
+"""The guide's blocks on grids of up to GUIDE_LARGE_CELLS cells: GUIDE_BLOCK^3 cells each, so 1 is a field of
+exact steps to the end over the pipe's usable cells (a breadth-first search by length, not the objective). A block
+is open when all its cells are usable, so every passage at least 2 x GUIDE_BLOCK - 1 cells wide is open on the
+block grid. A model records the block it was trained with (its config's guide_block); models from before
+issue 29 have none and were trained with GUIDE_BLOCK_OLD."""
+GUIDE_BLOCK_OLD = 2
 GUIDE_BLOCK_LARGE, GUIDE_LARGE_CELLS = 4, 4_000_000
 """On grids of more cells than this (a 50 m x 50 m floor has 10 M), blocks of 4 cells a side: an eighth of the
 blocks to search, passages of 7 cells and more."""
@@ -133,9 +137,9 @@ GUIDE_SLACK = 1.5
 (plus 16 blocks): it covers what a route may use, not the room."""
 
 
-def guide_block(shape: tuple[int, int, int]) -> int:
-    """The guide's block side for a grid."""
-    return GUIDE_BLOCK_LARGE if shape[0] * shape[1] * shape[2] > GUIDE_LARGE_CELLS else GUIDE_BLOCK
+def guide_block(shape: tuple[int, int, int], small: int = GUIDE_BLOCK) -> int:
+    """The guide's block side for a grid: `small` (the model's guide_block), or GUIDE_BLOCK_LARGE on large ones."""
+    return GUIDE_BLOCK_LARGE if shape[0] * shape[1] * shape[2] > GUIDE_LARGE_CELLS else small
 
 
 def guide_shape(shape: tuple[int, int, int], k: int = GUIDE_BLOCK) -> tuple[int, int, int]:

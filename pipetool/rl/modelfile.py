@@ -249,7 +249,10 @@ def model_bytes(policy, meta: dict) -> bytes:
         raise ValueError("the policy's input does not match its observation groups")
     meta = {"format": MODEL_FORMAT, **{k: v for k, v in meta.items() if k != "format"},
             "observation_size": int(n_in), "actions": int(policy.head[0].shape[0])}
-    meta["config"] = {**cfg, "preset": policy.preset, "net": widths, "drop": list(policy.drop)}
+    if int(cfg.get("guide_block", policy.guide_block)) != policy.guide_block:
+        raise ValueError("the metadata's config does not describe the policy")
+    meta["config"] = {**cfg, "preset": policy.preset, "net": widths, "drop": list(policy.drop),
+                      "guide_block": int(policy.guide_block)}
     arrays = {k: np.asarray(v, dtype=np.float32) for k, v in policy_arrays(policy).items()}
     return zip_bytes(MODEL_META, meta, arrays)
 
@@ -261,10 +264,11 @@ def write_model(path, policy, meta: dict) -> None:
     write_atomic(path, model_bytes(policy, meta))
 
 
-def _config_fields(path: str, meta: dict, where: str) -> tuple[str, tuple[int, ...], tuple[str, ...]]:
-    """preset, net and drop from metadata's config, checked."""
+def _config_fields(path: str, meta: dict, where: str) -> tuple[str, tuple[int, ...], tuple[str, ...], int]:
+    """preset, net, drop and guide_block from metadata's config, checked (a model without guide_block is from
+    before issue 29: features.GUIDE_BLOCK_OLD)."""
     from ..objective import PRESETS
-    from .features import GROUPS
+    from .features import GROUPS, GUIDE_BLOCK_LARGE, GUIDE_BLOCK_OLD
 
     cfg = meta.get("config")
     if not isinstance(cfg, dict):
@@ -278,7 +282,11 @@ def _config_fields(path: str, meta: dict, where: str) -> tuple[str, tuple[int, .
     if not (isinstance(drop, list) and all(isinstance(g, str) and g in GROUPS for g in drop)):
         raise InputError(path, f"{where}: config.drop: {drop!r} is not a list of observation groups "
                                f"({', '.join(GROUPS)})")
-    return preset, tuple(net), tuple(drop)
+    block = cfg.get("guide_block", GUIDE_BLOCK_OLD)
+    if not (isinstance(block, int) and not isinstance(block, bool) and 1 <= block <= GUIDE_BLOCK_LARGE):
+        raise InputError(path, f"{where}: config.guide_block: {block!r} is not a whole number from 1 to "
+                               f"{GUIDE_BLOCK_LARGE}")
+    return preset, tuple(net), tuple(drop), block
 
 
 def write_metadata_copy(path, meta: dict) -> None:
@@ -296,7 +304,7 @@ def read_model(path):
 
     with Archive(path, "model", MODEL_META, MODEL_FORMAT, MAX_MODEL_BYTES, _MODEL_HINT) as ar:
         meta, p = ar.meta, ar.path
-        preset, net, drop = _config_fields(p, meta, MODEL_META)
+        preset, net, drop, block = _config_fields(p, meta, MODEL_META)
         n_in, n_act = meta.get("observation_size"), meta.get("actions")
         if not isinstance(n_in, int) or isinstance(n_in, bool):
             raise InputError(p, f"{MODEL_META}: observation_size: {n_in!r} is not a whole number")
@@ -322,7 +330,7 @@ def read_model(path):
         for name, a in zip(want, [x for pair in (*layers, head) for x in pair]):
             if not np.isfinite(a).all():
                 raise InputError(p, f"entry `{name}` holds NaN or infinite weights{_MODEL_HINT}")
-        return meta, NumpyPolicy(tuple(layers), head, preset, drop)
+        return meta, NumpyPolicy(tuple(layers), head, preset, drop, block)
 
 
 def read_model_metadata(path) -> dict:
@@ -385,4 +393,4 @@ def _warm_kernels(policy: NumpyPolicy) -> None:
 
     usable = np.ones((3, 1, 1), dtype=bool)
     beam_route(policy, RoutingTask(PipeProblem.on_grid(usable, Port((0, 0, 0), 0), Port((2, 0, 0), 0)),
-                                   policy.drop), (1, 0, 0), 1, 1)
+                                   policy.drop, policy.guide_block), (1, 0, 0), 1, 1)

@@ -12,7 +12,7 @@ import numpy as np
 from ..jit import numba
 from ..scene import FREE
 from .config import DEFAULT_BEAM, DEFAULT_TOPK
-from .features import STEPS, observe_batch
+from .features import GUIDE_BLOCK, STEPS, observe_batch
 
 
 @dataclass(frozen=True)
@@ -23,6 +23,8 @@ class NumpyPolicy:
     head: tuple[np.ndarray, np.ndarray]
     preset: str
     drop: tuple[str, ...]
+    guide_block: int = GUIDE_BLOCK
+    """The guide's block side it was trained with (features.GUIDE_BLOCK; models from before issue 29: 2)."""
 
     def logits(self, obs: np.ndarray) -> np.ndarray:
         x = obs
@@ -44,7 +46,8 @@ class NumpyPolicy:
         return int(np.argmax(np.where(mask, self.logits(obs), -np.inf)))
 
     @classmethod
-    def from_state_dict(cls, sd: dict, preset: str, drop: tuple[str, ...]) -> "NumpyPolicy":
+    def from_state_dict(cls, sd: dict, preset: str, drop: tuple[str, ...],
+                        guide_block: int = GUIDE_BLOCK) -> "NumpyPolicy":
         """From a MaskablePPO policy's state dict (name -> array): the shared extractor's Linear layers, then
         the action head; the value head is left out."""
         sd = {k: np.asarray(v, dtype=np.float32) for k, v in sd.items()}
@@ -52,13 +55,13 @@ class NumpyPolicy:
         while f"features_extractor.net.{i}.weight" in sd:
             layers.append((sd[f"features_extractor.net.{i}.weight"], sd[f"features_extractor.net.{i}.bias"]))
             i += 2  # Linear, ReLU, Linear, ReLU, ...
-        return cls(tuple(layers), (sd["action_net.weight"], sd["action_net.bias"]), preset, tuple(drop))
+        return cls(tuple(layers), (sd["action_net.weight"], sd["action_net.bias"]), preset, tuple(drop), guide_block)
 
     @classmethod
-    def from_sb3(cls, model, preset: str, drop: tuple[str, ...]) -> "NumpyPolicy":
+    def from_sb3(cls, model, preset: str, drop: tuple[str, ...], guide_block: int = GUIDE_BLOCK) -> "NumpyPolicy":
         """From a live MaskablePPO model (training); the arrays are copies."""
         sd = {k: v.detach().cpu().numpy().astype(np.float32) for k, v in model.policy.state_dict().items()}
-        return cls.from_state_dict(sd, preset, drop)
+        return cls.from_state_dict(sd, preset, drop, guide_block)
 
 
 def sidecar_path(model_path: Path) -> Path:
@@ -253,7 +256,8 @@ def _select(k, width, c_beam, c_move, c_cell, c_g, c_f, c_logp, ei, ej, ek, best
 @numba.njit(cache=True, fastmath=True)
 def _mlp(Ws, bs, Wh, bh, x, nb, out, h1, h2):
     """out[:nb] = the policy's logits for x[:nb] (Linear + ReLU layers Ws, bs, then the head): plain loops,
-    so that a step of a few routes never waits on BLAS threads."""
+    so that a step of a few routes never waits on BLAS threads, four routes at a time through each row of a
+    layer's weights (each row read once for the four: half the time of one route at a time)."""
     n_in = x.shape[1]
     for b in range(nb):
         for i in range(n_in):
@@ -263,7 +267,22 @@ def _mlp(Ws, bs, Wh, bh, x, nb, out, h1, h2):
         W = Ws[L]
         bias = bs[L]
         m = W.shape[0]
-        for b in range(nb):
+        b = 0
+        while b + 4 <= nb:
+            for o in range(m):
+                a0 = a1 = a2 = a3 = bias[o]
+                for i in range(width):
+                    w = W[o, i]
+                    a0 += w * h1[b, i]
+                    a1 += w * h1[b + 1, i]
+                    a2 += w * h1[b + 2, i]
+                    a3 += w * h1[b + 3, i]
+                h2[b, o] = a0 if a0 > 0.0 else 0.0
+                h2[b + 1, o] = a1 if a1 > 0.0 else 0.0
+                h2[b + 2, o] = a2 if a2 > 0.0 else 0.0
+                h2[b + 3, o] = a3 if a3 > 0.0 else 0.0
+            b += 4
+        for b in range(b, nb):
             for o in range(m):
                 acc = bias[o]
                 for i in range(width):

@@ -91,7 +91,7 @@ class LearnedSolver:
                                                   "branched networks with --method astar or dijkstra")
             return self._fall_back(problem, weights, res)
         t0 = time.perf_counter()  # setting the task up is part of routing
-        task = RoutingTask(problem, self.policy.drop)
+        task = RoutingTask(problem, self.policy.drop, self.policy.guide_block)
         wl, we, wi, _ = integer_weights(weights)
         t1 = time.perf_counter()
         width, steps = self.beam, 0

@@ -21,7 +21,7 @@ from ..scene import FREE
 from ..solvers.exact import AStar, reverse_cost_field
 from .config import EVAL_SEED, EVAL_WIDE, TrainConfig, train_room
 from .env import PipeRoutingEnv, RoutingTask
-from .features import obs_size
+from .features import GUIDE_BLOCK, GUIDE_BLOCK_OLD, obs_size
 from .modelfile import (CKPT_META, N_ACTIONS, checkpoint_bytes, policy_arrays, read_checkpoint, read_model_metadata,
                         write_metadata_copy, write_model)
 from .policy import NumpyPolicy, greedy_route, sidecar_path
@@ -37,14 +37,14 @@ class EvalSet:
 
     @classmethod
     def build(cls, n: int, preset: str, drop: tuple[str, ...], seed: int = EVAL_SEED, first: int = 1,
-              rooms: str = "paper") -> "EvalSet":
+              rooms: str = "paper", guide_block: int = GUIDE_BLOCK) -> "EvalSet":
         """n rooms: paper rooms generate_room(seed, i), or with rooms "wide" or "world" that kind's training room
         EVAL_WIDE + i."""
         tasks, opt = [], []
         w = PRESETS[preset]
         for i in range(first, first + n):
             scene = generate_room(seed, i) if rooms == "paper" else train_room(rooms, EVAL_WIDE + i)
-            task = RoutingTask.for_pipe(scene, 0, drop)
+            task = RoutingTask.for_pipe(scene, 0, drop, guide_block)
             res = AStar().solve(task.problem, w)
             tasks.append(task)
             opt.append(cost_of(w, res.cells, task.start, task.end, task.d))
@@ -105,7 +105,7 @@ def _collect(args) -> tuple[np.ndarray, np.ndarray, np.ndarray, int, int]:
         # Per room, so the data does not depend on how the rooms are split up (2 processes, or Ray tasks), and
         # apart from the stream that draws the room. (Until issue 16 it was one stream per chunk of rooms.)
         rng = np.random.default_rng(np.random.SeedSequence([int(seed), 1]))
-        task = RoutingTask.for_pipe(train_room(cfg.rooms, int(seed), stage), 0, cfg.drop)
+        task = RoutingTask.for_pipe(train_room(cfg.rooms, int(seed), stage), 0, cfg.drop, cfg.guide_block)
         # The expert's field ignores a minimum slope (its max_run): where the mask forces a move down, the
         # label is the best of what is allowed.
         R = reverse_cost_field(task.problem.usable, task.d, task.end, w, no_up=task.no_up)
@@ -202,10 +202,10 @@ def warm_critic(model, cfg: TrainConfig, rng: np.random.Generator, log: Callable
 
     if not cfg.critic_warmup_rooms:
         return
-    env = PipeRoutingEnv(reward=cfg.scaled_reward(), drop=cfg.drop, rooms=cfg.rooms)
+    env = PipeRoutingEnv(reward=cfg.scaled_reward(), drop=cfg.drop, rooms=cfg.rooms, guide_block=cfg.guide_block)
     env.reset(seed=int(rng.integers(2**31 - 1)))
     policy = model.policy
-    fast = NumpyPolicy.from_sb3(model, cfg.preset, cfg.drop)
+    fast = NumpyPolicy.from_sb3(model, cfg.preset, cfg.drop, cfg.guide_block)
     obs_all, ret_all = [], []
     for _ in range(cfg.critic_warmup_rooms):
         o, _ = env.reset()
@@ -284,10 +284,11 @@ def _config_doc(cfg: TrainConfig) -> dict:
 
 
 def _check_resume_config(cfg: TrainConfig, meta: dict, path: Path) -> None:
-    """A resumed run must share its checkpoint's preset, net and drop (the network's shape and observation) and
+    """A resumed run must share its checkpoint's preset, net, drop and guide_block (the network's shape and
+    observation) and
     its reward (the elbow reward, which --elbow-reward may override); the other settings may change."""
-    want, have = _config_doc(cfg), meta["config"]
-    diff = [f for f in ("preset", "net", "drop") if have.get(f) != want[f]]
+    want, have = _config_doc(cfg), {"guide_block": GUIDE_BLOCK_OLD, **meta["config"]}
+    diff = [f for f in ("preset", "net", "drop", "guide_block") if have.get(f) != want[f]]
     if not diff and config_from_doc(have).reward() != cfg.reward():
         diff.append("elbow_reward")
     if diff:
@@ -328,7 +329,7 @@ class _Resumed:
                 layers = tuple((self.arrays[f"best/layer{i}.weight.npy"], self.arrays[f"best/layer{i}.bias.npy"])
                                for i in range(len(cfg.net)))
                 head = (self.arrays["best/head.weight.npy"], self.arrays["best/head.bias.npy"])
-                self.best = (best, NumpyPolicy(layers, head, cfg.preset, tuple(cfg.drop)))
+                self.best = (best, NumpyPolicy(layers, head, cfg.preset, tuple(cfg.drop), cfg.guide_block))
                 _key(best)
                 n = obs_size(tuple(cfg.drop))
                 for i, ((w, bias), width) in enumerate(zip((*layers, head), (*cfg.net, N_ACTIONS))):
@@ -427,9 +428,10 @@ def _new_model(cfg: TrainConfig, venv):
 
 
 def config_from_doc(doc: dict) -> TrainConfig:
-    """A TrainConfig from the `config` mapping of a model or a checkpoint (unknown keys ignored)."""
+    """A TrainConfig from the `config` mapping of a model or a checkpoint (unknown keys ignored; one without
+    guide_block is from before issue 29, trained with features.GUIDE_BLOCK_OLD)."""
     names = {f.name for f in fields(TrainConfig)}
-    kw = {k: v for k, v in doc.items() if k in names}
+    kw = {"guide_block": GUIDE_BLOCK_OLD, **{k: v for k, v in doc.items() if k in names}}
     kw["net"], kw["drop"] = tuple(kw.get("net", TrainConfig.net)), tuple(kw.get("drop", ()))
     return TrainConfig(**kw)
 
@@ -442,7 +444,8 @@ def load_checkpoint_model(path, cfg: Optional[TrainConfig] = None):
     if cfg is None:
         cfg = config_from_doc(read_checkpoint(path)[0]["config"])
     state = _Resumed(Path(path), cfg)
-    venv = DummyVecEnv([lambda: PipeRoutingEnv(reward=cfg.scaled_reward(), drop=cfg.drop, rooms=cfg.rooms) for _ in range(cfg.n_envs)])
+    venv = DummyVecEnv([lambda: PipeRoutingEnv(reward=cfg.scaled_reward(), drop=cfg.drop, rooms=cfg.rooms,
+                                               guide_block=cfg.guide_block) for _ in range(cfg.n_envs)])
     model = _new_model(cfg, venv)
     state.apply(model)
     return model
@@ -500,7 +503,7 @@ def _train(cfg: TrainConfig, out: Path, resume: Optional[Path], log: Callable[[s
 
     def make(rank: int):
         def f():
-            env = PipeRoutingEnv(reward=reward, drop=cfg.drop, rooms=cfg.rooms)
+            env = PipeRoutingEnv(reward=reward, drop=cfg.drop, rooms=cfg.rooms, guide_block=cfg.guide_block)
             env.reset(seed=cfg.seed * 1000 + rank)
             return env
         return f
@@ -511,7 +514,7 @@ def _train(cfg: TrainConfig, out: Path, resume: Optional[Path], log: Callable[[s
         from .rayenv import RayVecEnv
 
         venv = RayVecEnv([make(i) for i in range(cfg.n_envs)])
-    evalset = EvalSet.build(cfg.eval_rooms, cfg.preset, cfg.drop, rooms=cfg.rooms)
+    evalset = EvalSet.build(cfg.eval_rooms, cfg.preset, cfg.drop, rooms=cfg.rooms, guide_block=cfg.guide_block)
     model = _new_model(cfg, venv)
     rows: list[dict] = []
     best: Optional[tuple[dict, NumpyPolicy]] = None  # the best evaluation so far, and its weights
@@ -548,20 +551,20 @@ def _train(cfg: TrainConfig, out: Path, resume: Optional[Path], log: Callable[[s
             obs, masks, acts, _ = collect(cfg.bc_rooms, cfg, rng, None, 0.0, stage=0.0, ray=ray)
             log(f"warm start: {len(acts):,} A* moves from {cfg.bc_rooms} rooms in {time.perf_counter() - t:.0f} s")
             behaviour_clone(model, (obs, masks, acts), cfg, cfg.bc_epochs, log)
-            record("bc", 0, NumpyPolicy.from_sb3(model, cfg.preset, cfg.drop))
+            record("bc", 0, NumpyPolicy.from_sb3(model, cfg.preset, cfg.drop, cfg.guide_block))
             for k in range(cfg.dagger_rounds):
                 t = time.perf_counter()
-                pol = NumpyPolicy.from_sb3(model, cfg.preset, cfg.drop)
+                pol = NumpyPolicy.from_sb3(model, cfg.preset, cfg.drop, cfg.guide_block)
                 o2, m2, a2, ok = collect(cfg.dagger_rooms, cfg, rng, pol, cfg.dagger_eps,
                                          stage=(k + 1) / cfg.dagger_rounds, ray=ray)
                 obs, masks, acts = np.concatenate([obs, o2]), np.concatenate([masks, m2]), np.concatenate([acts, a2])
                 log(f"dagger round {k + 1}/{cfg.dagger_rounds}: policy reached the end in {ok:.0%} of "
                     f"{cfg.dagger_rooms} rooms, +{len(a2):,} labelled states in {time.perf_counter() - t:.0f} s")
                 behaviour_clone(model, (obs, masks, acts), cfg, cfg.bc_epochs, log)
-                record(f"dagger{k + 1}", 0, NumpyPolicy.from_sb3(model, cfg.preset, cfg.drop))
+                record(f"dagger{k + 1}", 0, NumpyPolicy.from_sb3(model, cfg.preset, cfg.drop, cfg.guide_block))
             warm_critic(model, cfg, rng, log)
         else:
-            record("init", 0, NumpyPolicy.from_sb3(model, cfg.preset, cfg.drop))
+            record("init", 0, NumpyPolicy.from_sb3(model, cfg.preset, cfg.drop, cfg.guide_block))
         save_checkpoint()  # the warm start is minutes of work: resumable from here on
 
     class Hooks(BaseCallback):
@@ -575,7 +578,7 @@ def _train(cfg: TrainConfig, out: Path, resume: Optional[Path], log: Callable[[s
             if progress:
                 progress(n - done_steps, cfg.timesteps)
             if n >= self.next_eval:
-                record("ppo", n, NumpyPolicy.from_sb3(self.model, cfg.preset, cfg.drop))
+                record("ppo", n, NumpyPolicy.from_sb3(self.model, cfg.preset, cfg.drop, cfg.guide_block))
                 self.next_eval += cfg.eval_every
             if self.next_ckpt is not None and n >= self.next_ckpt:
                 save_checkpoint()
@@ -596,7 +599,7 @@ def _train(cfg: TrainConfig, out: Path, resume: Optional[Path], log: Callable[[s
     finally:
         venv.close()  # the actors (Ray) go now, not when this process disconnects
     ppo_s = time.perf_counter() - t_ppo
-    last = record("final", int(model.num_timesteps), NumpyPolicy.from_sb3(model, cfg.preset, cfg.drop))
+    last = record("final", int(model.num_timesteps), NumpyPolicy.from_sb3(model, cfg.preset, cfg.drop, cfg.guide_block))
     save_checkpoint()  # the last state, to resume from
     final, chosen = best
     reached = [r for r in rows if r["success_rate"] >= 0.95]
