@@ -5,9 +5,13 @@ For each family, each of its rooms (100 by default) and each constraint preset: 
 time, then the shipped model's route as `route --method drl` lays it (the default beam) and its greedy
 rollout alone (--beam 1 --topk 1), each timed from the problem to the route (the task's set-up, the guide,
 every observation and policy step). Reported per family, preset and decoder: success, mean / median / max
-cost over the optimum (on the routes that succeed), median time per route, and why routes failed. Then
-10-pipe rooms (storey_pipes on hold-out rooms): the share of pipes the learned router lays in order, every
-layout checked clash-free by `score`'s validator.
+cost over the optimum (on the routes that succeed), median time per route and of it the task's set-up (the
+guide), why routes failed, and, replayed move by move, the share of the routes' moves that are the policy's
+likeliest allowed move (the beam takes the others from the policy's top 3; no move comes from a search) and
+the share that step down the guide's field. Then 10-pipe rooms (storey_pipes on hold-out rooms): the share of
+pipes the learned router lays in order alone and as `route` runs it (in order, then repair by rip-up and
+rip-up for cost), against A* in the same order and as `route` runs it, every layout checked clash-free by
+`score`'s validator.
 
 Writes benchmarks/results/bench_drl.json and renders/drl-holdout.png (success and cost ratio per family and
 preset). One process, one thread for numba and numpy's BLAS; the machine is noisy: medians.
@@ -32,7 +36,10 @@ from pipetool.generate import storey_pipes  # noqa: E402
 from holdout import FAMILIES  # noqa: E402  (benchmarks/holdout.py, beside this script)
 from pipetool.objective import PRESETS  # noqa: E402
 from pipetool.problem import SceneProblems  # noqa: E402
+import numpy as np  # noqa: E402
+from pipetool.grid import STEP  # noqa: E402
 from pipetool.rl.config import DEFAULT_BEAM, DEFAULT_TOPK  # noqa: E402
+from pipetool.rl.env import RoutingTask  # noqa: E402
 from pipetool.rl.modelfile import load_policy, read_model_metadata  # noqa: E402
 from pipetool.rl.solver import SHIPPED_MODELS, WIDEN, LearnedSolver  # noqa: E402
 from pipetool.router import route_scene  # noqa: E402
@@ -45,8 +52,31 @@ DECODERS = {"beam": (DEFAULT_BEAM, DEFAULT_TOPK, WIDEN), "greedy": (1, 1, 0)}
 MULTI_FAMILIES = ("plantroom", "apartments")
 
 
-def _summary(ratios, times, ok, n, fails) -> dict:
-    return {"rooms": n, "success_rate": ok / n,
+def move_shares(policy, problem, cells) -> tuple[int, int, int]:
+    """(moves, those that are the policy's likeliest allowed move, those down the guide's field) of a route,
+    replayed move by move as the policy saw it."""
+    task = RoutingTask(problem, policy.drop, policy.guide_block)
+    task.reset()
+    top = down = 0
+    k = task.guide_block
+    for a, b in zip(cells[:-1], cells[1:]):
+        m = int(np.flatnonzero((STEP == (b - a)).all(axis=1))[0])
+        top += int(policy.act(task.observe(), task.action_mask()) == m)
+        if "guide" not in policy.drop:
+            g0, g1 = int(task.guide[tuple(a // k)]), int(task.guide[tuple(b // k)])
+            down += int(0 < g1 < g0)
+        task.move(m)
+    return len(cells) - 1, top, down
+
+
+def _summary(ratios, times, ok, n, fails, setup=None, shares=None) -> dict:
+    extra = {}
+    if setup:
+        extra["setup_s_median"] = statistics.median(setup)
+    if shares and shares[0]:
+        extra["policy_top_move_share"] = shares[1] / shares[0]
+        extra["guide_descent_share"] = shares[2] / shares[0]
+    return {**extra, "rooms": n, "success_rate": ok / n,
             "cost_ratio_mean": statistics.fmean(ratios) if ratios else None,
             "cost_ratio_median": statistics.median(ratios) if ratios else None,
             "cost_ratio_max": max(ratios) if ratios else None,
@@ -55,7 +85,7 @@ def _summary(ratios, times, ok, n, fails) -> dict:
 
 def bench_family(name: str, rooms: int, solvers: dict, log, presets) -> dict:
     fam = FAMILIES[name]
-    acc = {(p, d): ([], [], [0], {}) for p in presets for d in DECODERS}
+    acc = {(p, d): ([], [], [0], {}, [], [0, 0, 0]) for p in presets for d in DECODERS}
     astar_t = {p: [] for p in presets}
     cells = []
     for i in range(1, rooms + 1):
@@ -70,14 +100,18 @@ def bench_family(name: str, rooms: int, solvers: dict, log, presets) -> dict:
                 raise SystemExit(f"{name} room {i}: A* found no route; the family must make routable rooms")
             for dec in DECODERS:
                 r = solvers[preset, dec].solve(problem, w)
-                ratios, times, ok, fails = acc[preset, dec]
+                ratios, times, ok, fails, setup, shares = acc[preset, dec]
                 times.append(r.time_s)
+                setup.append(r.observe_s)
                 if r.cells is None:
                     key = r.reason.split(": ")[1].split(" after")[0].split(":")[0] if ": " in r.reason else r.reason
                     fails[key] = fails.get(key, 0) + 1
                     continue
                 ok[0] += 1
                 ratios.append(r.cost / best.cost)
+                if dec == "beam":
+                    for j, v in enumerate(move_shares(solvers[preset, dec].policy, problem, r.cells)):
+                        shares[j] += v
         if i % 10 == 0:
             log(f"    {name}: {i}/{rooms}")
     out = {"family": name, "description": fam.description, "rooms": rooms,
@@ -85,7 +119,8 @@ def bench_family(name: str, rooms: int, solvers: dict, log, presets) -> dict:
     for preset in presets:
         out["presets"][preset] = {"astar_s_median": statistics.median(astar_t[preset]),
                                   **{dec: _summary(acc[preset, dec][0], acc[preset, dec][1], acc[preset, dec][2][0],
-                                                   rooms, acc[preset, dec][3]) for dec in DECODERS}}
+                                                   rooms, acc[preset, dec][3], acc[preset, dec][4], acc[preset, dec][5])
+                                     for dec in DECODERS}}
     return out
 
 
@@ -93,7 +128,8 @@ def bench_multi(rooms: int, pipes: int, solver, log) -> dict:
     """10-pipe rooms: the learned router in order, against A* in the same order (no negotiation) and A* as
     `route` runs it (negotiation and rip-up): the share of pipes each lays, and invalid routes (clashes)."""
     w = PRESETS["length+elbow"]
-    runs = {"drl": (solver, True), "astar-in-order": (AStar(), False), "astar": (AStar(), True)}
+    runs = {"drl-in-order": (solver, False), "drl": (solver, True), "astar-in-order": (AStar(), False),
+            "astar": (AStar(), True)}
     out = {name: {"routed": 0, "pipes": 0, "invalid_routes": 0, "times": []} for name in runs}
     scenes = 0
     for fam in MULTI_FAMILIES:
@@ -219,9 +255,11 @@ def main() -> None:
                 fmt = lambda x: f"{x:.3f}" if x is not None else "-"  # noqa: E731
                 print(f"  {f['family']:<11} {preset:<22} {dec:<7} {m['success_rate']:>8.1%} {fmt(m['cost_ratio_mean']):>6} "
                       f"{fmt(m['cost_ratio_median']):>7} {fmt(m['cost_ratio_max']):>6} {m['route_s_median']:>7.3f} "
-                      f"{v['astar_s_median']:>7.3f}" + (f"  failures {m['failures']}" if m["failures"] else ""))
+                      f"{v['astar_s_median']:>7.3f}" + (f"  failures {m['failures']}" if m["failures"] else "")
+                      + (f"  policy's top move {m['policy_top_move_share']:.1%}, down the guide "
+                         f"{m['guide_descent_share']:.1%}" if "policy_top_move_share" in m else ""))
     print(f"10-pipe rooms ({', '.join(MULTI_FAMILIES)}, {multi['scenes']} scenes, {multi['preset']}):" if multi else "")
-    for name in ("drl", "astar-in-order", "astar") if multi else ():
+    for name in [n for n in ("drl-in-order", "drl", "astar-in-order", "astar") if n in multi] if multi else ():
         m = multi[name]
         print(f"  {name:<15} {m['pipes_routed_share']:>6.1%} of {m['pipes']} pipes routed, {m['invalid_routes']} invalid "
               f"routes, median {m['scene_s_median']:.1f} s a scene")

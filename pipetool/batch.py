@@ -52,6 +52,9 @@ def layout_targets(scenes: Sequence[Path], out: Optional[Path]) -> list[Optional
         return [str(out)]
     if out.exists() and not out.is_dir():
         raise UsageError(f"--out: {out} is a file; give a folder when routing more than one scene")
+    if len(scenes) > 1 and not out.exists() and out.suffix in (".yaml", ".yml"):
+        raise UsageError(f"--out: {out} names a .yaml file, and {len(scenes)} scenes write a layout each: give a "
+                         f"folder")
     targets = [str(out / layout_name(s)) for s in scenes]
     clash = sorted({t for t in targets if targets.count(t) > 1})
     if clash:

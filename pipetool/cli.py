@@ -11,6 +11,7 @@ from pathlib import Path
 from typing import Callable, List, Optional
 
 import typer
+from typer.core import TyperGroup
 
 from . import __version__
 from .errors import OutputError, PipetoolError, UsageError
@@ -21,16 +22,42 @@ from .objective import DEFAULT_PRESET, PRESETS, parse_weights
 from .scene import DEFAULT_CELL
 from .rl.config import DEFAULT_BEAM, DEFAULT_TOPK, TrainConfig
 
-app = typer.Typer(add_completion=False, no_args_is_help=True, pretty_exceptions_enable=False,
+def _err(line: str) -> None:
+    """One line to standard error, its control characters escaped (names and paths come from files)."""
+    sys.stderr.write(printable(line) + "\n")
+
+
+class _OneLineErrors(TyperGroup):
+    """The command group, whose usage errors (an unknown option, a bad or missing value) are one line on
+    standard error, `Error: ... (see 'pipetool CMD --help')`, with exit 2, as every other error is one line;
+    click's and typer's own are a usage block and a box."""
+
+    def main(self, *args, standalone_mode: bool = True, **kwargs):
+        if not standalone_mode:
+            return super().main(*args, standalone_mode=False, **kwargs)
+        try:  # typer's own copy of click (typer 0.2x), else click
+            from typer._click import exceptions as cx
+        except ImportError:  # pragma: no cover
+            from click import exceptions as cx
+
+        try:
+            rv = super().main(*args, standalone_mode=False, **kwargs)
+        except cx.ClickException as e:
+            ctx = getattr(e, "ctx", None)
+            hint = f" (see '{ctx.command_path} --help')" if ctx is not None and isinstance(e, cx.UsageError) else ""
+            _err(f"Error: {' '.join(e.format_message().split())}{hint}")
+            sys.exit(e.exit_code)
+        except cx.Abort:
+            _err("Error: interrupted")
+            sys.exit(130)
+        sys.exit(rv if isinstance(rv, int) else 0)
+
+
+app = typer.Typer(add_completion=False, no_args_is_help=True, pretty_exceptions_enable=False, cls=_OneLineErrors,
                   help="Automatic 3D layout of building pipes: generate rooms, route pipes, score layouts.")
 
 _state = {"debug": False}
 EXIT_UNROUTED = 3
-
-
-def _err(line: str) -> None:
-    """One line to standard error, its control characters escaped (names and paths come from files)."""
-    sys.stderr.write(printable(line) + "\n")
 
 
 def _guard(fn: Callable) -> Callable:
@@ -375,8 +402,8 @@ def route(
     fresh = iter(fresh)
     results = [done[i] if i in done else next(fresh) for i in range(len(names))]
     bad_input = False
-    times, failed, total = [], 0, 0
-    for r in results:
+    times, net_times, failed, total = [], [], 0, 0
+    for i, r in enumerate(results):
         if r.error is not None:
             for line in r.error.splitlines():
                 _err(f"Error: {line}")
@@ -392,15 +419,15 @@ def route(
             for pipe, because in why:
                 _err(f"{r.name}: pipe {pipe}: {because}")
         if r.iterations is not None:
-            _err(f"{r.scene}: routing in order left pipes unrouted; negotiation ran {r.iterations} iteration(s)")
+            _err(f"{r.name}: routing in order left pipes unrouted; negotiation ran {r.iterations} iteration(s)")
         for pipe, status, reason, m, note in r.routes:
             total += 1
             if status != "routed":
                 failed += 1
-                _err(f"{r.scene}: pipe {pipe}: failed: {reason}")
+                _err(f"{r.name}: pipe {pipe}: failed: {reason}")
             else:
-                if pipe not in kept_ids:
-                    times.append(m["time_s"])
+                if pipe not in kept_ids and i not in done:
+                    (net_times if m.get("tees") is not None else times).append(m["time_s"])
                 if len(scenes) == 1:
                     tees = f", {m['tees']} tees" if m.get("tees") is not None else ""
                     took = "kept" if pipe in kept_ids else f"{m['time_s'] * 1000:.1f} ms"
@@ -411,10 +438,19 @@ def route(
     ok_scenes = [r for r in results if r.error is None]
     if ok_scenes and (len(scenes) > 1 or out is not None):
         where = targets[0] if len(scenes) == 1 else f"{out}/"
-        med = f", median {statistics.median(times) * 1000:.1f} ms per route" if times else ""
-        _err(f"routed {total - failed}/{total} pipe(s) in {len(ok_scenes)} scene(s){med} -> {where}")
+        _err(f"routed {total - failed}/{total} pipe(s) in {len(ok_scenes)} scene(s){_route_times(times, net_times)}"
+             + (f" ({len(done)} of them up to date, not routed again)" if done else "") + f" -> {where}")
     if bad_input or failed:
         raise typer.Exit(1 if bad_input else EXIT_UNROUTED)
+
+
+def _route_times(times: list, net_times: list) -> str:
+    """The summary's times: point-to-point pipes' median, and networks' apart (they take far longer)."""
+    out = f", median {statistics.median(times) * 1000:.1f} ms per pipe" if times else ""
+    if net_times:
+        out += (f"{';' if out else ','} {len(net_times)} network(s): median {statistics.median(net_times):.2f} s, "
+                f"longest {max(net_times):.2f} s")
+    return out
 
 
 @app.command()

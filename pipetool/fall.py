@@ -23,6 +23,10 @@ import numpy as np
 #: Heights (metres) closer than this are the same; gradients are checked to this over a piece's run.
 _TOL = 1e-9
 
+#: Metres: how far a written point may be from where the check puts it (points are written to the micrometre);
+#: score's tolerance (scoring._POINT_TOL), which fall_problems checks a line to.
+POINT_TOL = 2e-6
+
 
 @dataclass(frozen=True)
 class Column:
@@ -67,7 +71,9 @@ def fall_profile(cells: np.ndarray, usable: np.ndarray, cell: float, min_slope: 
     centreline for the route `cells` (flowing from start to end), or (None, why, no cells) where no such
     centreline was found. Every piece that is not vertical falls at least min_slope per unit of run (a vertical
     piece is a stack); no piece is level. A pipe's body there lies within its bodies at the bracketing cells,
-    which is what a pipe laid after it must keep clear of."""
+    which is what a pipe laid after it must keep clear of. The points are as the layout writes them (to the
+    micrometre, _on_micrometres) and pass score's own check (fall_problems) against `usable`; where the
+    rounding would take them out of it, there is no line (None, and why)."""
     none = np.zeros((0, 3), dtype=np.int64)
     cols = columns(cells, usable, cell)
     if len(cols) < 2:
@@ -119,7 +125,19 @@ def fall_profile(cells: np.ndarray, usable: np.ndarray, cell: float, min_slope: 
         lo_k = int(np.floor(min(z0, z1) / cell - 0.5 + 1e-9))
         hi_k = int(np.ceil(max(z0, z1) / cell - 0.5 - 1e-9))
         held += [(c.ij[0], c.ij[1], k2) for k2 in range(max(lo_k, 0), min(hi_k, usable.shape[2] - 1) + 1)]
-    return _on_micrometres(_straighten(pts), min_slope), "", np.array(held, dtype=np.int64).reshape(-1, 3)
+    out = _on_micrometres(_straighten(pts), min_slope)
+    # Written to the micrometre, the line must still pass score's own check against these cells: the rounding's
+    # leftovers can add up along pieces at exactly the gradient (where min_slope times a piece's run is not a
+    # whole number of micrometres) and take it under a cell centre it had to reach. Then it stays stepped.
+    plan_ij = route_columns(cells)  # as score groups them (the same columns)
+    bad, s_pts, arc = _checked(np.array(out), plan_ij, usable, cell, min_slope, POINT_TOL, (start, end))
+    if bad:
+        return None, f"written to the micrometre its line would fail score's check: {bad[0]}", none
+    # What a pipe laid after it keeps off: the cells bracketing the line as laid, and as written (the same cells
+    # but where the rounding moved it past a centre by more than score's tolerance, still in usable cells).
+    held = list(dict.fromkeys(held + [(i, j, k) for i, j, lo, hi in bracket_cells(
+        out, s_pts, arc, plan_ij, cell, usable.shape[2], POINT_TOL) for k in range(lo, hi + 1)]))
+    return out, "", np.array(held, dtype=np.int64).reshape(-1, 3)
 
 
 def _greedy(cons: list[tuple[float, float, float]], m: float) -> Optional[list[tuple[float, float]]]:
@@ -194,14 +212,17 @@ DECIMALS = 6
 def _on_micrometres(pts: list[tuple[float, float, float]], m: float) -> list[tuple[float, float, float]]:
     """The points as the layout keeps them, rounded to DECIMALS, each inner point's height lowered where the
     rounding would leave the piece into it falling less than m (by under a micrometre; from the start on, so
-    every piece but the last keeps its gradient exactly, and the last one, ending on the port, nearly always
-    does: the line's last piece falls more than m unless the end port is exactly as low as it can reach)."""
+    every piece but the last keeps its gradient, to the floats' rounding, and the last one, ending on the port,
+    nearly always does: the line's last piece falls more than m unless the end port is exactly as low as it can
+    reach). A height the gradient puts on a whole micrometre stays there: lowering it too would lower every
+    point after it along pieces at the gradient, a micrometre more at each, below the cells' centres the line
+    was laid between (score allows the points a micrometre or two)."""
     q = 10.0 ** DECIMALS
     out = [tuple(round(v, DECIMALS) + 0.0 for v in pts[0])]
     for p in pts[1:-1]:
         x, y, z = (round(v, DECIMALS) + 0.0 for v in p)
         run = math.hypot(x - out[-1][0], y - out[-1][1])
-        top = math.floor((out[-1][2] - m * run) * q - 1e-3) / q  # a thousandth of the last decimal to spare
+        top = math.floor((out[-1][2] - m * run) * q + 1e-7) / q  # a whole micrometre within the floats' noise
         out.append((x, y, min(z, round(top, DECIMALS) + 0.0)))
     out.append(tuple(round(v, DECIMALS) + 0.0 for v in pts[-1]))
     return out
@@ -264,3 +285,41 @@ def bracket_cells(points, s_pts, arc, cols, cell: float, nz: int, tol: float, en
         hi = min(nz - 1, int(np.ceil(z.max() / cell - 0.5 - tol / cell)))
         out.append((i, j, lo, hi))
     return out
+
+
+def fall_problems(points, cells, usable: np.ndarray, cell: float, min_slope: float, tol: float = POINT_TOL,
+                  ports=None) -> list[str]:
+    """What score finds wrong with a sloped drain's written points (scoring._fall_problems): with `ports` (its
+    start and end points), the line's ends off them; a point off the plan of the route's cell columns (or going
+    back along it); a piece that rises, or falls less than min_slope per unit of run; and between the first
+    and last columns' centres a cell bracketing the line's height that is not `usable`. [] where it is clean;
+    otherwise the first problem found, as score words it."""
+    return _checked(np.asarray(points, dtype=np.float64).reshape(-1, 3), route_columns(cells), usable, cell,
+                    min_slope, tol, ports)[0]
+
+
+def _checked(pts: np.ndarray, cols, usable: np.ndarray, cell: float, min_slope: float, tol: float, ports,
+             ) -> tuple[list[str], Optional[np.ndarray], Optional[np.ndarray]]:
+    """(fall_problems, the points' arc positions along the plan, the plan's vertices'; None where not found)."""
+    if ports is not None:
+        for at, k, port in (("first", 0, ports[0]), ("last", len(pts) - 1, ports[1])):
+            port = np.asarray(port, dtype=np.float64)
+            if np.abs(pts[k] - port).max() > tol:
+                return [f"points[{k}]: {list(pts[k])}, the route's {at} point, is not its port's point "
+                        f"{list(port)}"], None, None
+    s_pts, arc, off = plan_positions(pts, cols, cell, tol)
+    if off is not None:
+        return [f"points[{off}]: {[round(float(v), 6) for v in pts[off]]} is off the plan of the route's cell "
+                f"columns (or goes back along it)"], None, None
+    for k, (a, b) in enumerate(zip(pts[:-1], pts[1:])):
+        run = float(np.hypot(*(b[:2] - a[:2])))
+        if (run <= tol and b[2] > a[2] + tol) or (run > tol and a[2] - b[2] < min_slope * run - tol):
+            what = "rises" if b[2] > a[2] else f"falls {(a[2] - b[2]) / run:.6g}, less than its min_slope {min_slope:g}"
+            return [f"points[{k}]-points[{k + 1}]: {what}"], s_pts, arc
+    # Per column, between its first and last centres: the cells bracketing the heights the line takes there.
+    for i, j, lo, hi in bracket_cells(pts, s_pts, arc, cols, cell, usable.shape[2], tol, ends=False):
+        bad = [k for k in range(lo, hi + 1) if not usable[i, j, k]]
+        if bad:
+            return [f"points: the fall passes cell {[i, j, bad[0]]}, where its body would meet an obstacle or "
+                    f"another pipe"], s_pts, arc
+    return [], s_pts, arc

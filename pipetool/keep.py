@@ -139,17 +139,17 @@ def rod_cells(h, cell: float, shape) -> np.ndarray:
 def _fall_cells(scene, n: int, r: Route) -> np.ndarray:
     """The cells a kept drain's sloped centreline brackets, column by column from port to port (fall.py): its
     body lies within its bodies at those cells' centres, so what is routed after it keeps off them."""
-    from .fall import bracket_cells, plan_positions, route_columns
+    from .fall import POINT_TOL, bracket_cells, plan_positions, route_columns
 
     pipe = scene.pipes[n]
     if pipe.max_run is None or pipe.network or len(r.points) < 2:
         return np.zeros((0, 3), dtype=np.int64)
     cols = route_columns(r.cells)
-    s_pts, arc, off = plan_positions(r.points, cols, scene.cell, 2e-6)
+    s_pts, arc, off = plan_positions(r.points, cols, scene.cell, POINT_TOL)
     if off is not None:  # a stepped drain: its cells are its body
         return np.zeros((0, 3), dtype=np.int64)
     return np.array([(i, j, k) for i, j, lo, hi in bracket_cells(r.points, s_pts, arc, cols, scene.cell,
-                                                                  scene.shape[2], 2e-6) for k in range(lo, hi + 1)],
+                                                                  scene.shape[2], POINT_TOL) for k in range(lo, hi + 1)],
                     dtype=np.int64).reshape(-1, 3)
 
 

@@ -75,11 +75,18 @@ def parse_weights(text: str) -> Weights:
         return PRESETS[text]
     values: dict = {"length": 0.0, "elbow": 0.0, "install": 0.0, "tee": None}
     expected = f"a preset ({', '.join(PRESETS)}) or length=A,elbow=B,install=C[,tee=D]"
+    seen: set = set()
     for part in text.split(","):
         key, sep, val = part.partition("=")
         key = key.strip()
-        if not sep or key not in values:
+        if not sep:
             raise UsageError(f"--weights: {text!r} is not {expected}")
+        if key not in values:
+            raise UsageError(f"--weights: {key!r} in {text!r} is not a term (length, elbow, install, tee); "
+                             f"expected {expected}")
+        if key in seen:
+            raise UsageError(f"--weights: {key} is given twice in {text!r}")
+        seen.add(key)
         try:
             values[key] = float(val)
         except ValueError:

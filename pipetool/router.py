@@ -198,7 +198,7 @@ def route_scene(scene: Scene, solver: Solver, weights: Weights, scene_path: str,
             reasons.pop(n, None)
         reasons.update(failed)
     if coordinate:
-        _ripup(prep, seq, paths, solo, weights, solver, spent, tell)
+        _ripup(prep, seq, paths, solo, weights, solver, spent, tell, laid_by)
     falls = _continuous_falls(prep, seq, paths)
     routes = list(kept.values())
     unit = float(integer_weights(weights)[3])  # an integer cost unit, in the metrics' cost
@@ -505,11 +505,13 @@ def _int_cost(prep: SceneProblems, n: int, cells: np.ndarray, weights: Weights) 
 
 
 def _ripup(prep: SceneProblems, seq, paths, solo, weights: Weights, solver: Solver, spent,
-           tell=lambda *a: None) -> None:
+           tell=lambda *a: None, laid_by: Optional[dict] = None) -> None:
     """Rip-up for cost, in place. A pipe above its lone-route bound takes its lone route, and the pipes it would
     meet are rerouted in routing order around everything else; the change is kept when the total cost falls.
     Pipes are tried by excess over their bound, largest first, in rounds until a round changes nothing, at
-    most MAX_RIPUPS tries in all, skipping those whose lone route meets more than MAX_BLOCKERS pipes."""
+    most MAX_RIPUPS tries in all, skipping those whose lone route meets more than MAX_BLOCKERS pipes.
+    laid_by (route_scene's): who laid each route changed, where that is not the solver (its --fallback)."""
+    laid_by = {} if laid_by is None else laid_by
     cost = {n: _int_cost(prep, n, paths[n], weights) for n in seq if paths[n] is not None}
     tries, tried = 0, set()
     while tries < MAX_RIPUPS:
@@ -532,6 +534,7 @@ def _ripup(prep: SceneProblems, seq, paths, solo, weights: Weights, solver: Solv
             tell("rip-up", tries, MAX_RIPUPS, q, None)
             trial, tcost = dict(paths), dict(cost)
             trial[q], tcost[q] = target, solo[q].cost
+            found = {q: solo[q]}
             for m in blockers:
                 placed = [(prep.held(o, trial[o]), prep.fps[o]) for o in seq if o != m and trial[o] is not None]
                 usable = usable_cells(prep.blocked(m, placed), prep.ports, m)
@@ -548,10 +551,11 @@ def _ripup(prep: SceneProblems, seq, paths, solo, weights: Weights, solver: Solv
                 spent[m] += res.time_s
                 if res.cells is None:
                     break
-                trial[m], tcost[m] = res.cells, res.cost
+                trial[m], tcost[m], found[m] = res.cells, res.cost, res
             else:
                 if sum(tcost.values()) < sum(cost.values()):
                     paths.update(trial)
+                    _laid(laid_by, found)
                     cost = tcost
                     changed = True
                     break  # the excesses have changed: sort again
@@ -582,8 +586,7 @@ def _repair(prep: SceneProblems, seq, pending, paths, reasons, solo, weights: We
             if res.cells is not None:
                 paths[q] = res.cells
                 reasons.pop(q, None)
-                if getattr(res, "router", None):
-                    laid_by[q] = (res.router, res.note)
+                _laid(laid_by, {q: res})
                 tell("repair", tries, MAX_REPAIRS, q, res)
                 continue
         target = solo[q].cells
@@ -612,12 +615,16 @@ def _repair(prep: SceneProblems, seq, pending, paths, reasons, solo, weights: We
         else:
             paths.update(trial)
             reasons.pop(q, None)
-            laid_by.pop(q, None)
-            for m, res in found.items():
-                laid_by.pop(m, None)
-                if getattr(res, "router", None):
-                    laid_by[m] = (res.router, res.note)
+            _laid(laid_by, {q: solo[q], **found})
         tell("repair", tries, MAX_REPAIRS, q, None)
+
+
+def _laid(laid_by: dict, results: dict) -> None:
+    """Record who laid each new route (results: pipe -> RouteResult): the solver, or the one its result names."""
+    for m, res in results.items():
+        laid_by.pop(m, None)
+        if getattr(res, "router", None):
+            laid_by[m] = (res.router, res.note)
 
 
 def negotiate(prep: SceneProblems, seq, pending, paths, weights: Weights, solver: Solver, spent,

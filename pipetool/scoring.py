@@ -111,7 +111,7 @@ def score_routes(scene: Scene, layout: Layout, layout_path: str = "<layout>",
 
 
 #: Metres: a route's points may differ from the ones recomputed by this much (they are written to the micrometre).
-_POINT_TOL = 2e-6
+from .fall import POINT_TOL as _POINT_TOL  # noqa: E402  (one tolerance for the router and the scorer)
 
 
 def _as_points(points) -> np.ndarray:
@@ -147,31 +147,11 @@ def points_problems(points, cells, start, end, scene: Scene, usable: Optional[np
 
 def _fall_problems(pts: np.ndarray, grid: np.ndarray, cells, scene: Scene, usable: np.ndarray,
                    min_slope: float) -> list[str]:
-    """points_problems for a sloped drain: `grid` is its grid polyline (its ends, the ports' points)."""
-    for at, k in (("first", 0), ("last", len(pts) - 1)):
-        if np.abs(pts[k] - grid[-1 if k else 0]).max() > _POINT_TOL:
-            return [f"points[{k}]: {list(pts[k])}, the route's {at} point, is not its port's point "
-                    f"{list(grid[-1 if k else 0])}"]
-    from .fall import bracket_cells, plan_positions, route_columns
+    """points_problems for a sloped drain: `grid` is its grid polyline (its ends, the ports' points). The check
+    is fall.fall_problems, the one fall_profile runs on every line before the router writes it."""
+    from .fall import fall_problems
 
-    cols = route_columns(cells)
-    s_pts, arc, off = plan_positions(pts, cols, scene.cell, _POINT_TOL)
-    if off is not None:
-        return [f"points[{off}]: {[round(float(v), 6) for v in pts[off]]} is off the plan of the route's cell "
-                f"columns (or goes back along it)"]
-    for k, (a, b) in enumerate(zip(pts[:-1], pts[1:])):
-        run = float(np.hypot(*(b[:2] - a[:2])))
-        if (run <= _POINT_TOL and b[2] > a[2] + _POINT_TOL) or (
-                run > _POINT_TOL and a[2] - b[2] < min_slope * run - _POINT_TOL):
-            what = "rises" if b[2] > a[2] else f"falls {(a[2] - b[2]) / run:.6g}, less than its min_slope {min_slope:g}"
-            return [f"points[{k}]-points[{k + 1}]: {what}"]
-    # Per column, between its first and last centres: the cells bracketing the heights the line takes there.
-    for i, j, lo, hi in bracket_cells(pts, s_pts, arc, cols, scene.cell, usable.shape[2], _POINT_TOL, ends=False):
-        bad = [k for k in range(lo, hi + 1) if not usable[i, j, k]]
-        if bad:
-            return [f"points: the fall passes cell {[i, j, bad[0]]}, where its body would meet an obstacle or "
-                    f"another pipe"]
-    return []
+    return fall_problems(pts, cells, usable, scene.cell, min_slope, _POINT_TOL, ports=(grid[0], grid[-1]))
 
 
 def _expected_hangers(scene: Scene, layout: Layout) -> dict:

@@ -44,7 +44,7 @@ class Run:
         self.runner = CliRunner()
 
     def __call__(self, *args: str):
-        return self.runner.invoke(app, [str(a) for a in args], catch_exceptions=False)
+        return self.runner.invoke(app, [str(a) for a in args], catch_exceptions=False, prog_name="pipetool")
 
 
 @pytest.fixture

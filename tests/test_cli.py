@@ -7,6 +7,7 @@ import subprocess
 import sys
 from pathlib import Path
 
+import pytest
 import yaml
 
 from pipetool.layout import load_layout
@@ -68,7 +69,7 @@ def test_unreachable_end_exits_3_and_still_writes_the_layout(cli, write_yaml, tm
     out = tmp_path / "out.layout.yaml"
     r = cli("route", p, "--out", out)
     assert r.exit_code == 3
-    assert f"{p}: pipe p1: failed: no route from start cell [0, 1, 2] to end cell [9, 1, 2] through free cells" in r.stderr
+    assert "tiny: pipe p1: failed: no route from start cell [0, 1, 2] to end cell [9, 1, 2] through free cells" in r.stderr
     lay = load_layout(out)
     assert lay.routes[0].status == "failed" and lay.routes[0].reason.startswith("no route")
     r = cli("score", out, "--json")
@@ -233,6 +234,17 @@ def test_usage_errors_exit_2(cli, write_yaml, tmp_path):
                         "or length=A,elbow=B,install=C[,tee=D]\n")
     r = cli("route", p, p)
     assert r.exit_code == 2 and r.stderr == "Error: --out: give a folder when routing more than one scene\n"
+    q = write_yaml(tiny_scene(), "other.yaml")
+    r = cli("route", p, q, "--out", tmp_path / "one.yaml")
+    assert r.exit_code == 2 and not (tmp_path / "one.yaml").exists()
+    assert r.stderr == (f"Error: --out: {tmp_path / 'one.yaml'} names a .yaml file, and 2 scenes write a layout "
+                        f"each: give a folder\n")
+    for bad, why in (("length=1,elbo=2", "'elbo' in 'length=1,elbo=2' is not a term (length, elbow, install, tee); "
+                                         "expected a preset (length, length+elbow, length+elbow+install) or "
+                                         "length=A,elbow=B,install=C[,tee=D]"),
+                     ("length=1,tee=1,tee=2", "tee is given twice in 'length=1,tee=1,tee=2'")):
+        r = cli("route", p, "--weights", bad)
+        assert r.exit_code == 2 and r.stderr == f"Error: --weights: {why}\n"
     assert cli("route").exit_code == 2
 
 
@@ -323,3 +335,17 @@ def test_report_is_a_pipetool_command(cli, write_yaml, tmp_path):
     r = cli("report", "table2", out, "--out", tmp_path / "t2")
     assert r.exit_code == 0 and "| A* | 1, 2, 3 | 100% |" in (tmp_path / "t2.md").read_text()
     assert (tmp_path / "t2.csv").read_text().startswith("algorithm,constraint,routes,success")
+
+
+@pytest.mark.parametrize("args, message", [
+    (["route", "x.yaml", "--jobs", "0"], "Error: Invalid value for '--jobs': Input should be greater than or equal "
+                                         "to 1 (see 'pipetool route --help')"),
+    (["route", "--bogus"], "Error: No such option: --bogus (Possible options: --jobs, --out) (see 'pipetool route "
+                           "--help')"),
+    (["export"], "Error: Missing argument 'layout'. (see 'pipetool export --help')"),
+    (["nosuch"], "Error: No such command 'nosuch'. (see 'pipetool --help')"),
+])
+def test_usage_errors_are_one_line_with_exit_2(cli, args, message):
+    r = cli(*args)
+    assert r.exit_code == 2
+    assert r.stderr.splitlines() == [message] and r.stdout == ""

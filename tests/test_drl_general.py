@@ -15,7 +15,8 @@ from pipetool.grid import MAX_INSTALL, STEP, free_runs, support_runs
 from pipetool.objective import PRESETS, int_route_cost, integer_weights, route_problems
 from pipetool.problem import SceneProblems
 from pipetool.rl.env import RoutingTask
-from pipetool.rl.features import (GUIDE_BLOCK, GUIDE_BLOCK_OLD, _segment_free, free_run_at, guide_field,
+from pipetool.rl.features import (GUIDE_BLOCK, GUIDE_BLOCK_OLD, _segment_free, cell_guide_field, free_run_at,
+                                  guide_field,
                                   guide_shape, obs_size,
                                   support_run_at)
 from pipetool.rl.modelfile import load_policy
@@ -99,8 +100,14 @@ def test_guide_is_block_breadth_first_search(g, data):
     gs = guide_shape(shape, k)
     D = np.zeros(gs, np.int32)
     state = np.zeros(gs, np.int8)
-    guide_field(usable, *s, *e, k, 1e9, D, state, np.empty(D.size, np.int64))
-    assert np.array_equal(D, _block_bfs(usable, e, k))
+    slack = data.draw(st.sampled_from([1e9, 1.5, 1.0]))
+    start = guide_field(usable, *s, *e, k, slack, D, state, np.empty(D.size, np.int64))
+    if slack == 1e9:
+        assert np.array_equal(D, _block_bfs(usable, e, k))
+    if k == 1:  # the kernel for cells gives the same values and stops at the same place
+        D1 = np.zeros(gs, np.int32)
+        assert cell_guide_field(usable, *s, *e, slack, D1, np.empty(D1.size, np.int32)) == start
+        assert np.array_equal(D1, D)
 
 
 @pytest.mark.parametrize("k", [GUIDE_BLOCK, GUIDE_BLOCK_OLD])

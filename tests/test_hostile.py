@@ -492,3 +492,26 @@ def test_a_cell_larger_than_the_room_and_wild_options_are_refused(cli, write_yam
 def test_import_options_that_would_overflow_are_refused(cli, tmp_path):
     r = cli("import", tmp_path / "m.ifc", "--storey", "0", "--out", tmp_path / "s.yaml", "--cell", "1e-300")
     assert r.exit_code == 2 and r.stderr == "Error: --cell: 1e-300 must be from 0.005 to 10 metres\n"
+
+
+def test_ports_in_model_units_stay_plain_numbers_and_non_finite_ones_are_left_for_validation():
+    import numpy as np
+
+    from pipetool.ifc.storey import _place_pipes
+
+    docs = _place_pipes([{"id": "a", "start": [float("nan"), 1.0, 2.0], "end": [1.0e308, 0.0, 0.0]},
+                         {"id": "b", "start": [1000.0, 2000.0, 0.0], "end": [0, 0, 0]}], "model", 0.001,
+                        np.array([0.5, 0.25, 0.0]))
+    assert docs[0]["start"][1:] == [1.0, 2.0] and docs[0]["start"][0] != docs[0]["start"][0]  # NaN, as given
+    assert docs[0]["end"] == [1.0e305, -0.25, 0.0]  # in scene metres; the scene says it is outside the room
+    assert docs[1]["start"] == [0.5, 1.75, 0.0]
+    assert all(type(x) is float for d in docs for k in ("start", "end") for x in d[k])
+
+
+def test_a_nul_in_a_scenes_name_is_escaped_in_the_views_title(cli, write_yaml, tmp_path):
+    scene = write_yaml(tiny_scene(name="a\x00b<i>"))
+    out = tmp_path / "v.html"
+    r = cli("render", scene, "--out", out)
+    assert r.exit_code == 0, r.output
+    page = out.read_bytes()
+    assert b"\x00" not in page and b"<title>a\\x00b&lt;i&gt;" in page

@@ -378,9 +378,12 @@ def _place_pipes(pipes: Sequence[dict], coords: str, scale: float, origin: np.nd
     scene's validation."""
     def place(v):
         if not (isinstance(v, (list, tuple)) and len(v) == 3 and
-                all(isinstance(x, (int, float)) and not isinstance(x, bool) for x in v)):
-            return v
-        xyz = [float(x) * scale - o for x, o in zip(v, origin)] if coords == "model" else [float(x) for x in v]
+                all(isinstance(x, (int, float)) and not isinstance(x, bool) and math.isfinite(x) for x in v)):
+            return v  # as given, for the scene's validation to name (NaN, infinities, non-numbers)
+        xyz = ([float(x) * scale - float(o) for x, o in zip(v, origin)] if coords == "model" else
+               [float(x) for x in v])
+        if not all(math.isfinite(x) for x in xyz):
+            return [float(x) for x in v]
         return [round(x, 6) + 0.0 for x in xyz]
 
     docs = []

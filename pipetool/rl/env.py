@@ -13,7 +13,8 @@ from ..problem import PipeProblem, SceneProblems
 from ..scene import FREE, Scene, load_scene
 from ..solvers.exact import elbow_table
 from .config import TRAIN_INDEX, train_room
-from .features import (GUIDE_BLOCK, GUIDE_SLACK, STEPS, action_mask, group_mask, guide_block, guide_field,
+from .features import (GUIDE_BLOCK, GUIDE_SLACK, STEPS, action_mask, cell_guide_field, group_mask, guide_block,
+                       guide_field,
                        guide_shape, obs_size, observe)
 
 ENV_ID = "pipetool/PipeRouting-v0"
@@ -28,9 +29,13 @@ def guide_for(problem: PipeProblem, small: int = GUIDE_BLOCK) -> tuple[np.ndarra
     k = guide_block(problem.usable.shape, small)
     shape = guide_shape(problem.usable.shape, k)
     D = np.zeros(shape, dtype=np.int32)
+    (si, sj, sk), (ei, ej, ek) = problem.start.ijk, problem.end.ijk
+    if k == 1:
+        queue = np.empty(D.size, dtype=np.int32 if D.size < 2**31 else np.int64)
+        cell_guide_field(problem.usable, si, sj, sk, ei, ej, ek, GUIDE_SLACK, D, queue)
+        return D, k
     state = np.zeros(shape, dtype=np.int8)
     queue = np.empty(D.size, dtype=np.int64)
-    (si, sj, sk), (ei, ej, ek) = problem.start.ijk, problem.end.ijk
     guide_field(problem.usable, si, sj, sk, ei, ej, ek, k, GUIDE_SLACK, D, state, queue)
     return D, k
 

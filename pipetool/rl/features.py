@@ -123,22 +123,25 @@ def _segment_free(grid, axis, a0, a1, u, v):
 
 
 GUIDE_BLOCK = 1
-"""The guide's blocks on grids of up to GUIDE_LARGE_CELLS cells: GUIDE_BLOCK^3 cells each, so 1 is a field of
-exact steps to the end over the pipe's usable cells (a breadth-first search by length, not the objective). A block
-is open when all its cells are usable, so every passage at least 2 x GUIDE_BLOCK - 1 cells wide is open on the
-block grid. A model records the block it was trained with (its config's guide_block); models from before
-issue 29 have none and were trained with GUIDE_BLOCK_OLD."""
+"""The guide's blocks: GUIDE_BLOCK^3 cells each, so 1 is a field of exact steps to the end over the pipe's usable
+cells (a breadth-first search by length, not the objective), on grids of every size. A model records the block it
+was trained with (its config's guide_block); models from before issue 29 have none and were trained with
+GUIDE_BLOCK_OLD, blocks of 2 cells, open when all their cells are usable (every passage at least 3 cells wide is
+open on their grid), and of GUIDE_BLOCK_LARGE on large grids."""
 GUIDE_BLOCK_OLD = 2
 GUIDE_BLOCK_LARGE, GUIDE_LARGE_CELLS = 4, 4_000_000
-"""On grids of more cells than this (a 50 m x 50 m floor has 10 M), blocks of 4 cells a side: an eighth of the
-blocks to search, passages of 7 cells and more."""
+"""Models with blocks of 2 (before issue 29), on grids of more cells than this (a 50 m x 50 m floor has 10 M):
+blocks of 4 cells a side, an eighth of the blocks to search, passages of 7 cells and more."""
 GUIDE_SLACK = 1.5
 """The guide's search stops once its blocks are this many times further from the end than the start's block
 (plus 16 blocks): it covers what a route may use, not the room."""
 
 
 def guide_block(shape: tuple[int, int, int], small: int = GUIDE_BLOCK) -> int:
-    """The guide's block side for a grid: `small` (the model's guide_block), or GUIDE_BLOCK_LARGE on large ones."""
+    """The guide's block side for a grid: `small` (the model's guide_block); for blocks of more than one cell,
+    GUIDE_BLOCK_LARGE on large grids."""
+    if small == 1:
+        return 1
     return GUIDE_BLOCK_LARGE if shape[0] * shape[1] * shape[2] > GUIDE_LARGE_CELLS else small
 
 
@@ -204,6 +207,56 @@ def guide_field(usable, si, sj, sk, ei, ej, ek, k, slack, D, state, queue):
                 queue[tail] = r
                 tail += 1
     return flat[sb]
+
+
+@numba.njit(cache=True)
+def cell_guide_field(usable, si, sj, sk, ei, ej, ek, slack, D, queue):
+    """guide_field for blocks of one cell (the same values, the same stops), written for them: flat indices and
+    no block tests, three to four times faster, for the guide at cell resolution on grids of any size."""
+    nx, ny, nz = usable.shape
+    flat = D.ravel()
+    U = usable.ravel()
+    sx = ny * nz
+    e = (ei * ny + ej) * nz + ek
+    s = (si * ny + sj) * nz + sk
+    flat[e] = 1
+    queue[0] = e
+    head, tail = 0, 1
+    manhattan = abs(si - ei) + abs(sj - ej) + abs(sk - ek)
+    stop = np.int64(4 * manhattan + 64 + 2)
+    if s == e:
+        stop = min(stop, np.int64(slack) + 16)
+    while head < tail:
+        q = queue[head]
+        head += 1
+        dq = flat[q]
+        if dq > stop:
+            break
+        a = q // sx
+        rem = q - a * sx
+        b = rem // nz
+        c = rem - b * nz
+        for m in range(6):  # +x, -x, +y, -y, +z, -z (STEPS' order)
+            axis = m >> 1
+            v = a if axis == 0 else (b if axis == 1 else c)
+            stride = sx if axis == 0 else (nz if axis == 1 else 1)
+            if m & 1:
+                if v == 0:
+                    continue
+                r = q - stride
+            else:
+                if v + 1 >= (nx if axis == 0 else (ny if axis == 1 else nz)):
+                    continue
+                r = q + stride
+            if flat[r] != 0:
+                continue
+            flat[r] = dq + 1
+            if r == s:
+                stop = min(stop, np.int64(slack * (dq + 1)) + 16)
+            if U[r]:
+                queue[tail] = r
+                tail += 1
+    return flat[s]
 
 
 @numba.njit(cache=True)

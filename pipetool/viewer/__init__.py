@@ -14,7 +14,7 @@ from pathlib import Path
 from typing import Optional, Sequence
 
 from .. import __version__
-from ..fileio import write_atomic
+from ..fileio import printable, write_atomic
 from ..layout import Layout
 from ..render import (SYSTEM_COLOURS, VIEW_DIRECTIONS, YFOV, RenderError, glb_bytes,
                       iso_direction)
@@ -93,7 +93,7 @@ def view_html(model, meta: dict) -> bytes:
     three, js, css = _code("three.bundle.min.js"), _code("viewer.js"), _code("viewer.css")
     licence = (HERE / "THREE-LICENSE").read_text(encoding="utf-8").replace("--", "- -")
     glb = base64.b64encode(glb_bytes(model)).decode("ascii")
-    title = meta["title"]
+    title = printable(meta["title"])  # control characters (a NUL in a scene's name) as escapes, as in the terminal
     page = (
         "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
         f"<meta http-equiv=\"Content-Security-Policy\" content=\"{_CSP}\">\n"
