@@ -589,8 +589,12 @@ def train(
         meta = run_training(cfg, out, resume=resume, log=lambda line: bar.console.print(line, markup=False),
                             progress=progress, backend=backend, address=address)
     fe = meta["final_eval"]
-    _err(f"wrote {out} (selected at {meta['selected_at_timesteps']:,} PPO steps): success {fe['success_rate']:.0%}, "
-         f"cost x{fe['cost_ratio'] or float('nan'):.3f} of A* on {eval_rooms} evaluation rooms, "
+    from .rl.train import _rate
+
+    beam = (f", beam {_rate(fe['beam_success_rate'], fe['beam_cost_ratio'])}"
+            if fe.get("beam_success_rate") is not None else "")
+    _err(f"wrote {out} (selected at {meta['selected_at_timesteps']:,} PPO steps): greedy "
+         f"{_rate(fe['success_rate'], fe['cost_ratio'])}{beam} of A* on {eval_rooms} evaluation rooms, "
          f"{meta['wall_time_s']:.0f} s")
 
 

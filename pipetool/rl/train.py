@@ -24,7 +24,8 @@ from .env import PipeRoutingEnv, RoutingTask
 from .features import GUIDE_BLOCK, GUIDE_BLOCK_OLD, obs_size
 from .modelfile import (CKPT_META, N_ACTIONS, checkpoint_bytes, policy_arrays, read_checkpoint, read_model_metadata,
                         write_metadata_copy, write_model)
-from .policy import NumpyPolicy, greedy_route, sidecar_path
+from .config import DEFAULT_BEAM, DEFAULT_TOPK
+from .policy import NumpyPolicy, beam_route, greedy_route, sidecar_path
 
 
 @dataclass
@@ -66,9 +67,17 @@ class EvalSet:
             elb.append(e)
             inst.append(s / len(r.cells))
         mean = lambda v: float(statistics.fmean(v)) if v else None  # noqa: E731
+        wl, we, wi, _ = integer_weights(w)
+        beam_ok, beam_ratios = 0, []
+        for task, best in zip(self.tasks, self.optimum):  # the decoder `route` uses (its default beam)
+            r = beam_route(policy, task, (wl, we, wi), DEFAULT_BEAM, DEFAULT_TOPK)
+            if r.cells is not None:
+                beam_ok += 1
+                beam_ratios.append(cost_of(w, r.cells, task.start, task.end, task.d) / best)
         return {"success_rate": ok / len(self.tasks), "cost_ratio": mean(ratios), "length": mean(lengths),
                 "elbows": mean(elb), "install": mean(inst), "route_ms_median": 1000 * statistics.median(times),
-                "observe_ms_median": 1000 * statistics.median(obs_times)}
+                "observe_ms_median": 1000 * statistics.median(obs_times),
+                "beam_success_rate": beam_ok / len(self.tasks), "beam_cost_ratio": mean(beam_ratios)}
 
 
 def _expert_move(R: np.ndarray, task: RoutingTask, mask: np.ndarray, we: int) -> int:
@@ -258,8 +267,18 @@ def _log_text(rows: list[dict]) -> str:
 
 
 def _key(row: dict) -> tuple[float, float]:
-    """Which evaluation is better: success first, then cost (smaller is better)."""
-    return (-row["success_rate"], row["cost_ratio"] if row["cost_ratio"] is not None else float("inf"))
+    """Which evaluation is better: success first, then cost (smaller is better), of the default beam, the decoder
+    `route` uses (evaluations from before it was evaluated: of the greedy rollout). The greedy rollout's success
+    would pick a model that reaches the end a little more often alone at a far higher cost (behaviour cloning's
+    100 % at 1.389 x against DAgger's 96-98 % at 1.12-1.16 x, under the installation term)."""
+    succ, cost = (("beam_success_rate", "beam_cost_ratio") if row.get("beam_success_rate") is not None else
+                  ("success_rate", "cost_ratio"))
+    return (-row[succ], row[cost] if row[cost] is not None else float("inf"))
+
+
+def _rate(success: float, cost: Optional[float]) -> str:
+    """`success 96%, cost x1.120`, or `success 0%` where nothing reached the end (no cost to give)."""
+    return f"success {success:.0%}" + (f", cost x{cost:.3f}" if cost is not None else "")
 
 
 def check_writable(out: Path) -> None:
@@ -538,8 +557,8 @@ def _train(cfg: TrainConfig, out: Path, resume: Optional[Path], log: Callable[[s
         if best is None or _key(row) < _key(best[0]):
             best = (row, policy_np)  # the model is the best evaluation (success, then cost): PPO may also worsen it
         write_atomic(run_log, _log_text(rows))
-        log(f"eval at {steps:,} steps ({row['wall_s']:.0f} s): success {res['success_rate']:.0%}, cost x"
-            f"{res['cost_ratio'] or float('nan'):.3f} of A*")
+        log(f"eval at {steps:,} steps ({row['wall_s']:.0f} s): greedy {_rate(res['success_rate'], res['cost_ratio'])}"
+            f", beam {_rate(res['beam_success_rate'], res['beam_cost_ratio'])} of A*")
         return row
 
     def save_checkpoint() -> None:
