@@ -101,35 +101,39 @@ STOREY_PIPES ?= 10,100,300
 bench-storey: $(STAMP)  ## 10, 100 and 300 pipes across Level 2 of the office model, and one 1 % drainage pipe (fresh processes)
 	$(PY) benchmarks/bench_storey.py --pipes $(STOREY_PIPES)
 
+# The demos write under DEMO; their pictures go to renders/ (the README's) only with the default DEMO, else
+# beside the rest under DEMO, so that DEMO=elsewhere never replaces the committed pictures.
+DEMO ?= demo
+DEMO_RENDERS = $(if $(filter demo,$(DEMO)),renders,$(DEMO))
+
 # `make demo-networks`: a generated room with a water, a sprinkler and a drainage network of 5 terminals each.
 demo-networks: $(STAMP)  ## route three branched networks in a generated room, score, export IFC, render renders/networks.png
-	@mkdir -p $(DEMO) renders
+	@mkdir -p $(DEMO) $(DEMO_RENDERS)
 	$(PIPETOOL) gen --n 1 --seed 14 --pipes 0 --networks 3 --terminals 5 --prefix networks --out $(DEMO)
 	$(PIPETOOL) route $(DEMO)/networks_0000.yaml --out $(DEMO)/networks_0000.layout.yaml
 	$(PIPETOOL) score $(DEMO)/networks_0000.layout.yaml
 	$(PIPETOOL) export $(DEMO)/networks_0000.layout.yaml --ifc $(DEMO)/networks_0000.ifc
-	$(PIPETOOL) render $(DEMO)/networks_0000.layout.yaml --out renders/networks.png --labels --title "Three branched networks (make demo-networks)"
+	$(PIPETOOL) render $(DEMO)/networks_0000.layout.yaml --out $(DEMO_RENDERS)/networks.png --labels --title "Three branched networks (make demo-networks)"
 
 # `make demo-order`: from layout to order: a small room's pipes with their hangers, the picture and the BOM.
 demo-order: $(STAMP)  ## route examples/hangers-room.yaml, render renders/hangers.png, write the bill of materials (DEMO/hangers-room.bom.csv)
-	@mkdir -p $(DEMO) renders
+	@mkdir -p $(DEMO) $(DEMO_RENDERS)
 	$(PIPETOOL) route examples/hangers-room.yaml --out $(DEMO)/hangers-room.layout.yaml
-	$(PIPETOOL) render $(DEMO)/hangers-room.layout.yaml --out renders/hangers.png --size 1100x750 --title "Hangers: each pipe's clamps and rods (make demo-order)"
+	$(PIPETOOL) render $(DEMO)/hangers-room.layout.yaml --out $(DEMO_RENDERS)/hangers.png --size 1100x750 --title "Hangers: each pipe's clamps and rods (make demo-order)"
 	$(PIPETOOL) bom $(DEMO)/hangers-room.layout.yaml
 	$(PIPETOOL) bom $(DEMO)/hangers-room.layout.yaml --csv $(DEMO)/hangers-room.bom.csv
 
-# `make demo-ifc`: a real building, in and out. Outputs under DEMO; the picture goes to renders/.
+# `make demo-ifc`: a real building, in and out. Outputs under DEMO; the pictures to DEMO_RENDERS.
 IFC_MODEL ?= ../shared/data/ifc/hhs-office-construction.ifc
-DEMO ?= demo
 demo-ifc: $(STAMP)  ## import Level 2 of the shared office model, route 10 pipes with astar, export them into a copy, render (PNG and HTML view)
 	@test -f $(IFC_MODEL) || { echo "error: $(IFC_MODEL) not found (set IFC_MODEL=...)" >&2; exit 1; }
-	@mkdir -p $(DEMO) renders
+	@mkdir -p $(DEMO) $(DEMO_RENDERS)
 	$(PIPETOOL) import $(IFC_MODEL) --storey "Level 2" --ports examples/hhs-office-level2-ports.yaml --out $(DEMO)/level2.yaml
 	$(PIPETOOL) route $(DEMO)/level2.yaml --method astar --out $(DEMO)/level2.layout.yaml
 	$(PIPETOOL) score $(DEMO)/level2.layout.yaml
 	$(PIPETOOL) export $(DEMO)/level2.layout.yaml --ifc $(DEMO)/hhs-office-with-pipes.ifc --into $(IFC_MODEL)
-	$(PIPETOOL) render $(DEMO)/level2.layout.yaml --out renders/ifc-demo.png --view top --size 1400x1150 --labels --title "HHS office, Level 2: 10 pipes routed with A*, coloured by system"
-	$(PIPETOOL) render $(DEMO)/level2.layout.yaml --out renders/ifc-demo.html --title "HHS office, Level 2: 10 pipes routed with A*"
+	$(PIPETOOL) render $(DEMO)/level2.layout.yaml --out $(DEMO_RENDERS)/ifc-demo.png --view top --size 1400x1150 --labels --title "HHS office, Level 2: 10 pipes routed with A*, coloured by system"
+	$(PIPETOOL) render $(DEMO)/level2.layout.yaml --out $(DEMO_RENDERS)/ifc-demo.html --title "HHS office, Level 2: 10 pipes routed with A*"
 	$(PIPETOOL) bom $(DEMO)/level2.layout.yaml --csv $(DEMO)/level2.bom.csv
 	$(PIPETOOL) clash $(DEMO)/level2.layout.yaml --ifc $(IFC_MODEL) --bcf $(DEMO)/level2-clashes.bcf
 

@@ -235,7 +235,7 @@ class _PipeProgresses:
 
 
 BACKENDS = ("local", "ray")
-_BACKEND_HELP = ("local (this machine's processes) or ray (tasks on a Ray cluster: pip install 'pipetool[ray]'; "
+_BACKEND_HELP = ("local (this machine's processes) or ray (tasks on a Ray cluster: pip install 'pipetool\\[ray]'; "
                  "see --address).")
 _ADDRESS_HELP = ("With --backend ray: auto (the cluster `ray start` runs here, or RAY_ADDRESS) or HOST:PORT of a "
                  "cluster's head; default: a new Ray instance on this machine, for this run only.")
@@ -246,6 +246,10 @@ def _backend(backend: str, address: Optional[str]) -> str:
         raise UsageError(f"--backend: {backend!r} is not one of {', '.join(BACKENDS)}")
     if address is not None and backend != "ray":
         raise UsageError("--address: only with --backend ray")
+    if address is not None and address != "auto":
+        host, _, port = address.rpartition(":")
+        if not host.strip("[]") or not port.isdigit() or not 0 < int(port) < 65536:
+            raise UsageError(f"--address: {address!r} is not auto or HOST:PORT (a port from 1 to 65535)")
     return backend
 
 
@@ -341,7 +345,8 @@ def route(
     reroute: List[str] = typer.Option([], "--reroute", help="With --keep: route this pipe (an id) again all the "
                                       "same; may be given more than once."),
 ) -> None:
-    """Route every pipe of each scene with the exact minimum-cost search. Exit 3 if some pipe failed."""
+    """Route every pipe of each scene: an exact method's proven minimum cost (astar, dijkstra) or the learned
+    router's policy (drl). Exit 3 if some pipe failed (the layout is still written, with the reason)."""
     from .batch import layout_targets, route_files, up_to_date
 
     entry = method_entry(method)
@@ -545,7 +550,7 @@ def train(
                              "stepping its share)."),
     backend: str = typer.Option("local", "--backend", help="Where training runs: local, or ray (PPO's "
                                 "environments in Ray actors, the warm start's data collected by Ray tasks; "
-                                "pip install 'pipetool[ray]'; see --address)."),
+                                "pip install 'pipetool\\[ray]'; see --address)."),
     address: Optional[str] = typer.Option(None, "--address", help=_ADDRESS_HELP),
 ) -> None:
     """Train the learned router: behaviour cloning and DAgger on the exact router, then masked PPO."""

@@ -72,11 +72,14 @@ def _reachable(address: str, timeout_s: float = 5.0) -> None:
     """Raise ConnectionError unless the head's port answers: Ray itself retries a dead address for minutes."""
     import socket
 
-    from ray._private.services import canonicalize_bootstrap_address
+    if address == "auto":
+        from ray._private.services import canonicalize_bootstrap_address
 
-    where = canonicalize_bootstrap_address(address)
-    if where is None:
-        raise ConnectionError("no running cluster found" if address == "auto" else f"{address} names no cluster")
+        where = canonicalize_bootstrap_address(address)
+        if where is None:
+            raise ConnectionError("no running cluster found")
+    else:
+        where = address  # as given: Ray would name 127.0.0.1 by this machine's address instead
     host, _, port = where.rpartition(":")
     try:
         socket.create_connection((host.strip("[]"), int(port)), timeout=timeout_s).close()

@@ -30,7 +30,7 @@ METHODS: dict[str, Method] = {m.name: m for m in (
            "pipetool.solvers.exact:Dijkstra"),
     Method("astar", "A*", True, "exact: A* on (cell, heading) with an admissible, consistent heuristic",
            "pipetool.solvers.exact:AStar"),
-    Method("drl", "DRL", False, "learned: a trained policy's greedy masked rollout (--model)",
+    Method("drl", "DRL", False, "learned: a trained policy's masked rollout, with a beam of its likeliest moves (--beam, --topk, --model)",
            "pipetool.rl.solver:LearnedSolver.load"),
 )}
 METHOD_NAMES = tuple(METHODS)

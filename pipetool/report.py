@@ -179,7 +179,13 @@ def figure3(layout_dir: Path, out_dir: Path, presets=tuple(PRESETS), methods=MET
 
     name = typical_room(layout_dir)
     main = "length+elbow+install"
-    lay = {(m, w): load_layout(layout_dir / f"{m}__{w}" / f"{name}.layout.yaml") for m in methods for w in presets}
+    files = {(m, w): layout_dir / f"{m}__{w}" / f"{name}.layout.yaml" for m in methods for w in presets}
+    missing = [str(f) for f in files.values() if not f.exists()]
+    if missing:  # every one of them at once, not the first
+        raise InputError(str(layout_dir), f"figure3 needs room {name}'s layout for every method and constraint; "
+                                          f"{len(missing)} missing: {', '.join(missing)} (run `make reproduce`, or "
+                                          f"route them)")
+    lay = {k: load_layout(f) for k, f in files.items()}
     first = layout_dir / f"astar__{main}" / f"{name}.layout.yaml"
     scene = layout_scene(lay["astar", main], str(first))
     for (m, w), layout in lay.items():

@@ -335,6 +335,13 @@ def test_report_is_a_pipetool_command(cli, write_yaml, tmp_path):
     r = cli("report", "table2", out, "--out", tmp_path / "t2")
     assert r.exit_code == 0 and "| A* | 1, 2, 3 | 100% |" in (tmp_path / "t2.md").read_text()
     assert (tmp_path / "t2.csv").read_text().startswith("algorithm,constraint,routes,success")
+    # figure3 with only A* and DRL under one preset: the seven layouts it lacks, named at once.
+    lays = tmp_path / "lays"
+    for m in ("astar", "drl"):
+        assert cli("route", p, "--method", m, "--out", lays / f"{m}__length+elbow+install").exit_code == 0
+    r = cli("report", "figure3", "--layouts", lays, "--out", tmp_path / "r")
+    assert r.exit_code == 1 and len(r.stderr.splitlines()) == 1
+    assert "7 missing: " in r.stderr and r.stderr.count(".layout.yaml") == 7
 
 
 @pytest.mark.parametrize("args, message", [
@@ -349,3 +356,10 @@ def test_usage_errors_are_one_line_with_exit_2(cli, args, message):
     r = cli(*args)
     assert r.exit_code == 2
     assert r.stderr.splitlines() == [message] and r.stdout == ""
+
+
+def test_route_help_says_what_route_does_and_how_to_install_ray(cli):
+    text = " ".join(cli("route", "--help").output.replace("│", " ").split())
+    assert "pip install 'pipetool[ray]'" in text
+    assert "an exact method's proven minimum cost (astar, dijkstra) or the learned router's policy (drl)" in text
+    assert "a beam of its likeliest moves" in text and "greedy masked rollout" not in text

@@ -229,7 +229,13 @@ def test_an_address_where_nothing_answers_is_one_line(tmp_path, scenes):
                        timeout=60)
     assert p.returncode == 1, p.stderr
     assert p.stderr.count("\n") == 1 and "could not connect to a Ray cluster" in p.stderr
+    assert f"nothing answers at 127.0.0.1:{port}:" in p.stderr  # the address as given, not Ray's name for it
     assert not (tmp_path / "o").exists()
+    for bad in (":", "host:x", "h:0"):  # not HOST:PORT: a usage error, before Ray is imported
+        p = subprocess.run([sys.executable, "-m", "pipetool", "route", str(scenes[0]), "--out", str(tmp_path / "o"),
+                            "--backend", "ray", "--address", bad], capture_output=True, text=True, timeout=60)
+        assert p.returncode == 2 and p.stderr == (f"Error: --address: {bad!r} is not auto or HOST:PORT (a port "
+                                                  f"from 1 to 65535)\n")
 
 
 def _tiny_cfg(**over):

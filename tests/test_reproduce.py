@@ -42,3 +42,17 @@ def test_reproduce_smoke(tmp_path):
     again = subprocess.run(["make", "-n", *args[1:]], capture_output=True, text=True, timeout=60)
     assert again.returncode == 0
     assert "pipetool" not in again.stdout, again.stdout  # nothing to regenerate: only the final `cat`
+
+
+@pytest.mark.parametrize("target", ["demo-networks", "demo-order", "demo-ifc"])
+def test_demos_draw_into_renders_only_with_the_default_demo_folder(tmp_path, target):
+    """DEMO=elsewhere must not replace the README's pictures in renders/: they go under DEMO then."""
+    def plan(*extra):
+        r = subprocess.run(["make", "-C", str(ROOT), "-n", "-B", target, "NO_SETUP=1", "PIPETOOL=pipetool", "PY=python",
+                            "IFC_MODEL=Makefile", *extra], capture_output=True, text=True, timeout=60)
+        assert r.returncode == 0, r.stderr
+        return [line for line in r.stdout.splitlines() if " render " in line]
+
+    assert plan() and all("--out renders/" in line for line in plan())
+    elsewhere = plan(f"DEMO={tmp_path}")
+    assert elsewhere and all(f"--out {tmp_path}/" in line and "renders/" not in line for line in elsewhere)

@@ -740,3 +740,12 @@ def test_kill_9_during_training_then_resume(cli, write_yaml, tiny_model, tmp_pat
     assert key(read_log(log))[: len(saved["evaluations"])] == key(saved["evaluations"])
     assert meta["timesteps"] >= saved["num_timesteps"] + 128
     assert load_policy(out).layers[0][0].shape == (256, obs_size())
+
+
+def test_each_ppo_evaluation_has_its_own_step_count(tiny_model):
+    """PPO evaluates between rollouts, after the update: no evaluation shares the final one's step count (the
+    one during a rollout did, with other weights), and every one is of a later policy than the one before."""
+    rows = [r for r in tiny_model[1]["evaluations"] if r["phase"] in ("ppo", "final")]
+    steps = [r["timesteps"] for r in rows]
+    assert [r["phase"] for r in rows] == ["ppo", "final"] and steps == [128, 256]
+    assert all(r["beam_success_rate"] is not None for r in tiny_model[1]["evaluations"])

@@ -1,4 +1,4 @@
-"""The trained policy as plain numpy, and the greedy masked rollout that `route --method drl` uses."""
+"""The trained policy as plain numpy, and the masked rollouts `route --method drl` uses: greedy, and a beam."""
 
 from __future__ import annotations
 

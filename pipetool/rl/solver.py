@@ -1,5 +1,5 @@
-"""The learned router as a Solver: a trained policy's greedy masked rollout, one pipe at a time, and where
-its models live."""
+"""The learned router as a Solver: a trained policy's masked rollout (a beam of its likeliest moves), one pipe at
+a time, and where its models live."""
 
 from __future__ import annotations
 

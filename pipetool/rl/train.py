@@ -592,13 +592,19 @@ def _train(cfg: TrainConfig, out: Path, resume: Optional[Path], log: Callable[[s
             self.next_eval = done_steps + cfg.eval_every
             self.next_ckpt = done_steps + cfg.checkpoint_every if cfg.checkpoint_every > 0 else None
 
+        def _on_rollout_start(self) -> None:
+            # Between two rollouts, after the update on the steps so far: an evaluation at n steps is of the
+            # policy trained on them, and none shares its step count with the final one.
+            n = self.model.num_timesteps
+            if n >= self.next_eval:
+                record("ppo", n, NumpyPolicy.from_sb3(self.model, cfg.preset, cfg.drop, cfg.guide_block))
+                while self.next_eval <= n:
+                    self.next_eval += cfg.eval_every
+
         def _on_step(self) -> bool:
             n = self.model.num_timesteps
             if progress:
                 progress(n - done_steps, cfg.timesteps)
-            if n >= self.next_eval:
-                record("ppo", n, NumpyPolicy.from_sb3(self.model, cfg.preset, cfg.drop, cfg.guide_block))
-                self.next_eval += cfg.eval_every
             if self.next_ckpt is not None and n >= self.next_ckpt:
                 save_checkpoint()
                 self.next_ckpt += cfg.checkpoint_every
@@ -610,6 +616,10 @@ def _train(cfg: TrainConfig, out: Path, resume: Optional[Path], log: Callable[[s
 
         died = (EnvActorDied,)
     t_ppo = time.perf_counter()
+    rollout = cfg.n_envs * cfg.n_steps
+    if cfg.timesteps % rollout:
+        log(f"PPO collects whole rollouts of {cfg.n_envs} environments x {cfg.n_steps} steps: --timesteps "
+            f"{cfg.timesteps:,} runs {-(-cfg.timesteps // rollout) * rollout:,} steps")
     try:
         if cfg.timesteps > 0:
             model.learn(total_timesteps=cfg.timesteps, callback=Hooks(), reset_num_timesteps=resumed is None)
