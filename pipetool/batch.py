@@ -3,8 +3,9 @@ processes (workers.worker_pool)."""
 
 from __future__ import annotations
 
+import os
 from concurrent.futures import as_completed
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import Callable, Optional, Sequence
 
@@ -62,15 +63,25 @@ def layout_targets(scenes: Sequence[Path], out: Optional[Path]) -> list[Optional
     return targets  # type: ignore[return-value]
 
 
+def scene_ref(scene_path: str, out: Optional[str]) -> str:
+    """The scene as a layout written to `out` names it: relative to the layout's folder, so that the two can be
+    moved together and the layout read from anywhere; as given (relative to the working directory) when the
+    layout goes to standard output."""
+    if out is None:
+        return scene_path
+    return os.path.relpath(os.path.abspath(scene_path), os.path.dirname(os.path.abspath(out)))
+
+
 def route_file(scene_path: str, solver: Solver, weights: Weights, out: Optional[str],
                raise_errors: bool = False, data: Optional[bytes] = None, write: bool = True,
                progress: Optional[Callable] = None, keep: Optional[str] = None,
-               reroute: Sequence[str] = ()) -> SceneResult:
+               reroute: Sequence[str] = (), ref: Optional[str] = None) -> SceneResult:
     """Route one scene file and write its layout atomically to `out` (None: return it as text). A bad file is
     a SceneResult with its error, unless raise_errors. Runs in worker processes too: a Ray worker gets the
     scene's bytes (`data`, read by the driver) and returns the layout as text (`write` False) for the driver
     to write. progress: router.Progress, for this scene's pipes. keep: a layout whose routes that still hold
-    are kept (pipetool.keep), but those of the pipes named in `reroute`."""
+    are kept (pipetool.keep), but those of the pipes named in `reroute`. ref: the layout's name for the scene
+    (scene_ref, which the driver works out for a Ray task: the worker's folders are not the driver's)."""
     from .fileio import dump_yaml, read_bytes
     from .layout import layout_to_dict, save_layout
     from .router import route_scene
@@ -92,6 +103,7 @@ def route_file(scene_path: str, solver: Solver, weights: Weights, out: Optional[
             kept = select(scene, load_layout(keep), keep, reroute, solver.name, weights)
         layout = route_scene(scene, solver, weights, scene_path,
                              progress=progress(scene) if progress is not None else None, keep=kept)
+        layout = replace(layout, scene=ref if ref is not None else scene_ref(scene_path, out))
         text = None
         if out is None or not write:
             text = dump_yaml(layout_to_dict(layout))

@@ -241,6 +241,10 @@ _ADDRESS_HELP = ("With --backend ray: auto (the cluster `ray start` runs here, o
                  "cluster's head; default: a new Ray instance on this machine, for this run only.")
 
 
+_SCENE_HELP = ("The scene file the layout was routed on, where the layout's `scene` does not find it (it is looked "
+               "for beside the layout, then in the working directory).")
+
+
 def _backend(backend: str, address: Optional[str]) -> str:
     if backend not in BACKENDS:
         raise UsageError(f"--backend: {backend!r} is not one of {', '.join(BACKENDS)}")
@@ -631,6 +635,7 @@ def render(
                                                             "smaller GLB or HTML view of a large storey."),
     max_mb: float = typer.Option(10.0, "--max-mb", min=0.1, help="The HTML view's size cap in MB: above it nothing "
                                                                  "is written (try --simplify)."),
+    scene_file: Optional[Path] = typer.Option(None, "--scene", help=_SCENE_HELP),
 ) -> None:
     """Draw a scene and its pipes: obstacles by kind; one layout's pipes coloured by system, several layouts a
     colour each; a legend; the room framed to fill the picture. FILE.html is the same model as FILE.glb in a
@@ -660,9 +665,11 @@ def render(
             if scene is not None:
                 raise UsageError(f"{f}: give at most one scene")
             scene = load_scene(f)
+    if scene is not None and scene_file is not None:
+        raise UsageError(f"--scene: {scene_file} and the scene among the files; give one")
     if scene is None:
         f, lay = layouts[0]
-        scene = layout_scene(lay, str(f))
+        scene = layout_scene(lay, str(f), str(scene_file) if scene_file else None)
     scores = []
     for f, lay in layouts:
         check_scene(lay, str(f), scene)
@@ -821,12 +828,13 @@ def export(
                                       help="The elbows' centreline radius in pipe diameters (1 is a short-radius "
                                            "elbow); less where the runs beside a bend are shorter, and under 1 "
                                            "the bend is a tight corner (a sphere where the runs meet)."),
+    scene_file: Optional[Path] = typer.Option(None, "--scene", help=_SCENE_HELP),
 ) -> None:
     """Write routed pipes to IFC: segments trimmed to meet swept elbows, grouped by system, with property sets."""
     from .ifc import export_ifc, read_back
     from .layout import load_layout_with_scene
 
-    lay, scene = load_layout_with_scene(layout)
+    lay, scene = load_layout_with_scene(layout, str(scene_file) if scene_file else None)
     if lay.routes and not any(r.routed for r in lay.routes):
         _err(f"{_none_routed(layout, lay)}; nothing written")
         raise typer.Exit(EXIT_UNROUTED)
@@ -899,6 +907,7 @@ def clash(
     as_json: bool = typer.Option(False, "--json", help="Print JSON instead of the table."),
     bend_radius: float = typer.Option(1.5, "--bend-radius", min=1.0, help="As for export: the elbows' radius in "
                                                                           "pipe diameters."),
+    scene_file: Optional[Path] = typer.Option(None, "--scene", help=_SCENE_HELP),
 ) -> None:
     """Every piece export writes (segments, elbows, tees, hanger rods) against every element of the model, those
     import left out included. Exit 3 if any clash."""
@@ -908,7 +917,7 @@ def clash(
     from .ifc.clash import find_clashes, write_bcf
     from .layout import load_layout_with_scene
 
-    lay, scene = load_layout_with_scene(layout)
+    lay, scene = load_layout_with_scene(layout, str(scene_file) if scene_file else None)
     with _progress(2, "clash: elements") as bar:
         task = bar.add_task("clash", total=None)
         clashes, pieces, elements = find_clashes(scene, lay, str(ifc), tolerance, bend_radius,

@@ -139,14 +139,14 @@ def _run(ray, fn, args: Sequence[tuple], on_done: Callable[[int, object], None],
 
 # --- route ---------------------------------------------------------------------------------------------------
 
-def _route_task(scene_path: str, data: bytes, solver, weights, out: Optional[str]):
+def _route_task(scene_path: str, data: bytes, solver, weights, out: Optional[str], ref: str):
     from dataclasses import replace
 
     import ray
 
     from .batch import route_file
 
-    return replace(route_file(scene_path, solver, weights, out, data=data, write=False),
+    return replace(route_file(scene_path, solver, weights, out, data=data, write=False, ref=ref),
                    node=ray.get_runtime_context().get_node_id())
 
 
@@ -157,7 +157,7 @@ def route_files_ray(scenes: Sequence[str], solver, weights, targets: Sequence[Op
     written)."""
     from dataclasses import replace
 
-    from .batch import SceneResult
+    from .batch import SceneResult, scene_ref
     from .fileio import read_bytes, write_atomic
 
     results: list = [None] * len(scenes)
@@ -190,8 +190,8 @@ def route_files_ray(scenes: Sequence[str], solver, weights, targets: Sequence[Op
     if todo:  # else every scene was unreadable: no cluster needed
         with session(address) as ray:
             ref = ray.put(solver)  # once: every task reads it from the object store
-            _run(ray, _route_task, [(s, data, ref, weights, targets[i]) for i, (s, data) in zip(todo, args)],
-                 on_done, "route")
+            _run(ray, _route_task, [(s, data, ref, weights, targets[i], scene_ref(s, targets[i]))
+                                    for i, (s, data) in zip(todo, args)], on_done, "route")
     return results
 
 

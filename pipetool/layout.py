@@ -270,12 +270,20 @@ def _exists(p: Path) -> bool:
 
 
 def resolve_scene_path(layout: Layout, layout_path: str) -> Path:
-    """The layout's `scene` as given, relative to the working directory, else to the layout's folder."""
+    """The layout's `scene`: relative to the layout's folder (as `route --out` writes it since issue 30, so a
+    layout is read from anywhere), else to the working directory (a layout written to standard output, or an
+    older one). Where both exist, the one the layout was routed on (its scene_sha256)."""
     p = Path(layout.scene)
-    if p.is_absolute() or _exists(p):
+    if p.is_absolute():
         return p
-    beside = Path(layout_path).parent / p
-    return beside if _exists(beside) else p
+    found = [q for q in (Path(layout_path).parent / p, p) if _exists(q)]
+    if len(found) > 1:
+        from .fileio import read_bytes
+        import hashlib
+
+        same = [q for q in found if hashlib.sha256(read_bytes(str(q))).hexdigest() == layout.scene_sha256]
+        found = same or found
+    return found[0] if found else p
 
 
 def check_scene(layout: Layout, layout_path: str, scene: Scene, scene_path: Optional[str] = None) -> None:
@@ -298,8 +306,8 @@ def existing_scene_path(layout: Layout, layout_path: str, scene_path: Optional[s
     """`scene_path`, else the scene file the layout names (resolve_scene_path); an InputError if it is not there."""
     spath = Path(scene_path) if scene_path else resolve_scene_path(layout, layout_path)
     if not _exists(spath):
-        raise InputError(layout_path, f"scene: {excerpt(layout.scene)} not found (looked in the working directory "
-                                      f"and beside the layout)")
+        raise InputError(layout_path, f"scene: {excerpt(layout.scene)} not found (looked beside the layout and in the "
+                                      f"working directory); give the scene file with --scene")
     return spath
 
 

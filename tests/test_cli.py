@@ -363,3 +363,31 @@ def test_route_help_says_what_route_does_and_how_to_install_ray(cli):
     assert "pip install 'pipetool[ray]'" in text
     assert "an exact method's proven minimum cost (astar, dijkstra) or the learned router's policy (drl)" in text
     assert "a beam of its likeliest moves" in text and "greedy masked rollout" not in text
+
+
+def test_layouts_travel_score_render_and_export_from_any_folder(cli, write_yaml, tmp_path, monkeypatch):
+    """The layout names its scene relative to itself: from another folder, score, render and export find it;
+    where it is gone, the error names --scene, which each of them takes."""
+    work = tmp_path / "work"
+    (work / "scenes").mkdir(parents=True)
+    (work / "scenes" / "x.yaml").write_text(yaml.safe_dump(tiny_scene()))
+    monkeypatch.chdir(work)
+    assert cli("route", "scenes/x.yaml", "--out", "layouts").exit_code == 0
+    lay = work / "layouts" / "x.layout.yaml"
+    assert yaml.safe_load(lay.read_text())["scene"] == "../scenes/x.yaml"
+    elsewhere = tmp_path / "elsewhere"
+    elsewhere.mkdir()
+    monkeypatch.chdir(elsewhere)
+    rel = "../work/layouts/x.layout.yaml"
+    assert cli("score", rel).exit_code == 0
+    assert cli("render", rel, "--out", "x.glb").exit_code == 0
+    assert cli("export", rel, "--ifc", "x.ifc").exit_code == 0
+    moved = tmp_path / "moved.yaml"
+    (work / "scenes" / "x.yaml").rename(moved)
+    r = cli("export", rel, "--ifc", "y.ifc")
+    assert r.exit_code == 1 and r.stderr == (f"Error: {rel}: scene: '../scenes/x.yaml' not found (looked beside the "
+                                             f"layout and in the working directory); give the scene file with "
+                                             f"--scene\n")
+    for args in (["score", rel], ["render", rel, "--out", "y.glb"], ["export", rel, "--ifc", "y.ifc"]):
+        r = cli(*args, "--scene", moved)
+        assert r.exit_code == 0, (args, r.output)

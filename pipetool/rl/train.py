@@ -24,8 +24,7 @@ from .env import PipeRoutingEnv, RoutingTask
 from .features import GUIDE_BLOCK, GUIDE_BLOCK_OLD, obs_size
 from .modelfile import (CKPT_META, N_ACTIONS, checkpoint_bytes, policy_arrays, read_checkpoint, read_model_metadata,
                         write_metadata_copy, write_model)
-from .config import DEFAULT_BEAM, DEFAULT_TOPK
-from .policy import NumpyPolicy, beam_route, greedy_route, sidecar_path
+from .policy import NumpyPolicy, greedy_route, sidecar_path
 
 
 @dataclass
@@ -67,10 +66,12 @@ class EvalSet:
             elb.append(e)
             inst.append(s / len(r.cells))
         mean = lambda v: float(statistics.fmean(v)) if v else None  # noqa: E731
-        wl, we, wi, _ = integer_weights(w)
+        from .solver import LearnedSolver
+
         beam_ok, beam_ratios = 0, []
-        for task, best in zip(self.tasks, self.optimum):  # the decoder `route` uses (its default beam)
-            r = beam_route(policy, task, (wl, we, wi), DEFAULT_BEAM, DEFAULT_TOPK)
+        decoder = LearnedSolver(policy)  # the decoder `route` uses: the default beam, widened at dead ends
+        for task, best in zip(self.tasks, self.optimum):
+            r = decoder.solve(task.problem, w)
             if r.cells is not None:
                 beam_ok += 1
                 beam_ratios.append(cost_of(w, r.cells, task.start, task.end, task.d) / best)
@@ -267,8 +268,8 @@ def _log_text(rows: list[dict]) -> str:
 
 
 def _key(row: dict) -> tuple[float, float]:
-    """Which evaluation is better: success first, then cost (smaller is better), of the default beam, the decoder
-    `route` uses (evaluations from before it was evaluated: of the greedy rollout). The greedy rollout's success
+    """Which evaluation is better: success first, then cost (smaller is better), of the decoder `route` uses (the
+    default beam, widened at dead ends; evaluations from before it was evaluated: of the greedy rollout). The greedy rollout's success
     would pick a model that reaches the end a little more often alone at a far higher cost (behaviour cloning's
     100 % at 1.389 x against DAgger's 96-98 % at 1.12-1.16 x, under the installation term)."""
     succ, cost = (("beam_success_rate", "beam_cost_ratio") if row.get("beam_success_rate") is not None else
