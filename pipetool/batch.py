@@ -64,10 +64,10 @@ def layout_targets(scenes: Sequence[Path], out: Optional[Path]) -> list[Optional
 
 
 def scene_ref(scene_path: str, out: Optional[str]) -> str:
-    """The scene as a layout written to `out` names it: relative to the layout's folder, so that the two can be
-    moved together and the layout read from anywhere; as given (relative to the working directory) when the
-    layout goes to standard output."""
-    if out is None:
+    """The scene as a layout written to `out` names it: a relative path relative to the layout's folder, so that
+    the two can be moved together and the layout read from anywhere; an absolute path as it is; as given
+    (relative to the working directory) when the layout goes to standard output."""
+    if out is None or os.path.isabs(scene_path):
         return scene_path
     return os.path.relpath(os.path.abspath(scene_path), os.path.dirname(os.path.abspath(out)))
 

@@ -14,10 +14,12 @@ ray = pytest.importorskip("ray", reason="Ray is not installed (make installs pip
 
 
 def _untimed(path: Path) -> dict:
-    """A layout without its time fields (the only thing that may differ between two runs)."""
+    """A layout without its time fields (the only thing that may differ between two runs), its scene resolved
+    (each layout names it relative to itself)."""
     doc = yaml.safe_load(path.read_text())
     for r in doc["routes"]:
         (r.get("metrics") or {}).pop("time_s", None)
+    doc["scene"] = str((path.parent / doc["scene"]).resolve())
     return doc
 
 
