@@ -469,7 +469,77 @@ def _no_route(prep: SceneProblems, n: int) -> str:
         return (f"no tree from its {'outlet' if prep.no_up[n] else 'source'} cell {list(ports[0].ijk)} to its "
                 f"{len(ports) - 1} terminals through free cells")
     ports = prep.face_ports[n]
-    return f"no route from start cell {list(ports[0].ijk)} to end cell {list(ports[1].ijk)} through free cells"
+    return (f"no route from start cell {list(ports[0].ijk)} to end cell {list(ports[1].ijk)} through free cells"
+            + _what_blocks(prep, n))
+
+
+def _what_blocks(prep: SceneProblems, n: int) -> str:
+    """Why pipe n has no way through its own grid (no other pipe in it), for its failure's reason: where a thin
+    pipe would pass, its body and clearance, the narrowest place it cannot pass and the obstacles either side;
+    where none would, the port that is walled in. "" when its own cells do join its ports (the rules of its
+    route stop it: drainage)."""
+    from scipy import ndimage
+
+    scene, pipe = prep.scene, prep.scene.pipes[n]
+    s, e = (p.ijk for p in prep.face_ports[n])
+    own, _ = ndimage.label(prep.hard[n])
+    if own[s] and own[s] == own[e]:
+        return ""
+    free = ~np.asarray(prep.static)
+    free[s] = free[e] = True
+    thin, _ = ndimage.label(free)
+    if thin[s] != thin[e]:
+        which, at, other = min((("start", s, "end"), ("end", e, "start")),
+                               key=lambda t: np.count_nonzero(thin == thin[t[1]]))
+        cells = int(np.count_nonzero(thin == thin[at]))
+        return (f": its {which} is walled in (the {cells} free cells around it lead to no way to its {other}; "
+                f"{_near(scene, at)})")
+    # The body's reach from the port that reaches less; where it stops nearest the other port, a thin pipe goes on.
+    reach_s = np.count_nonzero(own == own[s]) if own[s] else 0
+    reach_e = np.count_nonzero(own == own[e]) if own[e] else 0
+    here, there = (s, e) if reach_s <= reach_e else (e, s)
+    region = own == own[here] if own[here] else np.zeros_like(free)
+    region[here] = True
+    edge = ndimage.binary_dilation(region) & ~region & free  # where the body stops and a thin pipe goes on
+    cand = np.argwhere(edge)
+    at = tuple(int(v) for v in cand[np.argmin(np.abs(cand - np.array(there)).sum(axis=1))])
+    # The narrowest free cell within the body's reach of there: the gap it does not pass.
+    k = prep.fps[n].k + 2 * prep.fps[n].gap + 2
+    box = [range(max(0, c - k), min(free.shape[a], c + k + 1)) for a, c in enumerate(at)]
+    near = [(i, j, q) for i in box[0] for j in box[1] for q in box[2] if free[i, j, q] and thin[i, j, q] == thin[s]]
+    runs = {c: min(_free_run(free, c, axis) for axis in range(3)) for c in near}
+    at = min(runs, key=lambda c: (runs[c], sum(abs(a - b) for a, b in zip(c, there)), c))
+    width = runs[at] * scene.cell
+    xyz = ", ".join(f"{(c + 0.5) * scene.cell:.2f}" for c in at)
+    fp = prep.fps[n]
+    cells = fp.k + 2 * fp.gap
+    return (f": a {pipe.diameter:g} m pipe with {pipe.clearance:g} m clearance takes {cells} cells across "
+            f"({cells * scene.cell:.2f} m: its body, on the cells its section reaches, and its clearance), and the "
+            f"way narrows to {runs[at]} cell{'s' if runs[at] > 1 else ''} ({width:.2f} m) at ({xyz}) m, cell "
+            f"{list(at)} ({_near(scene, at)})")
+
+
+def _free_run(free: np.ndarray, at: tuple, axis: int) -> int:
+    """Free cells through `at` along `axis`, in one straight run."""
+    line = np.moveaxis(free, axis, 0)[(slice(None),) + tuple(at[a] for a in range(3) if a != axis)]
+    lo = hi = at[axis]
+    while lo > 0 and line[lo - 1]:
+        lo -= 1
+    while hi + 1 < len(line) and line[hi + 1]:
+        hi += 1
+    return hi - lo + 1
+
+
+def _near(scene, at: tuple) -> str:
+    """The obstacles nearest a cell: `between obstacles[3] (wall) and obstacles[5] (column)`."""
+    p = (np.asarray(at, dtype=np.float64) + 0.5) * scene.cell
+    if not scene.obstacles:
+        return "no obstacle near: the room's faces"
+    d = [float(np.linalg.norm(np.maximum(np.maximum(np.asarray(o.min) - p, p - np.asarray(o.max)), 0.0)))
+         for o in scene.obstacles]
+    names = [f"obstacles[{i}] ({scene.obstacles[i].extra.get('name') or scene.obstacles[i].kind})"
+             for i in sorted(range(len(d)), key=lambda i: (d[i], i))[:2]]
+    return ("between " + " and ".join(names)) if len(names) == 2 else f"beside {names[0]}"
 
 
 def _port_problem(prep: SceneProblems, n: int, placed, usable: Optional[np.ndarray] = None) -> Optional[str]:

@@ -45,6 +45,22 @@ def test_a_thick_pipe_does_not_pass_a_narrow_gap():
     assert not (b & blocked_grid(scene)).any()
 
 
+def test_a_failure_says_what_blocks_the_pipe():
+    """The pipe's size, the narrowest place and the obstacles either side; or the port that is walled in."""
+    w = PRESETS["length"]
+    lay = route_scene(scene_from_dict(gap_room(0.15, 0.3)), make_solver("astar"), w, "x")
+    assert lay.routes[0].reason == (
+        "no route from start cell [0, 4, 4] to end cell [19, 5, 5] through free cells: a 0.3 m pipe with 0 m "
+        "clearance takes 3 cells across (0.30 m: its body, on the cells its section reaches, and its clearance), "
+        "and the way narrows to 1 cell (0.10 m) at (1.05, 0.45, 0.55) m, cell [10, 4, 5] (between obstacles[0] "
+        "(wall) and obstacles[1] (wall))")
+    doc = gap_room(0.15, 0.1)
+    doc["obstacles"].append({"kind": "column", "min": [1.1, 0.0, 0.0], "max": [1.3, 1.0, 1.0]})  # seals the slot
+    reason = route_scene(scene_from_dict(doc), make_solver("astar"), w, "x").routes[0].reason
+    assert reason.endswith(": its end is walled in (the 700 free cells around it lead to no way to its start; "
+                           "between obstacles[2] (column) and obstacles[1] (wall))"), reason
+
+
 def test_grow_is_a_box_dilation():
     m = np.zeros((7, 7, 7), dtype=bool)
     m[3, 3, 3] = True
