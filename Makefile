@@ -23,7 +23,7 @@ METHODS := dijkstra astar drl
 RUNS := $(foreach m,$(METHODS),$(foreach w,$(PRESETS),$(m)__$(w)))
 .SECONDEXPANSION:
 
-.PHONY: help setup browser test bench bench-ray bench-view view-screenshot bench-drl bench-multi bench-networks demo-networks bench-ifc bench-keep bench-storey demo-ifc demo-keep demo-order compare-training reproduce clean train ablations
+.PHONY: help setup browser docs test bench bench-ray bench-view view-screenshot bench-drl bench-multi bench-networks demo-networks bench-ifc bench-keep bench-storey demo-ifc demo-keep demo-order compare-training reproduce clean train ablations
 
 # $(call apt,PACKAGES): install Debian packages, with sudo when not root.
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
@@ -150,6 +150,10 @@ demo-keep: $(STAMP)  ## after demo-ifc: add 3 pipes to its storey and route only
 view-screenshot: $(STAMP) browser  ## renders/ifc-demo-view.png, the README's screenshot of renders/ifc-demo.html with a pipe clicked
 	@test -f renders/ifc-demo.html || { echo "error: renders/ifc-demo.html not found (run make demo-ifc)" >&2; exit 1; }
 	$(PY) benchmarks/screenshot_view.py renders/ifc-demo.html renders/ifc-demo-view.png --zoom 14 --pipe dra1
+
+docs: $(STAMP)  ## the documentation site into build/site (MkDocs, strict: any warning fails it), docs/commands.md regenerated from the CLI
+	$(PY) docs/hooks/commands.py
+	$(PY) -m mkdocs build --strict
 
 compare-training: $(STAMP)  ## warm start alone, warm start + PPO and PPO from scratch, judged on the hold-out families
 	$(PY) benchmarks/compare_training.py $(RAY_OPTS)

@@ -23,12 +23,13 @@ config:
   bc_epochs: 6
   elbow_reward: null
   drop: []
+  guide_block: 1
   eval_every: 25000
   eval_rooms: 50
   checkpoint_every: 100000
   threads: 1
   reward_scale: 0.01
-  rooms: wide
+  rooms: world
   critic_warmup_rooms: 100
 reward:
   weights:
@@ -44,12 +45,12 @@ reward:
 reward_scale: 0.01
 timesteps: 151552
 selected_at_timesteps: 0
-selected_at_wall_s: 1144.6
-wall_time_s: 1835.1
-ppo_steps_per_s: 1597.5
-time_to_95_success_s: 1144.6
+selected_at_wall_s: 934.3
+wall_time_s: 1499.8
+ppo_steps_per_s: 896.2
+time_to_95_success_s: 208.3
 machine:
-  platform: Linux-6.18.44-fc-v2771-x86_64-with-glibc2.36
+  platform: Linux-6.18.44-fc-v3296-x86_64-with-glibc2.36
   python: 3.11.7
   cpus: 2
   torch: 2.13.0+cpu
@@ -57,167 +58,187 @@ machine:
 final_eval:
   phase: dagger5
   timesteps: 0
-  wall_s: 1144.6
-  success_rate: 0.96
-  cost_ratio: 1.2995980461535874
-  length: 193.8125
-  elbows: 11.958333333333334
-  install: 0.5664167682278729
-  route_ms_median: 11.165099000209011
-  observe_ms_median: 2.147553510440048
+  wall_s: 934.3
+  success_rate: 0.98
+  cost_ratio: 1.1434699449124601
+  length: 142.3877551020408
+  elbows: 8.73469387755102
+  install: 0.7033084394098639
+  route_ms_median: 21.371125003497582
+  observe_ms_median: 2.8728564648190513
+  beam_success_rate: 1.0
+  beam_cost_ratio: 1.050119171670015
 last_eval:
   phase: final
   timesteps: 151552
-  wall_s: 1835.0
-  success_rate: 0.94
-  cost_ratio: 1.363317354875694
-  length: 199.14893617021278
-  elbows: 12.808510638297872
-  install: 0.6970413746655161
-  route_ms_median: 13.279150999551348
-  observe_ms_median: 2.5522524965708726
+  wall_s: 1499.6
+  success_rate: 0.98
+  cost_ratio: 1.1969481832970048
+  length: 133.24489795918367
+  elbows: 7.612244897959184
+  install: 1.5570968545397648
+  route_ms_median: 8.53548250233871
+  observe_ms_median: 0.9347754821646959
+  beam_success_rate: 1.0
+  beam_cost_ratio: 1.093635086812675
 checkpoint: drl-length+elbow+install.ckpt.zip
 log: drl-length+elbow+install.log.csv
 evaluations:
 - phase: bc
   timesteps: 0
-  wall_s: 60.8
-  success_rate: 0.88
-  cost_ratio: 2.0872027665814077
-  length: 203.1590909090909
-  elbows: 6.25
-  install: 4.409962930175111
-  route_ms_median: 11.89127249926969
-  observe_ms_median: 2.259859501464234
+  wall_s: 208.3
+  success_rate: 1.0
+  cost_ratio: 1.3886584223167595
+  length: 139.94
+  elbows: 6.28
+  install: 2.852548915805166
+  route_ms_median: 7.751344997814158
+  observe_ms_median: 1.6879145114216954
+  beam_success_rate: 1.0
+  beam_cost_ratio: 1.1958663291896194
 - phase: dagger1
   timesteps: 0
-  wall_s: 117.5
-  success_rate: 0.94
-  cost_ratio: 1.2740588918313345
-  length: 183.80851063829786
-  elbows: 8.808510638297872
-  install: 1.0298490287020214
-  route_ms_median: 10.493611499441613
-  observe_ms_median: 1.927354001054482
+  wall_s: 303.3
+  success_rate: 0.92
+  cost_ratio: 1.3563058670765986
+  length: 163.0
+  elbows: 9.282608695652174
+  install: 1.0201503913411338
+  route_ms_median: 16.09540449862834
+  observe_ms_median: 1.8309214465261903
+  beam_success_rate: 0.96
+  beam_cost_ratio: 1.101346179464801
 - phase: dagger2
   timesteps: 0
-  wall_s: 319.0
-  success_rate: 0.88
-  cost_ratio: 1.2520452731085936
-  length: 182.6590909090909
-  elbows: 9.795454545454545
-  install: 0.6849761642883946
-  route_ms_median: 24.153249999471882
-  observe_ms_median: 4.60919400666171
+  wall_s: 407.8
+  success_rate: 0.94
+  cost_ratio: 1.2695300059701102
+  length: 152.72340425531914
+  elbows: 10.97872340425532
+  install: 1.0600667842699747
+  route_ms_median: 10.307634998753201
+  observe_ms_median: 2.0052429754287004
+  beam_success_rate: 0.96
+  beam_cost_ratio: 1.1300877948566745
 - phase: dagger3
   timesteps: 0
-  wall_s: 526.7
-  success_rate: 0.94
-  cost_ratio: 1.2660587917835158
-  length: 194.9787234042553
-  elbows: 10.02127659574468
-  install: 0.6284259611456855
-  route_ms_median: 12.521683500381187
-  observe_ms_median: 2.3934890086820815
+  wall_s: 565.0
+  success_rate: 0.98
+  cost_ratio: 1.2259239876927874
+  length: 157.6122448979592
+  elbows: 10.877551020408163
+  install: 0.7266500733273371
+  route_ms_median: 7.989218003785936
+  observe_ms_median: 0.9911634988384321
+  beam_success_rate: 1.0
+  beam_cost_ratio: 1.1809924332663853
 - phase: dagger4
   timesteps: 0
-  wall_s: 789.9
-  success_rate: 0.9
-  cost_ratio: 1.3940209274319304
-  length: 184.55555555555554
-  elbows: 12.311111111111112
-  install: 0.7055223393201906
-  route_ms_median: 14.42498049891583
-  observe_ms_median: 2.6270154894518782
+  wall_s: 678.9
+  success_rate: 0.96
+  cost_ratio: 1.1632817295259075
+  length: 141.72916666666666
+  elbows: 8.791666666666666
+  install: 0.7502232896670833
+  route_ms_median: 7.3232555005233735
+  observe_ms_median: 1.0342870082240552
+  beam_success_rate: 0.98
+  beam_cost_ratio: 1.1056025764300401
 - phase: dagger5
   timesteps: 0
-  wall_s: 1144.6
-  success_rate: 0.96
-  cost_ratio: 1.2995980461535874
-  length: 193.8125
-  elbows: 11.958333333333334
-  install: 0.5664167682278729
-  route_ms_median: 11.165099000209011
-  observe_ms_median: 2.147553510440048
+  wall_s: 934.3
+  success_rate: 0.98
+  cost_ratio: 1.1434699449124601
+  length: 142.3877551020408
+  elbows: 8.73469387755102
+  install: 0.7033084394098639
+  route_ms_median: 21.371125003497582
+  observe_ms_median: 2.8728564648190513
+  beam_success_rate: 1.0
+  beam_cost_ratio: 1.050119171670015
 - phase: dagger6
   timesteps: 0
-  wall_s: 1730.6
+  wall_s: 1322.5
+  success_rate: 0.96
+  cost_ratio: 1.1208763282873797
+  length: 140.1875
+  elbows: 8.270833333333334
+  install: 0.7596189135921638
+  route_ms_median: 10.845976998098195
+  observe_ms_median: 1.1598634991969448
+  beam_success_rate: 1.0
+  beam_cost_ratio: 1.0572480237530484
+- phase: ppo
+  timesteps: 26624
+  wall_s: 1351.4
   success_rate: 0.92
-  cost_ratio: 1.1356588088563806
-  length: 169.2608695652174
-  elbows: 9.369565217391305
-  install: 0.5545078368017615
-  route_ms_median: 10.764834000838164
-  observe_ms_median: 2.4785290042927954
+  cost_ratio: 1.1746919534322293
+  length: 135.82608695652175
+  elbows: 8.478260869565217
+  install: 0.7492319587870988
+  route_ms_median: 9.083541001018602
+  observe_ms_median: 1.3885830267099664
+  beam_success_rate: 0.98
+  beam_cost_ratio: 1.0704806636374276
 - phase: ppo
-  timesteps: 25000
-  wall_s: 1757.5
-  success_rate: 0.94
-  cost_ratio: 1.3109179760377125
-  length: 188.46808510638297
-  elbows: 10.957446808510639
-  install: 0.8136465620380671
-  route_ms_median: 11.978440999882878
-  observe_ms_median: 2.2525860094901873
-- phase: ppo
-  timesteps: 50000
-  wall_s: 1772.9
-  success_rate: 0.92
-  cost_ratio: 1.288931663696106
-  length: 182.54347826086956
-  elbows: 10.717391304347826
-  install: 0.7530126941574767
-  route_ms_median: 12.273112999537261
-  observe_ms_median: 2.32157801019639
-- phase: ppo
-  timesteps: 75000
-  wall_s: 1787.1
+  timesteps: 51200
+  wall_s: 1382.4
   success_rate: 0.9
-  cost_ratio: 1.454946327921237
-  length: 203.82222222222222
-  elbows: 15.11111111111111
-  install: 0.7794565766833453
-  route_ms_median: 12.418439999237307
-  observe_ms_median: 2.358347497647628
+  cost_ratio: 1.2174295786157823
+  length: 128.48888888888888
+  elbows: 7.733333333333333
+  install: 1.4466810812875606
+  route_ms_median: 12.383041495922953
+  observe_ms_median: 1.1032835172954947
+  beam_success_rate: 0.94
+  beam_cost_ratio: 1.0899444399107698
 - phase: ppo
-  timesteps: 100000
-  wall_s: 1803.7
-  success_rate: 0.88
-  cost_ratio: 1.4361146302343553
-  length: 205.11363636363637
-  elbows: 14.772727272727273
-  install: 1.1267917110968633
-  route_ms_median: 14.832849001322757
-  observe_ms_median: 2.535250006985734
-- phase: ppo
-  timesteps: 125000
-  wall_s: 1818.4
-  success_rate: 0.9
-  cost_ratio: 1.3020759212783057
-  length: 181.44444444444446
-  elbows: 11.377777777777778
-  install: 0.8086748603712127
-  route_ms_median: 12.247384500369662
-  observe_ms_median: 2.3312185103350203
-- phase: ppo
-  timesteps: 150000
-  wall_s: 1833.2
+  timesteps: 75776
+  wall_s: 1411.1
   success_rate: 0.92
-  cost_ratio: 1.2606355402917486
-  length: 178.2826086956522
-  elbows: 9.5
-  install: 0.9123765204177051
-  route_ms_median: 12.342292499852192
-  observe_ms_median: 2.3391194990836084
+  cost_ratio: 1.1498577181481293
+  length: 132.2391304347826
+  elbows: 7.891304347826087
+  install: 0.9660885745400063
+  route_ms_median: 7.938237500638934
+  observe_ms_median: 0.8172914604074322
+  beam_success_rate: 0.94
+  beam_cost_ratio: 1.0858765263258479
+- phase: ppo
+  timesteps: 100352
+  wall_s: 1445.2
+  success_rate: 0.96
+  cost_ratio: 1.1889370586117296
+  length: 135.9375
+  elbows: 8.229166666666666
+  install: 1.1331533231091235
+  route_ms_median: 11.275624496192904
+  observe_ms_median: 0.8728069587959908
+  beam_success_rate: 0.98
+  beam_cost_ratio: 1.079643549258783
+- phase: ppo
+  timesteps: 126976
+  wall_s: 1470.2
+  success_rate: 0.96
+  cost_ratio: 1.1690089965268953
+  length: 130.0625
+  elbows: 7.854166666666667
+  install: 1.2362674337545068
+  route_ms_median: 7.332364501053235
+  observe_ms_median: 0.92722744011553
+  beam_success_rate: 0.96
+  beam_cost_ratio: 1.0989150443426
 - phase: final
   timesteps: 151552
-  wall_s: 1835.0
-  success_rate: 0.94
-  cost_ratio: 1.363317354875694
-  length: 199.14893617021278
-  elbows: 12.808510638297872
-  install: 0.6970413746655161
-  route_ms_median: 13.279150999551348
-  observe_ms_median: 2.5522524965708726
+  wall_s: 1499.6
+  success_rate: 0.98
+  cost_ratio: 1.1969481832970048
+  length: 133.24489795918367
+  elbows: 7.612244897959184
+  install: 1.5570968545397648
+  route_ms_median: 8.53548250233871
+  observe_ms_median: 0.9347754821646959
+  beam_success_rate: 1.0
+  beam_cost_ratio: 1.093635086812675
 observation_size: 112
 actions: 6

@@ -23,12 +23,13 @@ config:
   bc_epochs: 6
   elbow_reward: null
   drop: []
+  guide_block: 1
   eval_every: 25000
   eval_rooms: 50
   checkpoint_every: 100000
   threads: 1
   reward_scale: 0.01
-  rooms: wide
+  rooms: world
   critic_warmup_rooms: 100
 reward:
   weights:
@@ -43,181 +44,201 @@ reward:
   fail: -100.0
 reward_scale: 0.01
 timesteps: 151552
-selected_at_timesteps: 0
-selected_at_wall_s: 1600.3
-wall_time_s: 1833.8
-ppo_steps_per_s: 693.7
-time_to_95_success_s: 97.8
+selected_at_timesteps: 26624
+selected_at_wall_s: 1156.5
+wall_time_s: 1323.0
+ppo_steps_per_s: 695.4
+time_to_95_success_s: 208.4
 machine:
-  platform: Linux-6.18.44-fc-v2771-x86_64-with-glibc2.36
+  platform: Linux-6.18.44-fc-v3296-x86_64-with-glibc2.36
   python: 3.11.7
   cpus: 2
   torch: 2.13.0+cpu
   torch_threads: 1
 final_eval:
-  phase: dagger6
-  timesteps: 0
-  wall_s: 1600.3
-  success_rate: 0.98
-  cost_ratio: 1.0243418378969371
-  length: 151.79591836734693
-  elbows: 3.0816326530612246
-  install: 10.734420632749513
-  route_ms_median: 24.060882000412676
-  observe_ms_median: 7.468961993254197
+  phase: ppo
+  timesteps: 26624
+  wall_s: 1156.5
+  success_rate: 1.0
+  cost_ratio: 1.0076332658546903
+  length: 120.62
+  elbows: 3.88
+  install: 8.155368082765646
+  route_ms_median: 17.065366999304388
+  observe_ms_median: 2.8946439779247157
+  beam_success_rate: 1.0
+  beam_cost_ratio: 1.0029214827088302
 last_eval:
   phase: final
   timesteps: 151552
-  wall_s: 1833.6
-  success_rate: 0.98
-  cost_ratio: 1.0304197382972908
-  length: 152.12244897959184
-  elbows: 3.183673469387755
-  install: 10.66642846624046
-  route_ms_median: 22.57772049961204
-  observe_ms_median: 4.4441104955694755
+  wall_s: 1322.9
+  success_rate: 1.0
+  cost_ratio: 1.0120145336698025
+  length: 120.86
+  elbows: 3.94
+  install: 8.192042328325904
+  route_ms_median: 6.828527501056669
+  observe_ms_median: 0.9039114920597058
+  beam_success_rate: 1.0
+  beam_cost_ratio: 1.0065432568530561
 checkpoint: drl-length+elbow.ckpt.zip
 log: drl-length+elbow.log.csv
 evaluations:
 - phase: bc
   timesteps: 0
-  wall_s: 97.8
-  success_rate: 0.96
-  cost_ratio: 1.2597801281052163
-  length: 175.45833333333334
-  elbows: 5.4375
-  install: 10.261244580545414
-  route_ms_median: 9.995870499551529
-  observe_ms_median: 2.0421844974407577
+  wall_s: 208.4
+  success_rate: 1.0
+  cost_ratio: 1.0286286326520504
+  length: 121.98
+  elbows: 4.08
+  install: 8.08755991700214
+  route_ms_median: 11.192706999281654
+  observe_ms_median: 1.4833100140094757
+  beam_success_rate: 1.0
+  beam_cost_ratio: 1.0064275586505844
 - phase: dagger1
   timesteps: 0
-  wall_s: 201.8
-  success_rate: 0.96
-  cost_ratio: 1.048821625983298
-  length: 156.375
-  elbows: 3.2083333333333335
-  install: 10.570382783125345
-  route_ms_median: 12.708798500170815
-  observe_ms_median: 2.81661949793488
+  wall_s: 287.1
+  success_rate: 1.0
+  cost_ratio: 1.0163912616353628
+  length: 120.62
+  elbows: 3.98
+  install: 8.033498713837375
+  route_ms_median: 3.464060002443148
+  observe_ms_median: 0.8925609945436008
+  beam_success_rate: 1.0
+  beam_cost_ratio: 1.0046958954442213
 - phase: dagger2
   timesteps: 0
-  wall_s: 320.5
-  success_rate: 0.98
-  cost_ratio: 1.0525491835542815
-  length: 153.22448979591837
-  elbows: 3.5510204081632653
-  install: 10.646449397779268
-  route_ms_median: 10.226923000118404
-  observe_ms_median: 2.097528010381211
+  wall_s: 368.3
+  success_rate: 1.0
+  cost_ratio: 1.0152577312257147
+  length: 121.74
+  elbows: 3.88
+  install: 8.237185890793514
+  route_ms_median: 8.01813550060615
+  observe_ms_median: 1.317127975198673
+  beam_success_rate: 1.0
+  beam_cost_ratio: 1.0032786703263261
 - phase: dagger3
   timesteps: 0
-  wall_s: 453.4
-  success_rate: 0.98
-  cost_ratio: 1.0519538449896062
-  length: 157.30612244897958
-  elbows: 3.326530612244898
-  install: 10.740203961435789
-  route_ms_median: 9.586469001078513
-  observe_ms_median: 2.093980492645642
+  wall_s: 490.9
+  success_rate: 1.0
+  cost_ratio: 1.0166835562748104
+  length: 121.74
+  elbows: 3.92
+  install: 8.19501720649502
+  route_ms_median: 13.070389999484178
+  observe_ms_median: 1.5662399964639917
+  beam_success_rate: 1.0
+  beam_cost_ratio: 1.0047044953754218
 - phase: dagger4
   timesteps: 0
-  wall_s: 657.5
-  success_rate: 0.96
-  cost_ratio: 1.0271612454181538
-  length: 152.89583333333334
-  elbows: 3.0
-  install: 10.969856745229855
-  route_ms_median: 10.459167000590242
-  observe_ms_median: 2.2382099969036062
+  wall_s: 622.4
+  success_rate: 1.0
+  cost_ratio: 1.0061694545648394
+  length: 120.54
+  elbows: 3.88
+  install: 8.17034177791443
+  route_ms_median: 7.6589134987443686
+  observe_ms_median: 0.8018805092433468
+  beam_success_rate: 1.0
+  beam_cost_ratio: 1.0033887059017377
 - phase: dagger5
   timesteps: 0
-  wall_s: 1054.0
-  success_rate: 0.96
-  cost_ratio: 1.021240349145925
-  length: 152.35416666666666
-  elbows: 3.0208333333333335
-  install: 10.87880047854776
-  route_ms_median: 22.384679000424512
-  observe_ms_median: 1.461851994463359
+  wall_s: 774.3
+  success_rate: 1.0
+  cost_ratio: 1.0123649480230867
+  length: 120.54
+  elbows: 3.96
+  install: 7.916358673562155
+  route_ms_median: 7.565284497104585
+  observe_ms_median: 0.9429474666831084
+  beam_success_rate: 1.0
+  beam_cost_ratio: 1.0074102863165069
 - phase: dagger6
   timesteps: 0
-  wall_s: 1600.3
-  success_rate: 0.98
-  cost_ratio: 1.0243418378969371
-  length: 151.79591836734693
-  elbows: 3.0816326530612246
-  install: 10.734420632749513
-  route_ms_median: 24.060882000412676
-  observe_ms_median: 7.468961993254197
+  wall_s: 1089.4
+  success_rate: 1.0
+  cost_ratio: 1.0096505571508012
+  length: 120.54
+  elbows: 3.92
+  install: 7.962606358018025
+  route_ms_median: 9.255355002096621
+  observe_ms_median: 1.6959544991550501
+  beam_success_rate: 1.0
+  beam_cost_ratio: 1.0046958954442213
 - phase: ppo
-  timesteps: 25000
-  wall_s: 1657.6
-  success_rate: 0.98
-  cost_ratio: 1.025710407103204
-  length: 152.0
-  elbows: 3.0816326530612246
-  install: 10.732585255070749
-  route_ms_median: 23.736054499750026
-  observe_ms_median: 5.810023999401892
+  timesteps: 26624
+  wall_s: 1156.5
+  success_rate: 1.0
+  cost_ratio: 1.0076332658546903
+  length: 120.62
+  elbows: 3.88
+  install: 8.155368082765646
+  route_ms_median: 17.065366999304388
+  observe_ms_median: 2.8946439779247157
+  beam_success_rate: 1.0
+  beam_cost_ratio: 1.0029214827088302
 - phase: ppo
-  timesteps: 50000
-  wall_s: 1691.1
-  success_rate: 0.98
-  cost_ratio: 1.0307238542088988
-  length: 152.6122448979592
-  elbows: 3.163265306122449
-  install: 10.75998790012877
-  route_ms_median: 10.059659500257112
-  observe_ms_median: 1.9307465063320706
+  timesteps: 51200
+  wall_s: 1213.8
+  success_rate: 1.0
+  cost_ratio: 1.0113635530766127
+  length: 120.62
+  elbows: 3.94
+  install: 8.11706344781246
+  route_ms_median: 18.04766300119809
+  observe_ms_median: 1.8150864889321383
+  beam_success_rate: 1.0
+  beam_cost_ratio: 1.0066517699307524
 - phase: ppo
-  timesteps: 75000
-  wall_s: 1720.0
-  success_rate: 0.98
-  cost_ratio: 1.0318660881621005
-  length: 151.91836734693877
-  elbows: 3.2244897959183674
-  install: 10.612769883680606
-  route_ms_median: 18.92903599946294
-  observe_ms_median: 2.726402490225155
+  timesteps: 75776
+  wall_s: 1247.8
+  success_rate: 1.0
+  cost_ratio: 1.008587755218434
+  length: 120.54
+  elbows: 3.92
+  install: 8.137020407325693
+  route_ms_median: 5.087311499664793
+  observe_ms_median: 0.8067395137913991
+  beam_success_rate: 1.0
+  beam_cost_ratio: 1.0058070065553324
 - phase: ppo
-  timesteps: 100000
-  wall_s: 1750.3
-  success_rate: 0.98
-  cost_ratio: 1.0403733795136978
-  length: 152.12244897959184
-  elbows: 3.2857142857142856
-  install: 10.541458791305326
-  route_ms_median: 19.747382999412366
-  observe_ms_median: 3.517268008181418
+  timesteps: 100352
+  wall_s: 1277.1
+  success_rate: 1.0
+  cost_ratio: 1.010218107577623
+  length: 120.82
+  elbows: 3.92
+  install: 8.199239536094694
+  route_ms_median: 11.73409900002298
+  observe_ms_median: 1.2816555063182022
+  beam_success_rate: 1.0
+  beam_cost_ratio: 1.0050226928298422
 - phase: ppo
-  timesteps: 125000
-  wall_s: 1790.9
-  success_rate: 0.98
-  cost_ratio: 1.0347065050820712
-  length: 152.3265306122449
-  elbows: 3.2653061224489797
-  install: 10.645333777208126
-  route_ms_median: 23.603005499353458
-  observe_ms_median: 4.1939345028367825
-- phase: ppo
-  timesteps: 150000
-  wall_s: 1829.6
-  success_rate: 0.98
-  cost_ratio: 1.030363794867287
-  length: 152.12244897959184
-  elbows: 3.183673469387755
-  install: 10.666298391253628
-  route_ms_median: 23.517714999798045
-  observe_ms_median: 5.569696496422694
+  timesteps: 126976
+  wall_s: 1300.5
+  success_rate: 1.0
+  cost_ratio: 1.0121355457710126
+  length: 120.86
+  elbows: 3.94
+  install: 8.207259133500743
+  route_ms_median: 7.39110650101793
+  observe_ms_median: 0.9331380242656451
+  beam_success_rate: 1.0
+  beam_cost_ratio: 1.0066642689542664
 - phase: final
   timesteps: 151552
-  wall_s: 1833.6
-  success_rate: 0.98
-  cost_ratio: 1.0304197382972908
-  length: 152.12244897959184
-  elbows: 3.183673469387755
-  install: 10.66642846624046
-  route_ms_median: 22.57772049961204
-  observe_ms_median: 4.4441104955694755
+  wall_s: 1322.9
+  success_rate: 1.0
+  cost_ratio: 1.0120145336698025
+  length: 120.86
+  elbows: 3.94
+  install: 8.192042328325904
+  route_ms_median: 6.828527501056669
+  observe_ms_median: 0.9039114920597058
+  beam_success_rate: 1.0
+  beam_cost_ratio: 1.0065432568530561
 observation_size: 112
 actions: 6

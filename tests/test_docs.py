@@ -1,0 +1,34 @@
+"""The documentation site (MkDocs, `make docs`): it builds in strict mode, where any warning (a broken link, a
+page missing from the nav) fails it, and its command reference is what the CLI says today."""
+
+from __future__ import annotations
+
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def test_the_command_reference_is_generated_from_the_cli():
+    sys.path.insert(0, str(ROOT / "docs" / "hooks"))
+    try:
+        from commands import reference
+    finally:
+        sys.path.pop(0)
+    assert (ROOT / "docs" / "commands.md").read_text() == reference(), "run `make docs` to regenerate it"
+
+
+def test_the_site_builds_without_a_warning(tmp_path):
+    pytest.importorskip("mkdocs", reason="mkdocs is in the dev extra (make test installs it)")
+    r = subprocess.run([sys.executable, "-m", "mkdocs", "build", "--strict", "-f", str(ROOT / "mkdocs.yml"),
+                        "-d", str(tmp_path / "site")], capture_output=True, text=True, timeout=120)
+    assert r.returncode == 0 and "WARNING" not in r.stderr, r.stderr
+    site = tmp_path / "site"
+    assert (site / "index.html").exists() and (site / "commands.html").exists()
+    assert "pipetool route" in (site / "commands.html").read_text()
+    home = (site / "index.html").read_text()
+    assert 'href="formats.html"' in home and 'href="docs/' not in home  # the README's links, rewritten
+    assert (site / "renders" / "figure3.png").exists()
