@@ -34,6 +34,14 @@ class RouteScore:
     min_gradient: Optional[float] = None
     """A drainage pipe's smallest fall per unit of run over its pieces (its points; vertical ones left out): 0
     where a level piece remains; None for other systems."""
+    system: Optional[str] = None
+    """The pipe's system and diameter in metres (None for a route of no pipe of the scene)."""
+    diameter: Optional[float] = None
+
+
+def _pipe_kind(scene: Scene, n: Optional[int]) -> dict:
+    """RouteScore's system and diameter for pipe n of the scene (none for a route of no pipe of it)."""
+    return {} if n is None else {"system": scene.pipes[n].system, "diameter": scene.pipes[n].diameter}
 
 
 def score_layout(layout_path: str, scene_path: Optional[str] = None) -> list[RouteScore]:
@@ -55,7 +63,8 @@ def score_routes(scene: Scene, layout: Layout, layout_path: str = "<layout>",
     out = []
     expected = _expected_hangers(scene, layout)
     for n, r in enumerate(layout.routes):
-        base = dict(layout=layout_path, scene=scene.name, method=layout.method, constraint=constraint, pipe=r.pipe)
+        base = dict(layout=layout_path, scene=scene.name, method=layout.method, constraint=constraint, pipe=r.pipe,
+                    **_pipe_kind(scene, index.get(r.pipe)))
         if r.pipe not in ports_by_id:
             out.append(RouteScore(**base, status="invalid", metrics=None,
                                   problems=(f"routes[{n}].pipe: {excerpt(r.pipe)} is not a pipe of the scene",)))
@@ -106,7 +115,8 @@ def score_routes(scene: Scene, layout: Layout, layout_path: str = "<layout>",
     for i in ids:
         if i not in order:
             out.append(RouteScore(layout=layout_path, scene=scene.name, method=layout.method, constraint=constraint,
-                                  pipe=i, status="invalid", metrics=None, problems=(f"routes: no route for pipe {excerpt(i)}",)))
+                                  pipe=i, status="invalid", metrics=None, **_pipe_kind(scene, index[i]),
+                                  problems=(f"routes: no route for pipe {excerpt(i)}",)))
     return out
 
 
@@ -324,7 +334,8 @@ def scores_json(scores: list[RouteScore], rows: list[Aggregate]) -> str:
     import json
 
     doc = {"routes": [{"layout": s.layout, "scene": s.scene, "method": s.method, "constraint": s.constraint,
-                       "pipe": s.pipe, "status": s.status, "problems": list(s.problems),
+                       "pipe": s.pipe, "system": s.system, "diameter_m": s.diameter, "status": s.status,
+                       "problems": list(s.problems),
                        **{k: None for k in _keys(scores)}, **(s.metrics.as_dict() if s.metrics else {}),
                        **({"min_gradient": s.min_gradient} if _falls(scores) else {})}
                       for s in scores],
@@ -361,6 +372,11 @@ def _fmt(v, digits: int = 2) -> str:
     return "-" if v is None else f"{v:.{digits}f}"
 
 
+#: The tables' caption: the units of their columns.
+_UNITS = ("length and install (the mean installation distance) in cells; cost in the weights' units: w_length a "
+          "move, w_elbow an elbow, w_install a cell of installation distance")
+
+
 def scores_tables(scores: list[RouteScore], rows: list[Aggregate], per_route: bool = True) -> list:
     """`score`'s rich tables: the routes (with per_route), then Table 2's means. Cells are plain text, never
     rich markup, with control characters escaped (names come from files)."""
@@ -374,22 +390,24 @@ def scores_tables(scores: list[RouteScore], rows: list[Aggregate], per_route: bo
 
     tables = []
     if per_route:
-        t = Table(title="Routes")
+        t = Table(title="Routes", caption=_UNITS)
         tees = any(s.metrics is not None and s.metrics.tees is not None for s in scores)
         falls = _falls(scores)
-        cols = ("scene", "pipe", "method", "constraint", "status", "length", "elbows", *(("tees",) if tees else ()),
-                "install", "cost", "time (ms)", *(("least fall %",) if falls else ()))
+        cols = ("scene", "pipe", "system", "dia (m)", "method", "constraint", "status", "length", "elbows",
+                *(("tees",) if tees else ()), "install", "cost", "time (ms)", *(("least fall %",) if falls else ()))
+        left = ("scene", "pipe", "system", "method", "constraint", "status")
         for c in cols:
-            t.add_column(c, justify="left" if c in ("scene", "pipe", "method", "constraint", "status") else "right")
+            t.add_column(c, justify="left" if c in left else "right")
         for s in scores:
             m = s.metrics
             tee = (((str(m.tees) if m and m.tees is not None else "-"),) if tees else ())
             fall = (_fmt(s.min_gradient * 100 if s.min_gradient is not None else None),) if falls else ()
-            t.add_row(*row(s.scene, s.pipe, s.method, s.constraint, s.status, str(m.length_cells) if m else "-",
+            t.add_row(*row(s.scene, s.pipe, s.system or "-", f"{s.diameter:g}" if s.diameter is not None else "-",
+                           s.method, s.constraint, s.status, str(m.length_cells) if m else "-",
                            str(m.elbows) if m else "-", *tee, _fmt(m.install_cells if m else None),
                            _fmt(m.cost if m else None), _fmt(m.time_s * 1000 if m else None, 1), *fall))
         tables.append(t)
-    t = Table(title="Table 2: means over routed pipes")
+    t = Table(title="Table 2: means over routed pipes", caption=_UNITS)
     for c in ("Algorithm", "Constraint", "Length", "Elbow", "Installation distance", "Cost", "Time (s)", "Success"):
         t.add_column(c, justify="left" if c in ("Algorithm", "Constraint") else "right")
     for r in rows:
