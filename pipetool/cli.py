@@ -607,6 +607,17 @@ def train(
          f"{meta['wall_time_s']:.0f} s")
 
 
+def _check_layout(scene, lay, path, what: str) -> None:
+    """Refuse a layout `score` would reject (tampered cells, points, branches or hangers), before anything is
+    written: every problem, one line each."""
+    from .errors import InputError
+    from .scoring import score_routes
+
+    problems = [p for sc in score_routes(scene, lay, str(path)) if sc.status == "invalid" for p in sc.problems]
+    if problems:
+        raise InputError(str(path), problems + [f"({what} takes only layouts that `pipetool score` accepts)"])
+
+
 def _size(text: str) -> tuple[int, int]:
     try:
         w, h = (int(v) for v in text.lower().split("x"))
@@ -831,24 +842,22 @@ def export(
     scene_file: Optional[Path] = typer.Option(None, "--scene", help=_SCENE_HELP),
 ) -> None:
     """Write routed pipes to IFC: segments trimmed to meet swept elbows, grouped by system, with property sets."""
-    from .ifc import export_ifc, read_back
+    from .ifc import export_ifc
     from .layout import load_layout_with_scene
 
     lay, scene = load_layout_with_scene(layout, str(scene_file) if scene_file else None)
+    _check_layout(scene, lay, layout, "export")
     if lay.routes and not any(r.routed for r in lay.routes):
         _err(f"{_none_routed(layout, lay)}; nothing written")
         raise typer.Exit(EXIT_UNROUTED)
     s = export_ifc(scene, lay, ifc, str(into) if into else None, bend_radius)
-    back = read_back(ifc)
+    back = s.back
     tight = f" and {s.tight} tight corner(s) where the runs are too short for an elbow" if s.tight else ""
     tees = f", {back['tees']} tees" if back["tees"] else ""
     of = f" of {len(lay.routes)}" if lay.failed else ""
     _err(f"wrote {ifc} ({back['schema']}): {s.pipes}{of} pipe(s), {back['segments']} segments, {back['swept']} elbows"
          f"{tight}{tees}, {back['length_m']:.2f} m of pipe along the routes ({back['centreline_m']:.2f} m of centreline "
          f"round the elbows), {back['systems']} system(s)")
-    if back["joints"]:  # a bug of ours, not of the input: say so plainly
-        raise OutputError(f"{ifc}: read back, {len(back['joints'])} joint(s) do not meet, such as "
-                          f"{back['joints'][0]}; please report this")
     if s.angle_unit_added:
         _err(f"note: {into} states no plane-angle unit; the copy states radians, IFC's default, which its angles "
              f"and the elbows' are in")
@@ -879,6 +888,7 @@ def bill_of_materials(
     items = []
     for p in layouts:
         lay, scene = load_layout_with_scene(p)
+        _check_layout(scene, lay, p, "bom")
         items.append((str(p), lay, scene))
     doc = bom(items, bend_radius)
     if as_json:
@@ -918,6 +928,7 @@ def clash(
     from .layout import load_layout_with_scene
 
     lay, scene = load_layout_with_scene(layout, str(scene_file) if scene_file else None)
+    _check_layout(scene, lay, layout, "clash")
     with _progress(2, "clash: elements") as bar:
         task = bar.add_task("clash", total=None)
         clashes, pieces, elements = find_clashes(scene, lay, str(ifc), tolerance, bend_radius,

@@ -456,9 +456,10 @@ def test_numbers_python_cannot_read_and_long_names_are_one_line_errors(cli, writ
                                                                                  tmp_path / "x.png")):
         r = cli(*cmd)
         assert r.exit_code == 1, cmd
-        assert re.fullmatch(rf"Error: {re.escape(str(lay))}: scene: 'x+\.\.\.x+' not found \(looked in the working "
-                            rf"directory and beside the layout\)\n", r.stderr), cmd
-        assert len(r.stderr) < len(str(lay)) + 150, cmd
+        assert re.fullmatch(rf"Error: {re.escape(str(lay))}: scene: 'x+\.\.\.x+' not found \(looked beside the "
+                            rf"layout and in the working directory\); give the scene file with --scene\n",
+                            r.stderr), cmd
+        assert len(r.stderr) < len(str(lay)) + 200, cmd
 
 
 def test_newlines_and_bidi_controls_cannot_forge_output_lines(cli, write_yaml, tmp_path):
@@ -515,3 +516,25 @@ def test_a_nul_in_a_scenes_name_is_escaped_in_the_views_title(cli, write_yaml, t
     assert r.exit_code == 0, r.output
     page = out.read_bytes()
     assert b"\x00" not in page and b"<title>a\\x00b&lt;i&gt;" in page
+
+
+def test_export_bom_and_render_refuse_a_tampered_network_before_writing(cli, write_yaml, tmp_path):
+    """A network whose branches were edited (a skipped cell, a negative `to`) is refused as score refuses it, and
+    no IFC is left behind."""
+    doc = tiny_scene(room=[1.0, 0.6, 0.5], obstacles=[])
+    doc["pipes"] = [{"id": "n1", "start": [0.0, 0.35, 0.25], "ends": [[1.0, 0.35, 0.25], [0.5, 0.6, 0.25]]}]
+    out = tmp_path / "n.layout.yaml"
+    assert cli("route", write_yaml(doc), "--out", out).exit_code == 0
+    good = yaml.safe_load(out.read_text())
+    for name, edit in (("skip", lambda b: b[0]["cells"].pop(1)), ("negative", lambda b: b[1].__setitem__("to", -1))):
+        bad = yaml.safe_load(out.read_text())
+        edit(bad["routes"][0]["branches"])
+        f = tmp_path / f"{name}.layout.yaml"
+        f.write_text(yaml.safe_dump(bad))
+        assert cli("score", f).exit_code == 1, name
+        for args in (["export", f, "--ifc", tmp_path / f"{name}.ifc"], ["bom", f],
+                     ["render", f, "--out", tmp_path / f"{name}.glb"]):
+            r = cli(*args)
+            assert r.exit_code == 1 and r.stderr.startswith(f"Error: {f}: "), (name, args, r.output)
+        assert not (tmp_path / f"{name}.ifc").exists() and not (tmp_path / f"{name}.glb").exists()
+    assert good["routes"][0]["status"] == "routed"

@@ -37,6 +37,7 @@ class ExportSummary:
     pipes: int = 0
     schema: str = ""
     angle_unit_added: bool = False  # the --into model had no plane-angle unit; the copy states radians
+    back: Optional[dict] = None  # the written file read back (readback.read_back)
 
     def count(self, p: "Piece") -> None:
         if p.kind == "segment":
@@ -513,7 +514,7 @@ def export_ifc(scene: Scene, layout, out_path, into: Optional[str] = None,
     out.systems = len(by_system)
     w.finish()
     _stamp_header(model)
-    _write_model(model, out_path)
+    out.back = _write_checked(model, out_path)
     return out
 
 
@@ -634,3 +635,31 @@ def _write_model(model, path) -> None:
     """The model as IFC text, written atomically (write_atomic): on a read-only folder or a full disk, one
     OutputError line and no temp file left behind; an existing file stays whole."""
     write_atomic(path, model.to_string())
+
+
+def _write_checked(model, path) -> dict:
+    """_write_model, read back (readback.read_back) before it takes `path`'s place: a model whose joints do not
+    meet (a bug of ours, not of the input) is an OutputError and never left where the user asked for it.
+    Returns what was read back."""
+    import os
+
+    from ..errors import OutputError
+    from ..fileio import temp_beside
+    from .readback import read_back
+
+    fd, tmp = temp_beside(path, ".ifc")
+    os.close(fd)
+    try:
+        try:
+            _write_model(model, tmp)
+        except OutputError as e:  # named as the user asked for it (a full disk, a read-only folder)
+            raise OutputError(str(e).replace(str(tmp), str(path), 1)) from None
+        back = read_back(tmp)
+        if back["joints"]:
+            raise OutputError(f"{path}: read back, {len(back['joints'])} joint(s) do not meet, such as "
+                              f"{back['joints'][0]}; nothing written; please report this")
+        os.replace(tmp, path)
+    finally:
+        if os.path.exists(tmp):
+            os.unlink(tmp)
+    return back
