@@ -23,12 +23,13 @@ config:
   bc_epochs: 6
   elbow_reward: null
   drop: []
+  guide_block: 1
   eval_every: 25000
   eval_rooms: 50
   checkpoint_every: 100000
   threads: 1
   reward_scale: 0.01
-  rooms: wide
+  rooms: world
   critic_warmup_rooms: 100
 reward:
   weights:
@@ -44,180 +45,200 @@ reward:
 reward_scale: 0.01
 timesteps: 151552
 selected_at_timesteps: 0
-selected_at_wall_s: 467.6
-wall_time_s: 1356.3
-ppo_steps_per_s: 810.5
-time_to_95_success_s: 190.9
+selected_at_wall_s: 32.9
+wall_time_s: 727.7
+ppo_steps_per_s: 965.6
+time_to_95_success_s: 32.9
 machine:
-  platform: Linux-6.18.44-fc-v2771-x86_64-with-glibc2.36
+  platform: Linux-6.18.44-fc-v3296-x86_64-with-glibc2.36
   python: 3.11.7
   cpus: 2
   torch: 2.13.0+cpu
   torch_threads: 1
 final_eval:
-  phase: dagger3
+  phase: bc
   timesteps: 0
-  wall_s: 467.6
+  wall_s: 32.9
   success_rate: 1.0
-  cost_ratio: 1.0139161094871216
-  length: 155.44
-  elbows: 4.54
-  install: 9.995350816212978
-  route_ms_median: 10.805385500134435
-  observe_ms_median: 2.3256425101862988
+  cost_ratio: 1.016656405323072
+  length: 123.14
+  elbows: 4.78
+  install: 7.33780030212009
+  route_ms_median: 7.156799500080524
+  observe_ms_median: 0.9321725083282217
+  beam_success_rate: 1.0
+  beam_cost_ratio: 1.0
 last_eval:
   phase: final
   timesteps: 151552
-  wall_s: 1356.2
+  wall_s: 727.6
   success_rate: 1.0
-  cost_ratio: 1.024967870305324
-  length: 157.48
-  elbows: 4.66
-  install: 10.024227395515073
-  route_ms_median: 16.046971000832855
-  observe_ms_median: 3.170633504851139
+  cost_ratio: 1.0
+  length: 120.54
+  elbows: 4.64
+  install: 7.498896565388979
+  route_ms_median: 7.0760390008217655
+  observe_ms_median: 0.9514079974906053
+  beam_success_rate: 1.0
+  beam_cost_ratio: 1.0
 checkpoint: drl-length.ckpt.zip
 log: drl-length.log.csv
 evaluations:
 - phase: bc
   timesteps: 0
-  wall_s: 89.1
-  success_rate: 0.94
-  cost_ratio: 1.102033136659403
-  length: 165.36170212765958
-  elbows: 4.9787234042553195
-  install: 9.750996354680433
-  route_ms_median: 24.225143999501597
-  observe_ms_median: 5.532543506888032
+  wall_s: 32.9
+  success_rate: 1.0
+  cost_ratio: 1.016656405323072
+  length: 123.14
+  elbows: 4.78
+  install: 7.33780030212009
+  route_ms_median: 7.156799500080524
+  observe_ms_median: 0.9321725083282217
+  beam_success_rate: 1.0
+  beam_cost_ratio: 1.0
 - phase: dagger1
   timesteps: 0
-  wall_s: 190.9
-  success_rate: 0.96
-  cost_ratio: 1.036826071251517
-  length: 155.70833333333334
-  elbows: 4.125
-  install: 10.035765515742819
-  route_ms_median: 28.256475499802036
-  observe_ms_median: 5.482082003254618
+  wall_s: 79.9
+  success_rate: 1.0
+  cost_ratio: 1.0
+  length: 120.54
+  elbows: 4.66
+  install: 7.38860379538933
+  route_ms_median: 7.639474501047516
+  observe_ms_median: 0.8196299895644188
+  beam_success_rate: 1.0
+  beam_cost_ratio: 1.0
 - phase: dagger2
   timesteps: 0
-  wall_s: 330.6
-  success_rate: 0.98
-  cost_ratio: 1.0040572170142636
-  length: 151.42857142857142
-  elbows: 3.816326530612245
-  install: 10.107298294476669
-  route_ms_median: 25.524215999212174
-  observe_ms_median: 5.6285784930878435
+  wall_s: 139.7
+  success_rate: 1.0
+  cost_ratio: 1.0
+  length: 120.54
+  elbows: 4.66
+  install: 7.38860379538933
+  route_ms_median: 9.688372003438417
+  observe_ms_median: 0.9036580268002581
+  beam_success_rate: 1.0
+  beam_cost_ratio: 1.0
 - phase: dagger3
   timesteps: 0
-  wall_s: 467.6
+  wall_s: 199.1
   success_rate: 1.0
-  cost_ratio: 1.0139161094871216
-  length: 155.44
-  elbows: 4.54
-  install: 9.995350816212978
-  route_ms_median: 10.805385500134435
-  observe_ms_median: 2.3256425101862988
+  cost_ratio: 1.0
+  length: 120.54
+  elbows: 4.64
+  install: 7.3871580122567995
+  route_ms_median: 7.044938498438569
+  observe_ms_median: 1.405060011165915
+  beam_success_rate: 1.0
+  beam_cost_ratio: 1.0
 - phase: dagger4
   timesteps: 0
-  wall_s: 656.3
-  success_rate: 0.98
-  cost_ratio: 1.010126115803172
-  length: 152.3673469387755
-  elbows: 4.653061224489796
-  install: 10.043645359762724
-  route_ms_median: 24.21805050016701
-  observe_ms_median: 6.464301001869899
+  wall_s: 283.3
+  success_rate: 1.0
+  cost_ratio: 1.0
+  length: 120.54
+  elbows: 4.64
+  install: 7.389085723100173
+  route_ms_median: 7.9487130024062935
+  observe_ms_median: 1.4008570142323151
+  beam_success_rate: 1.0
+  beam_cost_ratio: 1.0
 - phase: dagger5
   timesteps: 0
-  wall_s: 881.8
-  success_rate: 0.96
-  cost_ratio: 1.0077271632076694
-  length: 152.20833333333334
-  elbows: 3.7708333333333335
-  install: 10.112822714539007
-  route_ms_median: 15.872870500061254
-  observe_ms_median: 3.1427375051862327
+  wall_s: 414.2
+  success_rate: 1.0
+  cost_ratio: 1.0
+  length: 120.54
+  elbows: 4.62
+  install: 7.3871580122567995
+  route_ms_median: 7.632819499121979
+  observe_ms_median: 1.4387690025614575
+  beam_success_rate: 1.0
+  beam_cost_ratio: 1.0
 - phase: dagger6
   timesteps: 0
-  wall_s: 1157.0
-  success_rate: 0.98
-  cost_ratio: 1.014508731439997
-  length: 153.26530612244898
-  elbows: 4.26530612244898
-  install: 9.933655047291758
-  route_ms_median: 14.871622000100615
-  observe_ms_median: 3.054057505323726
-- phase: ppo
-  timesteps: 25000
-  wall_s: 1203.6
+  wall_s: 563.3
   success_rate: 1.0
-  cost_ratio: 1.0205592523894382
-  length: 156.32
-  elbows: 4.28
-  install: 10.061161126731108
-  route_ms_median: 21.910888001002604
-  observe_ms_median: 4.813547002413543
+  cost_ratio: 1.0
+  length: 120.54
+  elbows: 4.64
+  install: 7.388648183467961
+  route_ms_median: 9.826311499637086
+  observe_ms_median: 1.629950500500854
+  beam_success_rate: 1.0
+  beam_cost_ratio: 1.0
 - phase: ppo
-  timesteps: 50000
-  wall_s: 1237.7
+  timesteps: 26624
+  wall_s: 589.5
   success_rate: 1.0
-  cost_ratio: 1.021090209269177
-  length: 156.28
-  elbows: 4.36
-  install: 10.073766878013478
-  route_ms_median: 18.38233350099472
-  observe_ms_median: 3.200036499038106
+  cost_ratio: 1.0
+  length: 120.54
+  elbows: 4.64
+  install: 7.411469142789292
+  route_ms_median: 6.533950996526983
+  observe_ms_median: 1.387172465911135
+  beam_success_rate: 1.0
+  beam_cost_ratio: 1.0
 - phase: ppo
-  timesteps: 75000
-  wall_s: 1268.7
+  timesteps: 51200
+  wall_s: 615.1
+  success_rate: 0.98
+  cost_ratio: 1.000251952632905
+  length: 117.06122448979592
+  elbows: 4.6938775510204085
+  install: 7.304344835488075
+  route_ms_median: 8.840619997499743
+  observe_ms_median: 1.4334130100905895
+  beam_success_rate: 1.0
+  beam_cost_ratio: 1.0
+- phase: ppo
+  timesteps: 75776
+  wall_s: 639.1
   success_rate: 1.0
-  cost_ratio: 1.0229025174129112
-  length: 157.2
-  elbows: 4.44
-  install: 10.0446425840169
-  route_ms_median: 24.14821050115279
-  observe_ms_median: 5.56875899201259
+  cost_ratio: 1.0
+  length: 120.54
+  elbows: 4.62
+  install: 7.412563315398095
+  route_ms_median: 6.869002998428186
+  observe_ms_median: 1.049250549840508
+  beam_success_rate: 1.0
+  beam_cost_ratio: 1.0
 - phase: ppo
-  timesteps: 100000
-  wall_s: 1297.8
-  success_rate: 0.96
-  cost_ratio: 1.0103829631167396
-  length: 152.83333333333334
-  elbows: 4.0625
-  install: 10.022724290514345
-  route_ms_median: 16.88186000137648
-  observe_ms_median: 3.7809669993293937
+  timesteps: 100352
+  wall_s: 666.1
+  success_rate: 1.0
+  cost_ratio: 1.0
+  length: 120.54
+  elbows: 4.62
+  install: 7.412563315398095
+  route_ms_median: 10.450035500980448
+  observe_ms_median: 1.4775164745515212
+  beam_success_rate: 1.0
+  beam_cost_ratio: 1.0
 - phase: ppo
-  timesteps: 125000
-  wall_s: 1327.0
-  success_rate: 0.98
-  cost_ratio: 1.0203648881845806
-  length: 154.08163265306123
-  elbows: 4.36734693877551
-  install: 9.944899307457739
-  route_ms_median: 16.261904500424862
-  observe_ms_median: 3.5578904826252256
-- phase: ppo
-  timesteps: 150000
-  wall_s: 1353.5
-  success_rate: 0.98
-  cost_ratio: 1.019450183841305
-  length: 153.9591836734694
-  elbows: 4.448979591836735
-  install: 9.935527269183362
-  route_ms_median: 15.54862350167241
-  observe_ms_median: 3.127198480797233
+  timesteps: 126976
+  wall_s: 700.3
+  success_rate: 1.0
+  cost_ratio: 1.0
+  length: 120.54
+  elbows: 4.76
+  install: 7.3073793584491735
+  route_ms_median: 10.865231499337824
+  observe_ms_median: 1.408634016115684
+  beam_success_rate: 1.0
+  beam_cost_ratio: 1.0
 - phase: final
   timesteps: 151552
-  wall_s: 1356.2
+  wall_s: 727.6
   success_rate: 1.0
-  cost_ratio: 1.024967870305324
-  length: 157.48
-  elbows: 4.66
-  install: 10.024227395515073
-  route_ms_median: 16.046971000832855
-  observe_ms_median: 3.170633504851139
+  cost_ratio: 1.0
+  length: 120.54
+  elbows: 4.64
+  install: 7.498896565388979
+  route_ms_median: 7.0760390008217655
+  observe_ms_median: 0.9514079974906053
+  beam_success_rate: 1.0
+  beam_cost_ratio: 1.0
 observation_size: 112
 actions: 6

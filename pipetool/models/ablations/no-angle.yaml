@@ -2,7 +2,7 @@
 format: pipetool/model-2
 config:
   preset: length+elbow+install
-  timesteps: 300000
+  timesteps: 150000
   seed: 0
   net:
   - 256
@@ -24,259 +24,202 @@ config:
   elbow_reward: null
   drop:
   - angle
+  guide_block: 1
   eval_every: 25000
   eval_rooms: 50
   checkpoint_every: 100000
   threads: 1
   reward_scale: 0.01
+  rooms: world
   critic_warmup_rooms: 100
 reward:
   weights:
     length: 0.5
     elbow: 5.0
     install: 0.15
+    tee: null
   scale: 1.0
   success: 100.0
   closer: 1.0
   further: -1.0
   fail: -100.0
 reward_scale: 0.01
-timesteps: 301056
-selected_at_timesteps: 0
-selected_at_wall_s: 315.4
-wall_time_s: 403.9
-ppo_steps_per_s: 3474.5
-time_to_95_success_s: 47.7
+timesteps: 151552
+selected_at_timesteps: 151552
+selected_at_wall_s: 1322.6
+wall_time_s: 1322.8
+ppo_steps_per_s: 757.8
+time_to_95_success_s: 177.3
 machine:
-  platform: Linux-6.18.44-fc-v1607-x86_64-with-glibc2.36
+  platform: Linux-6.18.44-fc-v3296-x86_64-with-glibc2.36
   python: 3.11.7
   cpus: 2
   torch: 2.13.0+cpu
   torch_threads: 1
 final_eval:
-  phase: dagger6
-  timesteps: 0
-  wall_s: 315.4
+  phase: final
+  timesteps: 151552
+  wall_s: 1322.6
   success_rate: 1.0
-  cost_ratio: 1.0564433208338615
-  length: 95.88
-  elbows: 7.68
-  install: 0.5914356182869926
-  route_ms_median: 2.9848529993614648
-  observe_ms_median: 0.5636704954667948
+  cost_ratio: 1.2125611599757518
+  length: 137.62
+  elbows: 7.9
+  install: 1.6363369218782366
+  route_ms_median: 13.905322997743497
+  observe_ms_median: 1.273605492315255
 last_eval:
   phase: final
-  timesteps: 301056
-  wall_s: 403.8
+  timesteps: 151552
+  wall_s: 1322.6
   success_rate: 1.0
-  cost_ratio: 1.0914957355765087
-  length: 96.8
-  elbows: 8.4
-  install: 0.5930504768569419
-  route_ms_median: 1.9301740003356826
-  observe_ms_median: 0.3726940003616619
+  cost_ratio: 1.2125611599757518
+  length: 137.62
+  elbows: 7.9
+  install: 1.6363369218782366
+  route_ms_median: 13.905322997743497
+  observe_ms_median: 1.273605492315255
 checkpoint: no-angle.ckpt.zip
 log: no-angle.log.csv
 evaluations:
 - phase: bc
   timesteps: 0
-  wall_s: 47.7
-  success_rate: 0.98
-  cost_ratio: 1.6419021399338696
-  length: 123.12244897959184
-  elbows: 7.081632653061225
-  install: 2.661697916032345
-  route_ms_median: 2.3052980004649726
-  observe_ms_median: 0.4417655036377255
+  wall_s: 41.2
+  success_rate: 0.94
+  cost_ratio: 1.5303324254928206
+  length: 138.27659574468086
+  elbows: 5.617021276595745
+  install: 3.5508136126156202
+  route_ms_median: 4.682165999838617
+  observe_ms_median: 1.161495009000646
 - phase: dagger1
   timesteps: 0
-  wall_s: 85.2
-  success_rate: 1.0
-  cost_ratio: 1.1969658487893757
-  length: 98.88
-  elbows: 7.34
-  install: 1.3514978125072474
-  route_ms_median: 3.553364500476164
-  observe_ms_median: 0.6571450057890615
+  wall_s: 102.2
+  success_rate: 0.94
+  cost_ratio: 1.2111814700242138
+  length: 144.53191489361703
+  elbows: 8.297872340425531
+  install: 0.7710610743720214
+  route_ms_median: 5.723324000427965
+  observe_ms_median: 1.1445595118857455
 - phase: dagger2
   timesteps: 0
-  wall_s: 130.0
-  success_rate: 1.0
-  cost_ratio: 1.0751587027394165
-  length: 96.12
-  elbows: 7.54
-  install: 0.6848058549896854
-  route_ms_median: 3.35820700001932
-  observe_ms_median: 0.7370229986918275
+  wall_s: 177.3
+  success_rate: 0.98
+  cost_ratio: 1.272692307920291
+  length: 147.9795918367347
+  elbows: 10.551020408163266
+  install: 1.1008337226025782
+  route_ms_median: 11.31568350319867
+  observe_ms_median: 1.132864985265769
 - phase: dagger3
   timesteps: 0
-  wall_s: 173.0
-  success_rate: 1.0
-  cost_ratio: 1.0661623637476194
-  length: 97.68
-  elbows: 7.68
-  install: 0.476008178877938
-  route_ms_median: 2.059228500002064
-  observe_ms_median: 0.38854599642945686
+  wall_s: 311.3
+  success_rate: 0.96
+  cost_ratio: 1.2970197454761807
+  length: 151.66666666666666
+  elbows: 10.3125
+  install: 1.0686013693489802
+  route_ms_median: 7.596079998620553
+  observe_ms_median: 1.1752930258808192
 - phase: dagger4
   timesteps: 0
-  wall_s: 219.4
-  success_rate: 1.0
-  cost_ratio: 1.0837326261308968
-  length: 99.2
-  elbows: 7.46
-  install: 0.7501906197411959
-  route_ms_median: 2.9147219993319595
-  observe_ms_median: 0.7583304977742955
+  wall_s: 473.7
+  success_rate: 0.94
+  cost_ratio: 1.2812185068702469
+  length: 152.04255319148936
+  elbows: 10.042553191489361
+  install: 0.9495863490103269
+  route_ms_median: 6.5996830016956665
+  observe_ms_median: 1.1055040122300852
 - phase: dagger5
   timesteps: 0
-  wall_s: 267.6
-  success_rate: 1.0
-  cost_ratio: 1.0763301488582957
-  length: 99.16
-  elbows: 7.84
-  install: 0.5225438491675475
-  route_ms_median: 1.9903415004591807
-  observe_ms_median: 0.42457350173208397
+  wall_s: 744.0
+  success_rate: 0.9
+  cost_ratio: 1.2249544414408655
+  length: 137.73333333333332
+  elbows: 8.88888888888889
+  install: 1.108124791589185
+  route_ms_median: 7.077877500705654
+  observe_ms_median: 1.1321350139041897
 - phase: dagger6
   timesteps: 0
-  wall_s: 315.4
-  success_rate: 1.0
-  cost_ratio: 1.0564433208338615
-  length: 95.88
-  elbows: 7.68
-  install: 0.5914356182869926
-  route_ms_median: 2.9848529993614648
-  observe_ms_median: 0.5636704954667948
+  wall_s: 1105.1
+  success_rate: 0.92
+  cost_ratio: 1.1533677334705053
+  length: 135.84782608695653
+  elbows: 8.652173913043478
+  install: 0.9149853516312458
+  route_ms_median: 18.264113998156972
+  observe_ms_median: 1.5355139839812182
 - phase: ppo
   timesteps: 25000
-  wall_s: 324.2
-  success_rate: 1.0
-  cost_ratio: 1.0659109262484403
-  length: 98.24
-  elbows: 7.58
-  install: 0.6204265363411593
-  route_ms_median: 2.52518900015275
-  observe_ms_median: 0.4671539963965188
+  wall_s: 1161.6
+  success_rate: 0.94
+  cost_ratio: 1.2468476611632442
+  length: 142.9787234042553
+  elbows: 9.76595744680851
+  install: 1.1243657187782745
+  route_ms_median: 8.322277000843314
+  observe_ms_median: 0.9383264696225524
 - phase: ppo
   timesteps: 50000
-  wall_s: 331.7
-  success_rate: 1.0
-  cost_ratio: 1.0623137921765329
-  length: 97.68
-  elbows: 7.92
-  install: 0.44694992962048163
-  route_ms_median: 2.0693449996542768
-  observe_ms_median: 0.4212969970467384
+  wall_s: 1191.9
+  success_rate: 0.92
+  cost_ratio: 1.176927007379955
+  length: 131.02173913043478
+  elbows: 8.173913043478262
+  install: 1.2195341630541061
+  route_ms_median: 7.329745501920115
+  observe_ms_median: 0.8548690166207962
 - phase: ppo
   timesteps: 75000
-  wall_s: 339.6
-  success_rate: 1.0
-  cost_ratio: 1.066877501886664
-  length: 95.56
-  elbows: 7.36
-  install: 0.7956881996473523
-  route_ms_median: 2.3456139997506398
-  observe_ms_median: 0.4532784960247227
+  wall_s: 1223.4
+  success_rate: 0.94
+  cost_ratio: 1.1625396168213946
+  length: 134.14893617021278
+  elbows: 8.425531914893616
+  install: 0.9536272076577073
+  route_ms_median: 5.9784570003103
+  observe_ms_median: 0.7942645024741068
 - phase: ppo
   timesteps: 100000
-  wall_s: 346.5
-  success_rate: 1.0
-  cost_ratio: 1.0661220371710165
-  length: 96.28
-  elbows: 7.6
-  install: 0.7387840964305731
-  route_ms_median: 1.819765000618645
-  observe_ms_median: 0.3532165010255994
+  wall_s: 1246.8
+  success_rate: 0.96
+  cost_ratio: 1.272997390117803
+  length: 134.0
+  elbows: 9.145833333333334
+  install: 1.342260397417242
+  route_ms_median: 10.389561502961442
+  observe_ms_median: 1.6778465032984968
 - phase: ppo
   timesteps: 125000
-  wall_s: 355.5
-  success_rate: 1.0
-  cost_ratio: 1.072840822419475
-  length: 96.6
-  elbows: 7.86
-  install: 0.6394517305843863
-  route_ms_median: 3.0946819997552666
-  observe_ms_median: 0.5680209987986018
+  wall_s: 1278.8
+  success_rate: 0.96
+  cost_ratio: 1.1999845154842574
+  length: 131.5
+  elbows: 8.0
+  install: 1.3021002798551886
+  route_ms_median: 13.614646999485558
+  observe_ms_median: 1.661559519561706
 - phase: ppo
   timesteps: 150000
-  wall_s: 363.0
+  wall_s: 1318.8
   success_rate: 1.0
-  cost_ratio: 1.072461521823087
-  length: 96.16
-  elbows: 7.74
-  install: 0.6722699585144706
-  route_ms_median: 2.9224435002106475
-  observe_ms_median: 0.5767449983977713
-- phase: ppo
-  timesteps: 175000
-  wall_s: 370.8
-  success_rate: 1.0
-  cost_ratio: 1.0798722163262446
-  length: 97.28
-  elbows: 7.98
-  install: 0.6196029169324069
-  route_ms_median: 2.015089000451553
-  observe_ms_median: 0.42568149910948705
-- phase: ppo
-  timesteps: 200000
-  wall_s: 377.3
-  success_rate: 1.0
-  cost_ratio: 1.0839020143052247
-  length: 95.48
-  elbows: 7.62
-  install: 0.8727720862980561
-  route_ms_median: 1.8995339996763505
-  observe_ms_median: 0.35190849666832946
-- phase: ppo
-  timesteps: 225000
-  wall_s: 383.8
-  success_rate: 1.0
-  cost_ratio: 1.0898689384367897
-  length: 98.6
-  elbows: 8.06
-  install: 0.614884839683494
-  route_ms_median: 2.046328500000527
-  observe_ms_median: 0.3471369991530082
-- phase: ppo
-  timesteps: 250000
-  wall_s: 390.1
-  success_rate: 1.0
-  cost_ratio: 1.0764201000687612
-  length: 97.96
-  elbows: 8.44
-  install: 0.33661338537452695
-  route_ms_median: 1.904398999613477
-  observe_ms_median: 0.35283649867778877
-- phase: ppo
-  timesteps: 275000
-  wall_s: 396.2
-  success_rate: 1.0
-  cost_ratio: 1.0573930013380788
-  length: 94.64
-  elbows: 7.88
-  install: 0.5547197616243098
-  route_ms_median: 1.9313574994157534
-  observe_ms_median: 0.3555484936441644
-- phase: ppo
-  timesteps: 300000
-  wall_s: 403.3
-  success_rate: 1.0
-  cost_ratio: 1.070979182734118
-  length: 95.32
-  elbows: 8.04
-  install: 0.6037504829857631
-  route_ms_median: 2.0368525001686066
-  observe_ms_median: 0.3813795010501053
+  cost_ratio: 1.2193710690864263
+  length: 138.34
+  elbows: 8.18
+  install: 1.5676095951002644
+  route_ms_median: 11.523016502906103
+  observe_ms_median: 1.4724190114066005
 - phase: final
-  timesteps: 301056
-  wall_s: 403.8
+  timesteps: 151552
+  wall_s: 1322.6
   success_rate: 1.0
-  cost_ratio: 1.0914957355765087
-  length: 96.8
-  elbows: 8.4
-  install: 0.5930504768569419
-  route_ms_median: 1.9301740003356826
-  observe_ms_median: 0.3726940003616619
-observation_size: 84
+  cost_ratio: 1.2125611599757518
+  length: 137.62
+  elbows: 7.9
+  install: 1.6363369218782366
+  route_ms_median: 13.905322997743497
+  observe_ms_median: 1.273605492315255
+observation_size: 92
 actions: 6
