@@ -53,8 +53,10 @@ BYTES_PER_CELL_THICK = 40
 BYTES_PER_CELL_KEPT = 8
 
 
-def memory_needed(scene: Scene) -> int:
-    """Bytes route_scene needs at its peak for this scene, estimated before anything is allocated."""
+def memory_needed(scene: Scene, tree: str = "auto") -> int:
+    """Bytes route_scene needs at its peak for this scene, estimated before anything is allocated; tree: the
+    networks' method (solvers.tree), whose `exact` refuses here, before anything is allocated, a network whose
+    tables do not fit."""
     nx, ny, nz = scene.shape
     networks = [p for p in scene.pipes if p.network]
     if networks:  # the tree module (and its kernels' module) only for a scene that has networks
@@ -63,7 +65,7 @@ def memory_needed(scene: Scene) -> int:
     searches = max(1, min(workers(), len(scene.pipes)))
     slope = any(p.max_run is not None for p in scene.pipes)
     per_cell = ((BYTES_PER_CELL + (BYTES_PER_CELL_SLOPE if slope else 0)
-                 + max((network_bytes_per_cell(len(p.terminals), nx * ny * nz) for p in networks), default=0))
+                 + max((network_bytes_per_cell(len(p.terminals), nx * ny * nz, tree) for p in networks), default=0))
                 * searches
                 + BYTES_PER_CELL_PER_FOOTPRINT * max(0, len(fps) - 1)
                 + (BYTES_PER_CELL_THICK if any(f.k > 1 or f.gap for f in fps) else 0))
@@ -117,9 +119,9 @@ def _cgroup_room():
                 continue
 
 
-def check_memory(scene: Scene, where: str) -> None:
+def check_memory(scene: Scene, where: str, tree: str = "auto") -> None:
     """Refuse, with how much is needed and how much there is, a scene this machine cannot route in memory."""
-    need, have = memory_needed(scene), available_memory()
+    need, have = memory_needed(scene, tree), available_memory()
     if have is not None and need > have:
         nx, ny, nz = scene.shape
         raise ResourceError(f"{where}: routing {nx} x {ny} x {nz} = {nx * ny * nz:,} cells of {scene.cell:g} m "
@@ -151,7 +153,7 @@ def route_scene(scene: Scene, solver: Solver, weights: Weights, scene_path: str,
     `keep` (pipetool.keep.Kept, of route --keep): routes laid already, which stay as they are, listed first;
     every other pipe keeps off them and their hangers' rods as off placed pipes, and a pipe routed again because
     its kept route no longer fitted says so in its note."""
-    check_memory(scene, scene_path)
+    check_memory(scene, scene_path, _tree_mode(solver))
     prep = SceneProblems(scene, like=keep.problems if keep is not None else None)
     kept = keep.routes if keep is not None else {}
     index = {p.id: n for n, p in enumerate(scene.pipes)}
@@ -238,6 +240,11 @@ def route_scene(scene: Scene, solver: Solver, weights: Weights, scene_path: str,
     return Layout(scene=scene_path, scene_sha256=scene.sha256 or "", method=solver.name, weights=weights,
                   routes=tuple(layout_hangers(scene, routes, keep=set(kept))), iterations=iterations,
                   supports=scene.supports)
+
+
+def _tree_mode(solver) -> str:
+    """The networks' method of a solver (an exact one's, or the learned router's --fallback's)."""
+    return getattr(solver, "tree", None) or getattr(getattr(solver, "fallback", None), "tree", None) or "auto"
 
 
 def _teller(scene: Scene, weights: Weights, progress: Optional[Progress]):

@@ -422,3 +422,21 @@ def test_propagate_buckets_settle_what_the_heap_settles():
         assert np.array_equal(got, want), case
         spread += (want < K.INF).sum() > 10
     assert spread > 40  # the cases do reach well beyond their seeds
+
+
+def test_tree_exact_refuses_a_network_too_big_for_its_tables_before_routing_anything(cli, write_yaml, monkeypatch):
+    """--tree exact checks its tables' size with the scene's memory, before any grid is built or searched."""
+    import pipetool.problem
+
+    ends = [[4.0, 0.25 + 0.25 * i, 1.5] for i in range(10)]
+    doc = tiny_scene(room=[4.0, 3.0, 3.0], obstacles=[])
+    doc["pipes"] = [{"id": "n1", "start": [0.0, 1.5, 1.5], "ends": ends}]
+    scene = write_yaml(doc)
+
+    def never(*a, **k):
+        raise AssertionError("built the scene's grids before refusing")
+
+    monkeypatch.setattr(pipetool.problem.SceneProblems, "__init__", never)
+    r = cli("route", scene, "--tree", "exact")
+    assert r.exit_code == 1, r.output
+    assert r.stderr.startswith("Error: --tree exact: a network of 10 terminals on 36,000 cells needs 2.5 GiB")
