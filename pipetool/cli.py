@@ -444,6 +444,13 @@ def route(
                          f"install {m['install_cells']:.2f}, cost {m['cost']:g} ({took})")
                 if note:
                     _err(f"{r.name}: pipe {pipe}: {note}")
+        costs = [m["cost"] for pipe, status, reason, m, note in r.routes if status == "routed"]
+        if len(scenes) == 1 and len(r.routes) > 1 and costs:
+            why = (": each pipe's route is the cheapest that keeps off the pipes laid before it, and negotiation "
+                   "and rip-up then lower the total, which is not proven optimal for all the pipes together: "
+                   "dijkstra and astar, which break ties differently, may end with different totals"
+                   if entry.exact else "")
+            _err(f"{r.name}: total cost {sum(costs):g} over {len(costs)} routed pipe(s){why}")
     ok_scenes = [r for r in results if r.error is None]
     if ok_scenes and (len(scenes) > 1 or out is not None):
         where = targets[0] if len(scenes) == 1 else f"{out}/"

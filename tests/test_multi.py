@@ -441,3 +441,14 @@ def test_a_thick_pipe_as_drawn_keeps_off_every_obstacle():
                     assert gap.min() >= radius - 1e-3 - 1e-9, (seed, r.pipe, q.tolist(), float(gap.min()))
             checked += 1
     assert checked >= 6
+
+
+def test_route_says_what_a_many_pipe_total_is(cli, write_yaml, tmp_path):
+    """Several pipes: the total, and that it is not a joint optimum (why two exact methods may differ)."""
+    doc = scene_from_dict(ORDER_ROOM)
+    r = cli("route", write_yaml(ORDER_ROOM), "--out", tmp_path / "o.layout.yaml")
+    assert r.exit_code == 0
+    total = sum(x.metrics.cost for x in load_layout(tmp_path / "o.layout.yaml").routes)
+    assert f"order: total cost {total:g} over 2 routed pipe(s): each pipe's route is the cheapest that keeps off " \
+           f"the pipes laid before it" in r.stderr and "may end with different totals" in r.stderr
+    assert doc.name == "order"
