@@ -151,12 +151,12 @@ def up_to_date(scene_path: str, out: Optional[str], method: str, weights: Weight
 
 
 def route_files(scenes: Sequence[str], solver: Solver, weights: Weights, targets: Sequence[Optional[str]],
-                jobs: int = 1, advance: Optional[Callable[[], None]] = None,
+                jobs: int = 1, advance: Optional[Callable[[SceneResult], None]] = None,
                 raise_errors: bool = False, progress: Optional[Callable] = None, keep: Optional[str] = None,
                 reroute: Sequence[str] = ()) -> list[SceneResult]:
     """Route each scene to its target, with `jobs` worker processes for more than one; results in the scenes'
-    order. `advance` is called as each scene finishes. progress(scene) -> a router.Progress for that scene's
-    pipes, or None; in this process only (jobs 1)."""
+    order. `advance(result)` is called as each scene finishes, in the order they finish. progress(scene) -> a
+    router.Progress for that scene's pipes, or None; in this process only (jobs 1)."""
     jobs = max(1, min(jobs, len(scenes)))
     results: list[SceneResult] = []
     if jobs == 1:
@@ -164,7 +164,7 @@ def route_files(scenes: Sequence[str], solver: Solver, weights: Weights, targets
             results.append(route_file(str(s), solver, weights, t, raise_errors, progress=progress, keep=keep,
                                       reroute=reroute))
             if advance:
-                advance()
+                advance(results[-1])
         return results
     from concurrent.futures.process import BrokenProcessPool
 
@@ -177,7 +177,7 @@ def route_files(scenes: Sequence[str], solver: Solver, weights: Weights, targets
             for f in as_completed(futures):
                 results.append(f.result())
                 if advance:
-                    advance()
+                    advance(results[-1])
     except BrokenProcessPool:
         raise PipetoolError(f"a --jobs worker died (killed, or out of memory: try fewer --jobs) after "
                             f"{len(results)} of {len(scenes)} scene(s); the layouts written are whole") from None

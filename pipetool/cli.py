@@ -398,12 +398,13 @@ def route(
             from .cluster import route_files_ray
 
             fresh = route_files_ray(scenes_todo, solver, w, targets_todo, address,
-                                    on_result=lambda r: bar.advance(task))
+                                    on_result=lambda r: (bar.advance(task), _scene_done(r, bar, len(todo))))
         else:
             pipes = _PipeProgresses() if len(scenes_todo) == 1 else None
             try:
                 fresh = _in_thread(route_files, scenes_todo, solver, w, targets_todo, jobs,
-                                   advance=lambda: bar.advance(task), raise_errors=_state["debug"], progress=pipes,
+                                   advance=lambda r: (bar.advance(task), _scene_done(r, bar, len(todo))),
+                                   raise_errors=_state["debug"], progress=pipes,
                                    keep=str(keep) if keep is not None else None, reroute=tuple(reroute))
             finally:
                 if pipes is not None:
@@ -458,6 +459,23 @@ def route(
              + (f" ({len(done)} of them up to date, not routed again)" if done else "") + f" -> {where}")
     if bad_input or failed:
         raise typer.Exit(1 if bad_input else EXIT_UNROUTED)
+
+
+def _scene_done(r, bar, scenes: int) -> None:
+    """A line as each scene of several is done (under --jobs and Ray too, in the order they finish): what it
+    routed and how long its searches took; its errors and failed pipes are listed again at the end."""
+    if scenes < 2:
+        return
+    if r.error is not None:
+        line = f"{r.scene}: not routed: {r.error.splitlines()[0]}"
+    else:
+        done = [m for _, status, _, m, _ in r.routes if status == "routed"]
+        line = (f"{r.name}: {len(done)}/{len(r.routes)} pipe(s) routed in {sum(m['time_s'] for m in done):.2f} s"
+                + (f" -> {r.out}" if r.out else ""))
+    if getattr(bar, "console", None) is not None and bar.console.is_terminal:
+        bar.console.print(printable(line), markup=False, highlight=False)
+    else:
+        _err(line)
 
 
 def _route_times(times: list, net_times: list) -> str:

@@ -12,11 +12,17 @@ README = Path(__file__).resolve().parents[1] / "README.md"
 
 
 def _quickstart() -> list[tuple[list[str], list[str]]]:
+    """The Quickstart's steps in order: ("write", [name, text]) for a ```yaml block whose first line is
+    `# NAME` (a file the reader writes), and (args, the lines shown after it) for each `$ pipetool` line."""
     text = README.read_text()
     part = text[text.index("## Quickstart"):]
     part = part[:part.index("\n## ", 5)]
     steps = []
-    for block in re.findall(r"```\n(.*?)```", part, re.S):
+    for kind, block in re.findall(r"```(yaml)?\n(.*?)```", part, re.S):
+        if kind:
+            first, _, body = block.partition("\n")
+            steps.append((["write", first.removeprefix("# ").strip()], [body]))
+            continue
         for line in block.splitlines():
             if line.startswith("$ pipetool "):
                 steps.append((shlex.split(line[2:])[1:], []))
@@ -26,14 +32,18 @@ def _quickstart() -> list[tuple[list[str], list[str]]]:
 
 
 def _timeless(line: str) -> bool:
-    return not re.search(r"\d ms\b|[┃│┏┡└]", line) and line.strip() != ""
+    return not re.search(r"\d m?s\b|[┃│┏┡└]", line) and line.strip() != ""
 
 
 def test_the_quickstart_runs_as_the_readme_shows(cli, tmp_path, monkeypatch):
     steps = _quickstart()
-    assert [s[0][0] for s in steps] == ["gen", "route", "route", "score", "render", "render", "export", "bom"]
+    assert [s[0][0] for s in steps] == ["write", "route", "score", "render", "render", "export", "bom", "gen",
+                                        "route", "score"]
     monkeypatch.chdir(tmp_path)
     for args, shown in steps:
+        if args[0] == "write":  # the scene the reader writes by hand
+            (tmp_path / args[1]).write_text(shown[0])
+            continue
         args = [x for a in args for x in (sorted(glob.glob(a)) if "*" in a else [a])]  # as the shell would
         r = cli(*args)
         assert r.exit_code == 0, (args, r.output)
