@@ -92,7 +92,7 @@ wrote one, else the shipped pipetool/models/ (pipetool.rl.solver.model_file)."""
 
 def _trained_on(log: Path) -> str:
     """What the model beside an evaluation log trained and was evaluated on, from its readable metadata
-    copy (NAME.yaml): the wide training rooms or the paper's."""
+    copy (NAME.yaml): the world rooms, the wide ones or the paper's."""
     import yaml
 
     side = log.with_name(log.name[:-len(".log.csv")] + ".yaml")
@@ -100,7 +100,7 @@ def _trained_on(log: Path) -> str:
         rooms = (yaml.safe_load(side.read_text()) or {}).get("config", {}).get("rooms", "paper")
     except (OSError, yaml.YAMLError, AttributeError):
         return "rooms unknown"
-    return "wide rooms" if rooms == "wide" else "paper rooms"
+    return {"world": "world rooms", "wide": "wide rooms", "paper": "paper rooms"}.get(rooms, "rooms unknown")
 
 
 def figure2(out: Path, models: Optional[Path] = None) -> None:

@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import functools
 import hashlib
+from pathlib import Path
 
 import numpy as np
 
@@ -86,3 +87,14 @@ def test_a_tiny_training_run_on_the_world_rooms(tmp_path):
                       dagger_rooms=2, eval_rooms=2, eval_every=128, critic_warmup_rooms=1, rooms="world")
     meta = train(cfg, tmp_path / "w.zip", log=lambda line: None)
     assert (tmp_path / "w.zip").exists() and meta["config"]["rooms"] == "world"
+
+
+def test_figure2_labels_each_curve_with_the_rooms_its_model_trained_on(tmp_path):
+    from pipetool.report import _trained_on
+
+    for rooms, label in (("world", "world rooms"), ("wide", "wide rooms"), ("paper", "paper rooms"),
+                         ("moon", "rooms unknown")):
+        (tmp_path / f"{rooms}.yaml").write_text(f"config:\n  rooms: {rooms}\n")
+        assert _trained_on(tmp_path / f"{rooms}.log.csv") == label
+    models = Path(__file__).resolve().parents[1] / "pipetool" / "models"
+    assert all(_trained_on(p) == "world rooms" for p in models.rglob("*.log.csv"))  # Figure 2: one distribution

@@ -23,12 +23,13 @@ config:
   bc_epochs: 6
   elbow_reward: null
   drop: []
+  guide_block: 1
   eval_every: 50000
   eval_rooms: 50
   checkpoint_every: 100000
   threads: 1
   reward_scale: 0.01
-  rooms: wide
+  rooms: world
   critic_warmup_rooms: 0
 reward:
   weights:
@@ -43,181 +44,201 @@ reward:
   fail: -100.0
 reward_scale: 0.01
 timesteps: 600064
-selected_at_timesteps: 600000
-selected_at_wall_s: 503.0
-wall_time_s: 508.5
-ppo_steps_per_s: 1250.6
+selected_at_timesteps: 501760
+selected_at_wall_s: 183.1
+wall_time_s: 221.2
+ppo_steps_per_s: 2871.6
 time_to_95_success_s: null
 machine:
-  platform: Linux-6.18.44-fc-v2771-x86_64-with-glibc2.36
+  platform: Linux-6.18.44-fc-v3296-x86_64-with-glibc2.36
   python: 3.11.7
   cpus: 2
   torch: 2.13.0+cpu
   torch_threads: 1
 final_eval:
   phase: ppo
-  timesteps: 600000
-  wall_s: 503.0
-  success_rate: 0.18
-  cost_ratio: 1.8574510869607204
-  length: 192.88888888888889
-  elbows: 9.11111111111111
-  install: 1.4077989782624667
-  route_ms_median: 92.49093799917318
-  observe_ms_median: 14.63022699317662
+  timesteps: 501760
+  wall_s: 183.1
+  success_rate: 0.04
+  cost_ratio: 1.6193439437401684
+  length: 97.5
+  elbows: 7.0
+  install: 0.028735632183908046
+  route_ms_median: 11.458155000582337
+  observe_ms_median: 2.6349845247750636
+  beam_success_rate: 0.06
+  beam_cost_ratio: 1.3085084188015952
 last_eval:
   phase: final
   timesteps: 600064
-  wall_s: 508.3
-  success_rate: 0.16
-  cost_ratio: 1.775129565098762
-  length: 182.75
-  elbows: 8.375
-  install: 1.5819035831371357
-  route_ms_median: 76.30275750034343
-  observe_ms_median: 16.606776991466177
+  wall_s: 221.1
+  success_rate: 0.04
+  cost_ratio: 1.0023364485981308
+  length: 53.5
+  elbows: 5.0
+  install: 0.05319148936170213
+  route_ms_median: 14.040077498066239
+  observe_ms_median: 3.2412855107395444
+  beam_success_rate: 0.06
+  beam_cost_ratio: 1.3085084188015952
 checkpoint: scratch.ckpt.zip
 log: scratch.log.csv
 evaluations:
 - phase: init
   timesteps: 0
-  wall_s: 24.1
+  wall_s: 7.8
   success_rate: 0.0
   cost_ratio: null
   length: null
   elbows: null
   install: null
-  route_ms_median: 54.71421349921002
-  observe_ms_median: 9.689247513051669
+  route_ms_median: 10.873848499613814
+  observe_ms_median: 2.4739720138313714
+  beam_success_rate: 0.04
+  beam_cost_ratio: 3.2976851851851854
 - phase: ppo
-  timesteps: 50000
-  wall_s: 67.7
+  timesteps: 51200
+  wall_s: 28.4
+  success_rate: 0.0
+  cost_ratio: null
+  length: null
+  elbows: null
+  install: null
+  route_ms_median: 13.343114496819908
+  observe_ms_median: 2.895099500165088
+  beam_success_rate: 0.0
+  beam_cost_ratio: null
+- phase: ppo
+  timesteps: 100352
+  wall_s: 43.9
+  success_rate: 0.0
+  cost_ratio: null
+  length: null
+  elbows: null
+  install: null
+  route_ms_median: 9.531384002912091
+  observe_ms_median: 2.241523954580771
+  beam_success_rate: 0.02
+  beam_cost_ratio: 1.9208523592085236
+- phase: ppo
+  timesteps: 151552
+  wall_s: 60.6
+  success_rate: 0.02
+  cost_ratio: 3.4906542056074765
+  length: 202.0
+  elbows: 17.0
+  install: 0.024630541871921183
+  route_ms_median: 11.161539998283843
+  observe_ms_median: 2.6124229516426567
+  beam_success_rate: 0.06
+  beam_cost_ratio: 2.256289178185945
+- phase: ppo
+  timesteps: 200704
+  wall_s: 77.0
+  success_rate: 0.0
+  cost_ratio: null
+  length: null
+  elbows: null
+  install: null
+  route_ms_median: 11.103600500064204
+  observe_ms_median: 2.441012915369356
+  beam_success_rate: 0.06
+  beam_cost_ratio: 1.865801531290414
+- phase: ppo
+  timesteps: 251904
+  wall_s: 96.3
   success_rate: 0.04
-  cost_ratio: 2.9982176250908665
-  length: 349.0
-  elbows: 23.0
-  install: 0.3632816637830585
-  route_ms_median: 43.497207500877266
-  observe_ms_median: 8.846701004586066
-- phase: ppo
-  timesteps: 100000
-  wall_s: 103.6
-  success_rate: 0.04
-  cost_ratio: 2.9982176250908665
-  length: 349.0
-  elbows: 23.0
-  install: 0.3632816637830585
-  route_ms_median: 41.59917500055599
-  observe_ms_median: 8.421537501817511
-- phase: ppo
-  timesteps: 150000
-  wall_s: 129.4
-  success_rate: 0.06
-  cost_ratio: 2.261291212988268
-  length: 192.33333333333334
-  elbows: 14.666666666666666
-  install: 0.8224700897308076
-  route_ms_median: 43.89532249933836
-  observe_ms_median: 8.508929491654271
-- phase: ppo
-  timesteps: 200000
-  wall_s: 156.3
-  success_rate: 0.12
-  cost_ratio: 2.3537196456033587
-  length: 218.66666666666666
-  elbows: 13.833333333333334
-  install: 1.6860857173554271
-  route_ms_median: 40.09080600008019
-  observe_ms_median: 7.491602988920931
-- phase: ppo
-  timesteps: 250000
-  wall_s: 181.2
-  success_rate: 0.1
-  cost_ratio: 2.098660332860093
-  length: 184.4
-  elbows: 12.6
-  install: 1.8769103723911353
-  route_ms_median: 36.56828799921641
-  observe_ms_median: 7.265426002049935
-- phase: ppo
-  timesteps: 300000
-  wall_s: 207.0
-  success_rate: 0.08
-  cost_ratio: 1.6540403756736992
-  length: 142.0
-  elbows: 9.0
-  install: 2.9481605967404123
-  route_ms_median: 38.440897499640414
-  observe_ms_median: 7.760607025375066
-- phase: ppo
-  timesteps: 350000
-  wall_s: 231.4
-  success_rate: 0.12
-  cost_ratio: 2.1446341174535277
-  length: 169.5
-  elbows: 10.833333333333334
-  install: 0.21318154933544983
-  route_ms_median: 35.3506395003933
-  observe_ms_median: 7.1475729910162045
-- phase: ppo
-  timesteps: 400000
-  wall_s: 283.3
-  success_rate: 0.1
-  cost_ratio: 2.062276391457302
-  length: 165.2
-  elbows: 12.2
-  install: 0.2226400808502615
-  route_ms_median: 71.84331050029868
-  observe_ms_median: 15.992452008504188
-- phase: ppo
-  timesteps: 450000
-  wall_s: 333.1
-  success_rate: 0.16
-  cost_ratio: 2.007084010234285
-  length: 202.25
+  cost_ratio: 2.644975478856297
+  length: 153.5
   elbows: 12.0
-  install: 1.6332678241297165
-  route_ms_median: 53.77645850057888
-  observe_ms_median: 9.247964977475931
+  install: 0.02032520325203252
+  route_ms_median: 16.32668200181797
+  observe_ms_median: 3.5620554954221006
+  beam_success_rate: 0.06
+  beam_cost_ratio: 1.7576617453492032
 - phase: ppo
-  timesteps: 500000
-  wall_s: 389.3
-  success_rate: 0.1
-  cost_ratio: 1.997135316500818
-  length: 154.8
-  elbows: 9.8
-  install: 0.25188669429783717
-  route_ms_median: 67.88572749974264
-  observe_ms_median: 12.981771496924921
+  timesteps: 301056
+  wall_s: 113.4
+  success_rate: 0.04
+  cost_ratio: 2.3646016470805957
+  length: 133.5
+  elbows: 11.0
+  install: 0.030120481927710843
+  route_ms_median: 17.027656496793497
+  observe_ms_median: 3.9276434399653226
+  beam_success_rate: 0.06
+  beam_cost_ratio: 1.7576617453492032
 - phase: ppo
-  timesteps: 550000
-  wall_s: 437.1
-  success_rate: 0.14
-  cost_ratio: 2.6688759987430726
-  length: 245.71428571428572
-  elbows: 18.142857142857142
-  install: 1.6893438488529837
-  route_ms_median: 63.78642449999461
-  observe_ms_median: 14.426068501961709
+  timesteps: 350208
+  wall_s: 132.2
+  success_rate: 0.04
+  cost_ratio: 3.063116498565744
+  length: 173.5
+  elbows: 13.5
+  install: 0.09966935410816197
+  route_ms_median: 11.219961997994687
+  observe_ms_median: 2.5314089471066836
+  beam_success_rate: 0.06
+  beam_cost_ratio: 2.682361785446671
 - phase: ppo
-  timesteps: 600000
-  wall_s: 503.0
-  success_rate: 0.18
-  cost_ratio: 1.8574510869607204
-  length: 192.88888888888889
-  elbows: 9.11111111111111
-  install: 1.4077989782624667
-  route_ms_median: 92.49093799917318
-  observe_ms_median: 14.63022699317662
+  timesteps: 401408
+  wall_s: 149.5
+  success_rate: 0.04
+  cost_ratio: 2.1683399648376054
+  length: 127.5
+  elbows: 9.5
+  install: 0.035211267605633804
+  route_ms_median: 11.805960999481613
+  observe_ms_median: 2.443949044391047
+  beam_success_rate: 0.06
+  beam_cost_ratio: 1.788814393324281
+- phase: ppo
+  timesteps: 450560
+  wall_s: 166.1
+  success_rate: 0.04
+  cost_ratio: 1.3290691218654576
+  length: 76.5
+  elbows: 6.0
+  install: 0.05319148936170213
+  route_ms_median: 14.179855497786775
+  observe_ms_median: 2.9411714313027915
+  beam_success_rate: 0.06
+  beam_cost_ratio: 1.526330200979813
+- phase: ppo
+  timesteps: 501760
+  wall_s: 183.1
+  success_rate: 0.04
+  cost_ratio: 1.6193439437401684
+  length: 97.5
+  elbows: 7.0
+  install: 0.028735632183908046
+  route_ms_median: 11.458155000582337
+  observe_ms_median: 2.6349845247750636
+  beam_success_rate: 0.06
+  beam_cost_ratio: 1.3085084188015952
+- phase: ppo
+  timesteps: 550912
+  wall_s: 202.3
+  success_rate: 0.04
+  cost_ratio: 1.0023364485981308
+  length: 53.5
+  elbows: 5.0
+  install: 0.05319148936170213
+  route_ms_median: 16.828476003865944
+  observe_ms_median: 3.6487069737631828
+  beam_success_rate: 0.06
+  beam_cost_ratio: 1.3085084188015952
 - phase: final
   timesteps: 600064
-  wall_s: 508.3
-  success_rate: 0.16
-  cost_ratio: 1.775129565098762
-  length: 182.75
-  elbows: 8.375
-  install: 1.5819035831371357
-  route_ms_median: 76.30275750034343
-  observe_ms_median: 16.606776991466177
+  wall_s: 221.1
+  success_rate: 0.04
+  cost_ratio: 1.0023364485981308
+  length: 53.5
+  elbows: 5.0
+  install: 0.05319148936170213
+  route_ms_median: 14.040077498066239
+  observe_ms_median: 3.2412855107395444
+  beam_success_rate: 0.06
+  beam_cost_ratio: 1.3085084188015952
 observation_size: 112
 actions: 6

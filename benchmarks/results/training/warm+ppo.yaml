@@ -23,12 +23,13 @@ config:
   bc_epochs: 6
   elbow_reward: null
   drop: []
+  guide_block: 1
   eval_every: 25000
   eval_rooms: 50
   checkpoint_every: 100000
   threads: 1
   reward_scale: 0.01
-  rooms: wide
+  rooms: world
   critic_warmup_rooms: 100
 reward:
   weights:
@@ -44,12 +45,12 @@ reward:
 reward_scale: 0.01
 timesteps: 151552
 selected_at_timesteps: 0
-selected_at_wall_s: 1739.0
-wall_time_s: 2526.6
-ppo_steps_per_s: 1008.2
-time_to_95_success_s: 1739.0
+selected_at_wall_s: 649.7
+wall_time_s: 893.2
+ppo_steps_per_s: 2625.9
+time_to_95_success_s: 179.6
 machine:
-  platform: Linux-6.18.44-fc-v2771-x86_64-with-glibc2.36
+  platform: Linux-6.18.44-fc-v3296-x86_64-with-glibc2.36
   python: 3.11.7
   cpus: 2
   torch: 2.13.0+cpu
@@ -57,177 +58,199 @@ machine:
 final_eval:
   phase: dagger5
   timesteps: 0
-  wall_s: 1739.0
-  success_rate: 0.96
-  cost_ratio: 1.2995980461535874
-  length: 193.8125
-  elbows: 11.958333333333334
-  install: 0.5664167682278729
-  route_ms_median: 29.27334800006065
-  observe_ms_median: 6.538396993164497
+  wall_s: 649.7
+  success_rate: 0.98
+  cost_ratio: 1.1434699449124601
+  length: 142.3877551020408
+  elbows: 8.73469387755102
+  install: 0.7033084394098639
+  route_ms_median: 4.582272500556428
+  observe_ms_median: 1.0885034971579444
+  beam_success_rate: 1.0
+  beam_cost_ratio: 1.050119171670015
 last_eval:
   phase: final
   timesteps: 151552
-  wall_s: 2526.4
-  success_rate: 0.92
-  cost_ratio: 1.3677632679560927
-  length: 194.8913043478261
-  elbows: 13.23913043478261
-  install: 0.8499222230971825
-  route_ms_median: 10.08899499902327
-  observe_ms_median: 1.8788714860420441
+  wall_s: 893.2
+  success_rate: 0.98
+  cost_ratio: 1.1969481832970048
+  length: 133.24489795918367
+  elbows: 7.612244897959184
+  install: 1.5570968545397648
+  route_ms_median: 2.830020501278341
+  observe_ms_median: 0.7654229884792585
+  beam_success_rate: 1.0
+  beam_cost_ratio: 1.093635086812675
 checkpoint: warm+ppo.ckpt.zip
 log: warm+ppo.log.csv
 evaluations:
 - phase: bc
   timesteps: 0
-  wall_s: 159.0
-  success_rate: 0.88
-  cost_ratio: 2.0872027665814077
-  length: 203.1590909090909
-  elbows: 6.25
-  install: 4.409962930175111
-  route_ms_median: 16.183030999854964
-  observe_ms_median: 5.501953506609425
+  wall_s: 179.6
+  success_rate: 1.0
+  cost_ratio: 1.3886584223167595
+  length: 139.94
+  elbows: 6.28
+  install: 2.852548915805166
+  route_ms_median: 9.28295099947718
+  observe_ms_median: 1.4989770133979619
+  beam_success_rate: 1.0
+  beam_cost_ratio: 1.1958663291896194
 - phase: dagger1
   timesteps: 0
-  wall_s: 298.0
-  success_rate: 0.94
-  cost_ratio: 1.2740588918313345
-  length: 183.80851063829786
-  elbows: 8.808510638297872
-  install: 1.0298490287020214
-  route_ms_median: 9.677203499450115
-  observe_ms_median: 2.1285800021360046
+  wall_s: 223.7
+  success_rate: 0.92
+  cost_ratio: 1.3563058670765986
+  length: 163.0
+  elbows: 9.282608695652174
+  install: 1.0201503913411338
+  route_ms_median: 3.8304730005620513
+  observe_ms_median: 0.8320670058310498
+  beam_success_rate: 0.96
+  beam_cost_ratio: 1.101346179464801
 - phase: dagger2
   timesteps: 0
-  wall_s: 473.8
-  success_rate: 0.88
-  cost_ratio: 1.2520452731085936
-  length: 182.6590909090909
-  elbows: 9.795454545454545
-  install: 0.6849761642883946
-  route_ms_median: 48.57813750004425
-  observe_ms_median: 11.39690399850224
+  wall_s: 274.2
+  success_rate: 0.94
+  cost_ratio: 1.2695300059701102
+  length: 152.72340425531914
+  elbows: 10.97872340425532
+  install: 1.0600667842699747
+  route_ms_median: 6.687008000881178
+  observe_ms_median: 1.120791450375691
+  beam_success_rate: 0.96
+  beam_cost_ratio: 1.1300877948566745
 - phase: dagger3
   timesteps: 0
-  wall_s: 696.5
-  success_rate: 0.94
-  cost_ratio: 1.2660587917835158
-  length: 194.9787234042553
-  elbows: 10.02127659574468
-  install: 0.6284259611456855
-  route_ms_median: 36.18885749983747
-  observe_ms_median: 9.398224991855386
+  wall_s: 354.5
+  success_rate: 0.98
+  cost_ratio: 1.2259239876927874
+  length: 157.6122448979592
+  elbows: 10.877551020408163
+  install: 0.7266500733273371
+  route_ms_median: 4.734693498903653
+  observe_ms_median: 1.1506700320751406
+  beam_success_rate: 1.0
+  beam_cost_ratio: 1.1809924332663853
 - phase: dagger4
   timesteps: 0
-  wall_s: 1080.5
-  success_rate: 0.9
-  cost_ratio: 1.3940209274319304
-  length: 184.55555555555554
-  elbows: 12.311111111111112
-  install: 0.7055223393201906
-  route_ms_median: 16.59319850114116
-  observe_ms_median: 4.374707017632318
+  wall_s: 512.9
+  success_rate: 0.96
+  cost_ratio: 1.1632817295259075
+  length: 141.72916666666666
+  elbows: 8.791666666666666
+  install: 0.7502232896670833
+  route_ms_median: 5.666875997121679
+  observe_ms_median: 1.0431904629513156
+  beam_success_rate: 0.98
+  beam_cost_ratio: 1.1056025764300401
 - phase: dagger5
   timesteps: 0
-  wall_s: 1739.0
-  success_rate: 0.96
-  cost_ratio: 1.2995980461535874
-  length: 193.8125
-  elbows: 11.958333333333334
-  install: 0.5664167682278729
-  route_ms_median: 29.27334800006065
-  observe_ms_median: 6.538396993164497
+  wall_s: 649.7
+  success_rate: 0.98
+  cost_ratio: 1.1434699449124601
+  length: 142.3877551020408
+  elbows: 8.73469387755102
+  install: 0.7033084394098639
+  route_ms_median: 4.582272500556428
+  observe_ms_median: 1.0885034971579444
+  beam_success_rate: 1.0
+  beam_cost_ratio: 1.050119171670015
 - phase: dagger6
   timesteps: 0
-  wall_s: 2345.1
-  success_rate: 0.92
-  cost_ratio: 1.1356588088563806
-  length: 169.2608695652174
-  elbows: 9.369565217391305
-  install: 0.5545078368017615
-  route_ms_median: 16.970329998912348
-  observe_ms_median: 3.253781485000218
+  wall_s: 825.3
+  success_rate: 0.96
+  cost_ratio: 1.1208763282873797
+  length: 140.1875
+  elbows: 8.270833333333334
+  install: 0.7596189135921638
+  route_ms_median: 5.169803498574765
+  observe_ms_median: 1.2245450197951868
+  beam_success_rate: 1.0
+  beam_cost_ratio: 1.0572480237530484
 - phase: final
   timesteps: 0
-  wall_s: 2360.5
+  wall_s: 832.3
+  success_rate: 0.96
+  cost_ratio: 1.1208763282873797
+  length: 140.1875
+  elbows: 8.270833333333334
+  install: 0.7596189135921638
+  route_ms_median: 4.791652499989141
+  observe_ms_median: 1.1599444806051906
+  beam_success_rate: 1.0
+  beam_cost_ratio: 1.0572480237530484
+- phase: ppo
+  timesteps: 26624
+  wall_s: 844.4
   success_rate: 0.92
-  cost_ratio: 1.1356588088563806
-  length: 169.2608695652174
-  elbows: 9.369565217391305
-  install: 0.5545078368017615
-  route_ms_median: 18.69134650041815
-  observe_ms_median: 3.11391599552735
+  cost_ratio: 1.1746919534322293
+  length: 135.82608695652175
+  elbows: 8.478260869565217
+  install: 0.7492319587870988
+  route_ms_median: 3.049545997782843
+  observe_ms_median: 0.7798865080985706
+  beam_success_rate: 0.98
+  beam_cost_ratio: 1.0704806636374276
 - phase: ppo
-  timesteps: 25000
-  wall_s: 2411.6
-  success_rate: 0.94
-  cost_ratio: 1.3109179760377125
-  length: 188.46808510638297
-  elbows: 10.957446808510639
-  install: 0.8136465620380671
-  route_ms_median: 26.094974498846568
-  observe_ms_median: 5.2841750148218125
-- phase: ppo
-  timesteps: 50000
-  wall_s: 2438.5
-  success_rate: 0.92
-  cost_ratio: 1.288931663696106
-  length: 182.54347826086956
-  elbows: 10.717391304347826
-  install: 0.7530126941574767
-  route_ms_median: 25.229830000171205
-  observe_ms_median: 4.676962533267215
-- phase: ppo
-  timesteps: 75000
-  wall_s: 2463.4
+  timesteps: 51200
+  wall_s: 854.3
   success_rate: 0.9
-  cost_ratio: 1.454946327921237
-  length: 203.82222222222222
-  elbows: 15.11111111111111
-  install: 0.7794565766833453
-  route_ms_median: 16.98427600058494
-  observe_ms_median: 4.812838489669957
+  cost_ratio: 1.2174295786157823
+  length: 128.48888888888888
+  elbows: 7.733333333333333
+  install: 1.4466810812875606
+  route_ms_median: 3.669559497211594
+  observe_ms_median: 0.9246990084648132
+  beam_success_rate: 0.94
+  beam_cost_ratio: 1.0899444399107698
 - phase: ppo
-  timesteps: 100000
-  wall_s: 2481.4
-  success_rate: 0.82
-  cost_ratio: 1.3649640598861277
-  length: 193.9512195121951
-  elbows: 11.292682926829269
-  install: 1.1382142577191614
-  route_ms_median: 13.232959499873687
-  observe_ms_median: 2.100146022712579
+  timesteps: 75776
+  wall_s: 864.7
+  success_rate: 0.92
+  cost_ratio: 1.1498577181481293
+  length: 132.2391304347826
+  elbows: 7.891304347826087
+  install: 0.9660885745400063
+  route_ms_median: 4.212203497445444
+  observe_ms_median: 1.0356235106883105
+  beam_success_rate: 0.94
+  beam_cost_ratio: 1.0858765263258479
 - phase: ppo
-  timesteps: 125000
-  wall_s: 2500.5
-  success_rate: 0.84
-  cost_ratio: 1.3152283047884032
-  length: 191.28571428571428
-  elbows: 10.452380952380953
-  install: 0.7511155084825353
-  route_ms_median: 15.741855000669602
-  observe_ms_median: 2.636922483361559
+  timesteps: 100352
+  wall_s: 874.4
+  success_rate: 0.96
+  cost_ratio: 1.1889370586117296
+  length: 135.9375
+  elbows: 8.229166666666666
+  install: 1.1331533231091235
+  route_ms_median: 3.0978514987509698
+  observe_ms_median: 0.7383469746855553
+  beam_success_rate: 0.98
+  beam_cost_ratio: 1.079643549258783
 - phase: ppo
-  timesteps: 150000
-  wall_s: 2524.0
-  success_rate: 0.86
-  cost_ratio: 1.2416046487657288
-  length: 185.93023255813952
-  elbows: 11.186046511627907
-  install: 0.7783763225404468
-  route_ms_median: 23.88267350033857
-  observe_ms_median: 3.3311399947706377
+  timesteps: 126976
+  wall_s: 884.5
+  success_rate: 0.96
+  cost_ratio: 1.1690089965268953
+  length: 130.0625
+  elbows: 7.854166666666667
+  install: 1.2362674337545068
+  route_ms_median: 4.345526504039299
+  observe_ms_median: 1.1089594918303192
+  beam_success_rate: 0.96
+  beam_cost_ratio: 1.0989150443426
 - phase: final
   timesteps: 151552
-  wall_s: 2526.4
-  success_rate: 0.92
-  cost_ratio: 1.3677632679560927
-  length: 194.8913043478261
-  elbows: 13.23913043478261
-  install: 0.8499222230971825
-  route_ms_median: 10.08899499902327
-  observe_ms_median: 1.8788714860420441
+  wall_s: 893.2
+  success_rate: 0.98
+  cost_ratio: 1.1969481832970048
+  length: 133.24489795918367
+  elbows: 7.612244897959184
+  install: 1.5570968545397648
+  route_ms_median: 2.830020501278341
+  observe_ms_median: 0.7654229884792585
+  beam_success_rate: 1.0
+  beam_cost_ratio: 1.093635086812675
 observation_size: 112
 actions: 6
