@@ -47,7 +47,7 @@ class _OneLineErrors(TyperGroup):
             hint = f" (see '{ctx.command_path} --help')" if ctx is not None and isinstance(e, cx.UsageError) else ""
             _err(f"Error: {' '.join(e.format_message().split())}{hint}")
             sys.exit(e.exit_code)
-        except cx.Abort:
+        except typer.Abort:
             _err("Error: interrupted")
             sys.exit(130)
         sys.exit(rv if isinstance(rv, int) else 0)

@@ -390,11 +390,14 @@ def scores_tables(scores: list[RouteScore], rows: list[Aggregate], per_route: bo
 
     tables = []
     if per_route:
-        t = Table(title="Routes", caption=_UNITS)
+        runs = sorted({(s.method, s.constraint) for s in scores})
+        one = len(runs) == 1  # one method and constraint: named in the title, not on every row
+        t = Table(title=f"Routes: {runs[0][0]}, {runs[0][1]}" if one else "Routes", caption=_UNITS)
         tees = any(s.metrics is not None and s.metrics.tees is not None for s in scores)
         falls = _falls(scores)
-        cols = ("scene", "pipe", "system", "dia (m)", "method", "constraint", "status", "length", "elbows",
-                *(("tees",) if tees else ()), "install", "cost", "time (ms)", *(("least fall %",) if falls else ()))
+        cols = ("scene", "pipe", "system", "dia (m)", *(() if one else ("method", "constraint")), "status", "length",
+                "elbows", *(("tees",) if tees else ()), "install", "cost", "time (ms)",
+                *(("least fall %",) if falls else ()))
         left = ("scene", "pipe", "system", "method", "constraint", "status")
         for c in cols:
             t.add_column(c, justify="left" if c in left else "right")
@@ -403,7 +406,7 @@ def scores_tables(scores: list[RouteScore], rows: list[Aggregate], per_route: bo
             tee = (((str(m.tees) if m and m.tees is not None else "-"),) if tees else ())
             fall = (_fmt(s.min_gradient * 100 if s.min_gradient is not None else None),) if falls else ()
             t.add_row(*row(s.scene, s.pipe, s.system or "-", f"{s.diameter:g}" if s.diameter is not None else "-",
-                           s.method, s.constraint, s.status, str(m.length_cells) if m else "-",
+                           *(() if one else (s.method, s.constraint)), s.status, str(m.length_cells) if m else "-",
                            str(m.elbows) if m else "-", *tee, _fmt(m.install_cells if m else None),
                            _fmt(m.cost if m else None), _fmt(m.time_s * 1000 if m else None, 1), *fall))
         tables.append(t)

@@ -252,6 +252,7 @@ def test_debug_shows_the_traceback(write_yaml):
     p = write_yaml(tiny_scene(room=[1.05, 0.6, 0.5]))
     r = subprocess.run([sys.executable, "-m", "pipetool", "--debug", "route", str(p)], capture_output=True, text=True)
     assert r.returncode == 1 and "Traceback" in r.stderr and "InputError" in r.stderr
+    assert "During handling" not in r.stderr  # the error's own traceback, nothing of ours wrapped round it
     r = subprocess.run([sys.executable, "-m", "pipetool", "route", str(p)], capture_output=True, text=True)
     assert r.returncode == 1 and r.stderr == f"Error: {p}: room[0]: 1.05 is not a multiple of cell 0.1\n"
 

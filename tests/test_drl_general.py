@@ -215,9 +215,32 @@ def test_training_rooms_are_reproducible_and_span_sizes():
     assert "drainage" in systems
 
 
-def test_old_models_load_without_the_guide():
-    pol = load_policy(SHIPPED_MODELS / "ablations" / "no-angle.zip")
-    assert "guide" in pol.drop and "angle" in pol.drop
+def test_old_models_load_without_the_guide(tmp_path):
+    """A model from before the guide group (its config drops angle, its input has no guide either, and it has
+    no guide_block): read as one that drops the guide too, with the old block guide."""
+    import io
+    import zipfile
+
+    from pipetool.rl.features import GUIDE_BLOCK_OLD
+    from pipetool.rl.modelfile import MODEL_META, model_bytes
+
+    rng = np.random.default_rng(0)
+    n_in = obs_size(("angle", "guide"))
+    layers = ((rng.standard_normal((8, n_in)).astype(np.float32), np.zeros(8, np.float32)),)
+    head = (rng.standard_normal((6, 8)).astype(np.float32), np.zeros(6, np.float32))
+    data = model_bytes(NumpyPolicy(layers, head, "length+elbow", ("angle", "guide")), {"config": {}})
+    with zipfile.ZipFile(io.BytesIO(data)) as z:
+        entries = {n: z.read(n) for n in z.namelist()}
+    meta = yaml.safe_load(entries[MODEL_META])
+    meta["config"]["drop"] = ["angle"]  # as models before the guide wrote it
+    del meta["config"]["guide_block"]
+    entries[MODEL_META] = yaml.safe_dump(meta).encode()
+    old = tmp_path / "old.zip"
+    with zipfile.ZipFile(old, "w") as z:
+        for n, b in entries.items():
+            z.writestr(n, b)
+    pol = load_policy(old)
+    assert "guide" in pol.drop and "angle" in pol.drop and pol.guide_block == GUIDE_BLOCK_OLD
     assert pol.layers[0][0].shape[1] == obs_size(pol.drop)
 
 
