@@ -7,7 +7,6 @@ the committed file is what the CLI gives today.
 
 from __future__ import annotations
 
-import re
 import sys
 from pathlib import Path
 
