@@ -406,6 +406,13 @@ def test_import_errors(small, cli, tmp_path, write_yaml):
     r = cli("import", str(small), "--storey", "Ground", "--pipe", "a=1,2:3,4,5", "--out", str(tmp_path / "x.yaml"))
     assert r.exit_code == 1 and "--pipe[0]: 'a=1,2:3,4,5': expected id=x,y,z:x,y,z" in r.stderr
     assert not (tmp_path / "x.yaml").exists()
+    cut = tmp_path / "cut.ifc"  # a copy cut at half its bytes still opens, less its last entities: refused
+    data = small.read_bytes()
+    cut.write_bytes(data[:len(data) // 2])
+    for args in (["import", cut, "--storey", "Ground", "--out", tmp_path / "x.yaml"], ["import", cut, "--list"]):
+        r = cli(*args)
+        assert r.exit_code == 1 and r.stderr == (f"Error: {cut}: ends before END-ISO-10303-21; (the file was cut "
+                                                 f"short): expected a whole IFC file\n"), r.stderr
 
 
 def test_storeys_by_name_global_id_or_index_and_list(small, cli, tmp_path):

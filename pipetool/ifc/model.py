@@ -38,12 +38,27 @@ def open_model(path):
     if st.st_size > MAX_IFC_BYTES:
         raise InputError(path, f"is {st.st_size / 1e9:,.1f} GB, more than the {MAX_IFC_BYTES / 1e9:.1f} GB "
                                f"pipetool opens")
+    _check_whole(path, st.st_size)
     try:
         return ifcopenshell.open(path)
     except Exception as e:  # ifcopenshell raises plain errors for files it cannot parse
         raise InputError(path, f"not a readable IFC file ({str(e).strip() or type(e).__name__})") from None
 
 
+
+
+def _check_whole(path: str, size: int) -> None:
+    """An IFC-SPF file (ISO 10303-21) ends with END-ISO-10303-21; one cut short (a copy interrupted, a download
+    stopped) still opens, less its last entities (walls, columns), so it is refused here instead."""
+    try:
+        with open(path, "rb") as f:
+            head = f.read(64).lstrip(b"\xef\xbb\xbf \t\r\n")
+            f.seek(max(0, size - 4096))
+            tail = f.read()
+    except OSError as e:
+        raise InputError(path, f"cannot read: {e.strerror or e}") from None
+    if head.startswith(b"ISO-10303-21") and b"END-ISO-10303-21" not in tail:
+        raise InputError(path, "ends before END-ISO-10303-21; (the file was cut short): expected a whole IFC file")
 
 
 def _peak_mib() -> float:
