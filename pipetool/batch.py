@@ -57,6 +57,13 @@ def layout_targets(scenes: Sequence[Path], out: Optional[Path]) -> list[Optional
         raise UsageError(f"--out: {out} names a .yaml file, and {len(scenes)} scenes write a layout each: give a "
                          f"folder")
     targets = [str(out / layout_name(s)) for s in scenes]
+    inside = os.path.realpath(out)
+    for t in targets:  # a link planted in the output folder must not carry a layout out of it
+        if os.path.islink(t) and os.path.commonpath([inside, os.path.realpath(t)]) != inside:
+            from .errors import OutputError
+
+            raise OutputError(f"{t}: is a link to {os.path.realpath(t)}, outside {out}; pipetool writes layouts "
+                              f"only inside the output folder (remove the link)")
     clash = sorted({t for t in targets if targets.count(t) > 1})
     if clash:
         raise UsageError(f"--out: several scenes would write {clash[0]}; give scenes distinct file names")

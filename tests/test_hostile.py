@@ -538,3 +538,19 @@ def test_export_bom_and_render_refuse_a_tampered_network_before_writing(cli, wri
             assert r.exit_code == 1 and r.stderr.startswith(f"Error: {f}: "), (name, args, r.output)
         assert not (tmp_path / f"{name}.ifc").exists() and not (tmp_path / f"{name}.glb").exists()
     assert good["routes"][0]["status"] == "routed"
+
+
+def test_route_into_a_folder_never_writes_through_a_link_out_of_it(cli, write_yaml, tmp_path):
+    """A layout-named link planted in --out that points elsewhere: refused (local and Ray share the check, and
+    --resume too), and what it points to is untouched."""
+    a, b = write_yaml(tiny_scene(), "a.yaml"), write_yaml(tiny_scene(), "b.yaml")
+    out, victim = tmp_path / "out", tmp_path / "victim.txt"
+    out.mkdir()
+    victim.write_text("keep me\n")
+    (out / "b.layout.yaml").symlink_to(victim)
+    for extra in ([], ["--resume"]):
+        r = cli("route", a, b, "--out", out, *extra)
+        assert r.exit_code == 1 and r.stderr == (f"Error: {out / 'b.layout.yaml'}: is a link to {victim}, outside "
+                                                 f"{out}; pipetool writes layouts only inside the output folder "
+                                                 f"(remove the link)\n"), r.output
+    assert victim.read_text() == "keep me\n" and not (out / "a.layout.yaml").exists()
