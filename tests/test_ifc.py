@@ -663,3 +663,16 @@ def test_a_models_pipes_and_cable_trays_import_as_obstacles_of_their_kinds(schem
     lay2 = tmp_path / "again.layout.yaml"
     assert cli("route", str(again), "--out", str(lay2)).exit_code == 0
     assert cli("score", str(lay2)).exit_code == 0  # clear of the pipes and the tray
+
+
+def test_export_into_another_model_names_the_storey_by_its_globalid(small, cli, tmp_path):
+    scene, lay = tmp_path / "g.yaml", tmp_path / "g.layout.yaml"
+    assert cli("import", small, "--storey", "Ground", "--region", "0,0,6,4", "--pipe", "a=0,3.5,2.5:6,0.5,2.5",
+               "--out", scene).exit_code == 0
+    assert cli("route", scene, "--out", lay).exit_code in (0, 3)
+    sid = load_scene(scene).ifc["storey_id"]
+    other = tmp_path / "other.ifc"  # the same model, its storeys renamed and given other GlobalIds
+    other.write_text(small.read_text().replace(sid, "0" * 22).replace("'Ground'", "'Level 0'"))
+    r = cli("export", lay, "--ifc", tmp_path / "x.ifc", "--into", other)
+    assert r.exit_code == 1 and f"--into: no storey with the GlobalId {sid!r}" in r.stderr, r.stderr
+    assert "is this the model it came from?" in r.stderr and not (tmp_path / "x.ifc").exists()

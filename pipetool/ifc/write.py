@@ -543,7 +543,11 @@ def _target(scene: Scene, out_path, into: Optional[str]):
     storeys = ([s for s in storeys if s.GlobalId == meta["storey_id"]] if meta.get("storey_id") else []) or \
         [s for s in storeys if storey_name in (s.Name, s.GlobalId)]
     if not storeys:
-        raise InputError(into, f"--into: no storey named {storey_name!r}, which the scene was imported from")
+        sid = meta.get("storey_id")
+        which = (f"no storey with the GlobalId {sid!r} (or the name {storey_name!r})" if sid and sid != storey_name
+                 else f"no storey with the GlobalId {sid!r}" if sid else f"no storey named {storey_name!r}")
+        raise InputError(into, f"--into: {which}, which the scene was imported from: is this the model it came "
+                               f"from?")
     return model, storeys[0], _body_context(model), scale
 
 
