@@ -406,6 +406,12 @@ def test_import_errors(small, cli, tmp_path, write_yaml):
     r = cli("import", str(small), "--storey", "Ground", "--pipe", "a=1,2:3,4,5", "--out", str(tmp_path / "x.yaml"))
     assert r.exit_code == 1 and "--pipe[0]: 'a=1,2:3,4,5': expected id=x,y,z:x,y,z" in r.stderr
     assert not (tmp_path / "x.yaml").exists()
+    ports = write_yaml({"coords": "model", "pipes": [{"id": "a", "start": [0.0, 3500.0, 2500.0],
+                                                      "end": [9000.0, 500.0, 2500.0]}]}, "mm.yaml")
+    r = cli("import", small, "--storey", "Ground", "--region", "0,0,6,4", "--ports", ports, "--out", tmp_path / "x.yaml")
+    assert r.exit_code == 1 and "is outside the room" in r.stderr, r.stderr
+    assert "(scene metres: the ports' model units x 0.001 m, less the scene's origin at [0.0, 0.0, 0.0] m in the " \
+           "model)" in r.stderr, r.stderr
     cut = tmp_path / "cut.ifc"  # a copy cut at half its bytes still opens, less its last entities: refused
     data = small.read_bytes()
     cut.write_bytes(data[:len(data) // 2])

@@ -260,7 +260,15 @@ def import_storey(model_path, storey_name: str, *, cell: float = DEFAULT_CELL, r
     # The merge must be exact: rasterize the boxes back the way every command will, and compare.
     summary.voxel_error = meta["voxel_error"] = int((blocked_grid(scene) != union).sum())
     # The pipes, validated against the finished room (ports in blocked cells, outside the room, ...).
-    scene = scene_from_dict({**scene_to_dict(scene), "pipes": pipe_docs}, pipes_from)
+    try:
+        scene = scene_from_dict({**scene_to_dict(scene), "pipes": pipe_docs}, pipes_from)
+    except InputError as e:
+        if coords != "model":
+            raise
+        # The points were given in model units: say that the ones named here are the scene's, in metres.
+        at = [round(float(v), 3) + 0.0 for v in origin]
+        raise InputError(pipes_from, [f"{line} (scene metres: the ports' model units x {scale:g} m, less the "
+                                      f"scene's origin at {at} m in the model)" for line in e.problems]) from None
     summary.seconds = time.perf_counter() - t0
     summary.peak_mib = _peak_mib()
     return scene, summary
