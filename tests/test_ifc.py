@@ -408,7 +408,8 @@ def test_import_errors(small, cli, tmp_path, write_yaml):
     assert not (tmp_path / "x.yaml").exists()
     ports = write_yaml({"coords": "model", "pipes": [{"id": "a", "start": [0.0, 3500.0, 2500.0],
                                                       "end": [9000.0, 500.0, 2500.0]}]}, "mm.yaml")
-    r = cli("import", small, "--storey", "Ground", "--region", "0,0,6,4", "--ports", ports, "--out", tmp_path / "x.yaml")
+    r = cli("import", small, "--storey", "Ground", "--region", "0,0,6,4", "--ports", ports, "--out",
+            tmp_path / "x.yaml")
     assert r.exit_code == 1 and "is outside the room" in r.stderr, r.stderr
     assert "(scene metres: the ports' model units x 0.001 m, less the scene's origin at [0.0, 0.0, 0.0] m in the " \
            "model)" in r.stderr, r.stderr
