@@ -32,3 +32,37 @@ def test_the_site_builds_without_a_warning(tmp_path):
     home = (site / "index.html").read_text()
     assert 'href="formats.html"' in home and 'href="docs/' not in home  # the README's links, rewritten
     assert (site / "renders" / "figure3.png").exists()
+
+
+def _doc_commands():
+    import re
+    import shlex
+
+    for doc in sorted((ROOT / "docs").glob("*.md")) + [ROOT / "README.md"]:
+        if doc.name == "commands.md":
+            continue
+        for block in re.findall(r"```[a-z]*\n(.*?)```", doc.read_text(), re.S):
+            for line in block.replace("\\\n", " ").splitlines():
+                line = line.removeprefix("$ ").strip()
+                if line.startswith("pipetool "):
+                    yield doc.name, shlex.split(line.split("  #")[0].split(" # ")[0])[1:]
+
+
+def test_every_command_line_in_the_docs_parses_against_todays_cli():
+    """Each `pipetool ...` line of a shell block in the README and docs/ names a command and options that exist,
+    with values they accept (parsed by the CLI itself, not run: some need a model, Ray or hours)."""
+    import typer
+
+    from pipetool.cli import app
+
+    root = typer.main.get_command(app)
+    seen = 0
+    for doc, args in _doc_commands():
+        args = args[1:] if args[0] == "--debug" else args
+        cmd, rest = root.commands.get(args[0]), args[1:]
+        assert cmd is not None, (doc, args)
+        if hasattr(cmd, "commands"):
+            cmd, rest = cmd.commands[rest[0]], rest[1:]
+        cmd.make_context(args[0], list(rest))  # raises on an unknown option or a bad value
+        seen += 1
+    assert seen >= 15
