@@ -82,9 +82,22 @@ def _reachable(address: str, timeout_s: float = 5.0) -> None:
         where = address  # as given: Ray would name 127.0.0.1 by this machine's address instead
     host, _, port = where.rpartition(":")
     try:
-        socket.create_connection((host.strip("[]"), int(port)), timeout=timeout_s).close()
+        sock = socket.create_connection((host.strip("[]"), int(port)), timeout=timeout_s)
     except (OSError, ValueError) as e:
         raise ConnectionError(f"nothing answers at {where}: {getattr(e, 'strerror', None) or e}") from None
+    # A Ray head's GCS is a gRPC server: to HTTP/2's client preface and an empty SETTINGS frame it answers
+    # with a SETTINGS frame at once. Anything else (a web server, a silent port) is not a Ray head, where
+    # ray.init would wait for minutes.
+    try:
+        with sock:
+            sock.settimeout(timeout_s)
+            sock.sendall(b"PRI * HTTP/2.0\r\n\r\nSM\r\n\r\n" + b"\x00\x00\x00\x04\x00\x00\x00\x00\x00")
+            frame = sock.recv(9)
+    except OSError:
+        frame = b""
+    if len(frame) < 4 or frame[3] != 4:
+        raise ConnectionError(f"what answers at {where} is not a Ray cluster's head (no gRPC answer within "
+                              f"{timeout_s:g} s)")
 
 
 def _cpus(ray) -> int:

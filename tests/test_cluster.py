@@ -292,3 +292,37 @@ def test_variants_train_as_parallel_ray_tasks(ray_cluster, tmp_path):
     resumed = read_model_metadata(tmp_path / "a+ppo.zip")
     assert resumed["timesteps"] >= 64 and resumed["evaluations"][0]["phase"] == "bc"
     assert lines.index("[a+ppo] started as a Ray task") > min(i for i, s in enumerate(lines) if s.startswith("[a] done"))
+
+
+def test_an_address_where_something_else_answers_is_one_line_at_once(tmp_path, scenes):
+    """A server that is not Ray (here: one that answers like a web server, and one that says nothing): refused
+    in one line within the probe's few seconds, not after Ray's minutes of retries."""
+    import socket
+    import subprocess
+    import sys
+    import threading
+    import time
+
+    for reply in (b"HTTP/1.1 400 Bad Request\r\n\r\n", None):
+        srv = socket.socket()
+        srv.bind(("127.0.0.1", 0))
+        srv.listen(1)
+        port = srv.getsockname()[1]
+
+        def serve(srv=srv, reply=reply):
+            conn, _ = srv.accept()
+            conn.recv(64)
+            if reply:
+                conn.sendall(reply)
+            time.sleep(8)
+            conn.close()
+
+        threading.Thread(target=serve, daemon=True).start()
+        t = time.perf_counter()
+        p = subprocess.run([sys.executable, "-m", "pipetool", "route", str(scenes[0]), "--out", str(tmp_path / "o"),
+                            "--backend", "ray", "--address", f"127.0.0.1:{port}"], capture_output=True, text=True,
+                           timeout=60)
+        assert p.returncode == 1 and p.stderr.count("\n") == 1, p.stderr
+        assert f"what answers at 127.0.0.1:{port} is not a Ray cluster's head" in p.stderr
+        assert time.perf_counter() - t < 30
+        srv.close()
