@@ -66,3 +66,25 @@ def test_every_command_line_in_the_docs_parses_against_todays_cli():
         cmd.make_context(args[0], list(rest))  # raises on an unknown option or a bad value
         seen += 1
     assert seen >= 15
+
+
+def test_every_key_score_prints_is_documented_with_its_unit(cli, write_yaml, tmp_path):
+    import json
+    import re
+
+    from conftest import tiny_scene
+
+    text = (ROOT / "docs" / "formats.md").read_text()
+    part = text[text.index("### What `score` prints"):]
+    documented = set(re.findall(r"^\| `([a-z_]+)` \|", part, re.M))
+    doc = tiny_scene(room=[1.0, 0.6, 0.5], obstacles=[])
+    doc["pipes"] = [{"id": "d", "start": [0.0, 0.15, 0.35], "end": [1.0, 0.15, 0.15], "system": "drainage"},
+                    {"id": "n", "start": [0.0, 0.45, 0.25], "ends": [[1.0, 0.45, 0.25], [0.5, 0.6, 0.25]]}]
+    out = tmp_path / "l.layout.yaml"
+    assert cli("route", write_yaml(doc), "--out", out).exit_code == 0
+    r = cli("score", out, "--json")
+    assert r.exit_code == 0, r.output
+    data = json.loads(r.stdout)
+    printed = {k for row in data["routes"] + data["aggregate"] for k in row}
+    assert "tees" in printed and "min_gradient" in printed  # the optional keys are exercised too
+    assert printed <= documented, printed - documented
