@@ -613,10 +613,6 @@ def _ripup(prep: SceneProblems, seq, paths, solo, weights: Weights, solver: Solv
             trial[q], tcost[q] = target, solo[q].cost
             found = {q: solo[q]}
             for m in blockers:
-                placed = [(prep.held(o, trial[o]), prep.fps[o]) for o in seq if o != m and trial[o] is not None]
-                usable = usable_cells(prep.blocked(m, placed), prep.ports, m)
-                if not all(usable[port.ijk] for port in prep.ports[m]):
-                    break  # the search never tests its own ports; here another pipe's clearance may cover one
                 # Only a route that keeps the total below the current one is worth finding; the blockers not
                 # rerouted yet cost at least their lone routes.
                 later = blockers[blockers.index(m) + 1:]
@@ -624,9 +620,8 @@ def _ripup(prep: SceneProblems, seq, paths, solo, weights: Weights, solver: Solv
                         - sum(solo[o].cost if o in solo and solo[o].cells is not None else 0 for o in later))
                 if m in solo and solo[m].cells is not None and room < solo[m].cost:
                     break
-                res = _find(prep, m, usable, weights, solver, limit=room)
-                spent[m] += res.time_s
-                if res.cells is None:
+                res = _among(prep, seq, trial, m, weights, solver, spent, limit=room)
+                if res is None or res.cells is None:
                     break
                 trial[m], tcost[m], found[m] = res.cells, res.cost, res
             else:
@@ -655,17 +650,13 @@ def _repair(prep: SceneProblems, seq, pending, paths, reasons, solo, weights: We
     solver's own."""
     tries = 0
     for q in [n for n in seq if n in pending]:
-        placed = [(prep.held(o, paths[o]), prep.fps[o]) for o in seq if o != q and paths[o] is not None]
-        usable = usable_cells(prep.blocked(q, placed), prep.ports, q)
-        if all(usable[port.ijk] for port in prep.ports[q]):
-            res = _find(prep, q, usable, weights, solver)
-            spent[q] += res.time_s
-            if res.cells is not None:
-                paths[q] = res.cells
-                reasons.pop(q, None)
-                _laid(laid_by, {q: res})
-                tell("repair", tries, MAX_REPAIRS, q, res)
-                continue
+        res = _among(prep, seq, paths, q, weights, solver, spent)
+        if res is not None and res.cells is not None:
+            paths[q] = res.cells
+            reasons.pop(q, None)
+            _laid(laid_by, {q: res})
+            tell("repair", tries, MAX_REPAIRS, q, res)
+            continue
         target = solo[q].cells
         if tries >= MAX_REPAIRS or not prep.hard[q][tuple(np.asarray(target).T)].all():
             continue  # out of budget, or its lone route meets a kept route (route --keep), which stays
@@ -680,13 +671,8 @@ def _repair(prep: SceneProblems, seq, pending, paths, reasons, solo, weights: We
             trial[m] = None
         found: dict[int, object] = {}
         for m in blockers:
-            placed = [(prep.held(o, trial[o]), prep.fps[o]) for o in seq if o != m and trial[o] is not None]
-            usable = usable_cells(prep.blocked(m, placed), prep.ports, m)
-            if not all(usable[port.ijk] for port in prep.ports[m]):
-                break
-            res = _find(prep, m, usable, weights, solver)
-            spent[m] += res.time_s
-            if res.cells is None:
+            res = _among(prep, seq, trial, m, weights, solver, spent)
+            if res is None or res.cells is None:
                 break
             trial[m], found[m] = res.cells, res
         else:
@@ -694,6 +680,18 @@ def _repair(prep: SceneProblems, seq, pending, paths, reasons, solo, weights: We
             reasons.pop(q, None)
             _laid(laid_by, {q: solo[q], **found})
         tell("repair", tries, MAX_REPAIRS, q, None)
+
+
+def _among(prep: SceneProblems, seq, paths, m: int, weights: Weights, solver: Solver, spent, **kw):
+    """Pipe m's route among the other pipes of `paths` as they are (rip-up and repair), its time added to
+    spent; None when another pipe's clearance covers one of its ports (the search never tests its own)."""
+    placed = [(prep.held(o, paths[o]), prep.fps[o]) for o in seq if o != m and paths[o] is not None]
+    usable = usable_cells(prep.blocked(m, placed), prep.ports, m)
+    if not all(usable[port.ijk] for port in prep.ports[m]):
+        return None
+    res = _find(prep, m, usable, weights, solver, **kw)
+    spent[m] += res.time_s
+    return res
 
 
 def _laid(laid_by: dict, results: dict) -> None:

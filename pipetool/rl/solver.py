@@ -92,15 +92,8 @@ class LearnedSolver:
             return self._fall_back(problem, weights, res)
         t0 = time.perf_counter()  # setting the task up is part of routing
         task = RoutingTask(problem, self.policy.drop, self.policy.guide_block)
-        wl, we, wi, _ = integer_weights(weights)
         t1 = time.perf_counter()
-        width, steps = self.beam, 0
-        for attempt in range(self.widen + 1):  # every route dead-ended: again with a wider beam
-            r = beam_route(self.policy, task, (wl, we, wi), width, self.topk)
-            steps += r.steps
-            if r.cells is not None or width == 1 or width >= MAX_BEAM or r.reason.startswith("step limit"):
-                break
-            width = min(MAX_BEAM, width * 4)
+        r, steps = self.decode(task, weights)
         spent = time.perf_counter() - t0
         observe = t1 - t0  # the task's set-up: the guide
         if r.cells is None:
@@ -108,6 +101,20 @@ class LearnedSolver:
             return self._fall_back(problem, weights, res)
         return RouteResult(r.cells, int_route_cost(weights, r.cells, problem.start, problem.end, problem.d),
                            spent, steps, None, observe)
+
+    def decode(self, task, weights: Weights):
+        """The beam on a task set up already (env.RoutingTask, with the policy's drop and guide_block), widened
+        where every route dead-ends: (the last rl.policy.Rollout, moves made in all). What solve runs, and
+        training's evaluation on its own tasks."""
+        wl, we, wi, _ = integer_weights(weights)
+        width, steps = self.beam, 0
+        for attempt in range(self.widen + 1):  # every route dead-ended: again with a wider beam
+            r = beam_route(self.policy, task, (wl, we, wi), width, self.topk)
+            steps += r.steps
+            if r.cells is not None or width == 1 or width >= MAX_BEAM or r.reason.startswith("step limit"):
+                break
+            width = min(MAX_BEAM, width * 4)
+        return r, steps
 
     def _fall_back(self, problem: PipeProblem, weights: Weights, res: RouteResult) -> RouteResult:
         if self.fallback is None:

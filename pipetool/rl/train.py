@@ -70,8 +70,8 @@ class EvalSet:
 
         beam_ok, beam_ratios = 0, []
         decoder = LearnedSolver(policy)  # the decoder `route` uses: the default beam, widened at dead ends
-        for task, best in zip(self.tasks, self.optimum):
-            r = decoder.solve(task.problem, w)
+        for task, best in zip(self.tasks, self.optimum):  # the tasks' guides, computed once for every evaluation
+            r, _ = decoder.decode(task, w)
             if r.cells is not None:
                 beam_ok += 1
                 beam_ratios.append(cost_of(w, r.cells, task.start, task.end, task.d) / best)
@@ -269,9 +269,10 @@ def _log_text(rows: list[dict]) -> str:
 
 def _key(row: dict) -> tuple[float, float]:
     """Which evaluation is better: success first, then cost (smaller is better), of the decoder `route` uses (the
-    default beam, widened at dead ends; evaluations from before it was evaluated: of the greedy rollout). The greedy rollout's success
-    would pick a model that reaches the end a little more often alone at a far higher cost (behaviour cloning's
-    100 % at 1.389 x against DAgger's 96-98 % at 1.12-1.16 x, under the installation term)."""
+    default beam, widened at dead ends; evaluations from before it was evaluated: of the greedy rollout). The
+    greedy rollout's success would pick a model that reaches the end a little more often alone at a far higher
+    cost (behaviour cloning's 100 % at 1.389 x against DAgger's 96-98 % at 1.12-1.16 x, under the installation
+    term)."""
     succ, cost = (("beam_success_rate", "beam_cost_ratio") if row.get("beam_success_rate") is not None else
                   ("success_rate", "cost_ratio"))
     return (-row[succ], row[cost] if row[cost] is not None else float("inf"))
