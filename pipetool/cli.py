@@ -351,10 +351,50 @@ def route(
 ) -> None:
     """Route every pipe of each scene: an exact method's proven minimum cost (astar, dijkstra) or the learned
     router's policy (drl). Exit 3 if some pipe failed (the layout is still written, with the reason)."""
-    from .batch import layout_targets, route_files, up_to_date
+    from .batch import layout_targets
 
     entry = method_entry(method)
-    if _backend(backend, address) == "ray" and jobs != 1:
+    _check_route_options(entry, scenes, jobs, _backend(backend, address), resume, out, model, fallback, beam, topk,
+                         tree, keep, reroute)
+    w = parse_weights(weights)
+    solver = _route_solver(entry, w, weights, model, beam, topk, fallback, tree)
+    targets = layout_targets(scenes, out)
+    names = [str(s) for s in scenes]
+    done = _up_to_date(names, targets, solver, w) if resume else {}
+    todo = [i for i in range(len(names)) if i not in done]
+    fresh = iter(_route_todo([names[i] for i in todo], [targets[i] for i in todo], solver, w, method, backend,
+                             address, jobs, keep, reroute))
+    results = [done[i] if i in done else next(fresh) for i in range(len(names))]
+    tally = _RouteTally()
+    for i, r in enumerate(results):
+        _report_scene(r, tally, single=len(scenes) == 1, resumed=i in done, exact=entry.exact, keep=keep)
+    ok_scenes = [r for r in results if r.error is None]
+    if ok_scenes and (len(scenes) > 1 or out is not None):
+        where = targets[0] if len(scenes) == 1 else f"{out}/"
+        _err(f"routed {tally.total - tally.failed}/{tally.total} pipe(s) in {len(ok_scenes)} scene(s)"
+             f"{_route_times(tally.times, tally.net_times)}"
+             + (f" ({len(done)} of them up to date, not routed again)" if done else "") + f" -> {where}")
+    if tally.bad_input or tally.failed:
+        raise typer.Exit(1 if tally.bad_input else EXIT_UNROUTED)
+
+
+def _route_solver(entry, w, weights: str, model, beam: int, topk: int, fallback, tree: str):
+    """The method's solver; a warning where the model was trained for other weights than the routes are scored
+    with."""
+    solver = make_solver(entry.name, **({"tree": tree} if entry.exact else
+                                        {"model": model, "weights": w, "beam": beam, "topk": topk,
+                                         "fallback": fallback, "tree": tree}))
+    trained = getattr(getattr(solver, "policy", None), "preset", w.preset)
+    if trained != w.preset:
+        _err(f"warning: {solver.model} was trained for --weights {trained}; its routes are scored with "
+             f"{weights}, which it did not learn")
+    return solver
+
+
+def _check_route_options(entry, scenes, jobs, backend, resume, out, model, fallback, beam, topk, tree, keep,
+                         reroute) -> None:
+    """The options route refuses together, before any scene is read."""
+    if backend == "ray" and jobs != 1:
         raise UsageError("--jobs: only with --backend local (Ray uses the cluster's CPUs)")
     if resume and out is None:
         raise UsageError("--resume: needs --out (the layouts to check)")
@@ -370,96 +410,114 @@ def route(
         raise UsageError("--reroute: only with --keep")
     if keep is not None and (len(scenes) != 1 or backend != "local" or resume):
         raise UsageError("--keep: one scene, --backend local, without --resume")
-    w = parse_weights(weights)
-    solver = make_solver(entry.name, **({"tree": tree} if entry.exact else
-                                        {"model": model, "weights": w, "beam": beam, "topk": topk,
-                                         "fallback": fallback, "tree": tree}))
-    trained = getattr(getattr(solver, "policy", None), "preset", w.preset)
-    if trained != w.preset:
-        _err(f"warning: {solver.model} was trained for --weights {trained}; its routes are scored with "
-             f"{weights}, which it did not learn")
-    targets = layout_targets(scenes, out)
-    names = [str(s) for s in scenes]
+
+
+def _up_to_date(names: list, targets: list, solver, w) -> dict:
+    """--resume: the scenes whose layout in --out is already this very routing, by index, with their results."""
+    from .batch import up_to_date
+
     done = {}
-    if resume:
-        for i, (s, t) in enumerate(zip(names, targets)):
-            r = up_to_date(s, t, solver.name, w)
-            if r is not None:
-                done[i] = r
-        if done:
-            _err(f"--resume: {len(done)} of {len(names)} layout(s) already up to date, not routed again")
-    todo = [i for i in range(len(names)) if i not in done]
-    with _progress(len(todo), f"route {method}") as bar:
-        task = bar.add_task("route", total=len(todo))
-        scenes_todo, targets_todo = [names[i] for i in todo], [targets[i] for i in todo]
-        if not todo:
-            fresh = []
-        elif backend == "ray":
+    for i, (s, t) in enumerate(zip(names, targets)):
+        r = up_to_date(s, t, solver.name, w)
+        if r is not None:
+            done[i] = r
+    if done:
+        _err(f"--resume: {len(done)} of {len(names)} layout(s) already up to date, not routed again")
+    return done
+
+
+def _route_todo(scenes: list, targets: list, solver, w, method: str, backend: str, address, jobs: int, keep,
+                reroute) -> list:
+    """Route the scenes not up to date, locally or on Ray, with a progress bar and a line as each is done."""
+    if not scenes:
+        return []
+    with _progress(len(scenes), f"route {method}") as bar:
+        task = bar.add_task("route", total=len(scenes))
+
+        def advance(r) -> None:
+            bar.advance(task)
+            _scene_done(r, bar, len(scenes))
+
+        if backend == "ray":
             from .cluster import route_files_ray
 
-            fresh = route_files_ray(scenes_todo, solver, w, targets_todo, address,
-                                    on_result=lambda r: (bar.advance(task), _scene_done(r, bar, len(todo))))
-        else:
-            pipes = _PipeProgresses() if len(scenes_todo) == 1 else None
-            try:
-                fresh = _in_thread(route_files, scenes_todo, solver, w, targets_todo, jobs,
-                                   advance=lambda r: (bar.advance(task), _scene_done(r, bar, len(todo))),
-                                   raise_errors=_state["debug"], progress=pipes,
-                                   keep=str(keep) if keep is not None else None, reroute=tuple(reroute))
-            finally:
-                if pipes is not None:
-                    pipes.close()
-    fresh = iter(fresh)
-    results = [done[i] if i in done else next(fresh) for i in range(len(names))]
-    bad_input = False
-    times, net_times, failed, total = [], [], 0, 0
-    for i, r in enumerate(results):
-        if r.error is not None:
-            for line in r.error.splitlines():
-                _err(f"Error: {line}")
-            bad_input = True
-            continue
-        if r.text is not None:
-            sys.stdout.write(r.text)
-        kept_ids = set(r.kept[0]) if r.kept is not None else set()
-        if r.kept is not None:
-            why, dropped = r.kept[1], r.kept[2]
-            _err(f"--keep: kept {len(kept_ids)} route(s) of {keep}" + (f"; routed again: {len(why)}" if why else "")
-                 + (f"; dropped, not in the scene: {', '.join(dropped)}" if dropped else ""))
-            for pipe, because in why:
-                _err(f"{r.name}: pipe {pipe}: {because}")
-        if r.iterations is not None:
-            _err(f"{r.name}: routing in order left pipes unrouted; negotiation ran {r.iterations} iteration(s)")
-        for pipe, status, reason, m, note in r.routes:
-            total += 1
-            if status != "routed":
-                failed += 1
-                _err(f"{r.name}: pipe {pipe}: failed: {reason}")
-            else:
-                if pipe not in kept_ids and i not in done:
-                    (net_times if m.get("tees") is not None else times).append(m["time_s"])
-                if len(scenes) == 1:
-                    tees = f", {m['tees']} tees" if m.get("tees") is not None else ""
-                    took = "kept" if pipe in kept_ids else f"{m['time_s'] * 1000:.1f} ms"
-                    _err(f"{r.name}: pipe {pipe}: {m['length_cells']} cells, {m['elbows']} elbows{tees}, "
-                         f"install {m['install_cells']:.2f}, cost {m['cost']:g} ({took})")
-                if note:
-                    _err(f"{r.name}: pipe {pipe}: {note}")
-        costs = [m["cost"] for pipe, status, reason, m, note in r.routes if status == "routed"]
-        if len(scenes) == 1 and len(r.routes) > 1 and costs:
-            why = (": each pipe's route is the cheapest that keeps off the pipes laid before it, and negotiation "
-                   "and rip-up then lower the total, which is not proven optimal for all the pipes together: "
-                   "dijkstra and astar, which break ties differently, may end with different totals"
-                   if entry.exact else "")
-            _err(f"{r.name}: total cost {sum(costs):g} over {len(costs)} routed pipe(s){why}")
-    ok_scenes = [r for r in results if r.error is None]
-    if ok_scenes and (len(scenes) > 1 or out is not None):
-        where = targets[0] if len(scenes) == 1 else f"{out}/"
-        _err(f"routed {total - failed}/{total} pipe(s) in {len(ok_scenes)} scene(s){_route_times(times, net_times)}"
-             + (f" ({len(done)} of them up to date, not routed again)" if done else "") + f" -> {where}")
-    if bad_input or failed:
-        raise typer.Exit(1 if bad_input else EXIT_UNROUTED)
+            return route_files_ray(scenes, solver, w, targets, address, on_result=advance)
+        from .batch import route_files
 
+        pipes = _PipeProgresses() if len(scenes) == 1 else None
+        try:
+            return _in_thread(route_files, scenes, solver, w, targets, jobs, advance=advance,
+                              raise_errors=_state["debug"], progress=pipes,
+                              keep=str(keep) if keep is not None else None, reroute=tuple(reroute))
+        finally:
+            if pipes is not None:
+                pipes.close()
+
+
+class _RouteTally:
+    """What route's summary counts over the scenes: pipes, failures, search times (networks apart)."""
+
+    def __init__(self) -> None:
+        self.times, self.net_times, self.failed, self.total, self.bad_input = [], [], 0, 0, False
+
+
+def _report_scene(r, tally: _RouteTally, single: bool, resumed: bool, exact: bool, keep) -> None:
+    """One scene's lines: its errors, or its layout (standard output without --out), what --keep kept, each
+    failed pipe, and with one scene each pipe's metrics and the total."""
+    if r.error is not None:
+        for line in r.error.splitlines():
+            _err(f"Error: {line}")
+        tally.bad_input = True
+        return
+    if r.text is not None:
+        sys.stdout.write(r.text)
+    kept_ids = _report_kept(r, keep)
+    if r.iterations is not None:
+        _err(f"{r.name}: routing in order left pipes unrouted; negotiation ran {r.iterations} iteration(s)")
+    for pipe, status, reason, m, note in r.routes:
+        tally.total += 1
+        if status != "routed":
+            tally.failed += 1
+            _err(f"{r.name}: pipe {pipe}: failed: {reason}")
+            continue
+        if pipe not in kept_ids and not resumed:
+            (tally.net_times if m.get("tees") is not None else tally.times).append(m["time_s"])
+        if single:
+            _pipe_line(r.name, pipe, m, "kept" if pipe in kept_ids else f"{m['time_s'] * 1000:.1f} ms")
+        if note:
+            _err(f"{r.name}: pipe {pipe}: {note}")
+    if single and len(r.routes) > 1:
+        _scene_total(r, exact)
+
+
+def _report_kept(r, keep) -> set:
+    """With --keep: how many routes were kept, which pipes were routed again and why; the kept pipes' ids."""
+    if r.kept is None:
+        return set()
+    kept_ids, why, dropped = set(r.kept[0]), r.kept[1], r.kept[2]
+    _err(f"--keep: kept {len(kept_ids)} route(s) of {keep}" + (f"; routed again: {len(why)}" if why else "")
+         + (f"; dropped, not in the scene: {', '.join(dropped)}" if dropped else ""))
+    for pipe, because in why:
+        _err(f"{r.name}: pipe {pipe}: {because}")
+    return kept_ids
+
+
+def _scene_total(r, exact: bool) -> None:
+    """A many-pipe scene's total cost, and for the exact methods why it is not a joint optimum."""
+    costs = [m["cost"] for pipe, status, reason, m, note in r.routes if status == "routed"]
+    if not costs:
+        return
+    why = (": each pipe's route is the cheapest that keeps off the pipes laid before it, and negotiation "
+           "and rip-up then lower the total, which is not proven optimal for all the pipes together: "
+           "dijkstra and astar, which break ties differently, may end with different totals"
+           if exact else "")
+    _err(f"{r.name}: total cost {sum(costs):g} over {len(costs)} routed pipe(s){why}")
+
+
+def _pipe_line(scene: str, pipe: str, m: dict, took: str) -> None:
+    tees = f", {m['tees']} tees" if m.get("tees") is not None else ""
+    _err(f"{scene}: pipe {pipe}: {m['length_cells']} cells, {m['elbows']} elbows{tees}, "
+         f"install {m['install_cells']:.2f}, cost {m['cost']:g} ({took})")
 
 def _scene_done(r, bar, scenes: int) -> None:
     """A line as each scene of several is done (under --jobs and Ray too, in the order they finish): what it
@@ -677,12 +735,6 @@ def render(
     colour each; a legend; the room framed to fill the picture. FILE.html is the same model as FILE.glb in a
     page that needs no server or network: orbit, pan and zoom, preset views, toggles per layout, system and
     obstacle kind, and each pipe's metrics on hover or click."""
-    from .errors import InputError
-    from .fileio import parse_yaml, read_bytes
-    from .layout import check_scene, layout_scene, load_layout
-    from .scene import load_scene
-    from .scoring import score_routes
-
     kind = out.suffix.lower()
     if kind not in (".png", ".glb", ".html"):
         raise UsageError(f"--out: {out} must end in .png, .glb or .html")
@@ -692,35 +744,9 @@ def render(
     if view not in ("iso", "top", "front", "side"):
         raise UsageError(f"--view: {view!r} is not one of iso, top, front, side")
     wh = _size(size)
-    scene, layouts = None, []
-    for f in files:
-        doc = parse_yaml(read_bytes(f), str(f))
-        if isinstance(doc, dict) and doc.get("format") == "pipetool/layout-1":
-            layouts.append((f, load_layout(f)))
-        else:
-            if scene is not None:
-                raise UsageError(f"{f}: give at most one scene")
-            scene = load_scene(f)
-    if scene is not None and scene_file is not None:
-        raise UsageError(f"--scene: {scene_file} and the scene among the files; give one")
-    if scene is None:
-        f, lay = layouts[0]
-        scene = layout_scene(lay, str(f), str(scene_file) if scene_file else None)
-    scores = []
-    for f, lay in layouts:
-        check_scene(lay, str(f), scene)
-        # Draw only what `score` accepts: the same re-validation, so a picture never shows an invalid layout.
-        scores.append(score_routes(scene, lay, str(f)))
-        problems = [p for sc in scores[-1] if sc.status == "invalid" for p in sc.problems]
-        if problems:
-            raise InputError(str(f), problems + ["(render draws only layouts that `pipetool score` accepts)"])
-    same_weights = len({tuple(lay.weights.as_dict().values()) for _, lay in layouts}) <= 1
-    labels = [lay.method if same_weights else f"{lay.method} ({lay.weights.preset or 'custom'})"
-              for _, lay in layouts]
-    if len(set(labels)) < len(labels):
-        labels = [f"{lab} [{f.name}]" for lab, (f, _) in zip(labels, layouts)]
-    if len(set(labels)) < len(labels):  # the same file name in two folders, or one file twice
-        labels = [f"{lab} ({n + 1})" for n, lab in enumerate(labels)]
+    scene, layouts = _render_inputs(files, scene_file)
+    scores = _scored(scene, layouts)
+    labels = _layout_labels(layouts)
     from .render import build_model, render_png, save_glb
 
     model, legend = build_model(scene, [lay for _, lay in layouts], labels, simplify=simplify)
@@ -738,6 +764,58 @@ def render(
         render_png(model, legend, scene.room, out, wh, view, title, pipe_labels)
     _err(f"wrote {out}")
     _failed_exit(layouts, "not drawn")
+
+
+def _render_inputs(files: List[Path], scene_file: Optional[Path]):
+    """render's files read: the one scene (given, or the one the first layout names) and the layouts."""
+    from .fileio import parse_yaml, read_bytes
+    from .layout import layout_scene, load_layout
+    from .scene import load_scene
+
+    scene, layouts = None, []
+    for f in files:
+        doc = parse_yaml(read_bytes(f), str(f))
+        if isinstance(doc, dict) and doc.get("format") == "pipetool/layout-1":
+            layouts.append((f, load_layout(f)))
+        else:
+            if scene is not None:
+                raise UsageError(f"{f}: give at most one scene")
+            scene = load_scene(f)
+    if scene is not None and scene_file is not None:
+        raise UsageError(f"--scene: {scene_file} and the scene among the files; give one")
+    if scene is None:
+        f, lay = layouts[0]
+        scene = layout_scene(lay, str(f), str(scene_file) if scene_file else None)
+    return scene, layouts
+
+
+def _scored(scene, layouts: list) -> list:
+    """Each layout's scores, refusing any `score` rejects."""
+    from .errors import InputError
+    from .layout import check_scene
+    from .scoring import score_routes
+
+    scores = []
+    for f, lay in layouts:
+        check_scene(lay, str(f), scene)
+        # Draw only what `score` accepts: the same re-validation, so a picture never shows an invalid layout.
+        scores.append(score_routes(scene, lay, str(f)))
+        problems = [p for sc in scores[-1] if sc.status == "invalid" for p in sc.problems]
+        if problems:
+            raise InputError(str(f), problems + ["(render draws only layouts that `pipetool score` accepts)"])
+    return scores
+
+
+def _layout_labels(layouts: list) -> list:
+    """A distinct legend label per layout: its method, then its weights, file name or place where those repeat."""
+    same_weights = len({tuple(lay.weights.as_dict().values()) for _, lay in layouts}) <= 1
+    labels = [lay.method if same_weights else f"{lay.method} ({lay.weights.preset or 'custom'})"
+              for _, lay in layouts]
+    if len(set(labels)) < len(labels):
+        labels = [f"{lab} [{f.name}]" for lab, (f, _) in zip(labels, layouts)]
+    if len(set(labels)) < len(labels):  # the same file name in two folders, or one file twice
+        labels = [f"{lab} ({n + 1})" for n, lab in enumerate(labels)]
+    return labels
 
 
 def _none_routed(f, lay) -> str:
@@ -799,7 +877,7 @@ def import_(
                                                                   "pipes)."),
 ) -> None:
     """Import one storey of an IFC model as a scene: its elements voxelized and merged into boxes."""
-    from .ifc import DEFAULT_CLASSES, import_storey, load_ports, model_storeys, parse_pipe_arg
+    from .ifc import DEFAULT_CLASSES, import_storey, model_storeys
 
     if list_:
         for info in model_storeys(model):
@@ -814,18 +892,7 @@ def import_(
     if not 0.005 <= cell <= 10:
         raise UsageError(f"--cell: {cell:g} must be from 0.005 to 10 metres")
     reg = _floats(region, 4, "--region") if region else None
-    pipes = [parse_pipe_arg(t, n) for n, t in enumerate(pipe)]
-    file_coords = None
-    for f in ports:
-        more, said = load_ports(f)
-        pipes += more
-        if said and file_coords and said != file_coords[0]:
-            raise UsageError(f"--ports: coords: {said} in {f} contradicts coords: {file_coords[0]} in "
-                             f"{file_coords[1]}")
-        if said and coords and coords != said:
-            raise UsageError(f"--coords {coords} contradicts coords: {said} in {f}")
-        file_coords = file_coords or ((said, f) if said else None)
-    file_coords = file_coords[0] if file_coords else None
+    pipes, file_coords = _import_pipes(pipe, ports, coords)
     cls = tuple(c.strip() for c in classes.split(",") if c.strip()) if classes else DEFAULT_CLASSES
     with _progress(2, "import: elements") as bar:
         task = bar.add_task("import", total=None)
@@ -839,6 +906,32 @@ def import_(
                                        pipes=pipes, coords=coords or file_coords or "scene", progress=tick,
                                        pipes_from=source)
     save_scene(scene, out)
+    _import_summary(summary, cell)
+    _err(f"wrote {out} ({len(scene.pipes)} pipe(s))")
+
+
+def _import_pipes(pipe: List[str], ports: List[Path], coords: Optional[str]):
+    """import's pipes: the --pipe ones, then each --ports file's; and the coords the files state, which must
+    agree with one another and with --coords."""
+    from .ifc import load_ports, parse_pipe_arg
+
+    pipes = [parse_pipe_arg(t, n) for n, t in enumerate(pipe)]
+    file_coords = None
+    for f in ports:
+        more, said = load_ports(f)
+        pipes += more
+        if said and file_coords and said != file_coords[0]:
+            raise UsageError(f"--ports: coords: {said} in {f} contradicts coords: {file_coords[0]} in "
+                             f"{file_coords[1]}")
+        if said and coords and coords != said:
+            raise UsageError(f"--coords {coords} contradicts coords: {said} in {f}")
+        file_coords = file_coords or ((said, f) if said else None)
+    return pipes, (file_coords[0] if file_coords else None)
+
+
+def _import_summary(summary, cell: float) -> None:
+    """What import read and made: elements by class (outside the space, too thin for a cell), the grid, boxes,
+    time and memory."""
     def by_class(counts) -> str:
         return ", ".join(f"{n} {c}" for c, n in sorted(counts.items(), key=lambda kv: (-kv[1], kv[0])))
 
@@ -849,7 +942,6 @@ def import_(
          f"{summary.thin} inside it that reach into no cell{thin})")
     _err(f"grid {nx} x {ny} x {nz} = {nx * ny * nz / 1e6:.1f} M cells of {cell:g} m; {summary.boxes} boxes, voxel "
          f"error {summary.voxel_error}; {summary.seconds:.1f} s, peak memory {summary.peak_mib:.0f} MiB")
-    _err(f"wrote {out} ({len(scene.pipes)} pipe(s))")
 
 
 @app.command()

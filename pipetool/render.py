@@ -163,10 +163,35 @@ def build_model(scene: Scene, layouts: Sequence[Layout] = (), labels: Optional[S
     Returns (scene, legend). The scene's metadata["nodes"] says what each node is (NodeInfo, by node name)."""
     import trimesh
 
-    X, Y, Z = scene.room
-    t = 0.02
     ts = trimesh.Scene()
     nodes: dict[str, dict] = {}
+    add = _node_adder(ts, nodes)
+    _add_room(add, scene.room, walls)
+    _add_obstacles(add, scene.obstacles)
+    labels = list(labels) if labels else [lay.method for lay in layouts]
+    pipes = {p.id: p for p in scene.pipes}
+    if by_system is None:  # one layout: a colour per system; several: a colour per layout
+        by_system = len(layouts) == 1
+    ts.metadata["by_system"] = by_system
+    ts.metadata["layout_rgba"] = [None if by_system else list(PIPE_COLOURS[k % len(PIPE_COLOURS)])
+                                  for k in range(len(layouts))]  # each layout's colour, where it has one
+    tags: list = []  # for --labels: per pipe of the first layout, its id and its runs' midpoints, longest first
+    drawn: set[str] = set()
+    for k, (lay, label) in enumerate(zip(layouts, labels)):
+        drawn |= _add_layout(add, lay, k, label, pipes, scene.cell, by_system, simplify, tags if k == 0 else None)
+    legend = _legend(pipes, layouts, labels, by_system, drawn)
+    ts.metadata["pipe_tags"] = tags
+    # For the camera: sample points along the pipes, and the obstacle boxes that may hide them.
+    ts.metadata["pipe_points"] = _pipe_points(layouts)
+    ts.metadata["boxes"] = np.array([[o.min, o.max] for o in scene.obstacles], dtype=float).reshape(-1, 2, 3)
+    _add_ports(add, scene.pipes, simplify)
+    ts.metadata["nodes"] = nodes
+    return ts, legend
+
+
+def _node_adder(ts, nodes: dict):
+    """build_model's `add(name, mesh, group, **info)`: the mesh as a node of `ts` named `name` (with a suffix
+    where that is taken), and what it is (its group, colour and `info`) in `nodes` by that name."""
 
     def add(name: str, mesh, group: str, **info) -> None:
         if name in nodes:  # such as a port named like another pipe's: each node keeps a name of its own
@@ -174,89 +199,151 @@ def build_model(scene: Scene, layouts: Sequence[Layout] = (), labels: Optional[S
         ts.add_geometry(mesh, node_name=name, geom_name=name)
         nodes[name] = {"group": group, "rgba": [int(v) for v in mesh.visual.face_colors[0]], **info}
 
+    return add
+
+
+def _add_room(add, room, walls: bool) -> None:
+    """The floor, a thin slab under z=0, and with `walls` the room's four walls, just outside it."""
+    X, Y, Z = room
+    t = 0.02
     add("floor", _box((0, 0, -t), (X, Y, 0), FLOOR_COLOUR), "floor")
     if walls:  # thin and translucent, so that they do not hide the inside
         for name, lo, hi in (("wall_x0", (-t, 0, 0), (0, Y, Z)), ("wall_x1", (X, 0, 0), (X + t, Y, Z)),
                              ("wall_y0", (0, -t, 0), (X, 0, Z)), ("wall_y1", (0, Y, 0), (X, Y + t, Z))):
             add(name, _box(lo, hi, WALL_COLOUR), "room")
-    for n, o in enumerate(scene.obstacles):
+
+
+def _add_obstacles(add, obstacles) -> None:
+    """A box per obstacle (obstacle_N_kind) in its kind's colour; its node keeps the obstacle's extra fields that
+    glTF can hold (strings, integers, booleans, finite numbers)."""
+    for n, o in enumerate(obstacles):
         add(f"obstacle_{n}_{o.kind}", _box(o.min, o.max, _kind_colour(o)), "obstacle", kind=_kind_key(o), index=n,
             extra={k: v for k, v in o.extra.items()
                    if isinstance(v, (str, int, bool)) or isinstance(v, float) and math.isfinite(v)})
-    labels = list(labels) if labels else [lay.method for lay in layouts]
-    pipes = {p.id: p for p in scene.pipes}
-    legend = [Legend("start", START_COLOUR), Legend("end", END_COLOUR)] if scene.pipes else []
-    if by_system is None:  # one layout: a colour per system; several: a colour per layout
-        by_system = len(layouts) == 1
+
+
+#: The fittings' legend entries, in the legend's order, each shown where the model draws one.
+FITTING_LEGEND = (("tee", TEE_COLOUR), ("hanger", HANGER_COLOUR), ("no support", UNHUNG_COLOUR))
+
+
+def _legend(pipes: dict, layouts: Sequence[Layout], labels: list, by_system: bool, drawn: set[str]) -> list[Legend]:
+    """The legend: the port markers where there are pipes; `by_system`, each system that the first layout routes,
+    else each layout by its label in its colour; then the fittings `drawn`."""
+    legend = [Legend("start", START_COLOUR), Legend("end", END_COLOUR)] if pipes else []
     if by_system:
-        systems = {pipes[r.pipe].system for r in layouts[0].routes if r.routed and r.pipe in pipes}
-        legend += [Legend(s, SYSTEM_COLOURS[s]) for s in SYSTEM_COLOURS if s in systems]
-    ts.metadata["by_system"] = by_system
-    ts.metadata["layout_rgba"] = [None if by_system else list(PIPE_COLOURS[k % len(PIPE_COLOURS)])
-                                  for k in range(len(layouts))]  # each layout's colour, where it has one
-    tags = []  # for --labels: per pipe of the first layout, its id and its runs' midpoints, longest first
-    has_tees = has_hangers = has_unhung = False
-    for k, (lay, label) in enumerate(zip(layouts, labels)):
-        colour = PIPE_COLOURS[k % len(PIPE_COLOURS)]
-        if not by_system:
-            legend.append(Legend(label, colour))
-        widen = 1.0 + 0.6 * k
-        if k:
-            colour = (*colour[:3], OVERLAY_ALPHA)
-        for r in lay.routes:
-            lines = route_lines(r)
-            if not r.routed or not lines:
-                continue
-            pipe = pipes.get(r.pipe)
-            radius = 0.5 * (pipe.diameter if pipe else 0.1) * widen
-            system = pipe.system if pipe else "other"
-            own = SYSTEM_COLOURS[system] if by_system else colour
-            mesh = trimesh.util.concatenate([_pipe_mesh(pts, radius, own, simplify) for pts in lines])
-            add(f"pipe_{label}_{r.pipe}", mesh, "pipe", layout=k, pipe=r.pipe, system=system)
-            rods = [_rod(h, 0.5 * (pipe.diameter if pipe else 0.1)) for h in r.hangers if h.hung]
-            if rods:
-                # Each hanger: its rod, and a clamp round the pipe (a pipe against a wall hangs by its clamp).
-                clamps = [_clamp(h, lines, radius) for h in r.hangers if h.hung]
-                mesh = trimesh.util.concatenate([trimesh.creation.cylinder(radius=ROD_DRAWN, segment=ab,
-                                                                           sections=DETAIL[simplify][0])
-                                                 for ab in rods] +
-                                                [trimesh.creation.cylinder(radius=1.3 * radius, segment=ab,
-                                                                           sections=DETAIL[simplify][0])
-                                                 for ab in clamps if ab is not None])
-                mesh.visual.face_colors = HANGER_COLOUR
-                add(f"hangers_{label}_{r.pipe}", mesh, "hanger", layout=k, pipe=r.pipe, system=system)
-                has_hangers = True
-            missing = [h for h in r.hangers if not h.hung]
-            if missing:
-                add(f"unhung_{label}_{r.pipe}", trimesh.util.concatenate(
-                    [_marker(h.at, 1.3 * radius, UNHUNG_COLOUR, 1) for h in missing]), "hanger", layout=k,
-                    pipe=r.pipe, system=system, missing=True)
-                has_unhung = True
-            for i, at in enumerate(tee_points(r, scene.cell)):
-                add(f"tee_{label}_{r.pipe}_{i}", _box(at - 1.6 * radius, at + 1.6 * radius, TEE_COLOUR), "tee",
-                    layout=k, pipe=r.pipe, system=system)
-                has_tees = True
-            if k == 0:
-                runs = sorted(((np.asarray(a, float), np.asarray(b, float)) for pts in lines for a, b in zip(pts, pts[1:])),
-                              key=lambda ab: -float(np.linalg.norm(ab[1] - ab[0])))
-                tags.append((r.pipe, [(a + b) / 2 for a, b in runs]))
-    if has_tees:
-        legend.append(Legend("tee", TEE_COLOUR))
-    if has_hangers:
-        legend.append(Legend("hanger", HANGER_COLOUR))
-    if has_unhung:
-        legend.append(Legend("no support", UNHUNG_COLOUR))
-    ts.metadata["pipe_tags"] = tags
-    # For the camera: sample points along the pipes, and the obstacle boxes that may hide them.
+        legend += _system_legend(pipes, layouts[0])
+    else:
+        legend += [Legend(label, PIPE_COLOURS[k % len(PIPE_COLOURS)])
+                   for k, (_, label) in enumerate(zip(layouts, labels))]
+    return legend + [Legend(name, colour) for name, colour in FITTING_LEGEND if name in drawn]
+
+
+def _system_legend(pipes: dict, lay: Layout) -> list[Legend]:
+    """Each system whose pipes `lay` routes, in its colour, in SYSTEM_COLOURS's order."""
+    systems = {pipes[r.pipe].system for r in lay.routes if r.routed and r.pipe in pipes}
+    return [Legend(s, SYSTEM_COLOURS[s]) for s in SYSTEM_COLOURS if s in systems]
+
+
+def _add_layout(add, lay: Layout, k: int, label: str, pipes: dict, cell: float, by_system: bool, simplify: bool,
+                tags: Optional[list]) -> set[str]:
+    """The k-th layout's routed pipes (pipe_LABEL_ID), each with its hangers and tees: in the layout's colour, or
+    `by_system` in each pipe's system's; a layout after the first wider and translucent, so that coincident runs
+    show both. Appends each pipe's id and runs' midpoints to `tags` where given (the first layout's, for
+    --labels). Returns the fittings drawn, by their FITTING_LEGEND labels."""
+    import trimesh
+
+    colour = PIPE_COLOURS[k % len(PIPE_COLOURS)]
+    widen = 1.0 + 0.6 * k
+    if k:
+        colour = (*colour[:3], OVERLAY_ALPHA)
+    drawn: set[str] = set()
+    for r in lay.routes:
+        lines = route_lines(r)
+        if not r.routed or not lines:
+            continue
+        pipe = pipes.get(r.pipe)
+        bare = 0.5 * (pipe.diameter if pipe else 0.1)
+        radius = bare * widen
+        system = pipe.system if pipe else "other"
+        own = SYSTEM_COLOURS[system] if by_system else colour
+        mesh = trimesh.util.concatenate([_pipe_mesh(pts, radius, own, simplify) for pts in lines])
+        info = {"layout": k, "pipe": r.pipe, "system": system}
+        add(f"pipe_{label}_{r.pipe}", mesh, "pipe", **info)
+        drawn |= _add_hangers(add, r.hangers, f"{label}_{r.pipe}", lines, radius, bare, simplify, info)
+        drawn |= _add_tees(add, tee_points(r, cell), f"{label}_{r.pipe}", radius, info)
+        if tags is not None:
+            tags.append((r.pipe, _run_midpoints(lines)))
+    return drawn
+
+
+def _add_hangers(add, hangers, name: str, lines, radius: float, bare: float, simplify: bool,
+                 info: dict) -> set[str]:
+    """A pipe's hangers (hangers_NAME, _hanger_mesh) and, apart, those with no support (unhung_NAME): a ball
+    round the pipe where each should be. `radius` is the pipe's as drawn, `bare` its own. Returns the fittings
+    drawn, by their FITTING_LEGEND labels."""
+    import trimesh
+
+    drawn = set()
+    hung = [h for h in hangers if h.hung]
+    if hung:
+        add(f"hangers_{name}", _hanger_mesh(hung, lines, radius, bare, simplify), "hanger", **info)
+        drawn.add("hanger")
+    missing = [h for h in hangers if not h.hung]
+    if missing:
+        add(f"unhung_{name}", trimesh.util.concatenate(
+            [_marker(h.at, 1.3 * radius, UNHUNG_COLOUR, 1) for h in missing]), "hanger", **info, missing=True)
+        drawn.add("no support")
+    return drawn
+
+
+def _hanger_mesh(hung, lines, radius: float, bare: float, simplify: bool):
+    """One mesh of a pipe's hung hangers: each a rod (ROD_DRAWN) from the bare pipe's outside to its support, and
+    a clamp a little wider than the pipe as drawn."""
+    import trimesh
+
+    sections = DETAIL[simplify][0]
+    rods = [_rod(h, bare) for h in hung]
+    # Each hanger: its rod, and a clamp round the pipe (a pipe against a wall hangs by its clamp).
+    clamps = [_clamp(h, lines, radius) for h in hung]
+    mesh = trimesh.util.concatenate([trimesh.creation.cylinder(radius=ROD_DRAWN, segment=ab, sections=sections)
+                                     for ab in rods] +
+                                    [trimesh.creation.cylinder(radius=1.3 * radius, segment=ab, sections=sections)
+                                     for ab in clamps if ab is not None])
+    mesh.visual.face_colors = HANGER_COLOUR
+    return mesh
+
+
+def _add_tees(add, points, name: str, radius: float, info: dict) -> set[str]:
+    """A network route's tees (tee_NAME_i), a box round the pipe as drawn at each of `points` (tee_points).
+    Returns the fittings drawn, by their FITTING_LEGEND labels."""
+    for i, at in enumerate(points):
+        add(f"tee_{name}_{i}", _box(at - 1.6 * radius, at + 1.6 * radius, TEE_COLOUR), "tee", **info)
+    return {"tee"} if points else set()
+
+
+def _run_midpoints(lines) -> list:
+    """The midpoints (metres) of a route's runs, longest first: where --labels may tag it."""
+    runs = sorted(((np.asarray(a, float), np.asarray(b, float)) for pts in lines for a, b in zip(pts, pts[1:])),
+                  key=lambda ab: -float(np.linalg.norm(ab[1] - ab[0])))
+    return [(a + b) / 2 for a, b in runs]
+
+
+def _pipe_points(layouts: Sequence[Layout]):
+    """Six points along each run of every layout's routes, ends included, as an (n, 3) array (None where there
+    are none): what iso_direction checks the obstacles against."""
     samples = []
     for lay in layouts:
         for r in lay.routes:
             for pts in route_lines(r):
                 for a, b in zip(pts, pts[1:]):
                     samples += [np.add(a, np.subtract(b, a) * f) for f in np.linspace(0, 1, 6)]
-    ts.metadata["pipe_points"] = np.array(samples).reshape(-1, 3) if samples else None
-    ts.metadata["boxes"] = np.array([[o.min, o.max] for o in scene.obstacles], dtype=float).reshape(-1, 2, 3)
-    for p in scene.pipes:
+    return np.array(samples).reshape(-1, 3) if samples else None
+
+
+def _add_ports(add, pipes, simplify: bool) -> None:
+    """A ball at each pipe's start and end (start_ID, end_ID): a network's at each terminal, its ends or (drainage)
+    its starts, numbered (_i) where there are several."""
+    for p in pipes:
         many = p.network
         starts = p.terminals if many and p.system == "drainage" else (p.start,)
         ends = p.terminals if many and p.system != "drainage" else (p.end,)
@@ -265,8 +352,6 @@ def build_model(scene: Scene, layouts: Sequence[Layout] = (), labels: Optional[S
                 name = f"{tag}_{p.id}" + (f"_{i}" if len(pts) > 1 else "")
                 add(name, _marker(pt, 0.12, colour, DETAIL[simplify][1]), "port", pipe=p.id, end=tag,
                     system=p.system)
-    ts.metadata["nodes"] = nodes
-    return ts, legend
 
 
 def route_lines(r) -> list:
@@ -513,26 +598,44 @@ def _narrow_indices(doc: dict, data: bytes) -> bytes:
     nearly all of them): the index data is most of a model's bytes. Returns the new BIN data, the
     bufferViews laid out afresh (4-byte aligned) in their order."""
     views = doc.get("bufferViews", [])
+    payload: dict[int, bytes] = {}
+    for a in _wide_indices(doc):
+        v = a["bufferView"]
+        if v in payload:
+            continue
+        idx = np.frombuffer(data, dtype="<u4", count=a["count"],
+                            offset=views[v].get("byteOffset", 0) + a.get("byteOffset", 0))
+        if idx.size and int(idx.max()) < 65535:  # 65,535 itself is reserved (glTF 2.0: not the type's maximum)
+            payload[v] = idx.astype("<u2").tobytes()
+            a["componentType"] = _UINT16
+            a.pop("byteOffset", None)
+    return _pack_views(doc, data, payload)
+
+
+def _wide_indices(doc: dict):
+    """Each primitive's 32-bit index accessor that is alone in its bufferView, and that view unstrided: those that
+    _narrow_indices may rewrite. Yielded one by one, after the one before is narrowed, so that an accessor that
+    two primitives share comes once."""
+    views = doc.get("bufferViews", [])
     shared: dict[int, int] = {}
     for a in doc.get("accessors", []):
         if "bufferView" in a:
             shared[a["bufferView"]] = shared.get(a["bufferView"], 0) + 1
-    payload: dict[int, bytes] = {}
     for mesh in doc.get("meshes", []):
         for prim in mesh.get("primitives", []):
-            a = doc["accessors"][prim["indices"]] if "indices" in prim else None
-            if a is None or a["componentType"] != _UINT32 or "bufferView" not in a:
+            if "indices" not in prim:
                 continue
-            v = a["bufferView"]
-            if shared[v] != 1 or "byteStride" in views[v] or v in payload:
-                continue
-            idx = np.frombuffer(data, dtype="<u4", count=a["count"], offset=views[v].get("byteOffset", 0) + a.get("byteOffset", 0))
-            if idx.size and int(idx.max()) < 65535:  # 65,535 itself is reserved (glTF 2.0: not the type's maximum)
-                payload[v] = idx.astype("<u2").tobytes()
-                a["componentType"] = _UINT16
-                a.pop("byteOffset", None)
+            a = doc["accessors"][prim["indices"]]
+            if (a["componentType"] == _UINT32 and "bufferView" in a and shared[a["bufferView"]] == 1
+                    and "byteStride" not in views[a["bufferView"]]):
+                yield a
+
+
+def _pack_views(doc: dict, data: bytes, payload: dict[int, bytes]) -> bytes:
+    """The BIN data anew: each bufferView's bytes from `data`, or its new `payload`, in the views' order, each
+    4-byte aligned; the views' offsets and lengths, and the buffer's length, set to match."""
     out = bytearray()
-    for i, v in enumerate(views):
+    for i, v in enumerate(doc.get("bufferViews", [])):
         start = v.get("byteOffset", 0)
         chunk = payload.get(i, data[start:start + v["byteLength"]])
         out += b"\0" * (-len(out) % 4)
@@ -563,6 +666,15 @@ def _material_name(info: dict) -> str:
     return {"room": "room wall"}.get(group, group)
 
 
+def _node_info(info: Optional[dict], geom, layout_rgba: list) -> dict:
+    """A copy of a node's NodeInfo (where build_model gave it none, group "other" in its mesh's colour), a pipe's
+    with its layout's colour (None where pipes are coloured by system): what its material is named by."""
+    info = dict(info or {"group": "other", "rgba": [int(v) for v in geom.visual.face_colors[0]]})
+    if info.get("group") == "pipe":
+        info["layout_rgba"] = layout_rgba[info.get("layout", 0)] if layout_rgba else None
+    return info
+
+
 def with_materials(model):
     """A copy of the model whose meshes carry glTF materials instead of colours: one per system (or overlaid
     layout) and obstacle kind, a linear base colour (the PNG's sRGB colour converted), metallic 0 and rough,
@@ -581,9 +693,7 @@ def with_materials(model):
     for name in model.graph.nodes_geometry:
         transform, geom_name = model.graph[name]
         geom = model.geometry[geom_name]
-        info = dict(nodes.get(name) or {"group": "other", "rgba": [int(v) for v in geom.visual.face_colors[0]]})
-        if info.get("group") == "pipe":
-            info["layout_rgba"] = layout_rgba[info.get("layout", 0)] if layout_rgba else None
+        info = _node_info(nodes.get(name), geom, layout_rgba)
         rgba = tuple(int(v) for v in info["rgba"])
         key = (_material_name(info), rgba)
         if key not in mats:
@@ -616,6 +726,23 @@ def glb_bytes(model) -> bytes:
         raise RenderError(f"render: the GLB exporter wrote {len(doc.get('buffers', []))} buffers, not one")
     payload = _narrow_indices(doc, data[28 + n:28 + n + bin_len])
     rest = struct.pack("<II", len(payload), bin_kind) + payload
+    _set_targets(doc)
+    for m in doc.get("materials", []):  # the exact linear factors, not trimesh's 8-bit ones
+        if m.get("name") in factors:
+            m.setdefault("pbrMetallicRoughness", {})["baseColorFactor"] = [round(v, 6) for v in factors[m["name"]]]
+    scene = doc["scenes"][doc.get("scene", 0)]
+    doc.setdefault("nodes", []).append({"name": "pipetool (Z-up to Y-up)", "rotation": Z_UP_TO_Y_UP,
+                                        "children": scene.get("nodes", [])})
+    scene["nodes"] = [len(doc["nodes"]) - 1]
+    text = json.dumps(doc, separators=(",", ":")).encode()
+    text += b" " * (-len(text) % 4)
+    body = struct.pack("<II", len(text), kind) + text + rest
+    return struct.pack("<III", magic, version, 12 + len(body)) + body
+
+
+def _set_targets(doc: dict) -> None:
+    """Set each bufferView's `target`: ARRAY_BUFFER where its accessors are vertex attributes,
+    ELEMENT_ARRAY_BUFFER where they are indices."""
     uses: dict[int, set[int]] = {}
     for mesh in doc.get("meshes", []):
         for prim in mesh.get("primitives", []):
@@ -631,17 +758,6 @@ def glb_bytes(model) -> bytes:
     for view, kinds in targets.items():
         if len(kinds) == 1:  # a view holding both kinds (trimesh never writes one) keeps no target
             doc["bufferViews"][view]["target"] = kinds.pop()
-    for m in doc.get("materials", []):  # the exact linear factors, not trimesh's 8-bit ones
-        if m.get("name") in factors:
-            m.setdefault("pbrMetallicRoughness", {})["baseColorFactor"] = [round(v, 6) for v in factors[m["name"]]]
-    scene = doc["scenes"][doc.get("scene", 0)]
-    doc.setdefault("nodes", []).append({"name": "pipetool (Z-up to Y-up)", "rotation": Z_UP_TO_Y_UP,
-                                        "children": scene.get("nodes", [])})
-    scene["nodes"] = [len(doc["nodes"]) - 1]
-    text = json.dumps(doc, separators=(",", ":")).encode()
-    text += b" " * (-len(text) % 4)
-    body = struct.pack("<II", len(text), kind) + text + rest
-    return struct.pack("<III", magic, version, 12 + len(body)) + body
 
 
 def save_glb(model, out: Path) -> None:

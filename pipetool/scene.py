@@ -291,10 +291,31 @@ _AXIS = "xyz"
 
 
 def _check(s: _SceneIn) -> list[str]:
+    """The problems the schema cannot see: format, supports and hangers, then the cell and the room (a bad one ends
+    the checks, since the obstacles and pipes are measured against them), then the obstacles and the pipes."""
     problems: list[str] = []
     if s.format != SCENE_FORMAT:
         problems.append(f"format: {excerpt(s.format)} is not supported (expected {SCENE_FORMAT!r})")
     problems += _support_problems(s.supports)
+    problems += _hanger_problems(s)
+    if not (s.cell > 0 and math.isfinite(s.cell)):
+        return problems + [f"cell: {excerpt(s.cell)} must be a positive number of metres"]
+    room_problems = _room_problems(s.room, s.cell)
+    if room_problems:
+        return problems + room_problems
+    room = s.room
+    shape = tuple(int(round(v / s.cell)) for v in room)
+    if shape[0] * shape[1] * shape[2] > MAX_CELLS:
+        return problems + [f"room: {_room_text(room)} at cell {_fmt(s.cell)} is {shape[0] * shape[1] * shape[2]:,} "
+                           f"cells, more than the {MAX_CELLS:,} this machine can route"]
+    problems += _obstacle_problems(s.obstacles, room)
+    problems += _pipe_problems(s, shape)
+    return problems
+
+
+def _hanger_problems(s: _SceneIn) -> list[str]:
+    """Hanger spacings and the longest rod, the scene's and each pipe's: each must be a positive length."""
+    problems: list[str] = []
     if s.hangers is not None:
         for system, v in s.hangers.spacing.items():
             if not v > 0:
@@ -304,108 +325,164 @@ def _check(s: _SceneIn) -> list[str]:
     for n, p in enumerate(s.pipes):
         if p.hanger_spacing is not None and not p.hanger_spacing > 0:
             problems.append(f"pipes[{n}].hanger_spacing: {_fmt(p.hanger_spacing)} must be a positive number of metres")
-    if not (s.cell > 0 and math.isfinite(s.cell)):
-        return problems + [f"cell: {excerpt(s.cell)} must be a positive number of metres"]
-    room_ok = True
-    for a, v in enumerate(s.room):
-        n = v / s.cell
+    return problems
+
+
+def _room_problems(room: XYZ, cell: float) -> list[str]:
+    """Each room size that is not a positive, whole number of (valid) cells, at most MAX_CELLS of them."""
+    problems: list[str] = []
+    for a, v in enumerate(room):
+        n = v / cell
         if not v > 0:
             problems.append(f"room[{a}]: {_fmt(v)} must be positive")
-            room_ok = False
         elif not (math.isfinite(n) and n <= MAX_CELLS):
-            problems.append(f"room[{a}]: {_fmt(v)} is more than {MAX_CELLS:,} cells of {_fmt(s.cell)} m")
-            room_ok = False
+            problems.append(f"room[{a}]: {_fmt(v)} is more than {MAX_CELLS:,} cells of {_fmt(cell)} m")
         elif round(n) < 1:
-            problems.append(f"room[{a}]: {_fmt(v)} is less than one cell of {_fmt(s.cell)} m")
-            room_ok = False
+            problems.append(f"room[{a}]: {_fmt(v)} is less than one cell of {_fmt(cell)} m")
         elif abs(n - round(n)) > 1e-6:
-            problems.append(f"room[{a}]: {_fmt(v)} is not a multiple of cell {_fmt(s.cell)}")
-            room_ok = False
-    if not room_ok:
-        return problems
-    room = s.room
-    shape = tuple(int(round(v / s.cell)) for v in room)
-    if shape[0] * shape[1] * shape[2] > MAX_CELLS:
-        return problems + [f"room: {_room_text(room)} at cell {_fmt(s.cell)} is {shape[0] * shape[1] * shape[2]:,} cells, "
-                           f"more than the {MAX_CELLS:,} this machine can route"]
-    for n, o in enumerate(s.obstacles):
+            problems.append(f"room[{a}]: {_fmt(v)} is not a multiple of cell {_fmt(cell)}")
+    return problems
+
+
+def _obstacle_problems(obstacles: list[_ObstacleIn], room: XYZ) -> list[str]:
+    """Each obstacle box that is inside out or reaches outside the room."""
+    problems: list[str] = []
+    for n, o in enumerate(obstacles):
         if any(o.min[a] > o.max[a] for a in range(3)):
             problems.append(f"obstacles[{n}]: min {fmt_xyz(o.min)} exceeds max {fmt_xyz(o.max)} on some axis")
         elif any(o.min[a] < -_EPS or o.max[a] > room[a] + _EPS for a in range(3)):
             problems.append(f"obstacles[{n}]: box {fmt_xyz(o.min)}-{fmt_xyz(o.max)} extends outside the room "
                             f"({_room_text(room)})")
+    return problems
+
+
+def _pipe_problems(s: _SceneIn, shape) -> list[str]:
+    """Each pipe's problems in turn: its keys, which ports it gives, whether it fits the room at them, and each
+    port's own (the ports of a pipe whose keys name no clear set of them are not checked)."""
+    problems: list[str] = []
     seen_ids: dict[str, int] = {}
     seen_cells: dict[tuple[int, int, int], str] = {}
     for n, p in enumerate(s.pipes):
-        if p.id in seen_ids:
-            problems.append(f"pipes[{n}].id: {excerpt(p.id)} is used by pipes[{seen_ids[p.id]}] too")
-        seen_ids.setdefault(p.id, n)
-        if not p.diameter > 0:
-            problems.append(f"pipes[{n}].diameter: {_fmt(p.diameter)} must be positive")
-        if p.clearance < 0:
-            problems.append(f"pipes[{n}].clearance: {_fmt(p.clearance)} must not be negative")
-        if p.min_slope is not None and not MIN_SLOPE <= p.min_slope <= 1:
-            problems.append(f"pipes[{n}].min_slope: {_fmt(p.min_slope)} must be from {MIN_SLOPE:g} to 1")
-        elif p.min_slope is not None and p.system != "drainage":
-            problems.append(f"pipes[{n}].min_slope: only a drainage pipe has a minimum slope (system is "
-                            f"{p.system})")
+        problems += _pipe_key_problems(p, n, seen_ids)
         shape_problems, ports = _port_list(p, n)
         problems += shape_problems
         if shape_problems:
             continue
-        fit = _fit_problem(p, ports, s.cell, room, shape) if p.diameter > 0 and p.clearance >= 0 else None
+        fit = _fit_problem(p, ports, s.cell, s.room, shape) if p.diameter > 0 and p.clearance >= 0 else None
         if fit:
-            alone = _fit_problem(p.model_copy(update={"clearance": 0.0}), ports, s.cell, room, shape)
+            alone = _fit_problem(p.model_copy(update={"clearance": 0.0}), ports, s.cell, s.room, shape)
             problems.append(f"pipes[{n}].{'diameter' if alone else 'clearance'}: {fit}")
-        for where, pt, dkey, given, is_start in ports:
-            if outside_room(pt, room, s.cell):
-                problems.append(f"{where}: {fmt_xyz(pt)} is outside the room ({_room_text(room)}) by more than half "
-                                f"a cell ({_dm(s.cell / 2)} m)")
-                continue
-            faces = port_faces(pt, room, s.cell)
-            if len(faces) > 1:
-                names = " and ".join(f"{_AXIS[a]}={_fmt(0.0 if side == 0 else room[a])}" for a, side in faces)
-                problems.append(f"{where}: {fmt_xyz(pt)} lies on an edge of the room (faces {names}); "
-                                f"put a port on exactly one face")
-                continue
-            if faces and given is not None:
-                need = face_heading(faces[0], is_start)
-                if given != HEADINGS[need]:
-                    problems.append(f"{dkey}: {excerpt(given)} contradicts the face the port is on "
-                                    f"(a {'start' if is_start else 'end'} there heads {HEADINGS[need]!r})")
-            ijk = point_cell(pt, s.cell, shape)  # type: ignore[arg-type]
-            for m, o in enumerate(s.obstacles):
-                if cell_in_box(ijk, s.cell, o.min, o.max):
-                    problems.append(f"{where}: {fmt_xyz(pt)} is inside obstacles[{m}] ({o.kind})")
-                    break
-            else:
-                other = seen_cells.get(ijk)
-                if other is not None:
-                    problems.append(f"{where}: {fmt_xyz(pt)} is in cell {list(ijk)}, which {other} uses already")
-                seen_cells.setdefault(ijk, where)
+        for port in ports:
+            problems += _port_problems(port, s, shape, seen_cells)
     return problems
+
+
+def _pipe_key_problems(p: _PipeIn, n: int, seen_ids: dict[str, int]) -> list[str]:
+    """A pipe's id (unique: `seen_ids` maps those of the pipes before it to their index), size, clearance and
+    slope."""
+    problems: list[str] = []
+    if p.id in seen_ids:
+        problems.append(f"pipes[{n}].id: {excerpt(p.id)} is used by pipes[{seen_ids[p.id]}] too")
+    seen_ids.setdefault(p.id, n)
+    if not p.diameter > 0:
+        problems.append(f"pipes[{n}].diameter: {_fmt(p.diameter)} must be positive")
+    if p.clearance < 0:
+        problems.append(f"pipes[{n}].clearance: {_fmt(p.clearance)} must not be negative")
+    if p.min_slope is not None and not MIN_SLOPE <= p.min_slope <= 1:
+        problems.append(f"pipes[{n}].min_slope: {_fmt(p.min_slope)} must be from {MIN_SLOPE:g} to 1")
+    elif p.min_slope is not None and p.system != "drainage":
+        problems.append(f"pipes[{n}].min_slope: only a drainage pipe has a minimum slope (system is "
+                        f"{p.system})")
+    return problems
+
+
+def _port_problems(port: tuple, s: _SceneIn, shape, seen_cells: dict[tuple[int, int, int], str]) -> list[str]:
+    """One port's problems (a port from _port_list): outside the room or on an edge of it (nothing more is
+    checked then), a heading against the face it is on, and then inside an obstacle or in a cell taken already."""
+    where, pt, dkey, given, is_start = port
+    room = s.room
+    if outside_room(pt, room, s.cell):
+        return [f"{where}: {fmt_xyz(pt)} is outside the room ({_room_text(room)}) by more than half "
+                f"a cell ({_dm(s.cell / 2)} m)"]
+    faces = port_faces(pt, room, s.cell)
+    if len(faces) > 1:
+        names = " and ".join(f"{_AXIS[a]}={_fmt(0.0 if side == 0 else room[a])}" for a, side in faces)
+        return [f"{where}: {fmt_xyz(pt)} lies on an edge of the room (faces {names}); "
+                f"put a port on exactly one face"]
+    problems: list[str] = []
+    if faces and given is not None:
+        need = face_heading(faces[0], is_start)
+        if given != HEADINGS[need]:
+            problems.append(f"{dkey}: {excerpt(given)} contradicts the face the port is on "
+                            f"(a {'start' if is_start else 'end'} there heads {HEADINGS[need]!r})")
+    ijk = point_cell(pt, s.cell, shape)  # type: ignore[arg-type]
+    cell_problem = _port_cell_problem(where, pt, ijk, s, seen_cells)
+    return problems + ([cell_problem] if cell_problem else [])
+
+
+def _port_cell_problem(where: str, pt: XYZ, ijk: tuple[int, int, int], s: _SceneIn,
+                       seen_cells: dict[tuple[int, int, int], str]) -> Optional[str]:
+    """Why a port's cell `ijk` cannot be its own, or None: it is inside an obstacle, or another port took it
+    already (`seen_cells` maps each port cell taken so far to its port's field; a cell outside every obstacle
+    is added)."""
+    for m, o in enumerate(s.obstacles):
+        if cell_in_box(ijk, s.cell, o.min, o.max):
+            return f"{where}: {fmt_xyz(pt)} is inside obstacles[{m}] ({o.kind})"
+    other = seen_cells.get(ijk)
+    seen_cells.setdefault(ijk, where)
+    if other is not None:
+        return f"{where}: {fmt_xyz(pt)} is in cell {list(ijk)}, which {other} uses already"
+    return None
 
 
 def _port_list(p: _PipeIn, n: int) -> tuple[list[str], list[tuple]]:
     """A pipe's ports as (field, point, heading field, heading, is_start), or the problems with which keys
     it gives: start and end, or a network's start and ends (drainage: starts and end)."""
     at = f"pipes[{n}]"
+    problems = _port_key_problems(p, at)
+    if problems:
+        return problems, []
+    kind = _network_kind_problem(p, at)
+    if kind:
+        return [kind], []
+    problems = _terminal_problems(p, at)
+    if (p.starts is not None or p.ends is not None) and p.min_slope is not None and not problems:
+        problems.append(f"{at}.min_slope: not supported on a network yet (a drainage network never rises; "
+                        f"route each branch as a pipe for a minimum slope)")
+    if problems:
+        return problems, []
+    return [], _ports(p, at)
+
+
+def _port_key_problems(p: _PipeIn, at: str) -> list[str]:
+    """Whether a pipe (field `at`) gives each of its two sides once: start or starts, and end or ends."""
     problems: list[str] = []
     for one, many in (("start", "starts"), ("end", "ends")):
         if getattr(p, one) is not None and getattr(p, many) is not None:
             problems.append(f"{at}.{many}: give either {one} or {many}, not both")
         elif getattr(p, one) is None and getattr(p, many) is None:
             problems.append(f"{at}.{one}: missing required key")
-    if problems:
-        return problems, []
+    return problems
+
+
+def _network_kind_problem(p: _PipeIn, at: str) -> Optional[str]:
+    """Why a pipe's starts or ends make no network, or None: a network branches at one end only, and only
+    drainage collects several starts."""
     if p.starts is not None and p.ends is not None:
-        return [f"{at}.ends: a network has one start and several ends, or (drainage) several starts and one "
-                f"end"], []
+        return (f"{at}.ends: a network has one start and several ends, or (drainage) several starts and one "
+                f"end")
     if p.starts is not None and p.system != "drainage":
-        return [f"{at}.starts: only a drainage network collects several starts into one end (system is "
-                f"{p.system}); a {p.system} network has one start and several ends"], []
+        return (f"{at}.starts: only a drainage network collects several starts into one end (system is "
+                f"{p.system}); a {p.system} network has one start and several ends")
     if p.ends is not None and p.system == "drainage":
-        return [f"{at}.ends: a drainage network collects several starts into one end; give starts and end"], []
+        return f"{at}.ends: a drainage network collects several starts into one end; give starts and end"
+    return None
+
+
+def _terminal_problems(p: _PipeIn, at: str) -> list[str]:
+    """A network's terminals and their headings: 2 to MAX_TERMINALS of them, a list of headings only with them
+    and one per terminal, and no single heading beside them."""
+    problems: list[str] = []
     for many, dirs, one_dir in (("starts", "start_dirs", "start_dir"), ("ends", "end_dirs", "end_dir")):
         pts, hs = getattr(p, many), getattr(p, dirs)
         if hs is not None and pts is None:
@@ -419,11 +496,12 @@ def _port_list(p: _PipeIn, n: int) -> tuple[list[str], list[tuple]]:
             if hs is not None and len(hs) != len(pts):
                 problems.append(f"{at}.{dirs}: {len(hs)} heading(s) for {len(pts)} {many}; give one per port "
                                 f"(null for any)")
-    if (p.starts is not None or p.ends is not None) and p.min_slope is not None and not problems:
-        problems.append(f"{at}.min_slope: not supported on a network yet (a drainage network never rises; "
-                        f"route each branch as a pipe for a minimum slope)")
-    if problems:
-        return problems, []
+    return problems
+
+
+def _ports(p: _PipeIn, at: str) -> list[tuple]:
+    """The ports of a pipe whose keys passed _port_list's checks, as _port_list gives them: its start side's, then
+    its end side's."""
     ports = []
     for key, many, dkey, dirs, is_start in (("start", "starts", "start_dir", "start_dirs", True),
                                             ("end", "ends", "end_dir", "end_dirs", False)):
@@ -433,7 +511,7 @@ def _port_list(p: _PipeIn, n: int) -> tuple[list[str], list[tuple]]:
             hs = getattr(p, dirs) or [None] * len(getattr(p, many))
             for i, pt in enumerate(getattr(p, many)):
                 ports.append((f"{at}.{many}[{i}]", pt, f"{at}.{dirs}[{i}]", hs[i], is_start))
-    return [], ports
+    return ports
 
 
 def _support_problems(supports: Optional[list[str]]) -> list[str]:
@@ -570,6 +648,19 @@ def _num(v: float) -> float:
 
 
 def scene_to_dict(scene: Scene) -> dict:
+    """A scene as its file's document, keys in the file's order: what load_scene reads back as the same scene."""
+    doc = _scene_head(scene)
+    for o in scene.obstacles:
+        doc["obstacles"].append({"kind": o.kind, "min": flow(_num(v) for v in o.min),
+                                 "max": flow(_num(v) for v in o.max), **o.extra})
+    for p in scene.pipes:
+        doc["pipes"].append(_pipe_to_dict(p))
+    return doc
+
+
+def _scene_head(scene: Scene) -> dict:
+    """The document's top-level keys in the file's order (format, name, ifc, cell, room, supports, stubs,
+    hangers, obstacles, pipes), the optional ones only when given, and the obstacle and pipe lists empty."""
     doc: dict[str, Any] = {"format": SCENE_FORMAT, "name": scene.name, "cell": _num(scene.cell),
                            "room": flow(_num(v) for v in scene.room), "supports": flow(scene.supports),
                            "obstacles": [], "pipes": []}
@@ -580,35 +671,52 @@ def scene_to_dict(scene: Scene) -> dict:
         ifc = {k: v for k, v in scene.ifc.items() if v is not None}
         ifc["origin"] = flow(_num(v) for v in ifc["origin"])
         doc = {"format": doc["format"], "name": doc["name"], "ifc": ifc, **{k: doc[k] for k in list(doc)[2:]}}
-    if scene.hanger_spacing or scene.max_rod != DEFAULT_MAX_ROD:
-        hangers: dict[str, Any] = {}
-        if scene.hanger_spacing:
-            hangers["spacing"] = {k: _num(v) for k, v in scene.hanger_spacing}
-        if scene.max_rod != DEFAULT_MAX_ROD:
-            hangers["max_rod"] = _num(scene.max_rod)
+    hangers = _hangers_to_dict(scene)
+    if hangers:
         at = list(doc).index("obstacles")
         items = list(doc.items())
         doc = dict(items[:at] + [("hangers", hangers)] + items[at:])
-    for o in scene.obstacles:
-        doc["obstacles"].append({"kind": o.kind, "min": flow(_num(v) for v in o.min),
-                                 "max": flow(_num(v) for v in o.max), **o.extra})
-    defaults = Pipe("", (0, 0, 0), (0, 0, 0))
-    for p in scene.pipes:
-        d: dict[str, Any] = {"id": p.id}
-        many = ("starts" if p.system == "drainage" else "ends") if p.network else None
-        for key in ("start", "end"):
-            if many and many.startswith(key):
-                d[many] = [flow(_num(v) for v in t) for t in p.terminals]
-            else:
-                d[key] = flow(_num(v) for v in getattr(p, key))
-        d["diameter"] = _num(p.diameter)
-        for key in ("start_dir", "end_dir", "clearance", "system", "priority", "min_slope", "hanger_spacing"):
-            if getattr(p, key) != getattr(defaults, key):
-                d[key] = getattr(p, key)
-        if many and p.terminal_dirs:
-            d[many[:-1] + "_dirs"] = flow(p.terminal_dirs)
-        doc["pipes"].append(d)
     return doc
+
+
+def _hangers_to_dict(scene: Scene) -> dict[str, Any]:
+    """The scene's `hangers` mapping: its spacings and its longest rod where not the default; empty when the
+    scene has neither (the key is then left out)."""
+    hangers: dict[str, Any] = {}
+    if scene.hanger_spacing:
+        hangers["spacing"] = {k: _num(v) for k, v in scene.hanger_spacing}
+    if scene.max_rod != DEFAULT_MAX_ROD:
+        hangers["max_rod"] = _num(scene.max_rod)
+    return hangers
+
+
+_PIPE_DEFAULTS = Pipe("", (0, 0, 0), (0, 0, 0))
+"""A pipe with every optional key at its default: a pipe's mapping gives only the keys that differ."""
+
+
+def _pipe_to_dict(p: Pipe) -> dict[str, Any]:
+    """A pipe's mapping: id, ports, diameter, then its other keys where they differ from the defaults, and a
+    network's headings."""
+    many = ("starts" if p.system == "drainage" else "ends") if p.network else None
+    d: dict[str, Any] = {"id": p.id, **_pipe_ports_to_dict(p, many)}
+    d["diameter"] = _num(p.diameter)
+    for key in ("start_dir", "end_dir", "clearance", "system", "priority", "min_slope", "hanger_spacing"):
+        if getattr(p, key) != getattr(_PIPE_DEFAULTS, key):
+            d[key] = getattr(p, key)
+    if many and p.terminal_dirs:
+        d[many[:-1] + "_dirs"] = flow(p.terminal_dirs)
+    return d
+
+
+def _pipe_ports_to_dict(p: Pipe, many: Optional[str]) -> dict[str, Any]:
+    """A pipe's `start` and `end`, with a network's terminals under `many` (starts or ends) in place of one."""
+    d: dict[str, Any] = {}
+    for key in ("start", "end"):
+        if many and many.startswith(key):
+            d[many] = [flow(_num(v) for v in t) for t in p.terminals]
+        else:
+            d[key] = flow(_num(v) for v in getattr(p, key))
+    return d
 
 
 def dump_scene(scene: Scene) -> str:

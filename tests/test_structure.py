@@ -6,6 +6,8 @@ from __future__ import annotations
 import ast
 from pathlib import Path
 
+import pytest
+
 PKG = Path(__file__).resolve().parents[1] / "pipetool"
 
 
@@ -180,3 +182,22 @@ def test_every_picture_and_page_the_docs_show_is_in_the_repository():
     for doc in [root / "README.md", *sorted((root / "docs").glob("*.md"))]:
         linked |= set(re.findall(r"\]\((?:\.\./)?(renders/[\w.-]+)\)", doc.read_text()))  # links and pictures
     assert linked and linked <= tracked, sorted(linked - tracked)
+
+
+def test_the_cli_and_the_big_steps_stay_split():
+    """Issue 30: the CLI only parses, calls and prints, so no function of cli.py is above radon's grade C
+    (cyclomatic complexity 20); render.py's and scene.py's functions are split along their steps the same way."""
+    cc = pytest.importorskip("radon.complexity", reason="radon is a dev dependency (make installs it)")
+    too_complex = []
+    for name in ("cli.py", "render.py", "scene.py"):
+        for block in cc.cc_visit((PKG / name).read_text()):
+            for f in [block, *getattr(block, "methods", [])]:
+                if f.complexity > 20:
+                    too_complex.append(f"{name}:{f.lineno} {f.name} ({f.complexity})")
+    assert not too_complex, too_complex
+
+
+def test_the_complexity_check_sees_a_branchy_function():
+    cc = pytest.importorskip("radon.complexity", reason="radon is a dev dependency (make installs it)")
+    src = "def f(x):\n" + "".join(f"    if x == {i}:\n        return {i}\n" for i in range(25))
+    assert cc.cc_visit(src)[0].complexity > 20
