@@ -86,3 +86,31 @@ def assert_same_on_one_and_two_threads(monkeypatch, scene, weights, label=None) 
     one, two = ([(r.pipe, r.status, None if r.cells is None else r.cells.tolist()) for r in lay.routes]
                 for lay in layouts)
     assert one == two, label
+
+
+def pytest_configure(config):
+    """With test workers (-n): compile numba's kernels into its cache first, in two processes side by side
+    (tests/tools/warm_kernels.py), so that the workers and the commands they start load them instead of each
+    compiling them again. Nothing to do on a warm cache but start-up; PIPETOOL_NO_WARM=1 skips it."""
+    import subprocess
+    import sys
+
+    if hasattr(config, "workerinput") or not getattr(config.option, "numprocesses", None):
+        return
+    if os.environ.get("PIPETOOL_NO_WARM") == "1" or _kernels_cached():
+        return
+    tool = Path(__file__).parent / "tools" / "warm_kernels.py"
+    chains = [subprocess.Popen([sys.executable, str(tool), chain]) for chain in ("rooms", "learned")]
+    for p in chains:
+        p.wait()
+
+
+def _kernels_cached() -> bool:
+    """Whether numba's cache beside the sources was written after the last change to any module with kernels
+    (a fresh clone has none): then the workers only load kernels, and warming would cost its start-ups."""
+    if os.environ.get("NUMBA_CACHE_DIR"):
+        return False
+    pkg = Path(__file__).resolve().parents[1] / "pipetool"
+    sources = [p.stat().st_mtime for p in pkg.rglob("*.py") if "numba.njit" in p.read_text()]
+    index = [p.stat().st_mtime for p in pkg.rglob("__pycache__/*.nbi")]
+    return bool(index) and max(index) >= max(sources)

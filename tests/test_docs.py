@@ -48,6 +48,53 @@ def _doc_commands():
                     yield doc.name, shlex.split(line.split("  #")[0].split(" # ")[0])[1:]
 
 
+def _shell_blocks():
+    """Each shell block (a fence with no language) of docs/, with its page and the reason it is not run, if the
+    line before it gives one (`<!-- not run: ... -->`)."""
+    for doc in sorted((ROOT / "docs").glob("*.md")):
+        if doc.name == "commands.md":
+            continue
+        lines, fence = doc.read_text().splitlines(), None
+        for n, line in enumerate(lines):
+            if fence is None and line.startswith("```"):
+                fence = (n, line[3:].strip())
+            elif fence is not None and line.startswith("```"):
+                start, lang = fence
+                fence = None
+                if not lang:
+                    before = lines[start - 1] if start else ""
+                    why = before[len("<!-- not run: "):-len(" -->")] if before.startswith("<!-- not run: ") else None
+                    yield doc.name, why, "\n".join(lines[start + 1:n])
+
+
+def test_the_docs_shell_blocks_run_as_shown(cli, tmp_path, monkeypatch):
+    """Every shell block of the docs runs here as written, in a fresh folder holding the repository's examples/,
+    each line exiting 0 and writing the files its --out names; a block that cannot (minutes of training, Ray on
+    several machines, the shared office model) says so and why on the line before it, naming what tests it."""
+    import shlex
+    import shutil
+
+    shutil.copytree(ROOT / "examples", tmp_path / "examples")
+    monkeypatch.chdir(tmp_path)
+    ran, not_run = 0, []
+    for doc, why, block in _shell_blocks():
+        if why is not None:
+            assert "test" in why or "make " in why, (doc, why)  # says what runs it instead
+            not_run.append(doc)
+            continue
+        for line in block.replace("\\\n", " ").splitlines():
+            if not line.strip():
+                continue
+            args = shlex.split(line.split("  #")[0])
+            assert args[0] == "pipetool", (doc, line)
+            r = cli(*args[1:])
+            assert r.exit_code == 0, (doc, line, r.stderr)
+            if "--out" in args:
+                assert (tmp_path / args[args.index("--out") + 1]).exists(), (doc, line)
+            ran += 1
+    assert ran >= 3 and len(not_run) <= 4, (ran, not_run)
+
+
 def test_every_command_line_in_the_docs_parses_against_todays_cli():
     """Each `pipetool ...` line of a shell block in the README and docs/ names a command and options that exist,
     with values they accept (parsed by the CLI itself, not run: some need a model, Ray or hours)."""

@@ -20,7 +20,9 @@ pytestmark = pytest.mark.skipif(shutil.which("make") is None, reason="needs make
 def test_reproduce_smoke(tmp_path):
     pipetool = Path(sys.executable).with_name("pipetool")
     assert pipetool.exists(), f"{pipetool}: the suite runs under an installed pipetool (make test installs it)"
-    args = ["make", "-C", str(ROOT), "reproduce", "N=3", "JOBS=2", f"WORK={tmp_path}", "NO_SETUP=1",
+    # JOBS=1: three rooms route faster in the command than in two pool workers that each start pipetool (the
+    # pool itself is tested in test_hostile.py and test_cli.py).
+    args = ["make", "-C", str(ROOT), "reproduce", "N=3", "JOBS=1", f"WORK={tmp_path}", "NO_SETUP=1",
             f"PIPETOOL={pipetool}", f"PY={sys.executable}"]
     r = subprocess.run(args, capture_output=True, text=True, timeout=600)
     assert r.returncode == 0, r.stdout[-3000:] + r.stderr[-3000:]
