@@ -18,6 +18,7 @@ from pathlib import Path
 from typing import Callable, Iterator, Optional, Sequence
 
 from .errors import PipetoolError, UsageError
+from .workers import start_reaper
 
 RETRIES = 3
 """Ray re-runs a task this many times when its worker process or its node dies."""
@@ -51,13 +52,18 @@ def session(address: Optional[str], logs: bool = False) -> Iterator:
     # No runtime_env: tasks then run in the workers each node starts ahead (Ray sets OMP_NUM_THREADS to a
     # task's CPUs; pipetool's numba kernels are single-threaded).
     kw = dict(log_to_driver=logs, include_dashboard=False, logging_level="ERROR")
+    reaper = None
     try:
         if address is None:
+            # The instance's processes, its raylet's agents included, die with this one, even after kill -9.
+            reaper = start_reaper()
             ray.init(address="local", _node_ip_address="127.0.0.1", **kw)
         else:
             _reachable(address)
             ray.init(address=address, **kw)
     except (ConnectionError, ValueError, RuntimeError, OSError) as e:
+        if reaper is not None:
+            os.close(reaper)
         where = f"--address {address}" if address else "--backend ray"
         first = (str(e).strip().splitlines() or [type(e).__name__])[0]
         raise PipetoolError(f"{where}: could not connect to a Ray cluster ({first}); start one with `ray start "
@@ -66,6 +72,8 @@ def session(address: Optional[str], logs: bool = False) -> Iterator:
         yield ray
     finally:
         ray.shutdown()
+        if reaper is not None:
+            os.close(reaper)
 
 
 def _reachable(address: str, timeout_s: float = 5.0) -> None:

@@ -12,7 +12,7 @@ import threading
 import time
 from concurrent.futures import ProcessPoolExecutor
 from multiprocessing import get_context
-from typing import Iterator
+from typing import Iterator, Optional
 
 _PR_SET_PDEATHSIG = 1
 
@@ -70,3 +70,68 @@ def worker_pool(jobs: int) -> Iterator[ProcessPoolExecutor]:
         kill_pool(pool)
         raise
     pool.shutdown(wait=True)
+
+
+def _proc_table() -> dict[int, list[tuple[int, str]]]:
+    """Linux's process table from /proc: parent pid -> [(pid, start time in clock ticks)]."""
+    kids: dict[int, list[tuple[int, str]]] = {}
+    for d in os.listdir("/proc"):
+        if not d.isdigit():
+            continue
+        try:
+            with open(f"/proc/{d}/stat") as f:
+                stat = f.read()
+        except OSError:
+            continue
+        rest = stat[stat.rindex(")") + 2:].split()  # after "pid (comm) ": state, ppid, ..., starttime (22nd)
+        kids.setdefault(int(rest[1]), []).append((int(d), rest[19]))
+    return kids
+
+
+def reap(parent: int, every_s: float = 0.5) -> None:
+    """The reaper's loop (a process of its own, `start_reaper`): while `parent` lives, note every process
+    descended from it; once the pipe on standard input closes (the parent exited, or was killed, even with
+    kill -9), SIGKILL each noted process that still runs (the same pid and start time), such as the agents of a
+    local Ray instance, which its raylet starts and which outlive it. Processes the parent started before the
+    reaper are left alone."""
+    import select
+
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+    seen: dict[int, str] = {}
+    me = os.getpid()
+    since = int(next(started for pid, started in _proc_table().get(parent, []) if pid == me))
+
+    def note() -> None:
+        kids, stack = _proc_table(), [parent]
+        while stack:
+            for pid, started in kids.get(stack.pop(), []):
+                # Only what was started after the reaper: the parent's older children are not its to kill.
+                if pid != me and int(started) >= since and seen.setdefault(pid, started) == started:
+                    stack.append(pid)
+
+    while True:
+        ready, _, _ = select.select([0], [], [], every_s)
+        if ready and not os.read(0, 1):
+            break
+        note()
+    note()
+    alive = {pid: started for kids in _proc_table().values() for pid, started in kids}
+    for pid, started in seen.items():
+        if alive.get(pid) == started:
+            with contextlib.suppress(OSError):
+                os.kill(pid, signal.SIGKILL)
+
+
+def start_reaper() -> Optional[int]:
+    """Start a process that kills whatever this process started once it is gone (`reap`), in a session of its
+    own so that Ctrl-C's signal to the terminal's group leaves it be. Returns the pipe's end to keep open while
+    this process lives (close it to reap at once); None where /proc is not there to read (not Linux)."""
+    if not os.path.isdir("/proc/self"):
+        return None
+    import subprocess
+
+    r, w = os.pipe()
+    subprocess.Popen([sys.executable, "-c", f"from pipetool.workers import reap; reap({os.getpid()})"], stdin=r,
+                     stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, start_new_session=True)
+    os.close(r)
+    return w

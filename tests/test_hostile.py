@@ -232,6 +232,73 @@ def test_kill_9_of_route_jobs_takes_its_workers_with_it(tmp_path):
         yaml.safe_load((out / f).read_text())  # every layout written is whole
 
 
+def _descendants(pid: int) -> set[int]:
+    found, stack = set(), [pid]
+    while stack:
+        for c in _children(stack.pop()):
+            found.add(c)
+            stack.append(c)
+    return found
+
+
+def _comm(pid: int) -> str:
+    try:
+        with open(f"/proc/{pid}/cmdline") as f:
+            return f.read().replace("\0", " ")
+    except OSError:
+        return ""
+
+
+@pytest.mark.skipif(not sys.platform.startswith("linux"), reason="reads /proc")
+def test_kill_9_of_a_process_takes_what_it_started_after_its_reaper_with_it():
+    """workers.start_reaper: a grandchild orphaned while its parent lives (as a raylet's agents are once the
+    raylet goes) is killed once the parent is killed with -9; a child started before the reaper is not."""
+    script = ("import subprocess, sys, time\n"
+              "before = subprocess.Popen(['sleep', '60'])\n"
+              "from pipetool.workers import start_reaper\n"
+              "keep = start_reaper()\n"
+              "time.sleep(0.5)\n"
+              "orphan = subprocess.Popen(['sh', '-c', 'sleep 60 & echo $!; sleep 1'], stdout=subprocess.PIPE, text=True)\n"
+              "print(before.pid, orphan.stdout.readline().strip(), flush=True)\n"
+              "time.sleep(60)\n")
+    p = subprocess.Popen([sys.executable, "-c", script], stdout=subprocess.PIPE, text=True)
+    before, orphan = map(int, p.stdout.readline().split())
+    time.sleep(2.0)  # the reaper notes what runs every 0.5 s; the shell between exits after 1 s
+    assert _alive(orphan) and orphan not in _descendants(p.pid)  # reparented: only the reaper still knows it
+    os.kill(p.pid, signal.SIGKILL)
+    p.wait()
+    deadline = time.time() + 5
+    while time.time() < deadline and _alive(orphan):
+        time.sleep(0.05)
+    assert not _alive(orphan) and _alive(before)
+    os.kill(before, signal.SIGKILL)
+
+
+@pytest.mark.skipif(not sys.platform.startswith("linux"), reason="reads /proc")
+def test_kill_9_of_a_ray_driver_leaves_no_ray_process(tmp_path):
+    """route --backend ray with no --address starts a Ray instance of its own; kill -9 of it (the driver) takes
+    every process of that instance with it, its raylet's dashboard and runtime-env agents included."""
+    pytest.importorskip("ray", reason="Ray is not installed (make installs pipetool[ray])")
+    scenes = _scenes(tmp_path, 40, 10)
+    p = subprocess.Popen([*PIPETOOL, "route", *scenes, "--backend", "ray", "--out", str(tmp_path / "l")],
+                         stderr=subprocess.DEVNULL, start_new_session=True)
+    deadline, ray_procs = time.time() + 120, set()
+    while time.time() < deadline and p.poll() is None:
+        ray_procs |= {c for c in _descendants(p.pid) if "reap(" not in _comm(c)}
+        if any("RuntimeEnvAgent" in _comm(c) for c in ray_procs) and any("pipetool-route" in _comm(c)
+                                                                          for c in ray_procs):
+            break
+        time.sleep(0.2)
+    assert p.poll() is None, "the run ended before the test could stop it"
+    assert any("DashboardAgent" in _comm(c) for c in ray_procs), [_comm(c)[:60] for c in ray_procs]
+    os.kill(p.pid, signal.SIGKILL)
+    p.wait()
+    deadline = time.time() + 10
+    while time.time() < deadline and any(_alive(c) for c in ray_procs):
+        time.sleep(0.1)
+    assert not [_comm(c)[:80] for c in ray_procs if _alive(c)]
+
+
 @pytest.mark.skipif(not sys.platform.startswith("linux"), reason="reads /proc")
 def test_ctrl_c_stops_route_jobs_cleanly(tmp_path):
     scenes = _scenes(tmp_path, 30, 10)
