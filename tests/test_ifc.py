@@ -683,3 +683,36 @@ def test_export_into_another_model_names_the_storey_by_its_globalid(small, cli, 
     r = cli("export", lay, "--ifc", tmp_path / "x.ifc", "--into", other)
     assert r.exit_code == 1 and f"--into: no storey with the GlobalId {sid!r}" in r.stderr, r.stderr
     assert "is this the model it came from?" in r.stderr and not (tmp_path / "x.ifc").exists()
+
+
+def test_the_summary_counts_each_thin_or_outside_element_under_its_own_class():
+    """Issue 30: the import summary's per-class counts of elements that reach into no cell (here flat meshes,
+    no volume) and of those outside the space name each element's own class, not another's."""
+    from collections import Counter
+
+    from pipetool.ifc.storey import ImportSummary, _obstacles
+
+    class El:
+        def __init__(self, n, cls):
+            self.n, self.cls, self.GlobalId = n, cls, f"g{n}"
+
+        def id(self):
+            return self.n
+
+        def is_a(self, c=None):
+            return self.cls if c is None else c == self.cls
+
+    def box(lo, hi):
+        import trimesh
+
+        return trimesh.creation.box(bounds=[lo, hi]).triangles
+
+    flat = np.array([[[0.22, 0.22, 0.5], [0.7, 0.22, 0.5], [0.22, 0.7, 0.5]]])  # one triangle: no volume
+    shapes = [(El(1, "IfcPlate"), flat, False), (El(2, "IfcMember"), flat + 0.3, False),
+              (El(3, "IfcMember"), flat + 0.1, False), (El(4, "IfcSlab"), box([0.1, 0.1, 0.1], [0.9, 0.9, 0.3]), False),
+              (El(5, "IfcColumn"), box([2.0, 2.0, 0.0], [2.2, 2.2, 1.0]), False)]
+    summary = ImportSummary()
+    obstacles, _ = _obstacles(shapes, (10, 10, 10), np.zeros(3), (1.0, 1.0, 1.0), 0.1, summary)
+    assert summary.thin == 3 and summary.thin_by_class == Counter({"IfcMember": 2, "IfcPlate": 1})
+    assert summary.outside_by_class == Counter({"IfcColumn": 1}) and summary.elements == Counter({"IfcSlab": 1})
+    assert obstacles and all(o.extra["ifc_class"] == "IfcSlab" for o in obstacles)
