@@ -135,3 +135,37 @@ def test_every_key_score_prints_is_documented_with_its_unit(cli, write_yaml, tmp
     printed = {k for row in data["routes"] + data["aggregate"] for k in row}
     assert "tees" in printed and "min_gradient" in printed  # the optional keys are exercised too
     assert printed <= documented, printed - documented
+
+
+def _documented(heading: str, until: str | None = None) -> set[str]:
+    """The keys formats.md documents under `heading`: each table's first column, and those its prose names."""
+    import re
+
+    text = (ROOT / "docs" / "formats.md").read_text()
+    part = text[text.index(heading):]
+    part = part[:part.index(until)] if until else part
+    prose = "\n".join(line for line in part.splitlines() if not line.startswith("|"))
+    return set(re.findall(r"^\| `([a-z_]+)` \|", part, re.M)) | set(re.findall(r"`([a-z_]+)`", prose))
+
+
+def test_every_key_bom_and_clash_print_is_documented_with_its_unit(cli, write_yaml, tmp_path):
+    import json
+
+    from conftest import tiny_scene
+    from pipetool.ifc.clash import Clash
+
+    documented = _documented("### What `bom` and `clash` print")
+    scene = write_yaml(tiny_scene())
+    lay = tmp_path / "t.layout.yaml"
+    assert cli("route", scene, "--out", lay).exit_code == 0
+    r = cli("bom", lay, "--json")
+    assert r.exit_code == 0, r.stderr
+    doc = json.loads(r.stdout)
+    printed = set(doc) | set(doc["layouts"][0]) | set(doc["total"]) | set(doc["layouts"][0]["lines"][0])
+    clash = Clash("p1", "p1 segment 1", "g1", "g2", "IfcWall", "w", 0.01, (0.0, 0.0, 0.0)).as_dict()
+    source = (ROOT / "pipetool" / "cli.py").read_text()
+    top = source[source.index('json.dumps({"layout": str(layout), "model"'):]
+    top = top[:top.index("indent=2")]
+    printed |= set(clash) | {k for k in ("layout", "model", "tolerance_m", "pieces", "elements", "clashes")
+                             if f'"{k}"' in top}
+    assert len(printed) > 20 and printed <= documented, sorted(printed - documented)
