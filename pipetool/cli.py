@@ -93,10 +93,12 @@ def _guard(fn: Callable) -> Callable:
 def _interrupted() -> None:
     """Ctrl-C: one line, exit 130. The --jobs workers were killed on the way here; what their pipes raise as
     the interpreter shuts down ("Exception ignored in ...") is not the user's business, so it is not shown.
-    When `_in_thread` left a search running, the process ends at once: a clean shutdown would wait for it."""
+    The command's own clean-up has run (the exception unwound it); the process then ends at once, skipping
+    the interpreter's shutdown: with torch loaded that took over a second, and when `_in_thread` left a search
+    running a clean shutdown would wait for it. In a caller's process (not `pipetool` itself) it raises Exit."""
     _err("interrupted (outputs already written are whole; the one in progress was not written)")
     sys.unraisablehook = lambda unraisable: None
-    if _state.get("abandoned"):
+    if _state.get("abandoned") or _state.get("main"):
         from .fileio import remove_live_temps
 
         remove_live_temps()
@@ -1123,4 +1125,5 @@ def report_figure3(
 
 def run() -> None:
     """Console-script entry point."""
+    _state["main"] = True
     app(prog_name="pipetool")

@@ -336,6 +336,17 @@ cli.run()
 """
 
 
+def _ctrl_c(p: subprocess.Popen) -> tuple[int, str]:
+    """Ctrl-C as a terminal sends it (to the process group); the exit code and what was left on stderr."""
+    os.killpg(p.pid, signal.SIGINT)
+    try:
+        code = p.wait(timeout=20)
+    finally:
+        if p.poll() is None:
+            os.killpg(p.pid, signal.SIGKILL)
+    return code, p.stderr.read()
+
+
 def test_ctrl_c_stops_a_route_inside_a_long_search_at_once(tmp_path):
     # Python handles Ctrl-C in the main thread between bytecodes; a search kernel called there would hold it
     # until the search ends. The route runs in a worker thread and the main thread only waits, so it stops now.
@@ -349,19 +360,34 @@ def test_ctrl_c_stops_a_route_inside_a_long_search_at_once(tmp_path):
     assert p.stderr.readline() == "searching\n"
     time.sleep(1.0)  # into the kernel (its compile included)
     t = time.perf_counter()
-    os.killpg(p.pid, signal.SIGINT)
-    try:
-        code = p.wait(timeout=20)
-    finally:
-        if p.poll() is None:
-            os.killpg(p.pid, signal.SIGKILL)
+    code, err = _ctrl_c(p)
     waited = time.perf_counter() - t
-    err = p.stderr.read()
     assert code == 130, err
     assert waited < 10  # the kernel runs for minutes: stopping at all shows the signal was seen
     assert err == "interrupted (outputs already written are whole; the one in progress was not written)\n"
     assert out.read_text() == "the previous layout\n"
     assert [f.name for f in tmp_path.iterdir() if f.name.startswith(".")] == []
+
+
+def test_ctrl_c_stops_training_at_once_and_writes_no_model(tmp_path):
+    """Ctrl-C during `pipetool train` (torch loaded, the warm start under way): one line, exit 130, no model or temporary
+    file, and the process gone at once: it skips the interpreter's shutdown, which took over a second with
+    torch (1.0-1.5 s measured before; 0.07-0.13 s after, on this 2-core machine)."""
+    out = tmp_path / "m.zip"
+    p = subprocess.Popen([*PIPETOOL, "train", "--timesteps", "100000", "--bc-rooms", "2", "--dagger-rounds", "0",
+                          "--eval-rooms", "1", "--eval-every", "100000", "--out", str(out)], stderr=subprocess.PIPE,
+                         text=True, start_new_session=True,
+                         preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
+    lines = []
+    while not any(line.startswith("warm start") for line in lines[-1:]) and p.poll() is None:
+        lines.append(p.stderr.readline())
+    assert p.poll() is None, lines
+    time.sleep(0.5)  # into behaviour cloning and the evaluation, torch loaded
+    code, err = _ctrl_c(p)
+    assert code == 130, err
+    assert err.strip().endswith("interrupted (outputs already written are whole; the one in progress was not written)")
+    assert "Traceback" not in err and not out.exists()
+    assert not [f for f in tmp_path.iterdir() if f.name.startswith(".") or f.name.endswith(".tmp")]
 
 
 def _mount_tmpfs(path: Path, options: str) -> bool:
