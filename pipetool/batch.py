@@ -52,7 +52,9 @@ def layout_targets(scenes: Sequence[Path], out: Optional[Path]) -> list[Optional
     if len(scenes) == 1 and not out.is_dir() and out.suffix in (".yaml", ".yml"):
         return [str(out)]
     if out.exists() and not out.is_dir():
-        raise UsageError(f"--out: {out} is a file; give a folder when routing more than one scene")
+        if len(scenes) == 1:
+            raise UsageError(f"--out: {out} is not a folder, and a layout file's name ends in .yaml or .yml")
+        raise UsageError(f"--out: {out} is not a folder; give a folder when routing more than one scene")
     if len(scenes) > 1 and not out.exists() and out.suffix in (".yaml", ".yml"):
         raise UsageError(f"--out: {out} names a .yaml file, and {len(scenes)} scenes write a layout each: give a "
                          f"folder")

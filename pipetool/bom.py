@@ -158,7 +158,7 @@ def bom_tables(doc: dict) -> list:
 def summary_line(total: Line) -> str:
     """One line for `export`: the grand total."""
     d = total.as_dict()
-    return (f"bill of materials: {d['pipe_m']:.2f} m of pipe in {d['segments']} segments, "
+    return (f"bill of materials: {d['pipe_m']:.2f} m of straight pipe in {d['segments']} segments, "
             f"{d['elbows_total']} elbows ({_elbow_text(d['elbows']) or 'none'}), {d['tight_corners']} tight corners, "
             f"{d['tees']} tees, {d['hangers']} hangers on {d['rod_m']:.2f} m of rod"
             + (f" (and {d['hangers_without_support']} without a support, not in the IFC)"

@@ -216,7 +216,7 @@ def pydantic_problems(err: ValidationError, model: type[BaseModel]) -> list[str]
         elif e["type"] == "missing":
             line = f"{where}: missing required key"
         elif e["type"] == "extra_forbidden":
-            line = f"{where}: unknown key"
+            line = f"{where}: unknown key{_did_you_mean(model, loc)}"
         elif e["type"] == "literal_error":
             line = f"{where}: {excerpt(e['input'])} is not one of {e['ctx']['expected']}"
         elif e["type"] == "model_type":
@@ -226,6 +226,39 @@ def pydantic_problems(err: ValidationError, model: type[BaseModel]) -> list[str]
         if line not in problems:
             problems.append(line)
     return problems
+
+
+def _keys_at(model: type[BaseModel], loc: tuple) -> list[str]:
+    """The keys the model allows at `loc` (a mapping's place in the file, list indices included): its fields'
+    names and aliases, following the fields' types into nested models; none where it cannot tell."""
+    import typing
+
+    for part in loc:
+        if isinstance(part, int):
+            continue
+        field = model.model_fields.get(part)
+        if field is None:
+            return []
+        todo, model = [field.annotation], None
+        while todo:
+            t = todo.pop()
+            if isinstance(t, type) and issubclass(t, BaseModel):
+                model = t
+                break
+            todo.extend(typing.get_args(t))
+        if model is None:
+            return []
+    return [f.alias or name for name, f in model.model_fields.items()]
+
+
+def _did_you_mean(model: type[BaseModel], loc: tuple) -> str:
+    """`(did you mean 'diameter'?)` for a misspelt key, when one allowed there is close."""
+    import difflib
+
+    if not loc or not isinstance(loc[-1], str):
+        return ""
+    close = difflib.get_close_matches(loc[-1], _keys_at(model, loc[:-1]), n=1, cutoff=0.7)
+    return f" (did you mean {close[0]!r}?)" if close else ""
 
 
 # --- semantic checks -------------------------------------------------------------------------------

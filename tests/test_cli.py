@@ -392,3 +392,13 @@ def test_layouts_travel_score_render_and_export_from_any_folder(cli, write_yaml,
     for args in (["score", rel], ["render", rel, "--out", "y.glb"], ["export", rel, "--ifc", "y.ifc"]):
         r = cli(*args, "--scene", moved)
         assert r.exit_code == 0, (args, r.output)
+
+
+def test_out_that_is_not_a_folder_says_so(cli, write_yaml, tmp_path):
+    from conftest import tiny_scene
+
+    scene = write_yaml(tiny_scene())
+    r = cli("route", scene, "--out", "/dev/null")
+    assert r.exit_code == 2 and "--out: /dev/null is not a folder, and a layout file's name ends in .yaml" in r.output
+    r = cli("route", scene, scene, "--out", "/dev/null")
+    assert r.exit_code == 2 and "/dev/null is not a folder; give a folder when routing more than one scene" in r.output

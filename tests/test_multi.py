@@ -59,6 +59,10 @@ def test_a_failure_says_what_blocks_the_pipe():
     reason = route_scene(scene_from_dict(doc), make_solver("astar"), w, "x").routes[0].reason
     assert reason.endswith(": its end is walled in (the 700 free cells around it lead to no way to its start; "
                            "between obstacles[2] (column) and obstacles[1] (wall))"), reason
+    # A gap wider than the pipe that the grid shows too narrow (0.2 m: two cells for a 0.15 m pipe's three).
+    reason = route_scene(scene_from_dict(gap_room(0.2, 0.15)), make_solver("astar"), w, "x").routes[0].reason
+    assert reason.endswith("; the pipe and its clearance need only 0.15 m, so a finer cell (such as 0.05) may let "
+                           "it pass"), reason
 
 
 def test_grow_is_a_box_dilation():

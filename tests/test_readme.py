@@ -50,3 +50,8 @@ def test_the_quickstart_runs_as_the_readme_shows(cli, tmp_path, monkeypatch):
         printed = {line.strip() for line in r.output.splitlines()}
         for line in filter(_timeless, shown):
             assert line.strip() in printed, (args, line, r.output)
+
+
+def test_the_readme_stays_short():
+    """Issue 30: at most 250 lines; the rest is in docs/."""
+    assert len(README.read_text().splitlines()) <= 250

@@ -96,6 +96,17 @@ def test_unknown_pipe_key_and_bad_kind():
     ]
 
 
+def test_a_misspelt_key_names_the_key_it_was_meant_to_be():
+    doc = tiny_scene(stub=True)
+    doc["pipes"][0]["diamter"] = doc["pipes"][0].pop("diameter")
+    doc["pipes"][0]["systm"] = "water"
+    assert problems(doc) == ["pipes[0].diamter: unknown key (did you mean 'diameter'?)",
+                             "pipes[0].systm: unknown key (did you mean 'system'?)",
+                             "stub: unknown key (did you mean 'stubs'?)"]
+    doc = tiny_scene(zzz=1)
+    assert problems(doc) == ["zzz: unknown key"]  # nothing close: no guess
+
+
 def test_obstacle_outside_room():
     doc = tiny_scene(obstacles=[{"kind": "beam", "min": [0.2, 0.0, 0.3], "max": [1.2, 0.2, 0.5]}])
     assert problems(doc) == ["obstacles[0]: box (0.2, 0.0, 0.3)-(1.2, 0.2, 0.5) extends outside the room "
