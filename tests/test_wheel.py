@@ -42,7 +42,30 @@ def installed(tmp_path_factory) -> Path:
     site = Path(subprocess.run([str(venv / "bin" / "python"), "-c", "import sysconfig; print(sysconfig.get_path("
                                 "'purelib'))"], capture_output=True, text=True, check=True).stdout.strip())
     (site / "_borrowed_deps.pth").write_text(sysconfig.get_path("purelib") + "\n")
+    _share_kernel_cache(site / "pipetool")
     return d
+
+
+def _share_kernel_cache(installed: Path) -> None:
+    """Give the installed copy the checkout's numba cache, so that its commands load the kernels instead of
+    compiling them all again (15-20 s: compiling is every other test's business, not packaging's). numba takes
+    a cached kernel when the source file's modification time and size match its index: the installed sources
+    are the checkout's bytes, so they get the checkout's times too."""
+    import os
+
+    for cache in (ROOT / "pipetool").rglob("__pycache__"):
+        rel = cache.parent.relative_to(ROOT / "pipetool")
+        kernels = list(cache.glob("*.nb[ic]"))
+        if not kernels or not (installed / rel).is_dir():
+            continue
+        (installed / rel / "__pycache__").mkdir(exist_ok=True)
+        for f in kernels:
+            shutil.copy2(f, installed / rel / "__pycache__" / f.name)
+        for src in cache.parent.glob("*.py"):
+            there = installed / rel / src.name
+            if there.exists() and there.read_bytes() == src.read_bytes():
+                st = src.stat()
+                os.utime(there, ns=(st.st_atime_ns, st.st_mtime_ns))
 
 
 def _run(d: Path, *args: str) -> subprocess.CompletedProcess:
