@@ -315,7 +315,8 @@ def _plain_name(text: str) -> bool:
             and not any(c in text for c in "/\\\0\t\n") and Path(text).name == text)
 
 
-@app.command()
+@app.command(short_help="Route every pipe of each scene: astar or dijkstra (proven minimum cost) or drl (the learned "
+                        "router).")
 @_guard
 def route(
     scenes: List[Path] = typer.Argument(..., help="Scene files (pipetool/scene-1 YAML)."),
@@ -621,7 +622,8 @@ def train(
                               "and lattices, storeys joined by shafts, sparse supports, ends in free space; the "
                               "shipped models'), wide (3-30 m rooms with clutter, thick pipes and drainage, small "
                               "first) or paper (the paper's offices)."),
-    eval_every: int = typer.Option(TrainConfig.eval_every, "--eval-every", min=1, help="PPO steps between evaluations."),
+    eval_every: int = typer.Option(TrainConfig.eval_every, "--eval-every", min=1,
+                                   help="PPO steps between evaluations."),
     eval_rooms: int = typer.Option(TrainConfig.eval_rooms, "--eval-rooms", min=1,
                                    help="Fixed evaluation rooms, never trained on."),
     learning_rate: float = typer.Option(TrainConfig.learning_rate, "--learning-rate", min=0.0, help="PPO's."),
@@ -714,7 +716,7 @@ def _size(text: str) -> tuple[int, int]:
     return w, h
 
 
-@app.command()
+@app.command(short_help="Draw a scene and its pipes: a PNG, a GLB model, or an interactive HTML view in one file.")
 @_guard
 def render(
     files: List[Path] = typer.Argument(..., help="Layouts of one scene (several are overlaid, one colour each), "
@@ -975,8 +977,8 @@ def export(
     tees = f", {back['tees']} tees" if back["tees"] else ""
     of = f" of {len(lay.routes)}" if lay.failed else ""
     _err(f"wrote {ifc} ({back['schema']}): {s.pipes}{of} pipe(s), {back['segments']} segments, {back['swept']} elbows"
-         f"{tight}{tees}, {back['length_m']:.2f} m of pipe along the routes ({back['centreline_m']:.2f} m of centreline "
-         f"round the elbows), {back['systems']} system(s)")
+         f"{tight}{tees}, {back['length_m']:.2f} m of pipe along the routes ({back['centreline_m']:.2f} m of "
+         f"centreline round the elbows), {back['systems']} system(s)")
     if s.angle_unit_added:
         _err(f"note: {into} states no plane-angle unit; the copy states radians, IFC's default, which its angles "
              f"and the elbows' are in")
@@ -986,7 +988,7 @@ def export(
     _failed_exit([(layout, lay)], "not in the file")
 
 
-@app.command("bom")
+@app.command("bom", short_help="What to order: pipe, elbows, tees, hangers and rods per system and nominal diameter.")
 @_guard
 def bill_of_materials(
     layouts: List[Path] = typer.Argument(..., help="Layout files (pipetool route's output)."),
@@ -1023,7 +1025,8 @@ def bill_of_materials(
             console.print(table)
 
 
-@app.command()
+@app.command(short_help="Test every piece export writes against every element of the IFC model; exit 3 if any "
+                        "clash.")
 @_guard
 def clash(
     layout: Path = typer.Argument(..., help="A layout file of a scene imported from an IFC model."),
