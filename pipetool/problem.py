@@ -20,7 +20,7 @@ import math
 
 from .grid import (Port, blocked_grid, cell_centre, install_field, install_field_patched, pipe_ports, port_point,
                    scene_supports)
-from .occupancy import Footprint, Grown, carve, footprint, grown_parts, stamp_zone, usable_cells
+from .occupancy import Footprint, Grown, carve, footprint, grown_parts, meets, stamp_zone, usable_cells
 from .scene import Scene
 
 #: With a scene's `stubs`, a pipe runs straight out of (and into) a port on a room face for this many of its
@@ -293,7 +293,8 @@ class SceneProblems:
         self.falls = [reserve and p.max_run is not None and not p.network for p in scene.pipes]
         """Per pipe, whether it keeps a cell under its route free for its continuous fall (`reserve`; drainage
         with a min_slope, not a network): its centreline uses only cells whose cell below it may use too (its
-        ports excepted), and the pipes placed after it keep clear of both (`held`). A line falling evenly between
+        ports excepted: every other pipe keeps off the cells under them its fall may take, under_ports), and the
+        pipes placed after it keep clear of both (`held`). A line falling evenly between
         the centres of a route's cells and the cells under them then fits any of its exact routes (fall.py);
         scoring, which checks what is laid, builds its problems without (reserve False)."""
         self.stepped: dict[int, str] = {}
@@ -303,8 +304,34 @@ class SceneProblems:
         self._zones: dict[Footprint, tuple] = {}
         self.fixed: list[tuple[np.ndarray, Footprint]] = []
         """(cells, footprint) that every pipe's problems keep off, as they do the placed pipes (`fix`)."""
+        self.under_ports: list[np.ndarray] = [self._under_ports(n) if self.falls[n] else _NO_CELLS
+                                              for n in range(len(scene.pipes))]
+        """Per falling pipe, the cells under its ports that its fall keeps (`_under_ports`): every other pipe keeps
+        off them from the start, as off its ports, whatever order the pipes are laid in; with `held` the cells
+        under the rest of its route. Set by the scene: a pipe that drops its reserve (drop_reserve) keeps them, so
+        that the other pipes' grids, and the lone routes that bound their costs, stay as they were."""
         if scene.stubs:
             self._plan_stubs()
+
+    def _under_ports(self, n: int) -> np.ndarray:
+        """The cells under falling pipe n's ports that its fall may take: under its start (a line falling from there
+        may pass under its cell's centre before it leaves the cell: fall_ends' eps), and under its end where the
+        end's point lies below its cell's centre (a line falling into an end at or over it stays over it); none
+        that the room or an obstacle takes, or whose zone reaches another pipe's port. Its search lets a port lie
+        over a cell it may not have (_tall: a port stays where it is), so the other pipes keep off these from the
+        start, lone routes too: one laid there before it (in order, rip-up or negotiation) takes its fall's cell."""
+        others = [(np.array([p.ijk for p in ports]), self.fps[m]) for m, ports in enumerate(self.face_ports) if m != n]
+        cell, room = self.scene.cell, self.scene.room
+        out = []
+        for k, port in enumerate(self.face_ports[n]):
+            i, j, h = port.ijk
+            if h == 0 or self.static[i, j, h - 1] or any(meets([(i, j, h - 1)], self.fps[n], c, f) for c, f in others):
+                continue  # not to be had, or another pipe's port is too near it (its ports stay where they are)
+            at = port_point(port, cell, room)
+            if k == 1 and (at is None or at[2] >= cell_centre(port.ijk, cell)[2] - 1e-9 * cell):
+                continue  # the end at or over its cell's centre: the line into it stays over that centre
+            out.append((i, j, h - 1))
+        return np.array(out, dtype=np.int64).reshape(-1, 3)
 
     def _plan_stubs(self) -> None:
         """Each point-to-point pipe's stubs (stub_length cells straight on from a face port, along its heading),
@@ -317,6 +344,10 @@ class SceneProblems:
                 continue
             start, end = self.face_ports[n]
             forbidden = self._own(n, with_d=False)[0]
+            kept = [(c, self.fps[m]) for m, c in enumerate(self.under_ports) if m != n and len(c)]
+            if kept:  # what a falling pipe's fall keeps under its ports (its search keeps off it too)
+                forbidden = forbidden.copy()
+                stamp_zone(forbidden, self.fps[n], kept)
             k = stub_length(pipe.diameter, self.scene.cell)
 
             def stub(port: Port, sign: int):
@@ -349,8 +380,12 @@ class SceneProblems:
         return np.concatenate([self.heads[n], np.asarray(cells, dtype=np.int64), self.tails[n]])
 
     def _stubs_of_others(self, n: int) -> list:
+        """(cells, footprint) of what the other pipes keep from the start, which pipe n keeps off: their stubs (with
+        their ports) and the cells under a falling pipe's ports (under_ports)."""
+        others = [m for m in range(len(self.ports)) if m != n]
         return [(np.concatenate([self.heads[m], [self.ports[m][0].ijk], [self.ports[m][1].ijk], self.tails[m]]),
-                 self.fps[m]) for m in range(len(self.ports)) if m != n and (len(self.heads[m]) or len(self.tails[m]))]
+                 self.fps[m]) for m in others if len(self.heads[m]) or len(self.tails[m])
+                ] + [(self.under_ports[m], self.fps[m]) for m in others if len(self.under_ports[m])]
 
     def build_shared(self) -> "SceneProblems":
         """Build every footprint's grid and installation field now (they are otherwise made when first asked
@@ -492,11 +527,18 @@ class SceneProblems:
 
     def held(self, n: int, cells) -> np.ndarray:
         """What pipe n's route at `cells` keeps the pipes placed after it off (with its footprint): the cells, and
-        for a falling pipe the cells under them, which its continuous fall may take."""
+        for a falling pipe the cells under them, which its continuous fall may take; under its ports only those
+        in under_ports. Its search does not keep the cell under a port (_tall), so another pipe may lie there:
+        held must not claim that pipe's cell, or its own fall finds its route taken (fall_profile)."""
         c = np.asarray(cells, dtype=np.int64).reshape(-1, 3)
         if not self.falls[n] or not len(c):
             return c
         below = c[c[:, 2] > 0] - np.array([0, 0, 1])
+        kept = {tuple(int(v) for v in u) for u in self.under_ports[n]}
+        for port in {p.ijk for p in (*self.ports[n], *self.face_ports[n])}:
+            under = (port[0], port[1], port[2] - 1)
+            if under not in kept:
+                below = below[(below != under).any(axis=1)]
         return np.unique(np.concatenate([c, below]), axis=0)
 
     def problem(self, n: int, placed: Sequence[tuple[np.ndarray, Footprint]] = (), search: bool = True,

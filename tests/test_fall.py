@@ -230,8 +230,10 @@ def test_in_open_space_every_staircase_the_run_limit_allows_gets_a_fall(max_run,
 def test_a_falling_pipe_may_use_a_cell_only_with_the_cell_under_it_and_others_keep_off_both():
     """SceneProblems with the reserve: a falling drainage pipe's blocked cells are the plain ones and every cell
     over one of them (the floor layer too), its ports as they were; the cells a falling pipe holds for the pipes
-    after it are its route and the cells under it; other pipes are as without the reserve."""
+    after it are its route and the cells under it; other pipes are as without the reserve but keep off the cell
+    under its start port (its end, on the floor, has none), which its fall keeps whatever order they are laid in."""
     from pipetool.generate import GenConfig, generate_room
+    from pipetool.occupancy import with_placed
     from pipetool.scene import scene_to_dict, scene_from_dict
 
     doc = scene_to_dict(generate_room(3, 0, GenConfig(pipes=4, size=(3.0, 2.5, 2.0))))
@@ -260,7 +262,10 @@ def test_a_falling_pipe_may_use_a_cell_only_with_the_cell_under_it_and_others_ke
                 assert prep.falls[0] and (prep.blocked(0, extra) == want).all() and want.sum() > plain.sum()
                 assert (prep.blocked(0, extra, plain=True) == plain).all()
             else:
-                assert not prep.falls[n] and (prep.blocked(n, extra) == plain).all()
+                kept = with_placed(plain, prep.fps[n], [(prep.under_ports[0], prep.fps[0])])
+                assert not prep.falls[n] and (prep.blocked(n, extra) == kept).all() and kept.sum() > plain.sum()
+    start = prep.ports[0][0].ijk
+    assert prep.under_ports[0].tolist() == [[start[0], start[1], start[2] - 1]] and prep.ports[0][1].ijk[2] == 0
     cells = np.array([[1, 1, 0], [1, 1, 1], [2, 1, 1]])
     assert sorted(map(tuple, prep.held(0, cells).tolist())) == [(1, 1, 0), (1, 1, 1), (2, 1, 0), (2, 1, 1)]
     assert (prep.held(1, cells) == cells).all() and (bare.held(0, cells) == cells).all()
@@ -310,3 +315,27 @@ def test_every_exact_drainage_route_that_keeps_its_reserve_falls_continuously(se
 def test_a_falling_pipe_keeps_the_cell_under_it_off_the_other_pipes_stubs():
     """Two rooms where the drain's lone route once ran over another pipe's stub (its cell under it taken)."""
     assert _falls_where_assured(6, 0.01, True) + _falls_where_assured(21, 0.05, True) >= 2
+
+
+def test_a_falling_pipe_holds_the_cells_under_its_ports_its_fall_may_take_and_no_other_pipe_takes_them():
+    """Seed 291: rip-up laid p3's lone route level under p1's end port (at its cell's centre), then p1 again with
+    its end over it (its search lets a port lie over what it may not have: a port stays where it is). p1's line
+    falls into that port from above and never takes the cell under it, which p1 held anyway: p3's own cell was
+    then taken for p3's fall, which stayed stepped. Seed 268 at 5 %: p1's lone route ran under p2's start port,
+    whose fall needs that cell. A falling pipe holds only the cells under its ports its fall may take (under its
+    start, under an end below its cell's centre), and every other pipe keeps off those from the start."""
+    from pipetool.scene import scene_from_dict
+
+    assert _falls_where_assured(291, 0.01, False) == 3 and _falls_where_assured(268, 0.05, False) == 2
+    pipes = [{"id": "d", "start": [0.0, 0.55, 0.85], "end": [6.0, 0.55, 0.35], "system": "drainage",
+              "min_slope": 0.02},
+             {"id": "e", "start": [0.0, 0.95, 0.85], "end": [6.0, 0.95, 0.32], "system": "drainage",
+              "min_slope": 0.02}]
+    prep = SceneProblems(scene_from_dict(room(pipes)))
+    assert prep.under_ports[0].tolist() == [[0, 5, 7]]  # its end at its cell's centre: nothing under it
+    assert prep.under_ports[1].tolist() == [[0, 9, 7], [59, 9, 2]]  # its end 3 cm under its cell's centre
+    cells = np.array([[0, 5, 8], [1, 5, 8], [1, 5, 7], [59, 5, 4], [59, 5, 3]])  # its ports at its ends
+    assert sorted(map(tuple, prep.held(0, cells).tolist())) == [(0, 5, 7), (0, 5, 8), (1, 5, 6), (1, 5, 7),
+                                                               (1, 5, 8), (59, 5, 3), (59, 5, 4)]
+    assert prep.blocked(1)[0, 5, 7] and not prep.blocked(1)[59, 5, 2]  # what d's fall keeps, and not
+    assert prep.blocked(0)[59, 9, 2] and not SceneProblems(prep.scene, reserve=False).blocked(0)[59, 9, 2]
