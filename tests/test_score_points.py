@@ -77,3 +77,15 @@ def test_a_layout_with_its_hangers_removed_is_rejected(cli, write_yaml, tmp_path
     old = {**bare, "routes": [{k: v for k, v in r.items() if k != "pipe_sha256"} for r in bare["routes"]]}
     code, _ = _score(cli, out, old)
     assert code == 0
+
+
+def test_a_port_off_its_cells_centre_line_is_told_of(cli, write_yaml, tmp_path):
+    """A face port off its cell's centre line joins its cell at a slant (a piece no straight fitting makes): the
+    route's note says so, naming the port and by how much; a port on the centre line gets no such note."""
+    doc = tiny_scene()
+    doc["pipes"][0]["start"] = [0.0, 0.1, 0.25]  # y on a cell boundary, z on the centre line
+    out, data = _layout(cli, write_yaml, tmp_path, doc)
+    note = data["routes"][0].get("note") or ""
+    assert "its start is off its cell's centre line (-0.05 m in y)" in note and "its end" not in note, note
+    _, data = _layout(cli, write_yaml, tmp_path, tiny_scene())
+    assert "centre line" not in (data["routes"][0].get("note") or "")
