@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import contextlib
 import functools
 import os
 import statistics
@@ -102,8 +103,9 @@ def _interrupted() -> None:
         from .fileio import remove_live_temps
 
         remove_live_temps()
-        sys.stdout.flush()
-        sys.stderr.flush()
+        for stream in (sys.stdout, sys.stderr):
+            with contextlib.suppress(Exception):  # a closed pipe downstream must not turn this into a traceback
+                stream.flush()
         os._exit(130)
     raise typer.Exit(130) from None
 

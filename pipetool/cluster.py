@@ -18,7 +18,7 @@ from pathlib import Path
 from typing import Callable, Iterator, Optional, Sequence
 
 from .errors import PipetoolError, UsageError
-from .workers import start_reaper
+from .workers import start_reaper, stop_reaper
 
 RETRIES = 3
 """Ray re-runs a task this many times when its worker process or its node dies."""
@@ -61,9 +61,10 @@ def session(address: Optional[str], logs: bool = False) -> Iterator:
         else:
             _reachable(address)
             ray.init(address=address, **kw)
-    except (ConnectionError, ValueError, RuntimeError, OSError) as e:
-        if reaper is not None:
-            os.close(reaper)
+    except BaseException as e:
+        stop_reaper(reaper, kill=True)  # what the failed start left running goes with it
+        if not isinstance(e, (ConnectionError, ValueError, RuntimeError, OSError)):
+            raise
         where = f"--address {address}" if address else "--backend ray"
         first = (str(e).strip().splitlines() or [type(e).__name__])[0]
         raise PipetoolError(f"{where}: could not connect to a Ray cluster ({first}); start one with `ray start "
@@ -72,8 +73,7 @@ def session(address: Optional[str], logs: bool = False) -> Iterator:
         yield ray
     finally:
         ray.shutdown()
-        if reaper is not None:
-            os.close(reaper)
+        stop_reaper(reaper, kill=False)
 
 
 def _reachable(address: str, timeout_s: float = 5.0) -> None:

@@ -536,9 +536,13 @@ def _what_blocks(prep: SceneProblems, n: int) -> str:
     xyz = ", ".join(f"{(c + 0.5) * scene.cell:.2f}" for c in at)
     fp = prep.fps[n]
     cells = fp.k + 2 * fp.gap
-    needs = pipe.diameter + 2 * pipe.clearance
-    finer = (f"; the pipe and its clearance need only {needs:.2f} m, so a finer cell (such as "
-             f"{scene.cell / 2:g}) may let it pass" if needs <= width + 1e-9 else "")
+    finer = ""
+    for div in (2, 4):  # a finer cell whose body (on the cells its section reaches) fits the free width seen here
+        f2 = footprint(pipe, scene.cell / div)
+        if (f2.k + 2 * f2.gap) * scene.cell / div <= width + 1e-9:
+            finer = (f"; at a cell of {scene.cell / div:g} m it takes {(f2.k + 2 * f2.gap) * scene.cell / div:.2f} "
+                     f"m, so the finer grid may let it pass")
+            break
     return (f": a {pipe.diameter:g} m pipe with {pipe.clearance:g} m clearance takes {cells} cells across "
             f"({cells * scene.cell:.2f} m: its body, on the cells its section reaches, and its clearance), and the "
             f"way narrows to {runs[at]} cell{'s' if runs[at] > 1 else ''} ({width:.2f} m) at ({xyz}) m, cell "

@@ -12,7 +12,7 @@ import threading
 import time
 from concurrent.futures import ProcessPoolExecutor
 from multiprocessing import get_context
-from typing import Iterator, Optional
+from typing import Iterator
 
 _PR_SET_PDEATHSIG = 1
 
@@ -90,10 +90,11 @@ def _proc_table() -> dict[int, list[tuple[int, str]]]:
 
 def reap(parent: int, every_s: float = 0.5) -> None:
     """The reaper's loop (a process of its own, `start_reaper`): while `parent` lives, note every process
-    descended from it; once the pipe on standard input closes (the parent exited, or was killed, even with
-    kill -9), SIGKILL each noted process that still runs (the same pid and start time), such as the agents of a
-    local Ray instance, which its raylet starts and which outlive it. Processes the parent started before the
-    reaper are left alone."""
+    descended from it that started after the reaper. When the pipe on standard input closes with nothing
+    written (the parent died, even by kill -9, or gave up starting what it watched), SIGKILL each noted process
+    that still runs (the same pid and start time), such as the agents of a local Ray instance, which its
+    raylet starts and which outlive it. A byte on the pipe first (`stop_reaper`, after a clean shutdown) stands
+    it down: nothing is killed."""
     import select
 
     signal.signal(signal.SIGINT, signal.SIG_IGN)
@@ -111,7 +112,9 @@ def reap(parent: int, every_s: float = 0.5) -> None:
 
     while True:
         ready, _, _ = select.select([0], [], [], every_s)
-        if ready and not os.read(0, 1):
+        if ready:
+            if os.read(0, 1):
+                return  # stood down
             break
         note()
     note()
@@ -122,16 +125,48 @@ def reap(parent: int, every_s: float = 0.5) -> None:
                 os.kill(pid, signal.SIGKILL)
 
 
-def start_reaper() -> Optional[int]:
-    """Start a process that kills whatever this process started once it is gone (`reap`), in a session of its
-    own so that Ctrl-C's signal to the terminal's group leaves it be. Returns the pipe's end to keep open while
-    this process lives (close it to reap at once); None where /proc is not there to read (not Linux)."""
+_REAPER_FDS: set[int] = set()
+"""The write ends of this process's reapers' pipes: a forked child closes them (`_close_in_child`), else it
+would hold a pipe open and its parent's death would go unseen."""
+
+
+def _close_in_child() -> None:
+    for fd in list(_REAPER_FDS):
+        with contextlib.suppress(OSError):
+            os.close(fd)
+    _REAPER_FDS.clear()
+
+
+if hasattr(os, "register_at_fork"):
+    os.register_at_fork(after_in_child=_close_in_child)
+
+
+def start_reaper():
+    """Start a process that kills what this process starts from now on once this process is gone (`reap`),
+    unless `stop_reaper` stands it down first; in a session of its own, so that Ctrl-C's signal to the
+    terminal's group leaves it be. Returns its handle, or None where /proc is not there to read (not Linux)."""
     if not os.path.isdir("/proc/self"):
         return None
     import subprocess
 
-    r, w = os.pipe()
-    subprocess.Popen([sys.executable, "-c", f"from pipetool.workers import reap; reap({os.getpid()})"], stdin=r,
-                     stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, start_new_session=True)
+    r, w = os.pipe()  # not inherited by what this process execs; closed in what it forks (_close_in_child)
+    proc = subprocess.Popen([sys.executable, "-c", f"from pipetool.workers import reap; reap({os.getpid()})"],
+                            stdin=r, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, start_new_session=True)
     os.close(r)
-    return w
+    _REAPER_FDS.add(w)
+    return w, proc
+
+
+def stop_reaper(handle, kill: bool) -> None:
+    """End a reaper: with kill, as if this process had died (what it noted is killed: a start that failed
+    half-way); without, stood down after a clean shutdown. Waits for it to exit."""
+    if handle is None:
+        return
+    w, proc = handle
+    with contextlib.suppress(OSError):
+        if not kill:
+            os.write(w, b"x")
+        os.close(w)
+    _REAPER_FDS.discard(w)
+    with contextlib.suppress(Exception):
+        proc.wait(timeout=5)

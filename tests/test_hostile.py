@@ -275,6 +275,38 @@ def test_kill_9_of_a_process_takes_what_it_started_after_its_reaper_with_it():
 
 
 @pytest.mark.skipif(not sys.platform.startswith("linux"), reason="reads /proc")
+def test_a_reaper_stood_down_kills_nothing_and_a_forked_child_does_not_hide_its_parents_death():
+    """After a clean shutdown (stop_reaper without kill) what the process started stays; and a child it forked
+    (which inherits the pipe's end unless it is closed at fork) does not keep its reaper from seeing it die."""
+    script = ("import os, subprocess, sys, time\n"
+              "from pipetool.workers import start_reaper, stop_reaper\n"
+              "h = start_reaper()\n"
+              "time.sleep(0.5)\n"
+              "stays = subprocess.Popen(['sleep', '60'])\n"
+              "time.sleep(1.0)\n"
+              "stop_reaper(h, kill=False)\n"
+              "h = start_reaper()\n"
+              "if os.fork() == 0:\n"
+              "    time.sleep(60)\n"
+              "    os._exit(0)\n"
+              "time.sleep(1.0)\n"
+              "print(stays.pid, flush=True)\n"
+              "time.sleep(60)\n")
+    p = subprocess.Popen([sys.executable, "-c", script], stdout=subprocess.PIPE, text=True)
+    stays = int(p.stdout.readline())
+    forked = [c for c in _children(p.pid) if c != stays and "reap(" not in _comm(c)]
+    assert len(forked) == 1, [_comm(c) for c in _children(p.pid)]
+    os.kill(p.pid, signal.SIGKILL)
+    p.wait()
+    deadline = time.time() + 5
+    while time.time() < deadline and _alive(forked[0]):
+        time.sleep(0.05)
+    assert not _alive(forked[0])  # the second reaper saw its parent die, though the forked child lived
+    assert _alive(stays)  # the first one, stood down, killed nothing
+    os.kill(stays, signal.SIGKILL)
+
+
+@pytest.mark.skipif(not sys.platform.startswith("linux"), reason="reads /proc")
 def test_kill_9_of_a_ray_driver_leaves_no_ray_process(tmp_path):
     """route --backend ray with no --address starts a Ray instance of its own; kill -9 of it (the driver) takes
     every process of that instance with it, its raylet's dashboard and runtime-env agents included."""

@@ -61,8 +61,10 @@ def test_a_failure_says_what_blocks_the_pipe():
                            "between obstacles[2] (column) and obstacles[1] (wall))"), reason
     # A gap wider than the pipe that the grid shows too narrow (0.2 m: two cells for a 0.15 m pipe's three).
     reason = route_scene(scene_from_dict(gap_room(0.2, 0.15)), make_solver("astar"), w, "x").routes[0].reason
-    assert reason.endswith("; the pipe and its clearance need only 0.15 m, so a finer cell (such as 0.05) may let "
-                           "it pass"), reason
+    assert reason.endswith("; at a cell of 0.05 m it takes 0.15 m, so the finer grid may let it pass"), reason
+    # A 0.2 m pipe in a 0.2 m slot takes five 0.05 m cells (0.25 m) and seven 0.025 m ones: no finer grid helps.
+    reason = route_scene(scene_from_dict(gap_room(0.2, 0.2)), make_solver("astar"), w, "x").routes[0].reason
+    assert "narrows to 2 cells (0.20 m)" in reason and "finer" not in reason, reason
 
 
 def test_grow_is_a_box_dilation():
