@@ -221,7 +221,7 @@ def route_scene(scene: Scene, solver: Solver, weights: Weights, scene_path: str,
         c = prep.full_route(n, c)  # with its stubs, where the scene has them
         metrics = route_metrics(c, start, end, prep.d[n], weights, scene.cell, spent[n])
         points, fall = falls.get(n) or (None, None)
-        note = "; ".join(t for t in (why, fall, _off_centre(scene, start, end)) if t) or None
+        note = "; ".join(t for t in (why, fall, _off_centre(scene, start, end, sloped=points is not None)) if t) or None
         lone_cost = round(lone.cost * unit, 6) if lone is not None and lone.cost is not None else None
         if lone_cost is not None and c is not paths[n] and lone.cells is not None:  # the lone route with its stubs
             lone_cost = route_metrics(prep.full_route(n, lone.cells), start, end, prep.d[n], weights, scene.cell,
@@ -242,16 +242,22 @@ def route_scene(scene: Scene, solver: Solver, weights: Weights, scene_path: str,
                   supports=scene.supports)
 
 
-def _off_centre(scene: Scene, start, end) -> Optional[str]:
+#: A face port further than this off its cell's centre line (metres) is told of (_off_centre); less is a model's
+#: unit conversion (an imported storey's ports are micrometres off), which no fitter sees.
+OFF_CENTRE_M = 0.001
+
+
+def _off_centre(scene: Scene, start, end, sloped: bool = False) -> Optional[str]:
     """What to say of a face port off its cell's centre line (on the face, across the heading): the pipe then
-    runs at a slant from the port to its cell's centre, a piece no straight fitting makes."""
+    runs at a slant from the port to its cell's centre, a piece no straight fitting makes. A sloped drain
+    (fall.py) takes a port's height into its fall, so only its offset across in plan counts."""
     said = []
     for name, port in (("start", start), ("end", end)):
         if port.face is None or port.xyz is None:
             continue
         centre = cell_centre(port.ijk, scene.cell)
         off = [f"{port.xyz[a] - centre[a]:+.3g} m in {'xyz'[a]}" for a in range(3)
-               if a != port.face[0] and abs(port.xyz[a] - centre[a]) > 1e-6]
+               if a != port.face[0] and not (sloped and a == 2) and abs(port.xyz[a] - centre[a]) > OFF_CENTRE_M]
         if off:
             said.append(f"its {name} is off its cell's centre line ({', '.join(off)}), so the pipe joins its cell at "
                         f"a slant; a port on a cell's centre line leaves the face square")

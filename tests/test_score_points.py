@@ -89,3 +89,6 @@ def test_a_port_off_its_cells_centre_line_is_told_of(cli, write_yaml, tmp_path):
     assert "its start is off its cell's centre line (-0.05 m in y)" in note and "its end" not in note, note
     _, data = _layout(cli, write_yaml, tmp_path, tiny_scene())
     assert "centre line" not in (data["routes"][0].get("note") or "")
+    doc["pipes"][0]["start"] = [0.0, 0.15004, 0.25]  # micrometres off, as an imported model's ports are
+    _, data = _layout(cli, write_yaml, tmp_path, doc)
+    assert "centre line" not in (data["routes"][0].get("note") or "")
